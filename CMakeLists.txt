@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.16)
+project(Surface_mesh_analysis VERSION 0.1.0 LANGUAGES CXX)
+
+# Header-only library in the style of a CGAL package, plus the `sma` command-line tool.
+# Layout and conventions: see README.md and doc/.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# CGAL warns when the build type is not Release; we choose ours deliberately.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+
+option(SMA_BUILD_TESTS "Build the Boost.Test suites and register them with CTest" ON)
+option(SMA_BUILD_EXAMPLES "Build the examples (run as tests)" ON)
+option(SMA_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(SMA_BUILD_CLI "Build the sma command-line tool" ON)
+option(SMA_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(SMA_CCACHE ccache)
+if(SMA_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SMA_CCACHE})
+endif()
+
+find_package(CGAL 5.5 REQUIRED)
+include(CGAL_Eigen3_support)
+if(NOT TARGET CGAL::Eigen3_support)
+  message(FATAL_ERROR "Eigen 3.4 is required (Debian package libeigen3-dev)")
+endif()
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
+
+include(GNUInstallDirs)
+
+# ---------------------------------------------------------------- the library
+add_library(Surface_mesh_analysis INTERFACE)
+add_library(CGAL::Surface_mesh_analysis ALIAS Surface_mesh_analysis)
+target_include_directories(Surface_mesh_analysis INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(Surface_mesh_analysis INTERFACE cxx_std_17)
+target_link_libraries(Surface_mesh_analysis INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(Surface_mesh_analysis INTERFACE CGAL::TBB_support)
+endif()
+
+include(cmake/install.cmake)
+
+# ---------------------------------------------------------------- our own build settings
+# Warnings are errors for our code; CGAL, Eigen and Boost come in as system includes
+# (imported targets), so their warnings do not stop us.
+add_library(sma_build_settings INTERFACE)
+target_compile_options(sma_build_settings INTERFACE -Wall -Wextra -Werror)
+if(SMA_SANITIZE)
+  target_compile_options(sma_build_settings INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(sma_build_settings INTERFACE -fsanitize=address,undefined)
+endif()
+target_link_libraries(sma_build_settings INTERFACE CGAL::Surface_mesh_analysis)
+
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework program_options)
+find_package(nlohmann_json 3 REQUIRED)
+
+set(SMA_DATA_DIR "${PROJECT_SOURCE_DIR}/data" CACHE PATH "Folder holding CGAL's data set (meshes/...)")
+
+if(SMA_BUILD_CLI)
+  add_subdirectory(src/sma)
+endif()
+if(SMA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(SMA_BUILD_EXAMPLES)
+  enable_testing()
+  add_subdirectory(examples)
+endif()
+if(SMA_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
+add_subdirectory(doc)

@@ -1,0 +1,137 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_ANALYSIS_IO_READ_MESH_H
+#define CGAL_SURFACE_MESH_ANALYSIS_IO_READ_MESH_H
+
+/// \file read_mesh.h
+/// Reading a surface from OFF, OBJ, PLY or STL with every problem reported as `Invalid_input`.
+
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/topology.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_analysis {
+namespace IO {
+
+/// What `read_surface_mesh()` found and did.
+struct Read_report
+{
+  std::string format;                   ///< the file's extension, lower case: off, obj, ply or stl
+  std::size_t points = 0;               ///< points in the file
+  std::size_t polygons = 0;             ///< polygons in the file
+  std::size_t triangulated_polygons = 0;///< polygons with more than 3 vertices, triangulated
+  std::vector<std::string> notes;       ///< sentences for the user about what was changed
+};
+
+namespace internal {
+
+inline std::string lower_case_extension(const std::string& path)
+{
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return std::string();
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+inline void check_readable(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw Invalid_input(Error_kind::unreadable_file,
+                        "cannot open '" + path + "': " + std::strerror(errno));
+  if (in.peek() == std::ifstream::traits_type::eof())
+    throw Invalid_input(Error_kind::unreadable_file, "cannot read '" + path + "': the file is empty");
+}
+
+inline std::string checked_format(const std::string& path)
+{
+  const std::string ext = lower_case_extension(path);
+  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
+    throw Invalid_input(Error_kind::unreadable_file,
+                        "cannot read '" + path + "': unknown format '" + ext +
+                            "' (known: .off, .obj, .ply, .stl)");
+  return ext;
+}
+
+} // namespace internal
+
+/// Reads the surface in `path` into `tm` (cleared first), checks it, and triangulates its
+/// polygons. The file is read as a polygon soup with CGAL's readers (`CGAL::IO::read_polygon_soup`),
+/// checked with `check_polygon_soup()` so that problems a halfedge mesh cannot represent are
+/// named with the indices of the file, made into a mesh, and checked with `check_surface_mesh()`.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map
+/// \returns what was read and what was changed (polygons triangulated)
+/// \throws Invalid_input of kind `unreadable_file` when the file is missing, empty, of an unknown
+///         format, truncated or malformed; of the kind of the first problem of the soup or mesh
+///         otherwise (empty, invalid polygon, non-finite, non-manifold, not orientable,
+///         inconsistent orientation). The message starts with the path.
+template <class TriangleMesh>
+Read_report read_surface_mesh(const std::string& path, TriangleMesh& tm)
+{
+  using Point = typename boost::property_traits<
+      typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
+  Read_report report;
+  internal::check_readable(path);
+  report.format = internal::checked_format(path);
+
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  bool parsed = false;
+  try {
+    parsed = CGAL::IO::read_polygon_soup(path, points, polygons);
+  } catch (const std::exception& e) {
+    throw Invalid_input(Error_kind::unreadable_file,
+                        "cannot read '" + path + "' as " + report.format + ": " + e.what());
+  }
+  if (!parsed)
+    throw Invalid_input(Error_kind::unreadable_file,
+                        "cannot read '" + path + "' as " + report.format +
+                            ": the file is truncated or malformed");
+  report.points = points.size();
+  report.polygons = polygons.size();
+  try {
+    check_polygon_soup(points, polygons);
+  } catch (const Invalid_input& e) {
+    throw Invalid_input(e.kind(), path + ": " + e.what());
+  }
+
+  clear(tm);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, tm);
+  for (const auto& polygon : polygons)
+    if (polygon.size() > 3)
+      ++report.triangulated_polygons;
+  if (report.triangulated_polygons > 0) {
+    if (!CGAL::Polygon_mesh_processing::triangulate_faces(tm))
+      throw Invalid_input(Error_kind::not_triangle_mesh,
+                          path + ": a polygonal face could not be triangulated");
+    report.notes.push_back("triangulated " + std::to_string(report.triangulated_polygons) +
+                           " polygonal faces into triangles");
+  }
+  check_surface_mesh(tm, path);
+  return report;
+}
+
+} // namespace IO
+} // namespace Surface_mesh_analysis
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_ANALYSIS_IO_READ_MESH_H

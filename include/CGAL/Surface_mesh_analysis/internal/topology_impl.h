@@ -1,0 +1,234 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_ANALYSIS_INTERNAL_TOPOLOGY_IMPL_H
+#define CGAL_SURFACE_MESH_ANALYSIS_INTERNAL_TOPOLOGY_IMPL_H
+
+// Implementation of topology.h: one linear pass over faces, halfedges and edges computes
+// components (faces joined through edges), vertex fans, boundary cycles, χ and genus.
+
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_analysis {
+namespace internal {
+
+/// Builds the message from its pieces and throws `Invalid_input` of `kind`.
+template <class... Pieces>
+[[noreturn]] void throw_input_error(Error_kind kind, const Pieces&... pieces)
+{
+  std::ostringstream message;
+  message.precision(17);
+  (message << ... << pieces);
+  throw Invalid_input(kind, message.str());
+}
+
+template <class PolygonMesh, class NamedParameters>
+auto vertex_point_map(const PolygonMesh& pm, const NamedParameters& np)
+{
+  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                      get_const_property_map(CGAL::vertex_point, pm));
+}
+
+template <class PolygonMesh, class NamedParameters>
+auto geom_traits(const NamedParameters& np)
+{
+  using GT = typename GetGeomTraits<PolygonMesh, NamedParameters>::type;
+  return parameters::choose_parameter<GT>(parameters::get_parameter(np, internal_np::geom_traits));
+}
+
+/// Exact: the three points of the triangle `f` are collinear.
+template <class TriangleMesh, class NamedParameters>
+bool is_degenerate_triangle(typename boost::graph_traits<TriangleMesh>::face_descriptor f,
+                            const TriangleMesh& tm, const NamedParameters& np)
+{
+  auto vpm = vertex_point_map(tm, np);
+  auto gt = geom_traits<TriangleMesh>(np);
+  auto h = halfedge(f, tm);
+  return gt.collinear_3_object()(get(vpm, source(h, tm)), get(vpm, target(h, tm)),
+                                 get(vpm, target(next(h, tm), tm)));
+}
+
+/// The fans of faces around each vertex: a fan is one cycle of the permutation
+/// h -> opposite(next(h)) on the halfedges pointing to the vertex. A manifold vertex has one.
+template <class PolygonMesh>
+struct Vertex_fans
+{
+  using halfedge_descriptor = typename boost::graph_traits<PolygonMesh>::halfedge_descriptor;
+  /// One halfedge per fan; for a fan that touches a face, a halfedge whose face is not null.
+  std::vector<halfedge_descriptor> representatives;
+};
+
+template <class PolygonMesh>
+Vertex_fans<PolygonMesh> vertex_fans(const PolygonMesh& pm)
+{
+  Vertex_fans<PolygonMesh> fans;
+  auto him = CGAL::get_initialized_halfedge_index_map(pm);
+  std::vector<bool> visited(num_halfedges(pm), false);
+  for (auto h : halfedges(pm)) {
+    if (visited[get(him, h)])
+      continue;
+    auto representative = h;
+    auto g = h;
+    do {
+      visited[get(him, g)] = true;
+      if (is_border(representative, pm) && !is_border(g, pm))
+        representative = g;
+      g = opposite(next(g, pm), pm);
+    } while (g != h);
+    fans.representatives.push_back(representative);
+  }
+  return fans;
+}
+
+/// Vertices with more than one fan, in the order of `vertices(pm)`.
+template <class PolygonMesh>
+std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>
+non_manifold_vertices(const PolygonMesh& pm)
+{
+  auto vim = CGAL::get_initialized_vertex_index_map(pm);
+  std::vector<int> fan_count(num_vertices(pm), 0);
+  for (auto h : vertex_fans(pm).representatives)
+    ++fan_count[get(vim, target(h, pm))];
+  std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> result;
+  for (auto v : vertices(pm))
+    if (fan_count[get(vim, v)] > 1)
+      result.push_back(v);
+  return result;
+}
+
+/// Labels the faces by connected component (faces sharing an edge), numbering the components in
+/// the order of their first face in `faces(pm)`. Returns the number of components.
+template <class PolygonMesh, class FaceIndexMap>
+std::size_t label_face_components(const PolygonMesh& pm, const FaceIndexMap& fim,
+                                  std::vector<std::size_t>& component)
+{
+  constexpr std::size_t unset = std::numeric_limits<std::size_t>::max();
+  component.assign(num_faces(pm), unset);
+  std::size_t count = 0;
+  std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor> stack;
+  for (auto seed : faces(pm)) {
+    if (component[get(fim, seed)] != unset)
+      continue;
+    component[get(fim, seed)] = count;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      auto f = stack.back();
+      stack.pop_back();
+      for (auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm)) {
+        auto g = face(opposite(h, pm), pm);
+        if (g != boost::graph_traits<PolygonMesh>::null_face() && component[get(fim, g)] == unset) {
+          component[get(fim, g)] = count;
+          stack.push_back(g);
+        }
+      }
+    }
+    ++count;
+  }
+  return count;
+}
+
+/// The face on either side of `h` that is not null (null only for a dangling edge).
+template <class PolygonMesh>
+typename boost::graph_traits<PolygonMesh>::face_descriptor
+some_incident_face(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                   const PolygonMesh& pm)
+{
+  return is_border(h, pm) ? face(opposite(h, pm), pm) : face(h, pm);
+}
+
+template <class Summary, class PolygonMesh, class NamedParameters>
+void collect_boundary_cycles(const PolygonMesh& pm, const NamedParameters& np,
+                             const std::vector<std::size_t>& face_component, Summary& summary)
+{
+  auto vpm = vertex_point_map(pm, np);
+  auto gt = geom_traits<PolygonMesh>(np);
+  auto fim = CGAL::get_initialized_face_index_map(pm, np);
+  auto him = CGAL::get_initialized_halfedge_index_map(pm);
+  std::vector<bool> visited(num_halfedges(pm), false);
+  for (auto h : halfedges(pm)) {
+    if (!is_border(h, pm) || visited[get(him, h)] || is_border(opposite(h, pm), pm))
+      continue;
+    typename decltype(summary.boundaries)::value_type cycle;
+    cycle.component = face_component[get(fim, face(opposite(h, pm), pm))];
+    auto g = h;
+    do {
+      visited[get(him, g)] = true;
+      cycle.halfedges.push_back(g);
+      cycle.length += std::sqrt(CGAL::to_double(gt.compute_squared_distance_3_object()(
+          get(vpm, source(g, pm)), get(vpm, target(g, pm)))));
+      g = next(g, pm);
+    } while (g != h);
+    summary.boundaries.push_back(std::move(cycle));
+  }
+  std::stable_sort(summary.boundaries.begin(), summary.boundaries.end(),
+                   [](const auto& a, const auto& b) { return a.component < b.component; });
+}
+
+template <class Summary, class PolygonMesh, class NamedParameters>
+Summary compute_topology_summary(const PolygonMesh& pm, const NamedParameters& np)
+{
+  Summary summary;
+  summary.vertices = num_vertices(pm);
+  summary.edges = num_edges(pm);
+  summary.faces = num_faces(pm);
+
+  auto fim = CGAL::get_initialized_face_index_map(pm, np);
+  std::vector<std::size_t> face_component;
+  summary.components.resize(label_face_components(pm, fim, face_component));
+
+  for (auto f : faces(pm)) {
+    ++summary.components[face_component[get(fim, f)]].faces;
+    if (CGAL::degree(f, pm) != 3)
+      ++summary.non_triangle_faces;
+    else if (is_degenerate_triangle(f, pm, np))
+      summary.degenerate_faces.push_back(f);
+  }
+  for (auto v : vertices(pm))
+    if (halfedge(v, pm) == boost::graph_traits<PolygonMesh>::null_halfedge())
+      ++summary.isolated_vertices;
+
+  const auto null_face = boost::graph_traits<PolygonMesh>::null_face();
+  for (auto h : vertex_fans(pm).representatives) {
+    auto f = some_incident_face(h, pm);
+    if (f != null_face)
+      ++summary.components[face_component[get(fim, f)]].vertices;
+  }
+  summary.non_manifold_vertices = non_manifold_vertices(pm);
+  for (auto e : edges(pm)) {
+    auto f = some_incident_face(halfedge(e, pm), pm);
+    if (f != null_face)
+      ++summary.components[face_component[get(fim, f)]].edges;
+  }
+
+  collect_boundary_cycles(pm, np, face_component, summary);
+  for (const auto& cycle : summary.boundaries)
+    ++summary.components[cycle.component].boundaries;
+
+  for (auto& c : summary.components) {
+    c.euler_characteristic = long(c.vertices) - long(c.edges) + long(c.faces);
+    c.genus = (2 - c.euler_characteristic - long(c.boundaries)) / 2;
+    summary.euler_characteristic += c.euler_characteristic;
+    summary.genus += c.genus;
+  }
+  return summary;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_analysis
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_ANALYSIS_INTERNAL_TOPOLOGY_IMPL_H

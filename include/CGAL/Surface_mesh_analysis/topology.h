@@ -1,0 +1,302 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_ANALYSIS_TOPOLOGY_H
+#define CGAL_SURFACE_MESH_ANALYSIS_TOPOLOGY_H
+
+/// \file topology.h
+/// Mesh checks and topological invariants: the preconditions every capability of the package
+/// verifies at entry (triangle mesh, manifold, finite, non-empty), and the invariants it reasons
+/// with (connected components, boundary cycles, Euler characteristic, genus).
+///
+/// All functions are templates on a model of CGAL's `FaceListGraph` (for example
+/// `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`) and read `vertex_point_map`, `geom_traits`,
+/// `vertex_index_map` and `face_index_map` from the named parameters as CGAL's
+/// Polygon_mesh_processing does. None of them modifies the mesh.
+
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/polygon_soup_checks.h>
+#include <CGAL/Surface_mesh_analysis/internal/topology_impl.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_analysis {
+
+/// One boundary of a mesh: its border halfedges in the order of `next()` (each `h` has
+/// `is_border(h, tm)` true, so the hole lies to the left of the halfedges' direction), and its
+/// length.
+template <class PolygonMesh>
+struct Boundary_cycle
+{
+  /// Border halfedges, in order; `next(halfedges[i]) == halfedges[i+1]`, cyclically.
+  std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> halfedges;
+  /// Sum of the lengths of the halfedges' segments.
+  double length = 0;
+  /// Index of the connected component the cycle bounds (see `Topology_summary::components`).
+  std::size_t component = 0;
+};
+
+/// Counts and invariants of one connected component (faces connected through edges).
+///
+/// A non-manifold vertex is counted once per fan of faces around it, as if it were split:
+/// the invariants are those of the manifold surface obtained by splitting such vertices.
+struct Component_summary
+{
+  std::size_t vertices = 0;        ///< vertex fans in the component
+  std::size_t edges = 0;           ///< edges with at least one face in the component
+  std::size_t faces = 0;           ///< faces of the component
+  std::size_t boundaries = 0;      ///< boundary cycles of the component
+  long euler_characteristic = 0;   ///< V − E + F
+  long genus = 0;                  ///< (2 − χ − b) / 2
+};
+
+/// Everything `topology_summary()` computes in one pass.
+template <class PolygonMesh>
+struct Topology_summary
+{
+  using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
+  using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
+
+  std::size_t vertices = 0;          ///< all vertices, isolated ones included
+  std::size_t edges = 0;             ///< all edges
+  std::size_t faces = 0;             ///< all faces
+  std::size_t isolated_vertices = 0; ///< vertices with no incident face
+  std::size_t non_triangle_faces = 0;///< faces with other than three vertices
+  /// Vertices whose incident faces form more than one fan.
+  std::vector<vertex_descriptor> non_manifold_vertices;
+  /// Faces whose three points are collinear (exact predicate); only triangles are tested.
+  std::vector<face_descriptor> degenerate_faces;
+  /// Connected components, ordered by their smallest face index.
+  std::vector<Component_summary> components;
+  /// Boundary cycles, grouped by component and ordered by their smallest halfedge.
+  std::vector<Boundary_cycle<PolygonMesh>> boundaries;
+  /// χ of the whole mesh: the sum over components (isolated vertices not counted).
+  long euler_characteristic = 0;
+  /// Sum of the components' genera.
+  long genus = 0;
+
+  /// True when every face is a triangle.
+  bool is_triangle_mesh() const { return non_triangle_faces == 0; }
+  /// True when every vertex is manifold (edges of a halfedge mesh always are).
+  bool is_manifold() const { return non_manifold_vertices.empty(); }
+  /// True when there is no boundary.
+  bool is_closed() const { return boundaries.empty(); }
+};
+
+/// \name Topological invariants
+/// @{
+
+/// Computes the counts, components, boundary cycles, χ and genus of `pm` in O(n) time, plus the
+/// list of non-manifold vertices and of degenerate triangles.
+///
+/// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \param pm the mesh; it need not be a triangle mesh, closed, manifold or connected
+/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map`
+/// \throws nothing for any mesh CGAL can represent
+template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
+Topology_summary<PolygonMesh> topology_summary(const PolygonMesh& pm,
+                                               const NamedParameters& np = parameters::default_values())
+{
+  return internal::compute_topology_summary<Topology_summary<PolygonMesh>>(pm, np);
+}
+
+/// The boundary cycles of `pm`, each as an ordered loop of border halfedges with its length.
+/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map`
+/// \throws nothing
+template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
+std::vector<Boundary_cycle<PolygonMesh>>
+boundary_cycles(const PolygonMesh& pm, const NamedParameters& np = parameters::default_values())
+{
+  return topology_summary(pm, np).boundaries;
+}
+
+/// Euler characteristic V − E + F of `pm`, isolated vertices not counted, each non-manifold
+/// vertex counted once per fan.
+/// \throws nothing
+template <class PolygonMesh>
+long euler_characteristic(const PolygonMesh& pm)
+{
+  return topology_summary(pm).euler_characteristic;
+}
+
+/// Genus of `pm`: the sum over connected components of (2 − χ − b)/2, b the number of
+/// boundary cycles of the component.
+/// \throws nothing
+template <class PolygonMesh>
+long genus(const PolygonMesh& pm)
+{
+  return topology_summary(pm).genus;
+}
+
+/// @}
+
+/// \name Entry checks
+/// Each throws `Invalid_input` naming the first offending element by its index in the
+/// `face_index_map` / `vertex_index_map` (for `CGAL::Surface_mesh`, its index).
+/// @{
+
+/// Throws `Invalid_input` of kind `not_triangle_mesh` ("not a triangle mesh: face 12 has 4
+/// vertices") unless every face of `pm` has three vertices. O(n).
+template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
+void check_triangle_mesh(const PolygonMesh& pm, const NamedParameters& np = parameters::default_values())
+{
+  auto fim = CGAL::get_initialized_face_index_map(pm, np);
+  for (auto f : faces(pm)) {
+    const std::size_t d = CGAL::degree(f, pm);
+    if (d != 3)
+      internal::throw_input_error(Error_kind::not_triangle_mesh, "not a triangle mesh: face ",
+                                  get(fim, f), " has ", d, " vertices");
+  }
+}
+
+/// Throws `Invalid_input` of kind `empty_mesh` when `pm` has no face.
+template <class PolygonMesh>
+void check_not_empty(const PolygonMesh& pm)
+{
+  if (faces(pm).empty())
+    internal::throw_input_error(Error_kind::empty_mesh, "empty mesh: it has no face");
+}
+
+/// Throws `Invalid_input` of kind `non_finite_coordinates` when a vertex has a NaN or infinite
+/// coordinate. O(n).
+/// \param np optional `vertex_point_map`, `vertex_index_map`
+template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
+void check_finite_coordinates(const PolygonMesh& pm,
+                              const NamedParameters& np = parameters::default_values())
+{
+  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                          get_const_property_map(CGAL::vertex_point, pm));
+  auto vim = CGAL::get_initialized_vertex_index_map(pm, np);
+  for (auto v : vertices(pm)) {
+    const auto& p = get(vpm, v);
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite(CGAL::to_double(p[i])))
+        internal::throw_input_error(Error_kind::non_finite_coordinates,
+                                    "non-finite coordinates: vertex ", get(vim, v), " has ",
+                                    "xyz"[i], " = ", CGAL::to_double(p[i]));
+  }
+}
+
+/// Throws `Invalid_input` of kind `non_manifold_vertex` when the faces around a vertex form
+/// more than one fan, of kind `non_manifold_edge` when an edge has no incident face, and of kind
+/// `isolated_vertex` when a vertex has no incident face. O(n).
+template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
+void check_manifold(const PolygonMesh& pm, const NamedParameters& np = parameters::default_values())
+{
+  auto vim = CGAL::get_initialized_vertex_index_map(pm, np);
+  for (auto e : edges(pm)) {
+    auto h = halfedge(e, pm);
+    if (is_border(h, pm) && is_border(opposite(h, pm), pm))
+      internal::throw_input_error(Error_kind::non_manifold_edge, "non-manifold edge: the edge (",
+                                  get(vim, source(h, pm)), ", ", get(vim, target(h, pm)),
+                                  ") has no incident face");
+  }
+  for (auto v : vertices(pm))
+    if (halfedge(v, pm) == boost::graph_traits<PolygonMesh>::null_halfedge())
+      internal::throw_input_error(Error_kind::isolated_vertex, "isolated vertex: vertex ",
+                                  get(vim, v), " has no incident face (remove it with ",
+                                  "CGAL::Polygon_mesh_processing::remove_isolated_vertices)");
+  auto non_manifold = internal::non_manifold_vertices(pm);
+  if (!non_manifold.empty())
+    internal::throw_input_error(Error_kind::non_manifold_vertex, "non-manifold vertex: the faces ",
+                                "around vertex ", get(vim, non_manifold.front()),
+                                " form more than one fan");
+}
+
+/// Throws `Invalid_input` of kind `degenerate_face` when a triangle's three points are
+/// collinear, decided by the exact predicate `Collinear_3` of the traits. O(n).
+/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map`
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+void check_no_degenerate_faces(const TriangleMesh& tm,
+                               const NamedParameters& np = parameters::default_values())
+{
+  auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  for (auto f : faces(tm))
+    if (internal::is_degenerate_triangle(f, tm, np))
+      internal::throw_input_error(Error_kind::degenerate_face, "degenerate face: face ",
+                                  get(fim, f), " has zero area (its points are collinear)");
+}
+
+/// What `check_surface_mesh()` requires beyond a non-empty finite manifold triangle mesh.
+struct Surface_requirements
+{
+  bool allow_degenerate_faces = true; ///< false: zero-area faces are rejected
+  bool require_connected = false;     ///< true: more than one component is rejected
+  bool require_closed = false;        ///< true: a boundary is rejected
+};
+
+/// The entry check of the package's capabilities: `pm` is non-empty, a triangle mesh, with finite
+/// coordinates, manifold, without isolated vertices, and meets `requirements`. The message of the
+/// exception starts with `caller` ("dual_mesh: not a triangle mesh: face 12 has 4 vertices").
+///
+/// \throws Invalid_input of the kind of the first failed check, in the order: empty, not a
+///         triangle mesh, non-finite, non-manifold, degenerate face, wrong topology.
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+void check_surface_mesh(const TriangleMesh& tm, const std::string& caller,
+                        const Surface_requirements& requirements = Surface_requirements(),
+                        const NamedParameters& np = parameters::default_values())
+{
+  try {
+    check_not_empty(tm);
+    check_triangle_mesh(tm, np);
+    check_finite_coordinates(tm, np);
+    check_manifold(tm, np);
+    if (!requirements.allow_degenerate_faces)
+      check_no_degenerate_faces(tm, np);
+    if (requirements.require_connected || requirements.require_closed) {
+      const auto summary = topology_summary(tm, np);
+      if (requirements.require_connected && summary.components.size() != 1)
+        internal::throw_input_error(Error_kind::wrong_topology, "the mesh has ",
+                                    summary.components.size(), " connected components; one is needed");
+      if (requirements.require_closed && !summary.is_closed())
+        internal::throw_input_error(Error_kind::wrong_topology, "the mesh has ",
+                                    summary.boundaries.size(), " boundaries; a closed surface is needed");
+    }
+  } catch (const Invalid_input& e) {
+    if (caller.empty())
+      throw;
+    throw Invalid_input(e.kind(), caller + ": " + e.what());
+  }
+}
+
+/// Checks a polygon soup before it is made into a mesh, and throws `Invalid_input` at the first
+/// problem, in this order: no polygon (`empty_mesh`); a polygon with fewer than three vertices,
+/// an index out of range or a repeated vertex (`invalid_polygon`); a NaN or infinite coordinate
+/// (`non_finite_coordinates`); an edge shared by more than two polygons (`non_manifold_edge`);
+/// no consistent orientation (`not_orientable`); two polygons that traverse their common edge in
+/// the same direction (`inconsistent_orientation`); a vertex whose polygons form more than one
+/// fan (`non_manifold_vertex`). Indices in the messages are positions in `points` / `polygons`,
+/// as in the file they came from. A soup that passes can be made into a manifold halfedge mesh by
+/// `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()` without loss.
+///
+/// 	param PointRange a random-access range of 3D points
+/// 	param PolygonRange a random-access range of random-access ranges of integer indices
+/// \pre nothing; O(n log n) for n polygon corners
+template <class PointRange, class PolygonRange>
+void check_polygon_soup(const PointRange& points, const PolygonRange& polygons)
+{
+  internal::check_soup_polygons(points, polygons);
+  internal::check_soup_points_finite(points);
+  const auto uses = internal::sorted_edge_uses(polygons);
+  internal::check_edge_multiplicity(uses);
+  internal::check_soup_orientation(polygons, uses);
+  internal::check_soup_vertex_fans(points.size(), polygons, uses);
+}
+
+/// @}
+
+} // namespace Surface_mesh_analysis
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_ANALYSIS_TOPOLOGY_H

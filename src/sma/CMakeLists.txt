@@ -1,0 +1,3 @@
+add_executable(sma main.cpp)
+target_link_libraries(sma PRIVATE sma_build_settings Boost::program_options nlohmann_json::nlohmann_json)
+install(TARGETS sma RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

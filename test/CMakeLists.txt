@@ -1,0 +1,19 @@
+# One Boost.Test executable per capability, registered with CTest.
+# Tests find CGAL's data set through CGAL_DATA_DIR (set below), as CGAL::data_file_path() does.
+
+add_library(sma_test_settings INTERFACE)
+target_link_libraries(sma_test_settings INTERFACE sma_build_settings Boost::unit_test_framework)
+target_compile_definitions(sma_test_settings INTERFACE BOOST_TEST_DYN_LINK
+  SMA_DATA_DIR="${SMA_DATA_DIR}")
+target_include_directories(sma_test_settings INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
+# sma_add_test(NAME source...) builds test_NAME and registers it.
+function(sma_add_test name)
+  add_executable(test_${name} ${ARGN})
+  target_link_libraries(test_${name} PRIVATE sma_test_settings)
+  add_test(NAME ${name} COMMAND test_${name} --log_level=test_suite --report_level=short)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "CGAL_DATA_DIR=${SMA_DATA_DIR}/meshes"
+    LABELS unit)
+endfunction()
+
+add_subdirectory(topology)

@@ -1,0 +1,1 @@
+sma_add_test(topology test_topology.cpp)
