@@ -25,6 +25,7 @@ if(SMA_CCACHE)
 endif()
 
 find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
 if(NOT TARGET CGAL::Eigen3_support)
   message(FATAL_ERROR "Eigen 3.4 is required (Debian package libeigen3-dev)")

@@ -139,6 +139,41 @@ long genus(const PolygonMesh& pm)
   return topology_summary(pm).genus;
 }
 
+/// Minimum, mean and maximum edge length of a mesh.
+struct Edge_length_statistics
+{
+  double min = 0;  ///< shortest edge
+  double mean = 0; ///< arithmetic mean over the edges
+  double max = 0;  ///< longest edge
+};
+
+/// Minimum, mean and maximum of the lengths of the edges of `pm` (all zero when it has no edge).
+/// \param np optional `vertex_point_map`, `geom_traits`
+/// \throws nothing
+template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
+Edge_length_statistics edge_length_statistics(const PolygonMesh& pm,
+                                              const NamedParameters& np = parameters::default_values())
+{
+  auto vpm = internal::vertex_point_map(pm, np);
+  auto squared_distance = internal::geom_traits<PolygonMesh>(np).compute_squared_distance_3_object();
+  Edge_length_statistics stats;
+  stats.min = std::numeric_limits<double>::infinity();
+  std::size_t count = 0;
+  for (auto e : edges(pm)) {
+    auto h = halfedge(e, pm);
+    const double length = std::sqrt(CGAL::to_double(
+        squared_distance(get(vpm, source(h, pm)), get(vpm, target(h, pm)))));
+    stats.min = (std::min)(stats.min, length);
+    stats.max = (std::max)(stats.max, length);
+    stats.mean += length;
+    ++count;
+  }
+  if (count == 0)
+    return Edge_length_statistics();
+  stats.mean /= double(count);
+  return stats;
+}
+
 /// @}
 
 /// \name Entry checks
@@ -153,7 +188,7 @@ void check_triangle_mesh(const PolygonMesh& pm, const NamedParameters& np = para
 {
   auto fim = CGAL::get_initialized_face_index_map(pm, np);
   for (auto f : faces(pm)) {
-    const std::size_t d = CGAL::degree(f, pm);
+    const std::size_t d = internal::face_degree(f, pm);
     if (d != 3)
       internal::throw_input_error(Error_kind::not_triangle_mesh, "not a triangle mesh: face ",
                                   get(fim, f), " has ", d, " vertices");

@@ -7,6 +7,7 @@
 /// \file read_mesh.h
 /// Reading a surface from OFF, OBJ, PLY or STL with every problem reported as `Invalid_input`.
 
+#include <CGAL/Surface_mesh_analysis/IO/internal/off_diagnosis.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
@@ -20,6 +21,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -71,6 +73,78 @@ inline std::string checked_format(const std::string& path)
   return ext;
 }
 
+/// Some of CGAL's readers print to std::cerr even when not verbose; our error is the one the user
+/// should see, so std::cerr is silenced while they run.
+class Silenced_cerr
+{
+public:
+  Silenced_cerr() : saved_(std::cerr.rdbuf(nullptr)) {}
+  ~Silenced_cerr() { std::cerr.rdbuf(saved_); }
+  Silenced_cerr(const Silenced_cerr&) = delete;
+  Silenced_cerr& operator=(const Silenced_cerr&) = delete;
+
+private:
+  std::streambuf* saved_;
+};
+
+/// A binary STL file is an 80-byte header, a 32-bit triangle count n and 50 bytes per triangle;
+/// CGAL's reader accepts a file whose size disagrees (it then reads nothing or part), so the size
+/// is checked here. Returns the reason, or an empty string for an ASCII or consistent file.
+inline std::string binary_stl_size_problem(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  char start[5] = {};
+  in.read(start, 5);
+  if (in && std::string(start, 5) == "solid")
+    return std::string(); // ASCII STL
+  in.clear();
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<unsigned long long>(in.tellg());
+  if (size < 84)
+    return "the file is too short (" + std::to_string(size) +
+           " bytes) for a binary STL and is not ASCII STL";
+  unsigned char count_bytes[4] = {};
+  in.seekg(80);
+  in.read(reinterpret_cast<char*>(count_bytes), 4);
+  const unsigned long long count = count_bytes[0] | (count_bytes[1] << 8) | (count_bytes[2] << 16) |
+                                   (static_cast<unsigned long long>(count_bytes[3]) << 24);
+  if (size != 84 + 50 * count)
+    return "the binary STL announces " + std::to_string(count) + " triangles, which need " +
+           std::to_string(84 + 50 * count) + " bytes, but the file has " + std::to_string(size) +
+           " (truncated or malformed)";
+  return std::string();
+}
+
+template <class Point>
+void read_soup(const std::string& path, const std::string& format, std::vector<Point>& points,
+               std::vector<std::vector<std::size_t>>& polygons)
+{
+  if (format == "stl") {
+    const std::string problem = binary_stl_size_problem(path);
+    if (!problem.empty())
+      throw Invalid_input(Error_kind::unreadable_file, "cannot read '" + path + "' as stl: " + problem);
+  }
+  bool parsed = false;
+  std::string failure = "the file is truncated or malformed";
+  try {
+    Silenced_cerr silence;
+    parsed = CGAL::IO::read_polygon_soup(path, points, polygons);
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  if (parsed)
+    return;
+  Error_kind kind = Error_kind::unreadable_file;
+  if (format == "off") {
+    const Off_problem problem = diagnose_off(path);
+    if (!problem.reason.empty()) {
+      failure = problem.reason;
+      kind = problem.kind;
+    }
+  }
+  throw Invalid_input(kind, "cannot read '" + path + "' as " + format + ": " + failure);
+}
+
 } // namespace internal
 
 /// Reads the surface in `path` into `tm` (cleared first), checks it, and triangulates its
@@ -95,17 +169,7 @@ Read_report read_surface_mesh(const std::string& path, TriangleMesh& tm)
 
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
-  bool parsed = false;
-  try {
-    parsed = CGAL::IO::read_polygon_soup(path, points, polygons);
-  } catch (const std::exception& e) {
-    throw Invalid_input(Error_kind::unreadable_file,
-                        "cannot read '" + path + "' as " + report.format + ": " + e.what());
-  }
-  if (!parsed)
-    throw Invalid_input(Error_kind::unreadable_file,
-                        "cannot read '" + path + "' as " + report.format +
-                            ": the file is truncated or malformed");
+  internal::read_soup(path, report.format, points, polygons);
   report.points = points.size();
   report.polygons = polygons.size();
   try {

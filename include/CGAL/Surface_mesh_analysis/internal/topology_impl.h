@@ -50,6 +50,19 @@ auto geom_traits(const NamedParameters& np)
   return parameters::choose_parameter<GT>(parameters::get_parameter(np, internal_np::geom_traits));
 }
 
+/// Number of vertices of the face `f` (CGAL's `degree()` is not defined for every model).
+template <class PolygonMesh>
+std::size_t face_degree(typename boost::graph_traits<PolygonMesh>::face_descriptor f,
+                        const PolygonMesh& pm)
+{
+  std::size_t count = 0;
+  for (auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm)) {
+    (void)h;
+    ++count;
+  }
+  return count;
+}
+
 /// Exact: the three points of the triangle `f` are collinear.
 template <class TriangleMesh, class NamedParameters>
 bool is_degenerate_triangle(typename boost::graph_traits<TriangleMesh>::face_descriptor f,
@@ -62,13 +75,15 @@ bool is_degenerate_triangle(typename boost::graph_traits<TriangleMesh>::face_des
                                  get(vpm, target(next(h, tm), tm)));
 }
 
-/// The fans of faces around each vertex: a fan is one cycle of the permutation
-/// h -> opposite(next(h)) on the halfedges pointing to the vertex. A manifold vertex has one.
+/// The fans of faces around each vertex. The halfedges pointing to a vertex form cycles of the
+/// permutation h -> opposite(next(h)); in a cycle, each border halfedge ends a fan (the border's
+/// next() links fans that touch only at the vertex). An interior vertex has one borderless cycle,
+/// a manifold boundary vertex one cycle with one border halfedge; anything else is non-manifold.
 template <class PolygonMesh>
 struct Vertex_fans
 {
   using halfedge_descriptor = typename boost::graph_traits<PolygonMesh>::halfedge_descriptor;
-  /// One halfedge per fan; for a fan that touches a face, a halfedge whose face is not null.
+  /// One halfedge per fan, pointing to the fan's vertex, whose face is not null.
   std::vector<halfedge_descriptor> representatives;
 };
 
@@ -81,15 +96,20 @@ Vertex_fans<PolygonMesh> vertex_fans(const PolygonMesh& pm)
   for (auto h : halfedges(pm)) {
     if (visited[get(him, h)])
       continue;
-    auto representative = h;
+    bool has_border = false;
     auto g = h;
     do {
       visited[get(him, g)] = true;
-      if (is_border(representative, pm) && !is_border(g, pm))
-        representative = g;
-      g = opposite(next(g, pm), pm);
+      auto after = opposite(next(g, pm), pm);
+      if (is_border(g, pm)) {
+        has_border = true;
+        if (!is_border(after, pm)) // else a dangling edge: no face, no fan
+          fans.representatives.push_back(after);
+      }
+      g = after;
     } while (g != h);
-    fans.representatives.push_back(representative);
+    if (!has_border)
+      fans.representatives.push_back(h);
   }
   return fans;
 }
@@ -192,7 +212,7 @@ Summary compute_topology_summary(const PolygonMesh& pm, const NamedParameters& n
 
   for (auto f : faces(pm)) {
     ++summary.components[face_component[get(fim, f)]].faces;
-    if (CGAL::degree(f, pm) != 3)
+    if (face_degree(f, pm) != 3)
       ++summary.non_triangle_faces;
     else if (is_degenerate_triangle(f, pm, np))
       summary.degenerate_faces.push_back(f);

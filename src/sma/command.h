@@ -1,0 +1,49 @@
+// The sub-commands of `sma`: each is a name, a one-line summary and a function that runs it on
+// its own arguments (argv after the sub-command name).
+
+#ifndef SMA_COMMAND_H
+#define SMA_COMMAND_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <boost/program_options.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sma {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Arguments = std::vector<std::string>;
+
+/// Exit statuses: 0 success, 1 internal failure, 2 bad input or bad usage.
+enum Exit_status { success = 0, failure = 1, bad_input = 2 };
+
+struct Command
+{
+  std::string name;
+  std::string summary;
+  std::function<int(const Arguments&)> run;
+};
+
+/// Every sub-command, in the order `sma --help` lists them.
+const std::vector<Command>& commands();
+
+/// Parses `args` against `options` (and `positional` names, in order), prints the help of the
+/// command and returns false when --help was asked; throws boost::program_options::error on bad
+/// usage (turned into exit status 2 by main).
+bool parse_arguments(const std::string& command, const std::string& usage,
+                     const Arguments& args, boost::program_options::options_description& options,
+                     const boost::program_options::positional_options_description& positional,
+                     boost::program_options::variables_map& values);
+
+// The commands, one file each.
+int run_info(const Arguments& args);
+int run_generate(const Arguments& args);
+
+} // namespace sma
+
+#endif // SMA_COMMAND_H

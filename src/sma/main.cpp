@@ -1,0 +1,90 @@
+// sma — Surface_mesh_analysis on the command line. `sma --help` lists the commands.
+
+#include "command.h"
+
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+
+#include <exception>
+#include <iostream>
+
+namespace sma {
+
+const std::vector<Command>& commands()
+{
+  static const std::vector<Command> all = {
+      {"info", "print the topology and geometry of a mesh file as JSON", run_info},
+      {"generate", "write a test surface (sphere, torus, genus-g, disk, cylinder, ...) to a file",
+       run_generate},
+  };
+  return all;
+}
+
+bool parse_arguments(const std::string& command, const std::string& usage, const Arguments& args,
+                     boost::program_options::options_description& options,
+                     const boost::program_options::positional_options_description& positional,
+                     boost::program_options::variables_map& values)
+{
+  namespace po = boost::program_options;
+  options.add_options()("help,h", "print this help and exit");
+  po::store(po::command_line_parser(args).options(options).positional(positional).run(), values);
+  if (values.count("help")) {
+    std::cout << "usage: sma " << command << " " << usage << "\n\n" << options << "\n";
+    return false;
+  }
+  po::notify(values);
+  return true;
+}
+
+} // namespace sma
+
+namespace {
+
+void print_help()
+{
+  std::cout << "sma — analysis and parameterization of triangulated surfaces\n\n"
+               "usage: sma <command> [options]   (sma <command> --help for its options)\n\n"
+               "commands:\n";
+  for (const auto& c : sma::commands())
+    std::cout << "  " << c.name << std::string(c.name.size() < 12 ? 12 - c.name.size() : 1, ' ')
+              << c.summary << "\n";
+  std::cout << "\nExit status: 0 success, 2 bad input or usage (one line on stderr says why), "
+               "1 internal error.\nMesh files: OFF, OBJ, PLY, STL; polygons are triangulated.\n";
+}
+
+int run_command(const sma::Command& command, const sma::Arguments& args)
+{
+  namespace SMA = CGAL::Surface_mesh_analysis;
+  try {
+    return command.run(args);
+  } catch (const SMA::Invalid_input& e) {
+    std::cerr << "sma " << command.name << ": " << e.what() << "\n";
+    return sma::bad_input;
+  } catch (const boost::program_options::error& e) {
+    std::cerr << "sma " << command.name << ": " << e.what() << " (see sma " << command.name
+              << " --help)\n";
+    return sma::bad_input;
+  } catch (const std::exception& e) {
+    std::cerr << "sma " << command.name << ": internal error: " << e.what() << "\n";
+    return sma::failure;
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc < 2) {
+    print_help();
+    return sma::bad_input;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_help();
+    return sma::success;
+  }
+  for (const auto& command : sma::commands())
+    if (command.name == name)
+      return run_command(command, sma::Arguments(argv + 2, argv + argc));
+  std::cerr << "sma: unknown command '" << name << "' (see sma --help)\n";
+  return sma::bad_input;
+}

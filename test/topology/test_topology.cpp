@@ -1,0 +1,486 @@
+// Tests of topology.h and IO/read_mesh.h: invariants of real meshes against known values and
+// against an independent computation on the raw polygon soup, every entry check, every soup
+// check, and the reader's handling of broken files.
+
+#define BOOST_TEST_MODULE topology
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/topology.h>
+
+#include "test_data.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <boost/mpl/list.hpp>
+
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+#include <vector>
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Surface_mesh = CGAL::Surface_mesh<Point>;
+using Polyhedron = CGAL::Polyhedron_3<K>;
+using Mesh_types = boost::mpl::list<Surface_mesh, Polyhedron>;
+using Polygons = std::vector<std::vector<std::size_t>>;
+
+namespace {
+
+/// Known topology of CGAL's meshes (computed outside this package; see DESIGN.md §6).
+struct Known_topology
+{
+  const char* file;
+  std::size_t components;
+  long genus_per_component;
+  std::size_t boundaries;
+};
+
+const Known_topology known_meshes[] = {
+    {"eight.off", 1, 2, 0},    {"knot1.off", 1, 1, 0},
+    {"femur.off", 1, 2, 0},    {"elephant.off", 1, 3, 0},
+    {"cow.off", 1, 0, 0},      {"armadillo.off", 1, 0, 0},
+    {"mech-holes-shark.off", 1, 0, 4}, {"mushroom.off", 1, 0, 1},
+    {"knot2.off", 2, 1, 0},
+};
+
+/// χ, boundary count and component count computed directly on the polygon soup, with no
+/// halfedge structure: unique undirected edges, edges used once, union-find on shared vertices.
+struct Soup_invariants
+{
+  long euler_characteristic = 0;
+  std::size_t boundaries = 0;
+  std::size_t components = 0;
+};
+
+std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
+{
+  while (parent[i] != i)
+    i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+Soup_invariants soup_invariants(std::size_t point_count, const Polygons& polygons)
+{
+  std::map<std::pair<std::size_t, std::size_t>, int> edge_uses;
+  std::set<std::size_t> used_points;
+  std::vector<std::size_t> parent(point_count);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  for (const auto& polygon : polygons)
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      std::size_t a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+      used_points.insert(a);
+      parent[find_root(parent, a)] = find_root(parent, b);
+      ++edge_uses[{std::min(a, b), std::max(a, b)}];
+    }
+  Soup_invariants result;
+  result.euler_characteristic =
+      long(used_points.size()) - long(edge_uses.size()) + long(polygons.size());
+  // Boundary edges form disjoint cycles on a manifold soup: count their connected components.
+  std::vector<std::size_t> boundary_parent(point_count);
+  std::iota(boundary_parent.begin(), boundary_parent.end(), std::size_t(0));
+  std::set<std::size_t> boundary_points;
+  for (const auto& [edge, uses] : edge_uses)
+    if (uses == 1) {
+      boundary_points.insert(edge.first);
+      boundary_points.insert(edge.second);
+      boundary_parent[find_root(boundary_parent, edge.first)] = find_root(boundary_parent, edge.second);
+    }
+  std::set<std::size_t> boundary_roots, component_roots;
+  for (auto p : boundary_points)
+    boundary_roots.insert(find_root(boundary_parent, p));
+  for (auto p : used_points)
+    component_roots.insert(find_root(parent, p));
+  result.boundaries = boundary_roots.size();
+  result.components = component_roots.size();
+  return result;
+}
+
+template <class Exception_kind>
+auto has_kind(Exception_kind kind)
+{
+  return [kind](const SMA::Invalid_input& e) { return e.kind() == kind; };
+}
+
+auto message_contains(const std::string& text)
+{
+  return [text](const SMA::Invalid_input& e) {
+    const bool found = std::string(e.what()).find(text) != std::string::npos;
+    if (!found)
+      BOOST_TEST_MESSAGE("message was: " << e.what());
+    return found;
+  };
+}
+
+/// An n x m grid of quads on a torus (R = 2, r = 1), split into triangles: genus 1, closed.
+template <class Mesh>
+void make_grid_torus(Mesh& mesh, int n, int m)
+{
+  std::vector<Point> points;
+  Polygons triangles;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const double u = 2 * CGAL_PI * i / n, v = 2 * CGAL_PI * j / m;
+      points.emplace_back((2 + std::cos(v)) * std::cos(u), (2 + std::cos(v)) * std::sin(u),
+                          std::sin(v));
+    }
+  auto id = [&](int i, int j) { return std::size_t(((i + n) % n) * m + (j + m) % m); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, mesh);
+}
+
+} // namespace
+
+// ------------------------------------------------------------------ real meshes
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(known_topology_of_cgal_meshes, Mesh, Mesh_types)
+{
+  for (const auto& known : known_meshes) {
+    BOOST_TEST_CONTEXT(known.file)
+    {
+      Mesh mesh;
+      SMA::IO::read_surface_mesh(sma_test::data_path(known.file), mesh);
+      const auto summary = SMA::topology_summary(mesh);
+      BOOST_TEST(summary.components.size() == known.components);
+      for (const auto& c : summary.components)
+        BOOST_TEST(c.genus == known.genus_per_component);
+      BOOST_TEST(summary.genus == long(known.components) * known.genus_per_component);
+      BOOST_TEST(summary.boundaries.size() == known.boundaries);
+      BOOST_TEST(summary.is_closed() == (known.boundaries == 0));
+      BOOST_TEST(summary.is_manifold());
+      BOOST_TEST(summary.is_triangle_mesh());
+      BOOST_TEST(summary.isolated_vertices == 0u);
+      BOOST_TEST(summary.faces == num_faces(mesh));
+      BOOST_TEST(SMA::genus(mesh) == summary.genus);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(invariants_agree_with_the_raw_soup)
+{
+  for (const auto& known : known_meshes) {
+    BOOST_TEST_CONTEXT(known.file)
+    {
+      std::vector<Point> points;
+      Polygons polygons;
+      BOOST_REQUIRE(CGAL::IO::read_polygon_soup(sma_test::data_path(known.file), points, polygons));
+      const Soup_invariants expected = soup_invariants(points.size(), polygons);
+      Surface_mesh mesh;
+      SMA::IO::read_surface_mesh(sma_test::data_path(known.file), mesh);
+      const auto summary = SMA::topology_summary(mesh);
+      BOOST_TEST(summary.euler_characteristic == expected.euler_characteristic);
+      BOOST_TEST(summary.boundaries.size() == expected.boundaries);
+      BOOST_TEST(summary.components.size() == expected.components);
+      // CGAL's own component labelling agrees too.
+      auto fcc = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
+      BOOST_TEST(CGAL::Polygon_mesh_processing::connected_components(mesh, fcc) ==
+                 summary.components.size());
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(boundary_cycles_are_closed_ordered_loops)
+{
+  Surface_mesh mesh;
+  SMA::IO::read_surface_mesh(sma_test::data_path("mech-holes-shark.off"), mesh);
+  const auto cycles = SMA::boundary_cycles(mesh);
+  BOOST_REQUIRE(cycles.size() == 4u);
+  std::size_t border_halfedges = 0;
+  for (auto h : halfedges(mesh))
+    border_halfedges += is_border(h, mesh) ? 1 : 0;
+  std::size_t total = 0;
+  for (const auto& cycle : cycles) {
+    double length = 0;
+    for (std::size_t i = 0; i < cycle.halfedges.size(); ++i) {
+      const auto h = cycle.halfedges[i];
+      BOOST_TEST(is_border(h, mesh));
+      BOOST_TEST(next(h, mesh) == cycle.halfedges[(i + 1) % cycle.halfedges.size()]);
+      length += std::sqrt(CGAL::squared_distance(mesh.point(source(h, mesh)), mesh.point(target(h, mesh))));
+    }
+    BOOST_TEST(cycle.length == length, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(cycle.length > 0);
+    total += cycle.halfedges.size();
+  }
+  BOOST_TEST(total == border_halfedges);
+}
+
+// ------------------------------------------------------------------ hand-made meshes
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(single_triangle_and_tetrahedron, Mesh, Mesh_types)
+{
+  Mesh triangle;
+  CGAL::make_triangle(Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), triangle);
+  auto s = SMA::topology_summary(triangle);
+  BOOST_TEST(s.euler_characteristic == 1);
+  BOOST_TEST(s.genus == 0);
+  BOOST_REQUIRE(s.boundaries.size() == 1u);
+  BOOST_TEST(s.boundaries[0].halfedges.size() == 3u);
+  BOOST_TEST(s.boundaries[0].length == 2 + std::sqrt(2.0), boost::test_tools::tolerance(1e-15));
+
+  Mesh tetrahedron;
+  CGAL::make_tetrahedron(Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1), tetrahedron);
+  s = SMA::topology_summary(tetrahedron);
+  BOOST_TEST(s.euler_characteristic == 2);
+  BOOST_TEST(s.genus == 0);
+  BOOST_TEST(s.is_closed());
+  BOOST_TEST(s.components.size() == 1u);
+  BOOST_TEST(s.components[0].vertices == 4u);
+  BOOST_TEST(s.components[0].edges == 6u);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(grid_torus_has_genus_one, Mesh, Mesh_types)
+{
+  Mesh torus;
+  make_grid_torus(torus, 12, 8);
+  const auto s = SMA::topology_summary(torus);
+  BOOST_TEST(s.euler_characteristic == 0);
+  BOOST_TEST(s.genus == 1);
+  BOOST_TEST(s.is_closed());
+  BOOST_TEST(s.vertices == 96u);
+  BOOST_TEST(s.edges == 288u);
+}
+
+BOOST_AUTO_TEST_CASE(disjoint_pieces_are_separate_components)
+{
+  Surface_mesh mesh;
+  CGAL::make_tetrahedron(Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1), mesh);
+  CGAL::make_triangle(Point(5, 0, 0), Point(6, 0, 0), Point(5, 1, 0), mesh);
+  const auto s = SMA::topology_summary(mesh);
+  BOOST_REQUIRE(s.components.size() == 2u);
+  BOOST_TEST(s.components[0].euler_characteristic == 2);
+  BOOST_TEST(s.components[0].boundaries == 0u);
+  BOOST_TEST(s.components[1].euler_characteristic == 1);
+  BOOST_TEST(s.components[1].boundaries == 1u);
+  BOOST_REQUIRE(s.boundaries.size() == 1u);
+  BOOST_TEST(s.boundaries[0].component == 1u);
+  BOOST_TEST(s.euler_characteristic == 3);
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(mesh, "f", SMA::Surface_requirements{true, true, false}),
+                        SMA::Invalid_input, message_contains("f: the mesh has 2 connected components"));
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(mesh, "g", SMA::Surface_requirements{true, false, true}),
+                        SMA::Invalid_input, has_kind(SMA::Error_kind::wrong_topology));
+}
+
+BOOST_AUTO_TEST_CASE(bow_tie_vertex_is_non_manifold)
+{
+  // Two triangles sharing only vertex v0: representable in a halfedge mesh, but not manifold.
+  Surface_mesh mesh;
+  auto v0 = mesh.add_vertex(Point(0, 0, 0));
+  auto a = mesh.add_vertex(Point(1, 0, 0)), b = mesh.add_vertex(Point(1, 1, 0));
+  auto c = mesh.add_vertex(Point(-1, 0, 0)), d = mesh.add_vertex(Point(-1, -1, 0));
+  BOOST_REQUIRE(mesh.add_face(v0, a, b) != Surface_mesh::null_face());
+  BOOST_REQUIRE(mesh.add_face(v0, c, d) != Surface_mesh::null_face());
+  const auto s = SMA::topology_summary(mesh);
+  BOOST_REQUIRE(s.non_manifold_vertices.size() == 1u);
+  BOOST_TEST(s.non_manifold_vertices[0] == v0);
+  // Counted as if split: two triangles, χ = 1 each.
+  BOOST_REQUIRE(s.components.size() == 2u);
+  BOOST_TEST(s.components[0].euler_characteristic == 1);
+  BOOST_TEST(s.components[1].euler_characteristic == 1);
+  BOOST_CHECK_EXCEPTION(SMA::check_manifold(mesh), SMA::Invalid_input,
+                        message_contains("non-manifold vertex: the faces around vertex 0"));
+}
+
+// ------------------------------------------------------------------ entry checks
+
+BOOST_AUTO_TEST_CASE(entry_checks_name_the_element)
+{
+  Surface_mesh quad;
+  CGAL::make_quad(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), quad);
+  BOOST_CHECK_EXCEPTION(SMA::check_triangle_mesh(quad), SMA::Invalid_input,
+                        message_contains("not a triangle mesh: face 0 has 4 vertices"));
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(quad, "dual_mesh"), SMA::Invalid_input,
+                        message_contains("dual_mesh: not a triangle mesh: face 0 has 4 vertices"));
+  BOOST_TEST(!SMA::topology_summary(quad).is_triangle_mesh());
+
+  Surface_mesh empty;
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(empty, ""), SMA::Invalid_input,
+                        has_kind(SMA::Error_kind::empty_mesh));
+
+  Surface_mesh with_nan;
+  CGAL::make_triangle(Point(0, 0, 0), Point(1, 0, 0), Point(0, std::nan(""), 0), with_nan);
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(with_nan, ""), SMA::Invalid_input,
+                        message_contains("non-finite coordinates: vertex 2 has y"));
+
+  Surface_mesh flat;
+  CGAL::make_triangle(Point(0, 0, 0), Point(1, 1, 1), Point(2, 2, 2), flat);
+  BOOST_TEST(SMA::topology_summary(flat).degenerate_faces.size() == 1u);
+  BOOST_CHECK_NO_THROW(SMA::check_surface_mesh(flat, ""));
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(flat, "", SMA::Surface_requirements{false, false, false}),
+                        SMA::Invalid_input, message_contains("degenerate face: face 0 has zero area"));
+
+  Surface_mesh with_isolated;
+  CGAL::make_triangle(Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), with_isolated);
+  with_isolated.add_vertex(Point(3, 3, 3));
+  BOOST_TEST(SMA::topology_summary(with_isolated).isolated_vertices == 1u);
+  BOOST_CHECK_EXCEPTION(SMA::check_manifold(with_isolated), SMA::Invalid_input,
+                        message_contains("isolated vertex: vertex 3"));
+}
+
+BOOST_AUTO_TEST_CASE(degenerate_test_is_exact)
+{
+  // Nearly collinear points that a tolerance would call degenerate: the exact predicate says
+  // no; exactly collinear points with non-representable ratios: it says yes.
+  using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+  CGAL::Surface_mesh<EK::Point_3> exact_mesh;
+  CGAL::make_triangle(EK::Point_3(0, 0, 0), EK::Point_3(1, 1, 1),
+                      EK::Point_3(EK::FT(1) / 3, EK::FT(1) / 3, EK::FT(1) / 3), exact_mesh);
+  BOOST_TEST(SMA::topology_summary(exact_mesh).degenerate_faces.size() == 1u);
+
+  Surface_mesh thin;
+  CGAL::make_triangle(Point(0, 0, 0), Point(1, 0, 0), Point(0.5, 1e-300, 0), thin);
+  BOOST_TEST(SMA::topology_summary(thin).degenerate_faces.empty());
+}
+
+// ------------------------------------------------------------------ soup checks
+
+BOOST_AUTO_TEST_CASE(polygon_soup_problems)
+{
+  const std::vector<Point> square = {Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0),
+                                     Point(0, 0, 1)};
+  auto check = [&](const Polygons& polygons, SMA::Error_kind kind, const std::string& text) {
+    BOOST_TEST_CONTEXT(text)
+    {
+      BOOST_CHECK_EXCEPTION(SMA::check_polygon_soup(square, polygons), SMA::Invalid_input,
+                            [&](const SMA::Invalid_input& e) {
+                              return e.kind() == kind && message_contains(text)(e);
+                            });
+    }
+  };
+  check({}, SMA::Error_kind::empty_mesh, "empty mesh");
+  check({{0, 1}}, SMA::Error_kind::invalid_polygon, "face 0 has 2 vertices");
+  check({{0, 1, 9}}, SMA::Error_kind::invalid_polygon, "refers to vertex 9");
+  check({{0, 1, 0}}, SMA::Error_kind::invalid_polygon, "visits vertex 0 twice");
+  check({{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}, SMA::Error_kind::non_manifold_edge,
+        "the edge (0, 1) is shared by 3 faces");
+  check({{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}, {0, 2, 1}}, SMA::Error_kind::non_manifold_edge,
+        "is shared by 3 faces");
+  check({{0, 1, 2}, {1, 2, 3}}, SMA::Error_kind::inconsistent_orientation,
+        "faces 0 and 1 traverse the edge (1, 2) in the same direction");
+  check({{0, 1, 2}, {0, 3, 4}}, SMA::Error_kind::non_manifold_vertex, "vertex 0 form more than one fan");
+  BOOST_CHECK_NO_THROW(SMA::check_polygon_soup(square, Polygons{{0, 1, 2}, {0, 2, 3}}));
+
+  std::vector<Point> with_inf = square;
+  with_inf[3] = Point(0, std::numeric_limits<double>::infinity(), 0);
+  BOOST_CHECK_EXCEPTION(SMA::check_polygon_soup(with_inf, Polygons{{0, 1, 2}}), SMA::Invalid_input,
+                        message_contains("vertex 3 has y = inf"));
+}
+
+BOOST_AUTO_TEST_CASE(moebius_strip_is_not_orientable)
+{
+  // A strip of 2n triangles closed with a half twist.
+  const int n = 8;
+  std::vector<Point> points;
+  Polygons triangles;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * CGAL_PI * i / n;
+    for (double s : {-0.3, 0.3}) {
+      const double w = s * std::cos(t / 2);
+      points.emplace_back((1 + w) * std::cos(t), (1 + w) * std::sin(t), s * std::sin(t / 2));
+    }
+  }
+  for (std::size_t i = 0; i < std::size_t(n); ++i) {
+    const std::size_t a = 2 * i, b = 2 * i + 1;
+    const std::size_t c = (i + 1 < std::size_t(n)) ? 2 * i + 2 : 1, d = (i + 1 < std::size_t(n)) ? 2 * i + 3 : 0;
+    triangles.push_back({a, b, d});
+    triangles.push_back({a, d, c});
+  }
+  BOOST_CHECK_EXCEPTION(SMA::check_polygon_soup(points, triangles), SMA::Invalid_input,
+                        has_kind(SMA::Error_kind::not_orientable));
+}
+
+// ------------------------------------------------------------------ reader
+
+BOOST_AUTO_TEST_CASE(reader_round_trips_every_format)
+{
+  // eight.off has no two vertices at the same position, which STL (points only) would merge.
+  Surface_mesh eight;
+  SMA::IO::read_surface_mesh(sma_test::data_path("eight.off"), eight);
+  for (const std::string ext : {"off", "obj", "ply", "stl"}) {
+    BOOST_TEST_CONTEXT(ext)
+    {
+      const std::string path = "round_trip." + ext;
+      BOOST_REQUIRE(CGAL::IO::write_polygon_mesh(path, eight, CGAL::parameters::stream_precision(17)));
+      Surface_mesh back;
+      const auto report = SMA::IO::read_surface_mesh(path, back);
+      BOOST_TEST(report.format == ext);
+      BOOST_TEST(num_vertices(back) == num_vertices(eight));
+      BOOST_TEST(num_faces(back) == num_faces(eight));
+      BOOST_TEST(SMA::topology_summary(back).genus == 2);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(reader_triangulates_polygons_with_a_note)
+{
+  sma_test::write_text_file("two_quads.off",
+                            "OFF\n6 2 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n1 1 0\n2 1 0\n"
+                            "4 0 1 4 3\n4 1 2 5 4\n");
+  Surface_mesh mesh;
+  const auto report = SMA::IO::read_surface_mesh("two_quads.off", mesh);
+  BOOST_TEST(report.triangulated_polygons == 2u);
+  BOOST_TEST(num_faces(mesh) == 4u);
+  BOOST_REQUIRE(report.notes.size() == 1u);
+  BOOST_TEST(report.notes[0].find("triangulated 2 polygonal faces") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(reader_rejects_broken_files_with_their_reason)
+{
+  struct Case
+  {
+    const char* name;
+    std::string content;
+    SMA::Error_kind kind;
+    const char* text;
+  };
+  const std::string triangle_header = "OFF\n3 1 0\n";
+  const std::vector<Case> cases = {
+      {"empty.off", "", SMA::Error_kind::unreadable_file, "the file is empty"},
+      {"garbage.off", std::string("\x01\xff\x13garbage\x00\x7f", 12), SMA::Error_kind::unreadable_file,
+       "does not start with an OFF header"},
+      {"garbage.ply", "ply\nnonsense\n\x02\x03", SMA::Error_kind::unreadable_file, "truncated or malformed"},
+      {"garbage.stl", std::string(40, '\x07'), SMA::Error_kind::unreadable_file, "too short (40 bytes)"},
+      {"truncated.stl", std::string(80, ' ') + std::string("\x02\0\0\0", 4) + std::string(60, '\0'),
+       SMA::Error_kind::unreadable_file, "announces 2 triangles, which need 184 bytes"},
+      {"truncated.off", triangle_header + "0 0 0\n1 0 0\n", SMA::Error_kind::unreadable_file,
+       "announces 3 vertices but ends after 2"},
+      {"truncated_faces.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       SMA::Error_kind::unreadable_file, "announces 2 faces but ends after 1"},
+      {"nan.off", triangle_header + "0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n",
+       SMA::Error_kind::non_finite_coordinates, "vertex 1 has x = nan"},
+      {"inf.off", triangle_header + "0 0 0\n1 0 0\n0 -inf 0\n3 0 1 2\n",
+       SMA::Error_kind::non_finite_coordinates, "vertex 2 has y = -inf"},
+      {"index.off", triangle_header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n", SMA::Error_kind::invalid_polygon,
+       "refers to vertex 5"},
+      {"no_faces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", SMA::Error_kind::empty_mesh, "no face"},
+      {"unknown.xyz", "1 2 3\n", SMA::Error_kind::unreadable_file, "unknown format 'xyz'"},
+  };
+  for (const auto& c : cases) {
+    BOOST_TEST_CONTEXT(c.name)
+    {
+      sma_test::write_text_file(c.name, c.content);
+      Surface_mesh mesh;
+      BOOST_CHECK_EXCEPTION(SMA::IO::read_surface_mesh(c.name, mesh), SMA::Invalid_input,
+                            [&](const SMA::Invalid_input& e) {
+                              return e.kind() == c.kind && message_contains(c.text)(e) &&
+                                     message_contains(c.name)(e);
+                            });
+    }
+  }
+  Surface_mesh mesh;
+  BOOST_CHECK_EXCEPTION(SMA::IO::read_surface_mesh("does/not/exist.off", mesh), SMA::Invalid_input,
+                        message_contains("cannot open 'does/not/exist.off'"));
+}
