@@ -17,3 +17,5 @@ function(sma_add_test name)
 endfunction()
 
 add_subdirectory(topology)
+add_subdirectory(cli)
+add_subdirectory(install)

@@ -20,6 +20,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -55,6 +56,10 @@ inline std::string lower_case_extension(const std::string& path)
 
 inline void check_readable(const std::string& path)
 {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored))
+    throw Invalid_input(Error_kind::unreadable_file,
+                        "cannot read '" + path + "': it is a directory, not a mesh file");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw Invalid_input(Error_kind::unreadable_file,

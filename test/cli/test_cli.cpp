@@ -1,0 +1,169 @@
+// Tests of the sma command line: help, `sma info` on real meshes (JSON checked against known
+// topology), and every class of bad input → one line on stderr and exit status 2.
+
+#define BOOST_TEST_MODULE cli
+#include <boost/test/unit_test.hpp>
+
+#include "test_data.h"
+
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Run_result
+{
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string read_file(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Runs `sma <arguments>` through the shell, capturing stdout and stderr.
+Run_result run_sma(const std::string& arguments)
+{
+  const std::string command = std::string("'") + SMA_EXECUTABLE + "' " + arguments +
+                              " > cli_stdout.txt 2> cli_stderr.txt < /dev/null";
+  const int raw = std::system(command.c_str());
+  Run_result result;
+  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  result.out = read_file("cli_stdout.txt");
+  result.err = read_file("cli_stderr.txt");
+  return result;
+}
+
+std::size_t line_count(const std::string& text)
+{
+  std::size_t lines = 0;
+  for (char c : text)
+    lines += (c == '\n') ? 1 : 0;
+  return lines;
+}
+
+/// Bad input: exit status 2, nothing on stdout, exactly one line on stderr containing `reason`.
+void check_rejected(const std::string& arguments, const std::string& reason)
+{
+  BOOST_TEST_CONTEXT("sma " << arguments)
+  {
+    const Run_result r = run_sma(arguments);
+    BOOST_TEST(r.status == 2);
+    BOOST_TEST(r.out.empty());
+    BOOST_TEST(line_count(r.err) == 1u);
+    BOOST_TEST(r.err.find(reason) != std::string::npos, "stderr was: " << r.err);
+  }
+}
+
+nlohmann::json info_of(const std::string& path)
+{
+  const Run_result r = run_sma("info '" + path + "'");
+  BOOST_REQUIRE_MESSAGE(r.status == 0, "sma info failed: " << r.err);
+  return nlohmann::json::parse(r.out);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(help_lists_every_command)
+{
+  const Run_result r = run_sma("--help");
+  BOOST_TEST(r.status == 0);
+  for (const char* command : {"info", "generate"})
+    BOOST_TEST(r.out.find(command) != std::string::npos);
+  const Run_result info_help = run_sma("info --help");
+  BOOST_TEST(info_help.status == 0);
+  BOOST_TEST(info_help.out.find("usage: sma info FILE") != std::string::npos);
+  BOOST_TEST(run_sma("").status == 2);
+  check_rejected("frobnicate", "unknown command 'frobnicate'");
+  check_rejected("info", "the option '--input' is required");
+  check_rejected("info a.off --bogus", "unrecognised option '--bogus'");
+}
+
+BOOST_AUTO_TEST_CASE(info_reports_known_topology)
+{
+  nlohmann::json cow = info_of(sma_test::data_path("cow.off"));
+  BOOST_TEST(cow["vertices"] == 2904);
+  BOOST_TEST(cow["faces"] == 5804);
+  BOOST_TEST(cow["edges"] == 2904 + 5804 - 2); // Euler: V − E + F = 2
+  BOOST_TEST(cow["euler_characteristic"] == 2);
+  BOOST_TEST(cow["genus"] == 0);
+  BOOST_TEST(cow["closed"] == true);
+  BOOST_TEST(cow["manifold"] == true);
+  BOOST_TEST(cow["orientable"] == true);
+  BOOST_TEST(cow["components"].size() == 1u);
+  BOOST_TEST(cow["boundaries"].size() == 0u);
+  const double min = cow["edge_length"]["min"], mean = cow["edge_length"]["mean"],
+               max = cow["edge_length"]["max"];
+  BOOST_TEST((0 < min && min <= mean && mean <= max));
+  const auto& box = cow["bbox"];
+  double diagonal2 = 0;
+  for (int i = 0; i < 3; ++i)
+    diagonal2 += std::pow(double(box["max"][i]) - double(box["min"][i]), 2);
+  BOOST_TEST(double(box["diagonal"]) == std::sqrt(diagonal2), boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(max <= double(box["diagonal"]));
+
+  nlohmann::json shark = info_of(sma_test::data_path("mech-holes-shark.off"));
+  BOOST_TEST(shark["genus"] == 0);
+  BOOST_TEST(shark["boundaries"].size() == 4u);
+  for (const auto& b : shark["boundaries"])
+    BOOST_TEST(double(b["length"]) > 0);
+
+  nlohmann::json knot2 = info_of(sma_test::data_path("knot2.off"));
+  BOOST_TEST(knot2["components"].size() == 2u);
+  for (const auto& c : knot2["components"])
+    BOOST_TEST(c["genus"] == 1);
+}
+
+BOOST_AUTO_TEST_CASE(info_triangulates_polygons_with_a_note)
+{
+  sma_test::write_text_file("cli_quads.obj",
+                            "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\n"
+                            "f 1 2 5 4\nf 2 3 6 5\n");
+  nlohmann::json info = info_of("cli_quads.obj");
+  BOOST_TEST(info["faces"] == 4);
+  BOOST_TEST(info["format"] == "obj");
+  BOOST_REQUIRE(info["notes"].size() == 1u);
+  BOOST_TEST(std::string(info["notes"][0]).find("triangulated 2") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_one_line_and_status_2)
+{
+  const std::string header = "OFF\n3 1 0\n";
+  sma_test::write_text_file("cli_empty.off", "");
+  sma_test::write_text_file("cli_garbage.off", std::string("\x89\x01garbage\xff\xfe", 11));
+  sma_test::write_text_file("cli_garbage.ply", std::string("\x89PNG\x01\x02\x03", 7));
+  sma_test::write_text_file("cli_truncated.off", header + "0 0 0\n1 0");
+  sma_test::write_text_file("cli_no_faces.off", "OFF\n0 0 0\n");
+  sma_test::write_text_file("cli_nan.off", header + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n");
+  sma_test::write_text_file("cli_inf.off", header + "0 0 0\n1 0 0\n0 1 inf\n3 0 1 2\n");
+  sma_test::write_text_file("cli_nm_edge.off",
+                            "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
+  sma_test::write_text_file("cli_nm_vertex.off",
+                            "OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n3 0 1 2\n3 0 3 4\n");
+  sma_test::write_text_file("cli_orientation.off",
+                            "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n");
+  check_rejected("info cli_missing.off", "cannot open 'cli_missing.off'");
+  check_rejected("info cli_empty.off", "the file is empty");
+  check_rejected("info cli_garbage.off", "does not start with an OFF header");
+  check_rejected("info cli_garbage.ply", "cannot read 'cli_garbage.ply' as ply");
+  check_rejected("info cli_truncated.off", "truncated");
+  check_rejected("info cli_no_faces.off", "empty mesh");
+  check_rejected("info cli_nan.off", "non-finite coordinates: vertex 1 has y = nan");
+  check_rejected("info cli_inf.off", "non-finite coordinates: vertex 2 has z = inf");
+  check_rejected("info cli_nm_edge.off", "non-manifold edge: the edge (0, 1) is shared by 3 faces");
+  check_rejected("info cli_nm_vertex.off", "non-manifold vertex");
+  check_rejected("info cli_orientation.off", "inconsistent orientation");
+  check_rejected("info .", "cannot read '.'");
+}
