@@ -7,3 +7,4 @@ function(sma_add_example name source)
   set_tests_properties(example_${name} PROPERTIES
     ENVIRONMENT "CGAL_DATA_DIR=${SMA_DATA_DIR}/meshes" LABELS example)
 endfunction()
+add_subdirectory(topology)

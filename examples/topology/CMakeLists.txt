@@ -1,0 +1,5 @@
+sma_add_example(mesh_report mesh_report.cpp "${SMA_DATA_DIR}/meshes/eight.off" 2)
+# The same program on a mesh with boundaries.
+add_test(NAME example_mesh_report_shark
+  COMMAND example_mesh_report "${SMA_DATA_DIR}/meshes/mech-holes-shark.off" 0)
+set_tests_properties(example_mesh_report_shark PROPERTIES LABELS example)
