@@ -1,0 +1,35 @@
+# Benchmarks (DESIGN.md §7): each program times ours and a peer on the same inputs in the same
+# run and prints one row per case (case, size, ours_ms, peer_ms, ratio). scripts/bench builds
+# them in Release and runs them all; CTest runs them once on tiny inputs (bench_smoke).
+
+add_library(sma_benchmark_settings INTERFACE)
+target_link_libraries(sma_benchmark_settings INTERFACE sma_build_settings)
+target_include_directories(sma_benchmark_settings INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(sma_benchmark_settings INTERFACE SMA_DATA_DIR="${SMA_DATA_DIR}")
+
+# Builds every benchmark, for scripts/bench.
+add_custom_target(sma_benchmarks)
+
+# sma_add_benchmark(NAME source...) builds bench_NAME and adds it to the list scripts/bench and
+# bench_smoke run.
+function(sma_add_benchmark name)
+  add_executable(bench_${name} ${ARGN})
+  target_link_libraries(bench_${name} PRIVATE sma_benchmark_settings)
+  add_dependencies(sma_benchmarks bench_${name})
+  set_property(GLOBAL APPEND PROPERTY SMA_BENCHMARK_FILES "$<TARGET_FILE:bench_${name}>")
+endfunction()
+
+sma_add_benchmark(topology bench_topology.cpp)
+
+# ---------------------------------------------------------------- after the last benchmark
+get_property(sma_benchmark_files GLOBAL PROPERTY SMA_BENCHMARK_FILES)
+string(REPLACE ";" "\n" sma_benchmark_lines "${sma_benchmark_files}")
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/benchmarks.txt CONTENT "${sma_benchmark_lines}\n")
+
+if(SMA_BUILD_TESTS OR SMA_BUILD_EXAMPLES)
+  add_test(NAME bench_smoke
+    COMMAND ${CMAKE_COMMAND} -DLIST=${CMAKE_CURRENT_BINARY_DIR}/benchmarks.txt -DARGS=--smoke
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.cmake)
+  set_tests_properties(bench_smoke PROPERTIES LABELS benchmark
+    ENVIRONMENT "CGAL_DATA_DIR=${SMA_DATA_DIR}")
+endif()

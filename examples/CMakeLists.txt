@@ -5,6 +5,7 @@ function(sma_add_example name source)
   add_test(NAME example_${name} COMMAND example_${name} ${ARGN}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(example_${name} PROPERTIES
-    ENVIRONMENT "CGAL_DATA_DIR=${SMA_DATA_DIR}/meshes" LABELS example)
+    ENVIRONMENT "CGAL_DATA_DIR=${SMA_DATA_DIR}" LABELS example)
 endfunction()
 add_subdirectory(topology)
+add_subdirectory(render)

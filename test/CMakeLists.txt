@@ -12,10 +12,11 @@ function(sma_add_test name)
   add_executable(test_${name} ${ARGN})
   target_link_libraries(test_${name} PRIVATE sma_test_settings)
   add_test(NAME ${name} COMMAND test_${name} --log_level=test_suite --report_level=short)
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "CGAL_DATA_DIR=${SMA_DATA_DIR}/meshes"
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "CGAL_DATA_DIR=${SMA_DATA_DIR}"
     LABELS unit)
 endfunction()
 
 add_subdirectory(topology)
 add_subdirectory(cli)
 add_subdirectory(install)
+add_subdirectory(render)

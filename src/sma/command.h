@@ -43,6 +43,7 @@ bool parse_arguments(const std::string& command, const std::string& usage,
 // The commands, one file each.
 int run_info(const Arguments& args);
 int run_generate(const Arguments& args);
+int run_render(const Arguments& args);
 
 } // namespace sma
 

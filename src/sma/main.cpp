@@ -15,6 +15,7 @@ const std::vector<Command>& commands()
       {"info", "print the topology and geometry of a mesh file as JSON", run_info},
       {"generate", "write a test surface (sphere, torus, genus-g, disk, cylinder, ...) to a file",
        run_generate},
+      {"render", "write a shaded PNG picture of a mesh (boundaries, components, wireframe)", run_render},
   };
   return all;
 }

@@ -9,8 +9,9 @@
 
 namespace sma_test {
 
-/// Path of a file of CGAL's data set, e.g. data_path("meshes/cow.off"). CTest sets CGAL_DATA_DIR
-/// to the meshes folder; SMA_DATA_DIR (compiled in) is the fallback when run by hand.
+/// Path of a mesh of CGAL's data set, e.g. data_path("cow.off") (or "meshes/cow.off"). CTest sets
+/// CGAL_DATA_DIR to the data folder (CGAL's convention, as for CGAL::data_file_path());
+/// SMA_DATA_DIR (compiled in) is the fallback when a test is run by hand.
 inline std::string data_path(const std::string& relative)
 {
   std::string name = relative;
@@ -18,7 +19,7 @@ inline std::string data_path(const std::string& relative)
   if (name.compare(0, prefix.size(), prefix) == 0)
     name = name.substr(prefix.size());
   if (const char* dir = std::getenv("CGAL_DATA_DIR"))
-    return std::string(dir) + "/" + name;
+    return std::string(dir) + "/meshes/" + name;
   return std::string(SMA_DATA_DIR) + "/meshes/" + name;
 }
 

@@ -65,7 +65,9 @@ struct Component_summary
 template <class PolygonMesh>
 struct Topology_summary
 {
+  /// Vertex of the mesh.
   using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
+  /// Face of the mesh.
   using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
 
   std::size_t vertices = 0;          ///< all vertices, isolated ones included
@@ -242,7 +244,7 @@ void check_manifold(const PolygonMesh& pm, const NamedParameters& np = parameter
       internal::throw_input_error(Error_kind::isolated_vertex, "isolated vertex: vertex ",
                                   get(vim, v), " has no incident face (remove it with ",
                                   "CGAL::Polygon_mesh_processing::remove_isolated_vertices)");
-  auto non_manifold = internal::non_manifold_vertices(pm);
+  auto non_manifold = internal::non_manifold_vertices(pm, internal::vertex_fans(pm));
   if (!non_manifold.empty())
     internal::throw_input_error(Error_kind::non_manifold_vertex, "non-manifold vertex: the faces ",
                                 "around vertex ", get(vim, non_manifold.front()),
@@ -315,8 +317,8 @@ void check_surface_mesh(const TriangleMesh& tm, const std::string& caller,
 /// as in the file they came from. A soup that passes can be made into a manifold halfedge mesh by
 /// `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()` without loss.
 ///
-/// 	param PointRange a random-access range of 3D points
-/// 	param PolygonRange a random-access range of random-access ranges of integer indices
+/// \tparam PointRange a random-access range of 3D points
+/// \tparam PolygonRange a random-access range of random-access ranges of integer indices
 /// \pre nothing; O(n log n) for n polygon corners
 template <class PointRange, class PolygonRange>
 void check_polygon_soup(const PointRange& points, const PolygonRange& polygons)

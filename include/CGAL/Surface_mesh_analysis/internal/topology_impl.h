@@ -117,11 +117,11 @@ Vertex_fans<PolygonMesh> vertex_fans(const PolygonMesh& pm)
 /// Vertices with more than one fan, in the order of `vertices(pm)`.
 template <class PolygonMesh>
 std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>
-non_manifold_vertices(const PolygonMesh& pm)
+non_manifold_vertices(const PolygonMesh& pm, const Vertex_fans<PolygonMesh>& fans)
 {
   auto vim = CGAL::get_initialized_vertex_index_map(pm);
   std::vector<int> fan_count(num_vertices(pm), 0);
-  for (auto h : vertex_fans(pm).representatives)
+  for (auto h : fans.representatives)
     ++fan_count[get(vim, target(h, pm))];
   std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> result;
   for (auto v : vertices(pm))
@@ -222,12 +222,13 @@ Summary compute_topology_summary(const PolygonMesh& pm, const NamedParameters& n
       ++summary.isolated_vertices;
 
   const auto null_face = boost::graph_traits<PolygonMesh>::null_face();
-  for (auto h : vertex_fans(pm).representatives) {
+  const auto fans = vertex_fans(pm);
+  for (auto h : fans.representatives) {
     auto f = some_incident_face(h, pm);
     if (f != null_face)
       ++summary.components[face_component[get(fim, f)]].vertices;
   }
-  summary.non_manifold_vertices = non_manifold_vertices(pm);
+  summary.non_manifold_vertices = non_manifold_vertices(pm, fans);
   for (auto e : edges(pm)) {
     auto f = some_incident_face(halfedge(e, pm), pm);
     if (f != null_face)

@@ -1,0 +1,534 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_ANALYSIS_IO_RENDER_MESH_H
+#define CGAL_SURFACE_MESH_ANALYSIS_IO_RENDER_MESH_H
+
+/// \file render_mesh.h
+/// Pictures of meshes without a GUI: a small software rasterizer (z-buffer, Lambert and ambient
+/// shading, per-face or per-vertex colours, wireframe, highlighted polylines, 2×2 anti-aliasing)
+/// and colour maps for scalar fields and labels. The result is an `Image`, written with
+/// `write_png()`.
+
+#include <CGAL/Surface_mesh_analysis/IO/png.h>
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/render/color.h>
+#include <CGAL/Surface_mesh_analysis/internal/render/rasterizer.h>
+#include <CGAL/Surface_mesh_analysis/internal/render/view.h>
+#include <CGAL/Surface_mesh_analysis/topology.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_analysis {
+namespace IO {
+
+/// \name Colour maps
+/// @{
+
+/// The perceptually uniform "viridis" colour map of matplotlib (dark blue → green → yellow),
+/// interpolated linearly between 11 samples of the original table.
+/// \param t position in the map; values outside [0, 1] are clamped, NaN gives mid grey
+inline Rgb viridis(double t)
+{
+  static const std::array<Rgb, 11> samples = {{{68, 1, 84},    {72, 36, 117},  {65, 68, 135},
+                                               {53, 95, 141},  {42, 120, 142}, {33, 145, 140},
+                                               {34, 168, 132}, {68, 191, 112}, {122, 209, 81},
+                                               {189, 223, 38}, {253, 231, 37}}};
+  if (std::isnan(t))
+    return {128, 128, 128};
+  t = (std::max)(0.0, (std::min)(1.0, t)) * double(samples.size() - 1);
+  const std::size_t i = (std::min)(std::size_t(t), samples.size() - 2);
+  return Surface_mesh_analysis::internal::render::mix(samples[i], samples[i + 1], t - double(i));
+}
+
+/// `viridis()` of `value` rescaled from [`min_value`, `max_value`] to [0, 1]; the middle of the
+/// map when the range is empty (`min_value == max_value`).
+inline Rgb scalar_color(double value, double min_value, double max_value)
+{
+  if (!(max_value > min_value))
+    return viridis(0.5);
+  return viridis((value - min_value) / (max_value - min_value));
+}
+
+/// A colour for label `label` (segment, component, boundary...): the ten colours of Tableau's
+/// categorical palette, then hues spread by the golden angle, so that neighbouring labels always
+/// get distinct colours.
+inline Rgb categorical_color(std::size_t label)
+{
+  static const std::array<Rgb, 10> palette = {{{78, 121, 167}, {242, 142, 43}, {225, 87, 89},
+                                               {118, 183, 178}, {89, 161, 79}, {237, 201, 72},
+                                               {176, 122, 161}, {255, 157, 167}, {156, 117, 95},
+                                               {186, 176, 172}}};
+  if (label < palette.size())
+    return palette[label];
+  // Beyond the palette: the golden angle keeps successive hues far apart.
+  return Surface_mesh_analysis::internal::render::hsv_to_rgb(double(label) * 137.50776405, 0.65, 0.85);
+}
+
+/// @}
+
+/// How 3D points are projected onto the image.
+enum class Projection {
+  orthographic, ///< parallel projection: sizes do not depend on depth
+  perspective   ///< central projection from a viewpoint outside the scene's bounding sphere
+};
+
+/// Which normals light the surface.
+enum class Shading {
+  flat,  ///< one normal per face: facets visible
+  smooth ///< area-weighted vertex normals interpolated across faces
+};
+
+/// Where the viewer is. The camera always looks at the centre of the bounding box of the scene
+/// (the mesh's vertices that have a face, and the highlighted polylines), and the projected
+/// scene is scaled and centred to fill the image minus `margin`.
+///
+/// With `up` = (0, 1, 0), azimuth 0 and elevation 0, the viewer is on the +z side looking toward
+/// −z, with +x to the right. In general, the viewer at azimuth 0 and elevation 0 is on the side
+/// of the axis following the dominant axis of `up` (x → y → z → x), made orthogonal to `up`.
+struct Camera
+{
+  /// Rotation of the viewpoint around `up`, in degrees, counter-clockwise seen from the tip of
+  /// `up`. Any finite value.
+  double azimuth_degrees = 30;
+  /// Height of the viewpoint above the plane orthogonal to `up`, in degrees, in [−90, 90].
+  double elevation_degrees = 20;
+  /// Orthographic or perspective projection.
+  Projection projection = Projection::orthographic;
+  /// Perspective only: the angle, in degrees in (0, 180), under which the viewer sees the scene's
+  /// bounding sphere. Larger angles bring the viewpoint closer and exaggerate perspective.
+  double field_of_view_degrees = 30;
+  /// The direction that points up in the picture (a finite non-zero vector).
+  std::array<double, 3> up = {{0, 1, 0}};
+  /// Empty border on each side, as a fraction of the image size, in [0, 0.5).
+  double margin = 0.05;
+};
+
+/// A curve drawn over the surface: a sequence of 3D points joined by segments of constant width
+/// in the picture, hidden where the surface is in front of it.
+struct Highlighted_polyline
+{
+  /// The vertices of the curve (finite coordinates).
+  std::vector<std::array<double, 3>> points;
+  /// True: a segment also joins the last point to the first.
+  bool closed = false;
+  /// Colour of the curve.
+  Rgb color = {220, 30, 30};
+  /// Width in pixels of the final image (> 0).
+  double width = 3;
+};
+
+/// Everything `render_mesh()` needs besides the mesh. The defaults give a 640 × 480 smooth-shaded
+/// light-grey picture on white, seen from the front-right and slightly above.
+///
+/// \tparam TriangleMesh the mesh type, for the descriptors of the colour functions
+template <class TriangleMesh>
+struct Render_options
+{
+  /// Face of the mesh.
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  /// Vertex of the mesh.
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+
+  int width = 640;  ///< image width in pixels, in [1, 8192]
+  int height = 480; ///< image height in pixels, in [1, 8192]
+  /// Samples per pixel along each axis (1 to 4): 2 gives 2 × 2 supersampling anti-aliasing.
+  /// `width * height * supersampling²` is at most 2²⁷.
+  int supersampling = 2;
+  /// The viewpoint and projection.
+  Camera camera;
+  /// Face normals or interpolated vertex normals.
+  Shading shading = Shading::smooth;
+
+  /// Colour of the surface when neither `face_color` nor `vertex_color` is set.
+  Rgb surface_color = {200, 200, 205};
+  /// Optional: the colour of each face (labels, segments); flat over the face.
+  std::function<Rgb(face_descriptor)> face_color;
+  /// Optional: the colour of each vertex (scalar fields), interpolated across faces. Set at most
+  /// one of `face_color` and `vertex_color`.
+  std::function<Rgb(vertex_descriptor)> vertex_color;
+
+  /// Direction toward the light in the camera's frame: x to the right of the picture, y up,
+  /// z toward the viewer. A finite non-zero vector; the default lights from the upper left.
+  std::array<double, 3> light_direction = {{-0.35, 0.45, 1.0}};
+  /// Share of the light that does not depend on orientation, in [0, 1]: a surface point of
+  /// colour c with unit normal n is drawn as c · (ambient + (1 − ambient) · max(0, n · l)). The
+  /// normal is turned toward the viewer first, so back faces (inside of open meshes) are lit too.
+  double ambient = 0.3;
+
+  /// Draw the edges of the visible faces.
+  bool wireframe = false;
+  /// Colour of the wireframe.
+  Rgb wireframe_color = {40, 40, 40};
+  /// Width of the wireframe lines in pixels (≥ 0).
+  double wireframe_width = 1;
+
+  /// Curves drawn over the surface (boundaries, cuts, contours), after it.
+  std::vector<Highlighted_polyline> polylines;
+  /// How far behind the surface, as a fraction of the scene's bounding-box diagonal, a polyline
+  /// still shows (≥ 0): curves lying on the surface then show along their whole width, curves
+  /// behind another part of the surface do not. Infinity draws them over everything.
+  double polyline_depth_tolerance = 0.01;
+
+  /// Colour of the pixels the scene does not cover.
+  Rgb background = {255, 255, 255};
+  /// True: uncovered pixels get alpha 0 (and the partially covered pixels of the silhouette a
+  /// partial alpha), so the picture can be laid over anything.
+  bool transparent_background = false;
+};
+
+} // namespace IO
+
+namespace internal {
+namespace render {
+
+[[noreturn]] inline void throw_bad_render_option(const std::string& what)
+{
+  throw Invalid_input(Error_kind::bad_parameter, "render_mesh: " + what);
+}
+
+inline std::string describe(double value)
+{
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+/// Which ends of an interval belong to it.
+enum class Interval { closed, open_low, open_high, open };
+
+/// Throws `bad_parameter` unless `value` (not NaN) is in the interval from `low` to `high`.
+inline void check_in_range(double value, double low, double high, Interval ends, const std::string& name)
+{
+  const bool open_low = ends == Interval::open_low || ends == Interval::open;
+  const bool open_high = ends == Interval::open_high || ends == Interval::open;
+  const bool below = open_low ? !(value > low) : !(value >= low);
+  const bool above = open_high ? !(value < high) : !(value <= high);
+  if (below || above)
+    throw_bad_render_option(name + " is " + describe(value) + "; it must be in " +
+                            (open_low ? "(" : "[") + describe(low) + ", " + describe(high) +
+                            (open_high ? ")" : "]"));
+}
+
+inline void check_direction(const std::array<double, 3>& v, const char* name)
+{
+  const bool finite = std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+  if (!finite || (v[0] == 0 && v[1] == 0 && v[2] == 0))
+    throw_bad_render_option(std::string(name) + " is (" + describe(v[0]) + ", " + describe(v[1]) +
+                            ", " + describe(v[2]) + "); it must be a finite non-zero vector");
+}
+
+inline void check_camera(const IO::Camera& camera)
+{
+  if (!std::isfinite(camera.azimuth_degrees))
+    throw_bad_render_option("camera.azimuth_degrees is " + describe(camera.azimuth_degrees) +
+                            "; it must be finite");
+  check_in_range(camera.elevation_degrees, -90, 90, Interval::closed, "camera.elevation_degrees");
+  check_in_range(camera.field_of_view_degrees, 0, 180, Interval::open, "camera.field_of_view_degrees");
+  check_in_range(camera.margin, 0, 0.5, Interval::open_high, "camera.margin");
+  check_direction(camera.up, "camera.up");
+}
+
+inline void check_polyline(const IO::Highlighted_polyline& polyline, std::size_t index)
+{
+  const std::string name = "polylines[" + std::to_string(index) + "]";
+  check_in_range(polyline.width, 0, std::numeric_limits<double>::infinity(), Interval::open, name + ".width");
+  for (std::size_t i = 0; i < polyline.points.size(); ++i) {
+    const auto& p = polyline.points[i];
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw_bad_render_option(name + ".points[" + std::to_string(i) + "] has a non-finite coordinate");
+  }
+}
+
+template <class TriangleMesh>
+void check_render_options(const IO::Render_options<TriangleMesh>& options)
+{
+  constexpr int max_side = 8192;
+  constexpr double max_samples = double(1 << 27);
+  check_in_range(options.width, 1, max_side, Interval::closed, "width");
+  check_in_range(options.height, 1, max_side, Interval::closed, "height");
+  check_in_range(options.supersampling, 1, 4, Interval::closed, "supersampling");
+  const double samples = double(options.width) * options.height * options.supersampling * options.supersampling;
+  if (samples > max_samples)
+    throw_bad_render_option("width * height * supersampling^2 is " + describe(samples) +
+                            "; at most 2^27 samples fit in memory comfortably");
+  check_camera(options.camera);
+  check_direction(options.light_direction, "light_direction");
+  check_in_range(options.ambient, 0, 1, Interval::closed, "ambient");
+  check_in_range(options.wireframe_width, 0, std::numeric_limits<double>::infinity(), Interval::open_high,
+                 "wireframe_width");
+  if (std::isnan(options.polyline_depth_tolerance) || options.polyline_depth_tolerance < 0)
+    throw_bad_render_option("polyline_depth_tolerance is " + describe(options.polyline_depth_tolerance) +
+                            "; it must be >= 0");
+  if (options.face_color && options.vertex_color)
+    throw_bad_render_option("both face_color and vertex_color are set; set at most one");
+  for (std::size_t i = 0; i < options.polylines.size(); ++i)
+    check_polyline(options.polylines[i], i);
+}
+
+/// The mesh in the renderer's terms: double positions and, for smooth shading, normals,
+/// indexed by the vertex index map.
+template <class TriangleMesh, class NamedParameters>
+struct Mesh_geometry
+{
+  Mesh_geometry(const TriangleMesh& tm, const NamedParameters& np)
+    : vim(CGAL::get_initialized_vertex_index_map(tm, np))
+  {
+    auto vpm = Surface_mesh_analysis::internal::vertex_point_map(tm, np);
+    positions.resize(num_vertices(tm));
+    for (auto v : vertices(tm)) {
+      const auto& p = get(vpm, v);
+      positions[get(vim, v)] = {CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2])};
+    }
+  }
+
+  std::size_t index(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v) const { return get(vim, v); }
+
+  typename CGAL::GetInitializedVertexIndexMap<TriangleMesh, NamedParameters>::const_type vim;
+  std::vector<Vec3> positions;
+};
+
+template <class TriangleMesh>
+std::array<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, 3>
+triangle_vertices(typename boost::graph_traits<TriangleMesh>::face_descriptor f, const TriangleMesh& tm)
+{
+  const auto h = halfedge(f, tm);
+  return {source(h, tm), target(h, tm), target(next(h, tm), tm)};
+}
+
+/// Cross product of two edges of the face: its direction is the face normal (counter-clockwise
+/// orientation), its length twice the face area, hence area weighting when summed.
+template <class TriangleMesh, class Geometry>
+Vec3 area_weighted_normal(typename boost::graph_traits<TriangleMesh>::face_descriptor f,
+                          const TriangleMesh& tm, const Geometry& geometry)
+{
+  const auto v = triangle_vertices(f, tm);
+  const Vec3& p0 = geometry.positions[geometry.index(v[0])];
+  return cross(geometry.positions[geometry.index(v[1])] - p0, geometry.positions[geometry.index(v[2])] - p0);
+}
+
+template <class TriangleMesh, class Geometry>
+std::vector<Vec3> vertex_normals(const TriangleMesh& tm, const Geometry& geometry)
+{
+  std::vector<Vec3> normals(geometry.positions.size());
+  for (auto f : faces(tm)) {
+    const auto n = area_weighted_normal(f, tm, geometry);
+    for (auto v : triangle_vertices(f, tm))
+      normals[geometry.index(v)] = normals[geometry.index(v)] + n;
+  }
+  for (auto& n : normals)
+    n = normalized(n);
+  return normals;
+}
+
+/// The points the camera frames: vertices that belong to a face, and the polylines.
+template <class TriangleMesh, class Geometry>
+std::vector<Vec3> scene_points(const TriangleMesh& tm, const Geometry& geometry,
+                               const std::vector<IO::Highlighted_polyline>& polylines)
+{
+  std::vector<Vec3> points;
+  for (auto v : vertices(tm))
+    if (halfedge(v, tm) != boost::graph_traits<TriangleMesh>::null_halfedge())
+      points.push_back(geometry.positions[geometry.index(v)]);
+  for (const auto& polyline : polylines)
+    for (const auto& p : polyline.points)
+      points.push_back(to_vec3(p));
+  return points;
+}
+
+/// Draws every face of `tm` into `buffer` with Lambert + ambient shading.
+template <class TriangleMesh, class Geometry>
+void draw_faces(const TriangleMesh& tm, const Geometry& geometry,
+                const IO::Render_options<TriangleMesh>& options, const View& view, Sample_buffer& buffer)
+{
+  std::vector<Screen_point> screen(geometry.positions.size());
+  for (std::size_t i = 0; i < screen.size(); ++i)
+    screen[i] = view.project(geometry.positions[i]);
+  const std::vector<Vec3> smooth_normals =
+      options.shading == IO::Shading::smooth ? vertex_normals(tm, geometry) : std::vector<Vec3>();
+  const auto& frame = view.frame();
+  const auto& l = options.light_direction;
+  const Vec3 light = normalized(l[0] * frame.right + l[1] * frame.up + l[2] * frame.toward_viewer);
+  const double wire_half_width = 0.5 * options.wireframe_width * options.supersampling;
+
+  for (auto f : faces(tm)) {
+    const auto v = triangle_vertices(f, tm);
+    const std::array<std::size_t, 3> i = {geometry.index(v[0]), geometry.index(v[1]), geometry.index(v[2])};
+    const Vec3 face_normal = normalized(area_weighted_normal(f, tm, geometry));
+    // Turn normals toward the viewer: the inside of an open mesh is lit like the outside.
+    const double facing = dot(face_normal, view.toward_viewer(geometry.positions[i[0]])) < 0 ? -1 : 1;
+    std::array<IO::Rgb, 3> corner_colors;
+    if (options.vertex_color)
+      corner_colors = {options.vertex_color(v[0]), options.vertex_color(v[1]), options.vertex_color(v[2])};
+    else
+      corner_colors.fill(options.face_color ? options.face_color(f) : options.surface_color);
+
+    const auto shade = [&](const Fragment& fragment) {
+      if (options.wireframe &&
+          *std::min_element(fragment.edge_distances.begin(), fragment.edge_distances.end()) < wire_half_width)
+        return options.wireframe_color;
+      Vec3 n = face_normal;
+      if (options.shading == IO::Shading::smooth) {
+        const auto& w = fragment.weights;
+        const Vec3 blended = normalized(w[0] * smooth_normals[i[0]] + w[1] * smooth_normals[i[1]] +
+                                        w[2] * smooth_normals[i[2]]);
+        if (dot(blended, blended) > 0)
+          n = blended;
+      }
+      const double diffuse = (std::max)(0.0, facing * dot(n, light));
+      const IO::Rgb base = options.vertex_color ? interpolated(corner_colors, fragment.weights) : corner_colors[0];
+      return scaled(base, options.ambient + (1 - options.ambient) * diffuse);
+    };
+    rasterize_triangle(buffer, {screen[i[0]], screen[i[1]], screen[i[2]]}, shade);
+  }
+}
+
+inline void draw_polylines(const std::vector<IO::Highlighted_polyline>& polylines, double depth_tolerance,
+                           int supersampling, const View& view, Sample_buffer& buffer)
+{
+  for (const auto& polyline : polylines) {
+    const auto& points = polyline.points;
+    const double radius = 0.5 * polyline.width * supersampling;
+    const std::size_t segments = points.size() < 2 ? points.size() : points.size() - (polyline.closed ? 0 : 1);
+    for (std::size_t k = 0; k < segments; ++k)
+      rasterize_segment(buffer, view.project(to_vec3(points[k])),
+                        view.project(to_vec3(points[(k + 1) % points.size()])), radius, depth_tolerance,
+                        polyline.color);
+  }
+}
+
+} // namespace render
+} // namespace internal
+
+namespace IO {
+
+/// Renders `tm` into an image: the camera of `options.camera` fitted to the scene, a z-buffer,
+/// Lambert + ambient shading with face or smooth vertex normals, optional per-face or per-vertex
+/// colours, wireframe and highlighted polylines, and `options.supersampling`² samples per pixel
+/// averaged for anti-aliasing. The mesh is not modified.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam NamedParameters a sequence of named parameters
+/// \param tm the mesh; any topology (open, non-manifold or disconnected meshes are drawn as they are)
+/// \param options image size, camera, colours, overlays (see `Render_options`)
+/// \param np optional `vertex_point_map` (default: the internal point map of `tm`) and
+///        `vertex_index_map`
+/// \returns the picture, `options.width` × `options.height`, opaque unless
+///          `options.transparent_background`
+///
+/// \complexity O(n + p) for n faces covering p samples, plus the samples the polylines cover
+/// \throws Invalid_input of kind `bad_parameter` when an option is out of its documented range
+///         (the message names the option and its value), of kind `empty_mesh` when `tm` has no
+///         face, of kind `not_triangle_mesh` when a face is not a triangle, of kind
+///         `non_finite_coordinates` when a point is NaN or infinite
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Image render_mesh(const TriangleMesh& tm,
+                  const Render_options<TriangleMesh>& options = Render_options<TriangleMesh>(),
+                  const NamedParameters& np = parameters::default_values())
+{
+  namespace render = Surface_mesh_analysis::internal::render;
+  render::check_render_options(options);
+  try {
+    check_not_empty(tm);
+    check_triangle_mesh(tm, np);
+    check_finite_coordinates(tm, np);
+  } catch (const Invalid_input& e) {
+    throw Invalid_input(e.kind(), std::string("render_mesh: ") + e.what());
+  }
+
+  const render::Mesh_geometry<TriangleMesh, NamedParameters> geometry(tm, np);
+  const auto points = render::scene_points(tm, geometry, options.polylines);
+  render::Bounds bounds;
+  for (const auto& p : points)
+    bounds.add(p);
+
+  const Camera& camera = options.camera;
+  render::View view(render::camera_frame(render::to_vec3(camera.up), camera.azimuth_degrees,
+                                         camera.elevation_degrees),
+                    bounds, camera.projection == Projection::perspective, camera.field_of_view_degrees);
+  const int s = options.supersampling;
+  view.fit(points, double(options.width * s), double(options.height * s), camera.margin);
+
+  render::Sample_buffer buffer(options.width, options.height, s, options.background);
+  render::draw_faces(tm, geometry, options, view, buffer);
+  render::draw_polylines(options.polylines, options.polyline_depth_tolerance * 2 * bounds.radius(), s,
+                         view, buffer);
+  return buffer.resolve(options.transparent_background);
+}
+
+/// The polyline through the halfedges `halfedges` of `tm` (for example the `halfedges` of a
+/// `Boundary_cycle`, or a cut): the source of each halfedge, then the target of the last one unless
+/// the sequence is a cycle, in which case the polyline is `closed`.
+///
+/// \tparam TriangleMesh a model of `HalfedgeGraph`
+/// \tparam HalfedgeRange a range of `halfedge_descriptor`, each following the previous one
+/// \param tm the mesh of the halfedges
+/// \param halfedges the halfedges, in order (`target` of one is the `source` of the next)
+/// \param color the colour of the polyline (its width is the default of `Highlighted_polyline`)
+/// \param np optional `vertex_point_map`
+/// \throws nothing
+template <class TriangleMesh, class HalfedgeRange, class NamedParameters = parameters::Default_named_parameters>
+Highlighted_polyline polyline_along_halfedges(const TriangleMesh& tm, const HalfedgeRange& halfedges, Rgb color,
+                                              const NamedParameters& np = parameters::default_values())
+{
+  auto vpm = Surface_mesh_analysis::internal::vertex_point_map(tm, np);
+  const auto point = [&](typename boost::graph_traits<TriangleMesh>::vertex_descriptor v) {
+    const auto& p = get(vpm, v);
+    return std::array<double, 3>{{CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2])}};
+  };
+  Highlighted_polyline polyline;
+  polyline.color = color;
+  for (auto h : halfedges)
+    polyline.points.push_back(point(source(h, tm)));
+  if (!polyline.points.empty()) {
+    const auto first = *std::begin(halfedges);
+    auto last = first;
+    for (auto h : halfedges)
+      last = h;
+    polyline.closed = target(last, tm) == source(first, tm);
+    if (!polyline.closed)
+      polyline.points.push_back(point(target(last, tm)));
+  }
+  return polyline;
+}
+
+/// One closed polyline per boundary cycle of `tm` (in the order of `topology_summary()`), the
+/// i-th coloured `categorical_color(i)`, of width `width` pixels: ready for
+/// `Render_options::polylines`.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \param tm the mesh
+/// \param width width of the polylines in pixels
+/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map`
+/// \throws nothing
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+std::vector<Highlighted_polyline> boundary_polylines(const TriangleMesh& tm, double width = 3,
+                                                     const NamedParameters& np = parameters::default_values())
+{
+  std::vector<Highlighted_polyline> polylines;
+  for (const auto& cycle : topology_summary(tm, np).boundaries) {
+    polylines.push_back(polyline_along_halfedges(tm, cycle.halfedges, categorical_color(polylines.size()), np));
+    polylines.back().width = width;
+  }
+  return polylines;
+}
+
+} // namespace IO
+} // namespace Surface_mesh_analysis
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_ANALYSIS_IO_RENDER_MESH_H
