@@ -80,7 +80,7 @@ BOOST_AUTO_TEST_CASE(help_lists_every_command)
 {
   const Run_result r = run_sma("--help");
   BOOST_TEST(r.status == 0);
-  for (const char* command : {"info", "generate"})
+  for (const char* command : {"info", "generate", "render"})
     BOOST_TEST(r.out.find(command) != std::string::npos);
   const Run_result info_help = run_sma("info --help");
   BOOST_TEST(info_help.status == 0);
@@ -166,4 +166,48 @@ BOOST_AUTO_TEST_CASE(bad_input_is_one_line_and_status_2)
   check_rejected("info cli_nm_vertex.off", "non-manifold vertex");
   check_rejected("info cli_orientation.off", "inconsistent orientation");
   check_rejected("info .", "cannot read '.'");
+}
+
+BOOST_AUTO_TEST_CASE(generate_writes_surfaces_of_the_asked_topology)
+{
+  struct Case
+  {
+    std::string arguments;
+    long genus;
+    std::size_t boundaries;
+  };
+  for (const Case& c : {Case{"genus --genus 3", 3, 0}, Case{"pants", 0, 3}, Case{"torus-holes --holes 2", 1, 2},
+                        Case{"cone --angle 20", 0, 1}, Case{"sphere -n 4", 0, 0}, Case{"cylinder", 0, 2}}) {
+    BOOST_TEST_CONTEXT(c.arguments)
+    {
+      const Run_result r = run_sma("generate " + c.arguments + " --out cli_generated.off");
+      BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
+      const nlohmann::json printed = nlohmann::json::parse(r.out);
+      // What is read back from the file must be what was generated.
+      const nlohmann::json read = info_of("cli_generated.off");
+      BOOST_TEST(read["genus"] == c.genus);
+      BOOST_TEST(read["boundaries"].size() == c.boundaries);
+      BOOST_TEST(read["components"].size() == 1u);
+      BOOST_TEST(read["faces"] == printed["faces"]);
+      BOOST_TEST(read["degenerate_faces"]["count"] == 0);
+    }
+  }
+  check_rejected("generate klein --out x.off", "unknown surface 'klein'");
+  check_rejected("generate genus --genus 0 --out x.off", "genus must be at least 1");
+  check_rejected("generate cone --angle 95 --out x.off", "cone");
+  check_rejected("generate sphere", "the option '--out' is required");
+}
+
+BOOST_AUTO_TEST_CASE(render_writes_a_png)
+{
+  BOOST_REQUIRE(run_sma("generate pants --out cli_pants.off").status == 0);
+  const Run_result r = run_sma("render cli_pants.off --out cli_pants.png --boundaries --width 200 --height 150");
+  BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
+  const std::string png = read_file("cli_pants.png");
+  BOOST_REQUIRE(png.size() > 8u);
+  BOOST_TEST(png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+  const nlohmann::json printed = nlohmann::json::parse(r.out);
+  BOOST_TEST(printed["width"] == 200);
+  check_rejected("render cli_pants.off --out x.png --width 0", "width");
+  check_rejected("render cli_missing.off --out x.png", "cannot open 'cli_missing.off'");
 }

@@ -1,0 +1,1 @@
+sma_add_example(generate_surfaces generate_surfaces.cpp)
