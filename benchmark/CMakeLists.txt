@@ -20,6 +20,7 @@ function(sma_add_benchmark name)
 endfunction()
 
 sma_add_benchmark(topology bench_topology.cpp)
+sma_add_benchmark(duality bench_duality.cpp)
 
 # ---------------------------------------------------------------- after the last benchmark
 get_property(sma_benchmark_files GLOBAL PROPERTY SMA_BENCHMARK_FILES)

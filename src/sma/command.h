@@ -44,6 +44,9 @@ bool parse_arguments(const std::string& command, const std::string& usage,
 int run_info(const Arguments& args);
 int run_generate(const Arguments& args);
 int run_render(const Arguments& args);
+int run_dual(const Arguments& args);
+int run_reconstruct(const Arguments& args);
+int run_smooth(const Arguments& args);
 
 } // namespace sma
 

@@ -16,6 +16,10 @@ const std::vector<Command>& commands()
       {"generate", "write a test surface (sphere, torus, genus-g, disk, cylinder, ...) to a file",
        run_generate},
       {"render", "write a shaded PNG picture of a mesh (boundaries, components, wireframe)", run_render},
+      {"dual", "write the barycentric dual of a triangle mesh (one face per interior vertex)", run_dual},
+      {"reconstruct", "rebuild a triangle mesh from its barycentric dual, exactly with --exact",
+       run_reconstruct},
+      {"smooth", "smooth a mesh: dual Laplacian (1.7), Taubin or Laplacian", run_smooth},
   };
   return all;
 }

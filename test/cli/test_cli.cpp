@@ -211,3 +211,44 @@ BOOST_AUTO_TEST_CASE(render_writes_a_png)
   check_rejected("render cli_pants.off --out x.png --width 0", "width");
   check_rejected("render cli_missing.off --out x.png", "cannot open 'cli_missing.off'");
 }
+
+BOOST_AUTO_TEST_CASE(dual_then_exact_reconstruction_gives_the_mesh_back)
+{
+  const std::string cow = sma_test::data_path("cow.off");
+  const Run_result dual = run_sma("dual '" + cow + "' cli_cow_dual.off --exact");
+  BOOST_REQUIRE_MESSAGE(dual.status == 0, dual.err);
+  const nlohmann::json d = nlohmann::json::parse(dual.out);
+  BOOST_TEST(d["dual"]["vertices"] == 5804); // one dual vertex per primal face
+  BOOST_TEST(d["dual"]["faces"] == 2904);    // one dual face per (interior) primal vertex
+  BOOST_TEST(d["dual"]["euler_characteristic"] == 2);
+  const Run_result back =
+      run_sma("reconstruct cli_cow_dual.off cli_cow_back.off --exact --reference '" + cow + "'");
+  BOOST_REQUIRE_MESSAGE(back.status == 0, back.err);
+  const nlohmann::json b = nlohmann::json::parse(back.out);
+  BOOST_TEST(b["max_vertex_error"] == 0.0);
+  BOOST_TEST(b["steps"] == 5804);
+  const nlohmann::json info = info_of("cli_cow_back.off");
+  BOOST_TEST(info["vertices"] == 2904);
+  BOOST_TEST(info["genus"] == 0);
+}
+
+BOOST_AUTO_TEST_CASE(smooth_reports_and_rejects_bad_parameters)
+{
+  const std::string cow = sma_test::data_path("cow.off");
+  for (const char* method : {"dual", "taubin", "laplacian"}) {
+    BOOST_TEST_CONTEXT(method)
+    {
+      const Run_result r = run_sma("smooth '" + cow + "' cli_smooth.off --method " + method + " --iterations 3");
+      BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
+      const nlohmann::json s = nlohmann::json::parse(r.out);
+      BOOST_TEST(s["vertices"] == 2904);
+      BOOST_TEST(double(s["max_displacement"]) > 0);
+      // Smoothing a closed convex-ish surface shrinks it.
+      BOOST_TEST(double(s["volume_after"]) < double(s["volume_before"]));
+    }
+  }
+  check_rejected("smooth '" + cow + "' x.off --method dual --lambda 1.5", "lambda = 1.5 is out of range");
+  check_rejected("smooth '" + cow + "' x.off --method taubin --mu 0.5", "mu");
+  check_rejected("smooth '" + cow + "' x.off --method dual --iterations 0", "iterations");
+  check_rejected("smooth '" + cow + "' x.off --method bogus", "bogus");
+}

@@ -1,0 +1,128 @@
+// sma dual IN OUT [--exact]: the barycentric dual of a triangle mesh (Section 1.2 of the thesis).
+
+#include "command.h"
+#include "json_output.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/duality.h>
+
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <fstream>
+#include <iostream>
+
+namespace sma {
+namespace {
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+using nlohmann::json;
+using Rational_kernel = CGAL::Simple_cartesian<CGAL::Gmpq>;
+using Rational_mesh = CGAL::Surface_mesh<Rational_kernel::Point_3>;
+
+/// OFF with exact rational coordinates "n/d" (read back by `sma reconstruct --exact`).
+void write_rational_off(const std::string& path, const Rational_mesh& m)
+{
+  std::ofstream out(path);
+  if (!out)
+    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + path + "'");
+  out << "OFF\n" << m.number_of_vertices() << " " << m.number_of_faces() << " 0\n";
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    out << p.x() << " " << p.y() << " " << p.z() << "\n";
+  }
+  for (auto f : m.faces()) {
+    out << m.degree(f);
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+      out << " " << std::size_t(v);
+    out << "\n";
+  }
+  if (!out)
+    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + path + "'");
+}
+
+template <class PolygonMesh>
+json dual_json(const PolygonMesh& dual, std::size_t border_vertices)
+{
+  const auto stats = SMA::dual_statistics(dual);
+  return {{"vertices", dual.number_of_vertices()},
+          {"edges", dual.number_of_edges()},
+          {"faces", dual.number_of_faces()},
+          {"euler_characteristic", SMA::euler_characteristic(dual)},
+          {"primal_border_vertices_without_dual_face", border_vertices},
+          {"face_classes_table_1_1",
+           {{"k=1", stats.face_classes[0]}, {"2<=k<6", stats.face_classes[1]},
+            {"k=6", stats.face_classes[2]}, {"7<=k<10", stats.face_classes[3]},
+            {"k>=10", stats.face_classes[4]}}},
+          {"face_degrees", stats.face_degrees},
+          {"vertex_degrees", stats.vertex_degrees}};
+}
+
+} // namespace
+
+int run_dual(const Arguments& args)
+{
+  namespace po = boost::program_options;
+  po::options_description options("options");
+  std::string input, output;
+  bool exact = false;
+  options.add_options()("input", po::value(&input)->required(), "triangle mesh (OFF, OBJ, PLY, STL)")(
+      "output", po::value(&output)->required(), "dual polygon mesh to write (OFF, OBJ, PLY)")(
+      "exact", po::bool_switch(&exact),
+      "compute the barycenters with exact rationals and write them as n/d in OFF (lossless; "
+      "read back by sma reconstruct --exact)");
+  po::positional_options_description positional;
+  positional.add("input", 1).add("output", 1);
+  po::variables_map values;
+  if (!parse_arguments("dual", "IN OUT [--exact]\n\nWrites the barycentric dual of IN: one vertex per "
+                               "face at its barycenter, one face per interior vertex\n(border "
+                               "vertices have none). Prints a JSON summary with the face classes "
+                               "of Table 1.1.",
+                       args, options, positional, values))
+    return success;
+  Mesh mesh;
+  SMA::IO::read_surface_mesh(input, mesh);
+  const auto primal = SMA::topology_summary(mesh);
+  std::size_t border_vertices = 0;
+  for (auto v : mesh.vertices())
+    border_vertices += bool(CGAL::is_border(v, mesh));
+  json report = {{"input", input},
+                 {"output", output},
+                 {"exact", exact},
+                 {"primal",
+                  {{"vertices", mesh.number_of_vertices()},
+                   {"edges", mesh.number_of_edges()},
+                   {"faces", mesh.number_of_faces()},
+                   {"euler_characteristic", primal.euler_characteristic}}}};
+  if (exact) {
+    if (SMA::IO::internal::lower_case_extension(output) != "off")
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                               "--exact writes rational coordinates, which only OFF can hold: '" +
+                                   output + "' is not .off");
+    Rational_mesh exact_mesh, dual;
+    CGAL::Cartesian_converter<Kernel, Rational_kernel> convert;
+    for (auto v : mesh.vertices())
+      exact_mesh.add_vertex(convert(mesh.point(v)));
+    for (auto f : mesh.faces()) {
+      std::vector<Rational_mesh::Vertex_index> vs;
+      for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        vs.push_back(Rational_mesh::Vertex_index(std::size_t(v)));
+      exact_mesh.add_face(vs);
+    }
+    SMA::dual_mesh(exact_mesh, dual);
+    write_rational_off(output, dual);
+    report["dual"] = dual_json(dual, border_vertices);
+  } else {
+    Mesh dual;
+    SMA::dual_mesh(mesh, dual);
+    if (!CGAL::IO::write_polygon_mesh(output, dual, CGAL::parameters::stream_precision(17)))
+      throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + output + "'");
+    report["dual"] = dual_json(dual, border_vertices);
+  }
+  print_json(report);
+  return success;
+}
+
+} // namespace sma

@@ -1,0 +1,204 @@
+// sma reconstruct DUAL OUT [--exact] [--reference MESH]: the triangle mesh whose barycentric dual
+// is DUAL, by the linear algorithm of Section 1.3.2 of the thesis.
+
+#include "command.h"
+#include "json_output.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/duality.h>
+#include <CGAL/Surface_mesh_analysis/topology.h>
+
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace sma {
+namespace {
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+using nlohmann::json;
+using Rational_kernel = CGAL::Simple_cartesian<CGAL::Gmpq>;
+using Rational_mesh = CGAL::Surface_mesh<Rational_kernel::Point_3>;
+using Polygons = std::vector<std::vector<std::size_t>>;
+
+[[noreturn]] void unreadable(const std::string& path, const std::string& why)
+{
+  throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot read '" + path + "': " + why);
+}
+
+/// One coordinate of an exact OFF: "n/d", an integer, or a decimal (taken as the nearest double,
+/// exactly).
+CGAL::Gmpq parse_rational(const std::string& token, const std::string& path)
+{
+  try {
+    if (token.find_first_of(".eE") != std::string::npos) {
+      std::size_t used = 0;
+      const double x = std::stod(token, &used);
+      if (used != token.size() || !std::isfinite(x))
+        unreadable(path, "bad coordinate '" + token + "'");
+      return CGAL::Gmpq(x);
+    }
+    if (token.find_first_not_of("+-0123456789/") != std::string::npos || token.find('/') == 0)
+      unreadable(path, "bad coordinate '" + token + "'");
+    return CGAL::Gmpq(token[0] == '+' ? token.substr(1) : token);
+  } catch (const std::invalid_argument&) {
+    unreadable(path, "bad coordinate '" + token + "'");
+  } catch (const std::out_of_range&) {
+    unreadable(path, "coordinate out of range '" + token + "'");
+  }
+}
+
+/// Reads an OFF file whose coordinates may be exact rationals n/d (written by sma dual --exact).
+void read_rational_off(const std::string& path, std::vector<Rational_kernel::Point_3>& points,
+                       Polygons& polygons)
+{
+  SMA::IO::internal::check_readable(path);
+  std::ifstream in(path);
+  std::stringstream text;
+  std::string line;
+  while (std::getline(in, line))
+    text << line.substr(0, line.find('#')) << "\n";
+  std::string token;
+  if (!(text >> token) || token != "OFF")
+    unreadable(path, "--exact needs an OFF file starting with 'OFF'");
+  long nv = -1, nf = -1, ne = -1;
+  if (!(text >> nv >> nf >> ne) || nv < 0 || nf < 0)
+    unreadable(path, "bad OFF header");
+  for (long i = 0; i < nv; ++i) {
+    std::string x, y, z;
+    if (!(text >> x >> y >> z))
+      unreadable(path, "truncated: " + std::to_string(i) + " of " + std::to_string(nv) + " points");
+    points.emplace_back(parse_rational(x, path), parse_rational(y, path), parse_rational(z, path));
+  }
+  for (long i = 0; i < nf; ++i) {
+    long k = 0;
+    if (!(text >> k) || k < 0)
+      unreadable(path, "truncated or bad polygon " + std::to_string(i));
+    std::vector<std::size_t> polygon;
+    for (long j = 0; j < k; ++j) {
+      long index = 0;
+      if (!(text >> index) || index < 0)
+        unreadable(path, "truncated or bad polygon " + std::to_string(i));
+      polygon.push_back(std::size_t(index));
+    }
+    polygons.push_back(polygon);
+    std::getline(text, line); // colours, if any
+  }
+}
+
+template <class PolygonMesh, class Point>
+void soup_to_mesh(const std::vector<Point>& points, const Polygons& polygons, PolygonMesh& mesh,
+                  const std::string& path)
+{
+  try {
+    SMA::check_polygon_soup(points, polygons);
+  } catch (const SMA::Invalid_input& e) {
+    throw SMA::Invalid_input(e.kind(), "'" + path + "': " + e.what());
+  }
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+}
+
+template <class Report>
+json report_json(const Report& r)
+{
+  json starts = json::array();
+  for (const auto& s : r.starts)
+    starts.push_back({{"method", s.method == SMA::Reconstruction_report::Start_method::odd_valence_edge
+                                     ? "odd_valence_edge (1.4)"
+                                     : "symbolic"},
+                      {"v", s.v},
+                      {"w", s.w},
+                      {"valence_v", s.valence_v},
+                      {"valence_w", s.valence_w},
+                      {"faces", s.faces}});
+  return {{"steps", r.steps},
+          {"checked_faces", r.checked_faces},
+          {"max_face_residual", r.max_face_residual},
+          {"exact", r.exact},
+          {"components", starts}};
+}
+
+} // namespace
+
+int run_reconstruct(const Arguments& args)
+{
+  namespace po = boost::program_options;
+  po::options_description options("options");
+  std::string input, output, reference;
+  bool exact = false;
+  options.add_options()("input", po::value(&input)->required(), "dual polygon mesh (OFF; OBJ, PLY without --exact)")(
+      "output", po::value(&output)->required(), "triangle mesh to write (OFF, OBJ, PLY, STL)")(
+      "exact", po::bool_switch(&exact),
+      "read the coordinates as exact rationals (n/d as written by sma dual --exact) and "
+      "reconstruct exactly")(
+      "reference", po::value(&reference),
+      "the original mesh (same vertex order): report the max vertex error of the reconstruction");
+  po::positional_options_description positional;
+  positional.add("input", 1).add("output", 1);
+  po::variables_map values;
+  if (!parse_arguments("reconstruct", "DUAL OUT [--exact] [--reference MESH]\n\nRebuilds the closed "
+                                      "triangle mesh whose barycentric dual is DUAL (one vertex per "
+                                      "dual face,\none triangle per dual vertex) by the linear "
+                                      "algorithm (1.3)-(1.4), in n_F steps. Prints a JSON report.",
+                       args, options, positional, values))
+    return success;
+  Mesh out;
+  json report;
+  if (exact) {
+    std::vector<Rational_kernel::Point_3> points;
+    Polygons polygons;
+    read_rational_off(input, points, polygons);
+    Rational_mesh dual, primal;
+    soup_to_mesh(points, polygons, dual, input);
+    const auto result = SMA::reconstruct_from_dual(dual, primal);
+    report = report_json(result.report);
+    CGAL::Cartesian_converter<Rational_kernel, Kernel> convert;
+    std::size_t inexact = 0;
+    for (auto v : primal.vertices()) {
+      const auto& p = primal.point(v);
+      out.add_vertex(convert(p));
+      for (int k = 0; k < 3; ++k)
+        inexact += CGAL::Gmpq(CGAL::to_double(p[k])) != p[k];
+    }
+    report["coordinates_not_representable_as_double"] = inexact;
+    for (auto f : primal.faces()) {
+      std::vector<Mesh::Vertex_index> vs;
+      for (auto v : CGAL::vertices_around_face(primal.halfedge(f), primal))
+        vs.push_back(Mesh::Vertex_index(std::size_t(v)));
+      out.add_face(vs);
+    }
+  } else {
+    std::vector<Kernel::Point_3> points;
+    Polygons polygons;
+    SMA::IO::internal::check_readable(input);
+    SMA::IO::internal::read_soup(input, SMA::IO::internal::checked_format(input), points, polygons);
+    Mesh dual;
+    soup_to_mesh(points, polygons, dual, input);
+    report = report_json(SMA::reconstruct_from_dual(dual, out).report);
+  }
+  report["input"] = input;
+  report["output"] = output;
+  report["vertices"] = out.number_of_vertices();
+  report["faces"] = out.number_of_faces();
+  if (!reference.empty()) {
+    Mesh original;
+    SMA::IO::read_surface_mesh(reference, original);
+    const auto d = SMA::mesh_deviation(original, out);
+    report["max_vertex_error"] = d.max_vertex_distance;
+    report["mean_vertex_error"] = d.mean_vertex_distance;
+    report["max_normal_error"] = d.max_normal_distance;
+  }
+  if (!CGAL::IO::write_polygon_mesh(output, out, CGAL::parameters::stream_precision(17)))
+    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + output + "'");
+  print_json(report);
+  return success;
+}
+
+} // namespace sma

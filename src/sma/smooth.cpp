@@ -1,0 +1,102 @@
+// sma smooth IN OUT --method dual|taubin|laplacian: Laplacian, Taubin and dual Laplacian
+// smoothing (Section 1.4 of the thesis).
+
+#include "command.h"
+#include "json_output.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/smoothing.h>
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+namespace sma {
+
+int run_smooth(const Arguments& args)
+{
+  namespace po = boost::program_options;
+  namespace SMA = CGAL::Surface_mesh_analysis;
+  using nlohmann::json;
+  po::options_description options("options");
+  std::string input, output, method = "dual", weights = "uniform";
+  SMA::Smoothing_options o;
+  bool free_border = false;
+  options.add_options()("input", po::value(&input)->required(), "triangle mesh (OFF, OBJ, PLY, STL)")(
+      "output", po::value(&output)->required(), "smoothed mesh to write")(
+      "method", po::value(&method)->default_value("dual"), "dual | taubin | laplacian")(
+      "lambda", po::value(&o.lambda)->default_value(0.6), "shrinking step, in (0, 1]")(
+      "mu", po::value(&o.mu)->default_value(-0.5640), "inflating step, in [-1, 0) (dual, taubin)")(
+      "iterations", po::value(&o.iterations)->default_value(10), "k, in [1, 1000000]")(
+      "weights", po::value(&weights)->default_value("uniform"), "uniform | inverse-distance")(
+      "free-border", po::bool_switch(&free_border), "smooth the border vertices too (default: fixed)");
+  po::positional_options_description positional;
+  positional.add("input", 1).add("output", 1);
+  po::variables_map values;
+  if (!parse_arguments("smooth", "IN OUT [--method dual|taubin|laplacian] [--lambda L] [--mu M] "
+                                 "[--iterations K]\n\nSmooths IN (defaults of the thesis: dual "
+                                 "Laplacian smoothing (1.7), lambda 0.6, mu -0.564, k 10)\nand "
+                                 "writes OUT; prints a JSON summary.",
+                       args, options, positional, values))
+    return success;
+  if (method != "dual" && method != "taubin" && method != "laplacian")
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "unknown --method '" + method + "' (dual, taubin or laplacian)");
+  if (weights == "uniform")
+    o.weights = SMA::Smoothing_weights::uniform;
+  else if (weights == "inverse-distance")
+    o.weights = SMA::Smoothing_weights::inverse_distance;
+  else
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "unknown --weights '" + weights + "' (uniform or inverse-distance)");
+  o.fix_border = !free_border;
+  Mesh mesh;
+  SMA::IO::read_surface_mesh(input, mesh);
+  const Mesh before = mesh;
+  const bool closed = CGAL::is_closed(mesh);
+  const auto start = std::chrono::steady_clock::now();
+  if (method == "dual")
+    SMA::dual_laplacian_smoothing(mesh, o);
+  else if (method == "taubin")
+    SMA::taubin_smoothing(mesh, o);
+  else
+    SMA::laplacian_smoothing(mesh, o);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double max_move = 0, mean_move = 0;
+  for (auto v : mesh.vertices()) {
+    const double d = std::sqrt(CGAL::squared_distance(mesh.point(v), before.point(v)));
+    max_move = (std::max)(max_move, d);
+    mean_move += d;
+  }
+  mean_move /= double(mesh.number_of_vertices());
+  json report = {{"input", input},
+                 {"output", output},
+                 {"method", method},
+                 {"lambda", o.lambda},
+                 {"mu", method == "laplacian" ? json(nullptr) : json(o.mu)},
+                 {"iterations", o.iterations},
+                 {"weights", weights},
+                 {"border", free_border ? "free" : "fixed"},
+                 {"vertices", mesh.number_of_vertices()},
+                 {"faces", mesh.number_of_faces()},
+                 {"seconds", seconds},
+                 {"max_displacement", max_move},
+                 {"mean_displacement", mean_move}};
+  if (closed) {
+    const double v0 = CGAL::Polygon_mesh_processing::volume(before);
+    const double v1 = CGAL::Polygon_mesh_processing::volume(mesh);
+    report["volume_before"] = v0;
+    report["volume_after"] = v1;
+    report["relative_volume_change"] = v0 != 0 ? (v1 - v0) / v0 : 0.0;
+  }
+  if (!CGAL::IO::write_polygon_mesh(output, mesh, CGAL::parameters::stream_precision(17)))
+    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + output + "'");
+  print_json(report);
+  return success;
+}
+
+} // namespace sma
