@@ -52,9 +52,13 @@ namespace Surface_mesh_analysis {
 template <class TriangleMesh, class PolygonMesh>
 struct Dual_correspondence
 {
+  /// Vertex of the primal mesh.
   using primal_vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  /// Face of the primal mesh.
   using primal_face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  /// Vertex of the dual mesh.
   using dual_vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
+  /// Face of the dual mesh.
   using dual_face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
 
   /// The dual vertex (barycenter) of the primal face of index i.
@@ -253,8 +257,10 @@ struct Reconstruction_report
   struct Start
   {
     Start_method method;        ///< see `Start_method`
-    std::size_t v, w;           ///< indices of the two start vertices
-    std::size_t valence_v, valence_w; ///< their valences (both odd with `odd_valence_edge`)
+    std::size_t v;              ///< index of the first start vertex
+    std::size_t w;              ///< index of the second start vertex
+    std::size_t valence_v;      ///< valence of `v` (odd with `odd_valence_edge`)
+    std::size_t valence_w;      ///< valence of `w` (odd with `odd_valence_edge`)
     std::size_t faces;          ///< faces of the component
   };
   std::vector<Start> starts;      ///< per connected component
