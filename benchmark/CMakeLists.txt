@@ -21,6 +21,7 @@ endfunction()
 
 sma_add_benchmark(topology bench_topology.cpp)
 sma_add_benchmark(duality bench_duality.cpp)
+sma_add_benchmark(parameterization bench_parameterization.cpp)
 
 # ---------------------------------------------------------------- after the last benchmark
 get_property(sma_benchmark_files GLOBAL PROPERTY SMA_BENCHMARK_FILES)

@@ -69,7 +69,7 @@ template <class Result>
 struct Timing
 {
   double best_ms = std::numeric_limits<double>::infinity();
-  Result result;
+  Result result{};
 };
 
 /// Runs `run` `repetitions` times and keeps the fastest wall-clock time (steady_clock): the

@@ -47,6 +47,7 @@ int run_render(const Arguments& args);
 int run_dual(const Arguments& args);
 int run_reconstruct(const Arguments& args);
 int run_smooth(const Arguments& args);
+int run_param(const Arguments& args);
 
 } // namespace sma
 

@@ -20,6 +20,8 @@ const std::vector<Command>& commands()
       {"reconstruct", "rebuild a triangle mesh from its barycentric dual, exactly with --exact",
        run_reconstruct},
       {"smooth", "smooth a mesh: dual Laplacian (1.7), Taubin or Laplacian", run_smooth},
+      {"param", "parameterize a genus-0 mesh (disk, or patch cut open) onto a convex domain: OBJ, SVG, JSON",
+       run_param},
   };
   return all;
 }

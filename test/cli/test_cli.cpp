@@ -252,3 +252,17 @@ BOOST_AUTO_TEST_CASE(smooth_reports_and_rejects_bad_parameters)
   check_rejected("smooth '" + cow + "' x.off --method dual --iterations 0", "iterations");
   check_rejected("smooth '" + cow + "' x.off --method bogus", "bogus");
 }
+
+BOOST_AUTO_TEST_CASE(param_writes_uvs_and_refuses_the_wrong_topology)
+{
+  const Run_result r = run_sma("param '" + sma_test::data_path("mushroom.off") +
+                               "' cli_mushroom.obj --weights uniform --json cli_mushroom.json");
+  BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
+  const std::string obj = read_file("cli_mushroom.obj");
+  std::size_t texture_coordinates = 0;
+  for (std::size_t at = obj.find("\nvt "); at != std::string::npos; at = obj.find("\nvt ", at + 1))
+    ++texture_coordinates;
+  BOOST_TEST(texture_coordinates == 2337u); // one UV per vertex of the disk
+  check_rejected("param '" + sma_test::data_path("knot1.off") + "' x.obj", "genus 1 and 0 boundaries");
+  check_rejected("param '" + sma_test::data_path("mushroom.off") + "' x.obj --weights bogus", "bogus");
+}

@@ -1,0 +1,110 @@
+// Disk parameterization: ours (convex_combination_parameterization.h) against CGAL 5.5's
+// Surface_mesh_parameterization on the same meshes and the same circular arc-length border
+// (ours uses CGAL's border convention; the UVs are compared), three pairs:
+//   Barycentric_mapping_parameterizer_3   vs  Weight_type::uniform
+//   Mean_value_coordinates_parameterizer_3 vs Weight_type::mean_value
+//   Discrete_conformal_map_parameterizer_3 vs Weight_type::harmonic
+// Ours includes its entry checks and the exact bijectivity certification; CGAL's run includes
+// its own border parameterization and solve. Rows: case, faces, ours_ms, cgal_ms, ratio.
+// After each row, a comment line gives the largest UV difference and ours' time per face.
+
+#include "bench_harness.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/test_surfaces.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Discrete_conformal_map_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+namespace SMP = CGAL::Surface_mesh_parameterization;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+using Uv_map = Mesh::Property_map<Mesh::Vertex_index, K::Point_2>;
+
+namespace {
+
+// What a timed run returns (a struct with an initialised member: bench_harness.h's Timing keeps
+// a default-constructed Result).
+struct Outcome
+{
+  bool ok = false;
+};
+
+template <class Parameterizer>
+Outcome run_cgal(Mesh& m, Mesh::Halfedge_index bhd, Uv_map uv)
+{
+  return {SMP::parameterize(m, Parameterizer(), bhd, uv) == SMP::OK};
+}
+
+void compare(const std::string& name, Mesh& m, const sma_bench::Settings& settings,
+             const sma_bench::Table& table)
+{
+  const auto bhd = SMA::topology_summary(m).boundaries.front().halfedges.front();
+  Uv_map ours = m.add_property_map<Mesh::Vertex_index, K::Point_2>("v:ours").first;
+  Uv_map theirs = m.add_property_map<Mesh::Vertex_index, K::Point_2>("v:cgal").first;
+  const int reps = m.number_of_faces() > 500000 ? 1 : settings.repetitions;
+  for (int family = 0; family < 3; ++family) {
+    SMA::Convex_combination_options options;
+    options.weights = family == 0   ? SMA::Weight_type::uniform
+                      : family == 1 ? SMA::Weight_type::mean_value
+                                    : SMA::Weight_type::harmonic;
+    const auto t_ours = sma_bench::best_of(reps, [&] {
+      return Outcome{SMA::parameterize_disk(m, ours, options).certification.bijective};
+    });
+    const auto t_cgal = sma_bench::best_of(reps, [&] {
+      if (family == 0)
+        return run_cgal<SMP::Barycentric_mapping_parameterizer_3<Mesh>>(m, bhd, theirs);
+      if (family == 1)
+        return run_cgal<SMP::Mean_value_coordinates_parameterizer_3<Mesh>>(m, bhd, theirs);
+      return run_cgal<SMP::Discrete_conformal_map_parameterizer_3<Mesh>>(m, bhd, theirs);
+    });
+    double worst = 0;
+    for (auto v : m.vertices())
+      worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(ours[v], theirs[v])));
+    const char* peer = family == 0 ? "barycentric" : family == 1 ? "mean-value" : "conformal-map";
+    table.row(name + " " + SMA::to_string(options.weights) + "/" + peer, m.number_of_faces(),
+              t_ours.best_ms, t_cgal.best_ms);
+    std::printf("#   max |uv_ours - uv_cgal| = %.2e, ours %.3f us/face, certified %s, cgal %s\n",
+                worst, 1000 * t_ours.best_ms / double(m.number_of_faces()),
+                t_ours.result.ok ? "bijective" : "NOT bijective", t_cgal.result.ok ? "OK" : "failed");
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const auto settings = sma_bench::parse_arguments(
+      argc, argv, "Disk parameterization: ours vs CGAL's Surface_mesh_parameterization");
+  sma_bench::Table table("bench_parameterization: ours vs CGAL 5.5 Surface_mesh_parameterization");
+  for (const char* name : {"mannequin-devil.off", "lion-head.off"}) {
+    if (settings.smoke && std::string(name) != "mannequin-devil.off")
+      continue;
+    Mesh m;
+    SMA::IO::read_surface_mesh(sma_bench::mesh_path(name), m);
+    compare(name, m, settings, table);
+  }
+  // Generated disks lifted onto the saddle z = 0.3 (x^2 - y^2): 6 n^2 faces.
+  std::vector<int> rings = settings.smoke ? std::vector<int>{41} : std::vector<int>{41, 129, 408};
+  for (int n : rings) {
+    Mesh m;
+    SMA::make_disk(m, n, 1.);
+    for (auto v : m.vertices()) {
+      const auto& p = m.point(v);
+      m.point(v) = K::Point_3(p.x(), p.y(), 0.3 * (p.x() * p.x() - p.y() * p.y()));
+    }
+    compare("saddle disk n=" + std::to_string(n), m, settings, table);
+  }
+  return 0;
+}

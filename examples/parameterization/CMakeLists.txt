@@ -1,0 +1,3 @@
+sma_add_example(parameterize_patch parameterize_patch.cpp "${SMA_DATA_DIR}/meshes/mushroom.off"
+  "${SMA_DATA_DIR}/meshes/mech-holes-shark.off")
+sma_add_example(compare_cuts compare_cuts.cpp "${SMA_DATA_DIR}/meshes/mech-holes-shark.off")

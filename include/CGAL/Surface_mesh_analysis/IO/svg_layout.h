@@ -1,0 +1,186 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_ANALYSIS_IO_SVG_LAYOUT_H
+#define CGAL_SURFACE_MESH_ANALYSIS_IO_SVG_LAYOUT_H
+
+/// \file svg_layout.h
+/// SVG pictures of UV layouts: the faces of a parameterized mesh in the plane, optionally
+/// coloured by a per-face value (for example the L2 stretch of distortion.h), the boundary in
+/// black and extra segments (a cut) in red.
+
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_analysis {
+namespace IO {
+
+/// Options of `write_svg_layout()`.
+struct Svg_layout_options
+{
+  double size = 800;         ///< width and height of the picture, in pixels
+  double margin = 10;        ///< blank border, in pixels
+  bool draw_edges = true;    ///< draw every edge thinly (a wireframe)
+  double edge_width = 0.4;   ///< wireframe line width
+  double boundary_width = 1.5; ///< width of the boundary and of the highlighted segments
+  /// Range of the colour scale of the face values; NaN: the 2nd and 98th percentiles of the
+  /// finite values (a few extreme faces would otherwise flatten the scale).
+  double value_min = std::numeric_limits<double>::quiet_NaN();
+  double value_max = std::numeric_limits<double>::quiet_NaN();
+  std::string title;         ///< drawn in the top-left corner when not empty
+};
+
+/// A 2D segment to highlight (for example an edge of a cut), in UV coordinates.
+using Svg_segment = std::array<std::array<double, 2>, 2>;
+
+namespace internal {
+
+/// Blue (0) - white (0.5) - red (1), as "#rrggbb".
+inline std::string diverging_colour(double t)
+{
+  t = std::isfinite(t) ? (std::min)(1., (std::max)(0., t)) : 1.;
+  double r, g, b;
+  if (t < 0.5) {
+    const double s = t / 0.5;
+    r = 0.23 + s * (0.97 - 0.23), g = 0.30 + s * (0.97 - 0.30), b = 0.75 + s * (0.97 - 0.75);
+  } else {
+    const double s = (t - 0.5) / 0.5;
+    r = 0.97 + s * (0.71 - 0.97), g = 0.97 + s * (0.02 - 0.97), b = 0.97 + s * (0.15 - 0.97);
+  }
+  char buffer[8];
+  std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", int(255 * r), int(255 * g), int(255 * b));
+  return buffer;
+}
+
+} // namespace internal
+
+/// Writes the UV layout of `tm` to `out` as SVG. `face_values`, when not empty, holds one value
+/// per face in the order of `faces(tm)` and colours the faces (blue = low, red = high); the
+/// border edges of `tm` are drawn in black and `highlighted` segments in red.
+///
+/// \tparam VertexUVMap readable property map, vertex -> `Point_2`
+/// \pre the UVs are finite (non-finite UVs are written as 0)
+/// \complexity O(n)
+/// \throws nothing (stream errors are the stream's)
+template <class TriangleMesh, class VertexUVMap>
+void write_svg_layout(std::ostream& out, const TriangleMesh& tm, VertexUVMap uv,
+                      const std::vector<double>& face_values = {},
+                      const std::vector<Svg_segment>& highlighted = {},
+                      const Svg_layout_options& options = Svg_layout_options())
+{
+  auto to_d = [](const auto& x) {
+    const double d = CGAL::to_double(x);
+    return std::isfinite(d) ? d : 0.;
+  };
+  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
+  for (auto v : vertices(tm)) {
+    const auto p = get(uv, v);
+    xmin = (std::min)(xmin, to_d(p.x()));
+    xmax = (std::max)(xmax, to_d(p.x()));
+    ymin = (std::min)(ymin, to_d(p.y()));
+    ymax = (std::max)(ymax, to_d(p.y()));
+  }
+  if (!(xmax >= xmin))
+    xmin = ymin = 0, xmax = ymax = 1;
+  const double extent = (std::max)((std::max)(xmax - xmin, ymax - ymin), 1e-300);
+  const double scale = (options.size - 2 * options.margin) / extent;
+  auto X = [&](double x) { return options.margin + (x - xmin) * scale; };
+  auto Y = [&](double y) { return options.size - options.margin - (y - ymin) * scale; }; // y up
+
+  double vmin = options.value_min, vmax = options.value_max;
+  if (!face_values.empty() && (std::isnan(vmin) || std::isnan(vmax))) {
+    std::vector<double> finite;
+    for (double v : face_values)
+      if (std::isfinite(v))
+        finite.push_back(v);
+    std::sort(finite.begin(), finite.end());
+    const auto percentile = [&](double q) {
+      return finite[std::size_t(q * double(finite.size() - 1))];
+    };
+    if (std::isnan(vmin))
+      vmin = finite.empty() ? 0 : percentile(0.02);
+    if (std::isnan(vmax))
+      vmax = finite.empty() ? 1 : percentile(0.98);
+  }
+  const double range = vmax > vmin ? vmax - vmin : 1;
+
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << options.size << "\" height=\""
+      << options.size << "\" viewBox=\"0 0 " << options.size << " " << options.size << "\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g stroke-linejoin=\"round\">\n";
+  char buffer[160];
+  std::size_t index = 0;
+  for (auto f : faces(tm)) {
+    std::string points;
+    for (auto v : CGAL::vertices_around_face(halfedge(f, tm), tm)) {
+      const auto p = get(uv, v);
+      std::snprintf(buffer, sizeof buffer, "%.2f,%.2f ", X(to_d(p.x())), Y(to_d(p.y())));
+      points += buffer;
+    }
+    const std::string fill =
+        face_values.empty() ? std::string("#dde6f0")
+                            : internal::diverging_colour((face_values[index] - vmin) / range);
+    out << "<polygon points=\"" << points << "\" fill=\"" << fill << "\"";
+    if (options.draw_edges)
+      out << " stroke=\"#555555\" stroke-width=\"" << options.edge_width << "\"";
+    out << "/>\n";
+    ++index;
+  }
+  out << "</g>\n<g stroke=\"black\" stroke-width=\"" << options.boundary_width
+      << "\" stroke-linecap=\"round\">\n";
+  for (auto h : halfedges(tm))
+    if (is_border(h, tm)) {
+      const auto a = get(uv, source(h, tm)), b = get(uv, target(h, tm));
+      std::snprintf(buffer, sizeof buffer, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"/>\n",
+                    X(to_d(a.x())), Y(to_d(a.y())), X(to_d(b.x())), Y(to_d(b.y())));
+      out << buffer;
+    }
+  out << "</g>\n<g stroke=\"#d01010\" stroke-width=\"" << options.boundary_width * 1.5
+      << "\" stroke-linecap=\"round\">\n";
+  for (const Svg_segment& s : highlighted) {
+    std::snprintf(buffer, sizeof buffer, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"/>\n",
+                  X(s[0][0]), Y(s[0][1]), X(s[1][0]), Y(s[1][1]));
+    out << buffer;
+  }
+  out << "</g>\n";
+  if (!options.title.empty())
+    out << "<text x=\"" << options.margin + 4 << "\" y=\"" << options.margin + 16
+        << "\" font-family=\"sans-serif\" font-size=\"14\">" << options.title << "</text>\n";
+  out << "</svg>\n";
+}
+
+/// Writes the layout to the file `path` (see the stream overload).
+/// \throws Invalid_input (`bad_parameter`) when the file cannot be written
+template <class TriangleMesh, class VertexUVMap>
+void write_svg_layout(const std::string& path, const TriangleMesh& tm, VertexUVMap uv,
+                      const std::vector<double>& face_values = {},
+                      const std::vector<Svg_segment>& highlighted = {},
+                      const Svg_layout_options& options = Svg_layout_options())
+{
+  std::ofstream out(path);
+  if (!out)
+    throw Invalid_input(Error_kind::bad_parameter, "write_svg_layout: cannot write '" + path + "'");
+  write_svg_layout(out, tm, uv, face_values, highlighted, options);
+  if (!out)
+    throw Invalid_input(Error_kind::bad_parameter, "write_svg_layout: writing '" + path + "' failed");
+}
+
+} // namespace IO
+} // namespace Surface_mesh_analysis
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_ANALYSIS_IO_SVG_LAYOUT_H

@@ -1,0 +1,557 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_ANALYSIS_PATCH_PARAMETERIZATION_H
+#define CGAL_SURFACE_MESH_ANALYSIS_PATCH_PARAMETERIZATION_H
+
+/// \file patch_parameterization.h
+/// Parameterization of 0-genus patches with k boundaries (thesis, Section 4.7):
+///  - `parameterize_with_free_boundaries()`: the extended convex-combination map of
+///    Proposition 15, one boundary on a convex polygon, the others free; they come out convex;
+///  - `parameterize_patch()`: Proposition 16, the patch is cut open into a disk by link paths
+///    joining its boundaries one at a time (straight segments of the parameter domain inserted
+///    exactly into the triangulation, or Dijkstra paths on the surface), re-parameterized after
+///    every cut, and finally mapped onto a convex polygon.
+///
+/// The outputs are `CGAL::Surface_mesh` objects on the points of the input's kernel, whatever
+/// the input mesh type. The refined mesh and the disk have the same faces (same indices), and
+/// `Patch_parameterization::seam_edges` marks the cut on the refined mesh in the form
+/// `CGAL::Seam_mesh` wants, so that any CGAL parameterizer (ARAP, LSCM, orbifold Tutte) can run
+/// on the same cut.
+
+#include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/distortion.h>
+#include <CGAL/Surface_mesh_analysis/internal/parameterization/cut_mesh.h>
+#include <CGAL/Surface_mesh_analysis/internal/parameterization/link_paths.h>
+#include <CGAL/Surface_mesh_analysis/internal/parameterization/segment_insertion.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_analysis {
+
+/// How consecutive link paths may meet (Section 4.7, "Joining boundary components ...").
+enum class Link_mode {
+  bifurcations,    ///< a link may start on a previous link path (shortest cut)
+  no_bifurcations, ///< links start on original boundaries only
+  source_point     ///< every link starts at the source vertex `Patch_options::source_vertex`
+};
+
+/// How a link path is found.
+enum class Link_method {
+  straight_segment, ///< minimal straight segment of the parameter domain, inserted exactly
+  dijkstra          ///< Dijkstra on the surface, weights lambda*length + (1-lambda)/(s1+s2)
+};
+
+/// Options of `parameterize_patch()`.
+struct Patch_options
+{
+  /// Weights and border of every intermediate and of the final map. `Border_shape::given` is
+  /// not available here.
+  Convex_combination_options map;
+  Link_mode mode = Link_mode::bifurcations;       ///< how links may meet
+  Link_method method = Link_method::straight_segment; ///< how links are found
+  double dijkstra_lambda = 1;                     ///< lambda of the Dijkstra weights, in [0, 1]
+  /// Index (in `boundary_cycles(tm)`) of the outer boundary; the longest one by default.
+  std::size_t outer_boundary = std::size_t(-1);
+  /// Index (in the vertex index map) of the source vertex of `Link_mode::source_point`; it must
+  /// be a border vertex, and its boundary becomes the outer one.
+  std::size_t source_vertex = std::size_t(-1);
+};
+
+/// What `parameterize_with_free_boundaries()` did.
+template <class TriangleMesh>
+struct Free_boundary_report : Parameterization_report<TriangleMesh>
+{
+  std::size_t inner_boundaries = 0;        ///< boundaries left free
+  std::size_t non_convex_inner_boundaries = 0; ///< of which have a reflex corner (exact): Prop. 15 says 0
+};
+
+/// One iteration of `parameterize_patch()`: the map before the cut, and the cut.
+struct Patch_step
+{
+  std::size_t boundaries = 0;              ///< boundaries of the cut surface before this step
+  double normalized_stretch_L2 = 0;        ///< of the map of this step (Figure 4.13)
+  bool bijective = false;                  ///< exact certification of the map of this step
+  std::size_t non_convex_inner_boundaries = 0; ///< exact; Proposition 15 says 0
+  double link_length = 0;                  ///< 3D length of the link path added (0 at the last step)
+};
+
+/// Result of `parameterize_patch()`.
+template <class Kernel>
+struct Patch_parameterization
+{
+  using Mesh = CGAL::Surface_mesh<typename Kernel::Point_3>;
+  using vertex_descriptor = typename Mesh::Vertex_index;
+  using halfedge_descriptor = typename Mesh::Halfedge_index;
+  using edge_descriptor = typename Mesh::Edge_index;
+
+  /// One link path on the refined mesh.
+  struct Link_path
+  {
+    std::vector<vertex_descriptor> vertices;     ///< from its start p to its end q
+    std::vector<halfedge_descriptor> halfedges;  ///< consecutive halfedges of `refined`
+    std::vector<typename Kernel::Point_3> polyline; ///< the 3D points of `vertices`
+    double length = 0;                           ///< 3D length
+  };
+
+  Mesh refined;  ///< the input with the link segments inserted (not cut)
+  Mesh disk;     ///< `refined` cut along the seams: genus 0, one boundary; same face indices
+  std::vector<typename Kernel::Point_2> uv;   ///< UV of each disk vertex (by index)
+  std::vector<vertex_descriptor> disk_to_refined; ///< disk vertex -> refined vertex
+  std::vector<std::size_t> face_origin;       ///< refined (= disk) face -> input face index
+  std::vector<edge_descriptor> seam_edges;    ///< the cut, edges of `refined`
+  std::vector<Link_path> links;               ///< the link paths, in the order they were cut
+  double cut_length = 0;                      ///< 3D length of the seam edges
+  std::vector<Patch_step> steps;              ///< one per map computed (k of them)
+  Distortion_summary distortion;              ///< of the final map of the disk
+  bool bijective = false;                     ///< exact certification of the final map
+  std::size_t inserted_vertices = 0;          ///< vertices created by the segment insertions
+};
+
+namespace internal {
+namespace parameterization {
+
+/// Checks of the entry of the patch functions: genus 0, connected, at least one boundary.
+template <class TriangleMesh, class NamedParameters>
+Topology_summary<TriangleMesh> check_patch(const TriangleMesh& tm, const char* caller,
+                                           Weight_type weights, const NamedParameters& np)
+{
+  Surface_requirements requirements;
+  requirements.allow_degenerate_faces = weights == Weight_type::uniform;
+  requirements.require_connected = true;
+  check_surface_mesh(tm, caller, requirements, np);
+  auto summary = topology_summary(tm, np);
+  if (summary.genus != 0 || summary.boundaries.empty())
+    throw_input_error(Error_kind::wrong_topology, caller,
+                      " needs genus 0 and at least one boundary; the mesh has genus ", summary.genus,
+                      " and ", summary.boundaries.size(), " boundaries: use global_parameterization",
+                      " (global_parameterization.h)");
+  return summary;
+}
+
+/// Counts the inner loops with a reflex corner (border halfedges turn around the hole, so a
+/// convex hole turns left or goes straight at every vertex).
+template <class Mesh, class UvOf, class Loops>
+std::size_t count_non_convex_loops(const Mesh& m, UvOf uv, const Loops& loops, std::size_t outer)
+{
+  std::size_t count = 0;
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    if (l == outer)
+      continue;
+    const auto& hs = loops[l];
+    for (std::size_t i = 0; i < hs.size(); ++i)
+      if (CGAL::orientation(uv(m.source(hs[(i + hs.size() - 1) % hs.size()])), uv(m.source(hs[i])),
+                            uv(m.target(hs[i]))) == CGAL::RIGHT_TURN) {
+        ++count;
+        break;
+      }
+  }
+  return count;
+}
+
+} // namespace parameterization
+} // namespace internal
+
+/// Parameterizes a genus-0 mesh with k >= 1 boundaries with respect to one of them
+/// (Proposition 15): the vertices of `outer` are placed on the convex domain of `options`, all
+/// other vertices, those of the other boundaries included, are convex combinations of their
+/// neighbours. With positive weights the inner boundaries come out convex
+/// (`report.non_convex_inner_boundaries`, decided exactly, is 0).
+///
+/// \param outer a border halfedge of the outer boundary; `null_halfedge()` for the longest one
+/// \param uv_map receives the UV of every vertex
+/// \param options as for `parameterize_disk()`; `Border_shape::given` reads the outer UVs
+/// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
+/// \pre `tm` connected, genus 0, at least one boundary; no zero-area face unless uniform weights
+/// \complexity O(n) plus one sparse factorisation plus the certification
+/// \throws Invalid_input `wrong_topology` (genus and boundaries found, and the function to use),
+///         `bad_parameter` (`outer` is not a border halfedge, polygon problems), and the kinds of
+///         `check_surface_mesh()`
+template <class TriangleMesh, class VertexUVMap,
+          class NamedParameters = parameters::Default_named_parameters>
+Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
+    const TriangleMesh& tm, VertexUVMap uv_map,
+    typename boost::graph_traits<TriangleMesh>::halfedge_descriptor outer,
+    const Convex_combination_options& options = Convex_combination_options(),
+    const NamedParameters& np = parameters::default_values())
+{
+  using Point_2 = typename boost::property_traits<VertexUVMap>::value_type;
+  namespace P = internal::parameterization;
+  const char* caller = "parameterize_with_free_boundaries";
+  const auto summary = P::check_patch(tm, caller, options.weights, np);
+  std::size_t outer_index = 0;
+  if (outer == boost::graph_traits<TriangleMesh>::null_halfedge()) {
+    for (std::size_t l = 1; l < summary.boundaries.size(); ++l)
+      if (summary.boundaries[l].length > summary.boundaries[outer_index].length)
+        outer_index = l;
+  } else {
+    outer_index = summary.boundaries.size();
+    for (std::size_t l = 0; l < summary.boundaries.size(); ++l)
+      for (auto h : summary.boundaries[l].halfedges)
+        if (h == outer)
+          outer_index = l;
+    if (outer_index == summary.boundaries.size())
+      internal::throw_input_error(Error_kind::bad_parameter, caller,
+                                  ": the outer halfedge is not a border halfedge of the mesh");
+  }
+  auto vpm = internal::vertex_point_map(tm, np);
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const std::size_t n = num_vertices(tm);
+  std::vector<P::Uv> uv(n, P::Uv{0., 0.});
+  std::vector<char> fixed(n, 0);
+  const auto& loop = summary.boundaries[outer_index].halfedges;
+  P::place_border(tm, vpm, vim, uv_map, loop, options, uv, caller);
+  for (auto h : loop)
+    fixed[get(vim, source(h, tm))] = 1;
+  Free_boundary_report<TriangleMesh> report;
+  report.border_vertices = loop.size();
+  report.inner_boundaries = summary.boundaries.size() - 1;
+  P::copy_statistics(P::solve_convex_combination(tm, vpm, vim, fixed, uv, options, caller), report);
+  for (auto v : vertices(tm)) {
+    const auto& p = uv[get(vim, v)];
+    put(uv_map, v, Point_2(p[0], p[1]));
+  }
+  std::vector<std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor>> loops;
+  for (const auto& b : summary.boundaries)
+    loops.push_back(b.halfedges);
+  report.non_convex_inner_boundaries = P::count_non_convex_loops(
+      tm, [&](auto v) { return get(uv_map, v); }, loops, outer_index);
+  report.certification = certify_bijectivity(tm, uv_map, np);
+  return report;
+}
+
+/// Cuts a genus-0 patch with k >= 1 boundaries open into a disk and parameterizes it
+/// (Proposition 16). At each step the current cut surface is mapped with its outer boundary on
+/// the convex domain and the other boundaries free (Proposition 15); a link path joins the outer
+/// boundary to the closest inner one, either as the minimal straight segment of the domain,
+/// inserted into the triangulation in 2D and 3D with exact predicates (see
+/// internal/parameterization/segment_insertion.h), or as a Dijkstra path; the surface is cut
+/// along it; until one boundary remains, which is mapped onto the convex domain.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \param np optional `vertex_point_map`, `geom_traits` (its kernel is that of the outputs),
+///        `vertex_index_map`, `face_index_map`
+/// \pre `tm` connected, genus 0, k >= 1 boundaries; no zero-area face unless uniform weights
+/// \complexity k steps, each O(n) to rebuild the cut surface plus one sparse factorisation; the
+///        segment search is O(|outer| |inner|) per step, the walk O(faces crossed), Dijkstra
+///        O(n log n)
+/// \throws Invalid_input `wrong_topology` (genus or boundaries), `bad_parameter` (source vertex
+///         not on a boundary of the patch, outer boundary index out of range, lambda outside
+///         [0, 1], `Border_shape::given`, a straight link requested on a map that folds), and
+///         the kinds of `check_surface_mesh()` and `parameterize_disk()`
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Patch_parameterization<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
+parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_options(),
+                   const NamedParameters& np = parameters::default_values())
+{
+  using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  namespace P = internal::parameterization;
+  using Result = Patch_parameterization<K>;
+  using Mesh = typename Result::Mesh;
+  using Rvertex = typename Mesh::Vertex_index;
+  using Rhalfedge = typename Mesh::Halfedge_index;
+  using Point_2 = typename K::Point_2;
+  const char* caller = "parameterize_patch";
+
+  const auto summary = P::check_patch(tm, caller, options.map.weights, np);
+  if (options.map.border == Border_shape::given)
+    internal::throw_input_error(Error_kind::bad_parameter, caller,
+                                ": Border_shape::given is not available for patches");
+  if (!(options.dijkstra_lambda >= 0 && options.dijkstra_lambda <= 1))
+    internal::throw_input_error(Error_kind::bad_parameter, caller, ": dijkstra_lambda = ",
+                                options.dijkstra_lambda, " is not in [0, 1]");
+  auto vpm = internal::vertex_point_map(tm, np);
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  auto fim = CGAL::get_initialized_face_index_map(tm, np);
+
+  // The refined mesh R starts as a copy of the input.
+  P::Refined_mesh<K> r;
+  r.init_properties();
+  std::vector<Rvertex> to_r(num_vertices(tm));
+  typename boost::graph_traits<TriangleMesh>::vertex_descriptor source_in =
+      boost::graph_traits<TriangleMesh>::null_vertex();
+  for (auto v : vertices(tm)) {
+    to_r[get(vim, v)] = r.mesh.add_vertex(get(vpm, v));
+    if (get(vim, v) == options.source_vertex)
+      source_in = v;
+  }
+  for (auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    const auto nf = r.mesh.add_face(to_r[get(vim, source(h, tm))], to_r[get(vim, target(h, tm))],
+                                    to_r[get(vim, target(next(h, tm), tm))]);
+    r.origin[nf] = get(fim, f);
+  }
+
+  // The outer boundary.
+  std::size_t outer = 0;
+  if (options.mode == Link_mode::source_point) {
+    if (source_in == boost::graph_traits<TriangleMesh>::null_vertex())
+      internal::throw_input_error(Error_kind::bad_parameter, caller, ": the source vertex ",
+                                  options.source_vertex == std::size_t(-1)
+                                      ? std::string("is not set")
+                                      : std::to_string(options.source_vertex) + " is not a vertex of the patch");
+    outer = summary.boundaries.size();
+    for (std::size_t l = 0; l < summary.boundaries.size(); ++l)
+      for (auto h : summary.boundaries[l].halfedges)
+        if (source(h, tm) == source_in)
+          outer = l;
+    if (outer == summary.boundaries.size())
+      internal::throw_input_error(Error_kind::bad_parameter, caller, ": the source vertex ",
+                                  options.source_vertex, " is not on a boundary of the patch");
+  } else if (options.outer_boundary != std::size_t(-1)) {
+    if (options.outer_boundary >= summary.boundaries.size())
+      internal::throw_input_error(Error_kind::bad_parameter, caller, ": outer_boundary = ",
+                                  options.outer_boundary, " but the patch has ",
+                                  summary.boundaries.size(), " boundaries");
+    outer = options.outer_boundary;
+  } else {
+    for (std::size_t l = 1; l < summary.boundaries.size(); ++l)
+      if (summary.boundaries[l].length > summary.boundaries[outer].length)
+        outer = l;
+  }
+  for (auto h : summary.boundaries[outer].halfedges) {
+    const Rhalfedge hr = r.mesh.halfedge(to_r[get(vim, source(h, tm))], to_r[get(vim, target(h, tm))]);
+    r.outer[r.mesh.edge(hr)] = true;
+  }
+  const Rvertex source_r =
+      source_in == boost::graph_traits<TriangleMesh>::null_vertex() ? Mesh::null_vertex()
+                                                                    : to_r[get(vim, source_in)];
+
+  Result result;
+  std::vector<std::vector<Rvertex>> link_vertices;
+  const std::size_t initial_vertices = r.mesh.number_of_vertices();
+  const std::size_t max_steps = summary.boundaries.size() + 1;
+  for (std::size_t step = 0;; ++step) {
+    if (step > max_steps)
+      throw std::runtime_error("parameterize_patch: the cut does not reduce the boundaries");
+    P::Cut_mesh<K> d = P::cut_refined_mesh(r);
+    const Mesh& D = d.mesh;
+    const auto dsum = topology_summary(D);
+    std::vector<std::vector<Rhalfedge>> loops;
+    std::size_t douter = dsum.boundaries.size();
+    for (std::size_t l = 0; l < dsum.boundaries.size(); ++l) {
+      loops.push_back(dsum.boundaries[l].halfedges);
+      for (Rhalfedge b : loops.back()) {
+        const Rhalfedge hr = P::refined_halfedge(r, d, D.opposite(b));
+        if (r.seam[r.mesh.edge(hr)] || r.outer[r.mesh.edge(hr)])
+          douter = l;
+      }
+    }
+    if (douter == dsum.boundaries.size() || dsum.genus != 0 || dsum.components.size() != 1)
+      throw std::runtime_error("parameterize_patch: the cut surface lost its outer boundary");
+
+    // The map of this step (Proposition 15); the last one is the disk map.
+    std::vector<P::Uv> uv(D.number_of_vertices(), P::Uv{0., 0.});
+    std::vector<char> fixed(D.number_of_vertices(), 0);
+    auto dvim = get(CGAL::vertex_index, D);
+    P::place_border(D, get(CGAL::vertex_point, D), dvim,
+                    CGAL::Constant_property_map<Rvertex, Point_2>(Point_2(0, 0)), loops[douter],
+                    options.map, uv, caller);
+    for (Rhalfedge b : loops[douter])
+      fixed[std::size_t(D.source(b))] = 1;
+    P::solve_convex_combination(D, get(CGAL::vertex_point, D), dvim, fixed, uv, options.map, caller);
+    std::vector<Point_2> duv(uv.size());
+    for (std::size_t i = 0; i < uv.size(); ++i)
+      duv[i] = Point_2(uv[i][0], uv[i][1]);
+    auto duv_map = CGAL::make_property_map(duv);
+    for (auto h : r.mesh.halfedges())
+      if (!r.mesh.is_border(h))
+        r.corner_uv[h] = duv[std::size_t(d.corner_vertex[std::size_t(h)])];
+
+    Patch_step record;
+    record.boundaries = loops.size();
+    const auto uv_of = [&](Rvertex v) { return duv[std::size_t(v)]; };
+    record.non_convex_inner_boundaries = P::count_non_convex_loops(D, uv_of, loops, douter);
+    const auto certification = certify_bijectivity(D, duv_map);
+    record.bijective = certification.bijective;
+    const Distortion_summary distortion = distortion_summary(D, duv_map);
+    record.normalized_stretch_L2 = distortion.normalized_stretch_L2;
+
+    if (loops.size() == 1) {
+      result.steps.push_back(record);
+      result.distortion = distortion;
+      result.bijective = certification.bijective;
+      result.uv = duv;
+      result.disk_to_refined = d.to_refined;
+      result.disk = D;
+      break;
+    }
+
+    std::vector<Rvertex> link;
+    if (options.method == Link_method::straight_segment) {
+      if (!certification.bijective)
+        internal::throw_input_error(Error_kind::bad_parameter, caller, ": the ",
+                                    to_string(options.map.weights), " map of the patch is not a ",
+                                    "bijection (", certification.negative_faces + certification.degenerate_faces,
+                                    " flipped or degenerate faces); straight link segments need one:",
+                                    " use positive weights or Link_method::dijkstra",
+                                    options.mode == Link_mode::source_point
+                                        ? " (the source's boundary is the outer one: a source on"
+                                          " the longest boundary works best)"
+                                        : "");
+      std::vector<char> allowed(loops[douter].size(), 1);
+      std::vector<Rhalfedge> sources;
+      for (std::size_t i = 0; i < loops[douter].size(); ++i) {
+        const Rhalfedge hr = P::refined_halfedge(r, d, D.opposite(loops[douter][i]));
+        if (options.mode == Link_mode::no_bifurcations && r.seam[r.mesh.edge(hr)])
+          allowed[i] = 0;
+        if (options.mode == Link_mode::source_point &&
+            d.to_refined[std::size_t(D.source(loops[douter][i]))] == source_r)
+          sources.push_back(loops[douter][i]);
+      }
+      const auto uv_array = [&](Rvertex v) { return uv[std::size_t(v)]; };
+      const auto choice = P::minimal_segment(D, uv_array, loops, douter, allowed, sources);
+      if (!choice.found)
+        throw std::runtime_error("parameterize_patch: no link segment found");
+      // The ends as vertices of R, splitting their edges if needed.
+      auto end_vertex = [&](const P::Loop_point<Rhalfedge>& lp) {
+        const Rhalfedge inner = D.opposite(lp.h); // non-border in D: target(h) -> source(h)
+        const Rhalfedge hr = P::refined_halfedge(r, d, inner);
+        if (lp.t == 0)
+          return P::Walk_end<K>{r.mesh.target(hr), r.corner_uv[hr]};
+        if (lp.t == 1)
+          return P::Walk_end<K>{r.mesh.source(hr), r.corner_uv[r.mesh.prev(hr)]};
+        const Rvertex x = r.mesh.source(hr), y = r.mesh.target(hr);
+        const bool was_seam = r.seam[r.mesh.edge(hr)];
+        const Rhalfedge xw = P::split_edge_at(r, hr, typename K::FT(1 - lp.t));
+        const Rvertex w = r.mesh.target(xw);
+        if (was_seam) // keep the recorded link paths through the split seam edge
+          for (auto& path : link_vertices)
+            for (std::size_t i = 0; i + 1 < path.size(); ++i)
+              if ((path[i] == x && path[i + 1] == y) || (path[i] == y && path[i + 1] == x)) {
+                path.insert(path.begin() + std::ptrdiff_t(i) + 1, w);
+                break;
+              }
+        return P::Walk_end<K>{w, r.corner_uv[xw]};
+      };
+      // Resolve both ends on the current D before splitting either.
+      const Rhalfedge q_inner = P::refined_halfedge(r, d, D.opposite(choice.q.h));
+      const P::Walk_end<K> p_end = end_vertex(choice.p);
+      // The q edge is an original border edge: its halfedge survives the p split.
+      P::Loop_point<Rhalfedge> q_point = choice.q;
+      P::Walk_end<K> q_end;
+      if (q_point.t == 0)
+        q_end = {r.mesh.target(q_inner), r.corner_uv[q_inner]};
+      else if (q_point.t == 1)
+        q_end = {r.mesh.source(q_inner), r.corner_uv[r.mesh.prev(q_inner)]};
+      else {
+        const Rhalfedge xw = P::split_edge_at(r, q_inner, typename K::FT(1 - q_point.t));
+        q_end = {r.mesh.target(xw), r.corner_uv[xw]};
+      }
+      const auto path = P::insert_uv_segment(r, p_end, q_end);
+      link.push_back(p_end.v);
+      for (auto h : path)
+        link.push_back(r.mesh.target(h));
+    } else {
+      // Dijkstra on R. Border vertices of D are the vertices of R on a cut edge.
+      std::vector<char> on_cut(r.mesh.number_of_vertices(), 0), on_hole(r.mesh.number_of_vertices(), 0);
+      for (auto e : r.mesh.edges())
+        if (r.is_cut(e)) {
+          on_cut[std::size_t(r.mesh.vertex(e, 0))] = 1;
+          on_cut[std::size_t(r.mesh.vertex(e, 1))] = 1;
+        }
+      std::vector<Rvertex> sources;
+      std::vector<char> is_source(r.mesh.number_of_vertices(), 0);
+      for (std::size_t l = 0; l < loops.size(); ++l)
+        for (Rhalfedge b : loops[l]) {
+          const Rhalfedge hr = P::refined_halfedge(r, d, D.opposite(b));
+          const Rvertex v = r.mesh.target(hr); // = source(b) in R
+          if (l != douter) {
+            on_hole[std::size_t(v)] = 1;
+            continue;
+          }
+          bool ok = true;
+          if (options.mode == Link_mode::source_point)
+            ok = v == source_r;
+          if (options.mode == Link_mode::no_bifurcations) {
+            ok = false; // v must touch an original border edge
+            for (auto h : CGAL::halfedges_around_source(v, r.mesh))
+              ok |= r.mesh.is_border(r.mesh.edge(h));
+          }
+          if (ok && !is_source[std::size_t(v)]) {
+            is_source[std::size_t(v)] = 1;
+            sources.push_back(v);
+          }
+        }
+      const double lambda = options.dijkstra_lambda;
+      std::vector<double> stretch(r.mesh.number_of_faces(), 1.);
+      const double scale = distortion.area_3d > 0 ? std::sqrt(std::abs(distortion.area_uv) / distortion.area_3d) : 1.;
+      if (lambda < 1)
+        for (auto f : r.mesh.faces()) {
+          const Rhalfedge h = r.mesh.halfedge(f);
+          const Face_distortion fd = face_distortion(
+              r.mesh.point(r.mesh.source(h)), r.mesh.point(r.mesh.target(h)),
+              r.mesh.point(r.mesh.target(r.mesh.next(h))), r.corner_uv[r.mesh.prev(h)],
+              r.corner_uv[h], r.corner_uv[r.mesh.next(h)]);
+          stretch[std::size_t(f)] = std::isfinite(fd.stretch_L2) ? fd.stretch_L2 * scale : 1e300;
+        }
+      auto weight = [&](Rhalfedge h) {
+        const double length = std::sqrt(CGAL::to_double(
+            CGAL::squared_distance(r.mesh.point(r.mesh.source(h)), r.mesh.point(r.mesh.target(h)))));
+        if (lambda == 1)
+          return length;
+        const double s = stretch[std::size_t(r.mesh.face(h))] +
+                         stretch[std::size_t(r.mesh.face(r.mesh.opposite(h)))];
+        return lambda * length + (1 - lambda) / s;
+      };
+      link = P::dijkstra_link(
+          r, sources, [&](Rvertex v) { return on_hole[std::size_t(v)] != 0; },
+          [&](Rvertex v) { return on_cut[std::size_t(v)] == 0; }, weight);
+      if (link.size() < 2)
+        throw std::runtime_error("parameterize_patch: no Dijkstra link found");
+      for (std::size_t i = 0; i + 1 < link.size(); ++i)
+        r.seam[r.mesh.edge(r.mesh.halfedge(link[i], link[i + 1]))] = true;
+    }
+    double length = 0;
+    for (std::size_t i = 0; i + 1 < link.size(); ++i)
+      length += std::sqrt(CGAL::to_double(
+          CGAL::squared_distance(r.mesh.point(link[i]), r.mesh.point(link[i + 1]))));
+    record.link_length = length;
+    result.steps.push_back(record);
+    link_vertices.push_back(link);
+  }
+
+  // Outputs.
+  result.inserted_vertices = r.mesh.number_of_vertices() - initial_vertices;
+  result.face_origin.resize(r.mesh.number_of_faces());
+  for (auto f : r.mesh.faces())
+    result.face_origin[std::size_t(f)] = r.origin[f];
+  for (auto e : r.mesh.edges())
+    if (r.seam[e]) {
+      result.seam_edges.push_back(e);
+      result.cut_length += std::sqrt(CGAL::to_double(CGAL::squared_distance(
+          r.mesh.point(r.mesh.vertex(e, 0)), r.mesh.point(r.mesh.vertex(e, 1)))));
+    }
+  for (const auto& vs : link_vertices) {
+    typename Result::Link_path path;
+    path.vertices = vs;
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      path.polyline.push_back(r.mesh.point(vs[i]));
+      if (i + 1 < vs.size()) {
+        path.halfedges.push_back(r.mesh.halfedge(vs[i], vs[i + 1]));
+        path.length += std::sqrt(CGAL::to_double(
+            CGAL::squared_distance(r.mesh.point(vs[i]), r.mesh.point(vs[i + 1]))));
+      }
+    }
+    result.links.push_back(path);
+  }
+  r.mesh.remove_property_map(r.corner_uv);
+  r.mesh.remove_property_map(r.seam);
+  r.mesh.remove_property_map(r.outer);
+  r.mesh.remove_property_map(r.origin);
+  result.refined = std::move(r.mesh);
+  return result;
+}
+
+} // namespace Surface_mesh_analysis
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_ANALYSIS_PATCH_PARAMETERIZATION_H

@@ -1,0 +1,259 @@
+// sma param IN OUT.obj: convex-combination parameterization of a disk, or of a genus-0 patch
+// with several boundaries cut open into a disk; OBJ with texture coordinates, SVG layout and
+// JSON distortion statistics.
+
+#include "command.h"
+#include "json_output.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/IO/svg_layout.h>
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/distortion.h>
+#include <CGAL/Surface_mesh_analysis/patch_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/topology.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sma {
+namespace {
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+using nlohmann::json;
+using Point_2 = Kernel::Point_2;
+
+template <class Enum>
+Enum parse_choice(const std::string& option, const std::string& value,
+                  const std::map<std::string, Enum>& choices)
+{
+  const auto it = choices.find(value);
+  if (it != choices.end())
+    return it->second;
+  std::string names;
+  for (const auto& c : choices)
+    names += (names.empty() ? "" : ", ") + c.first;
+  throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                           "--" + option + " " + value + ": expected one of " + names);
+}
+
+json summary_json(const SMA::Distortion_summary& s)
+{
+  auto finite = [](double x) { return std::isfinite(x) ? json(x) : json("inf"); };
+  return {{"faces", s.faces},
+          {"flipped_faces", s.flipped_faces},
+          {"degenerate_uv_faces", s.degenerate_uv_faces},
+          {"degenerate_3d_faces", s.degenerate_3d_faces},
+          {"area_3d", s.area_3d},
+          {"area_uv", s.area_uv},
+          {"stretch_L2", finite(s.stretch_L2)},
+          {"stretch_Linf", finite(s.stretch_Linf)},
+          {"normalized_stretch_L2", finite(s.normalized_stretch_L2)},
+          {"normalized_stretch_Linf", finite(s.normalized_stretch_Linf)},
+          {"mean_E1", finite(s.mean_E1)},
+          {"mean_E2", finite(s.mean_E2)},
+          {"mean_E3", finite(s.mean_E3)},
+          {"mean_E4", finite(s.mean_E4)},
+          {"max_E1", finite(s.max_E1)},
+          {"area_distortion", finite(s.area_distortion)},
+          {"mean_angle_distortion", s.mean_angle_distortion},
+          {"max_angle_distortion", s.max_angle_distortion},
+          {"dirichlet_energy", finite(s.dirichlet_energy)},
+          {"conformal_energy", finite(s.conformal_energy)}};
+}
+
+/// Per-face normalised L2 stretch (the colour of the SVG faces).
+template <class UvMap>
+std::vector<double> face_stretch(const Mesh& mesh, UvMap uv, const SMA::Distortion_summary& s)
+{
+  std::vector<double> values;
+  const double scale = s.area_3d > 0 ? std::sqrt(std::abs(s.area_uv) / s.area_3d) : 1;
+  for (auto f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    const auto d = SMA::face_distortion(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                                        mesh.point(mesh.target(mesh.next(h))),
+                                        get(uv, mesh.source(h)), get(uv, mesh.target(h)),
+                                        get(uv, mesh.target(mesh.next(h))));
+    values.push_back(d.stretch_L2 * scale);
+  }
+  return values;
+}
+
+void write_obj(const std::string& path, const Mesh& positions, const Mesh& faces_mesh,
+               const std::vector<Point_2>& uv, const std::vector<Mesh::Vertex_index>& position_of)
+{
+  std::ofstream out(path);
+  if (!out)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "cannot write '" + path + "'");
+  out.precision(17);
+  out << "# sma param: positions of the refined mesh, one texture coordinate per vertex of the "
+         "cut surface\n";
+  for (auto v : positions.vertices())
+    out << "v " << positions.point(v) << "\n";
+  for (const auto& p : uv)
+    out << "vt " << p.x() << " " << p.y() << "\n";
+  for (auto f : faces_mesh.faces()) {
+    out << "f";
+    for (auto v : CGAL::vertices_around_face(faces_mesh.halfedge(f), faces_mesh))
+      out << " " << std::size_t(position_of[std::size_t(v)]) + 1 << "/" << std::size_t(v) + 1;
+    out << "\n";
+  }
+  if (!out)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "writing '" + path + "' failed");
+}
+
+} // namespace
+
+int run_param(const Arguments& args)
+{
+  namespace po = boost::program_options;
+  po::options_description options("options");
+  std::string input, output, weights = "shape-preserving", border = "circle", spacing = "arc-length",
+                             svg, json_path, link = "bifurcations";
+  double power = 1, alpha = 1, beta = 1, lambda = 1;
+  long source = -1;
+  options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
+      "output", po::value(&output)->required(), "OBJ file with texture coordinates")(
+      "weights", po::value(&weights),
+      "uniform | inverse-distance | shape-preserving | mean-value | harmonic | conformal "
+      "(default shape-preserving)")("border", po::value(&border), "circle | square (default circle)")(
+      "spacing", po::value(&spacing), "arc-length | uniform (default arc-length)")(
+      "power", po::value(&power), "q of the inverse-distance weights (default 1)")(
+      "alpha", po::value(&alpha), "alpha of the conformal weights (Dirichlet, default 1)")(
+      "beta", po::value(&beta), "beta of the conformal weights (area energy, default 1)")(
+      "link", po::value(&link),
+      "several boundaries: bifurcations | no-bifurcations | source | dijkstra (default "
+      "bifurcations)")("source", po::value(&source), "source vertex index of --link source")(
+      "lambda", po::value(&lambda), "lambda of --link dijkstra, in [0, 1] (default 1: length only)")(
+      "svg", po::value(&svg), "write the UV layout, faces coloured by L2 stretch, cut in red")(
+      "json", po::value(&json_path), "write the distortion statistics as JSON");
+  po::positional_options_description positional;
+  positional.add("input", 1).add("output", 1);
+  po::variables_map values;
+  if (!parse_arguments("param", "IN OUT.obj [options]\n\nParameterizes a genus-0 mesh: a disk onto "
+                                "a convex border; a patch with several boundaries is first cut "
+                                "into a disk\n(thesis Section 4.7). Prints the statistics as JSON.",
+                       args, options, positional, values))
+    return success;
+
+  SMA::Convex_combination_options map;
+  map.weights = parse_choice<SMA::Weight_type>(
+      "weights", weights,
+      {{"uniform", SMA::Weight_type::uniform},
+       {"inverse-distance", SMA::Weight_type::inverse_distance},
+       {"shape-preserving", SMA::Weight_type::shape_preserving},
+       {"mean-value", SMA::Weight_type::mean_value},
+       {"harmonic", SMA::Weight_type::harmonic},
+       {"conformal", SMA::Weight_type::conformal}});
+  map.border = parse_choice<SMA::Border_shape>(
+      "border", border, {{"circle", SMA::Border_shape::circle}, {"square", SMA::Border_shape::square}});
+  map.spacing = parse_choice<SMA::Border_spacing>(
+      "spacing", spacing,
+      {{"arc-length", SMA::Border_spacing::arc_length}, {"uniform", SMA::Border_spacing::uniform}});
+  map.inverse_distance_power = power;
+  map.conformal_alpha = alpha;
+  map.conformal_beta = beta;
+  enum Link { bif, nobif, src, dij };
+  const Link link_choice = parse_choice<Link>(
+      "link", link, {{"bifurcations", bif}, {"no-bifurcations", nobif}, {"source", src}, {"dijkstra", dij}});
+
+  Mesh mesh;
+  SMA::IO::read_surface_mesh(input, mesh);
+  const auto topology = SMA::topology_summary(mesh);
+
+  json report = {{"input", input},
+                 {"output", output},
+                 {"weights", SMA::to_string(map.weights)},
+                 {"border", border},
+                 {"genus", topology.genus},
+                 {"boundaries", topology.boundaries.size()}};
+  Mesh positions, disk;
+  std::vector<Point_2> uv;
+  std::vector<Mesh::Vertex_index> position_of;
+  std::vector<SMA::IO::Svg_segment> cut;
+  SMA::Distortion_summary distortion;
+  bool bijective = false;
+  if (topology.genus == 0 && topology.boundaries.size() == 1 && topology.components.size() == 1) {
+    auto uv_map = mesh.add_property_map<Mesh::Vertex_index, Point_2>("v:uv").first;
+    const auto r = SMA::parameterize_disk(mesh, uv_map, map);
+    bijective = r.certification.bijective;
+    report["solver"] = r.solver;
+    report["negative_weights"] = r.negative_weights;
+    report["shape_preserving_fallback_vertices"] = r.fallback_vertices;
+    positions = mesh;
+    disk = mesh;
+    for (auto v : mesh.vertices()) {
+      uv.push_back(get(uv_map, v));
+      position_of.push_back(v);
+    }
+  } else {
+    SMA::Patch_options patch;
+    patch.map = map;
+    patch.mode = link_choice == nobif ? SMA::Link_mode::no_bifurcations
+                 : link_choice == src ? SMA::Link_mode::source_point
+                                      : SMA::Link_mode::bifurcations;
+    patch.method = link_choice == dij ? SMA::Link_method::dijkstra : SMA::Link_method::straight_segment;
+    patch.dijkstra_lambda = lambda;
+    if (source >= 0)
+      patch.source_vertex = std::size_t(source);
+    const auto r = SMA::parameterize_patch(mesh, patch);
+    bijective = r.bijective;
+    positions = r.refined;
+    disk = r.disk;
+    uv = r.uv;
+    position_of = r.disk_to_refined;
+    // The cut in the layout: the disk's border edges that are seams of the refined mesh.
+    auto seam = positions.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+    for (auto e : r.seam_edges)
+      seam[e] = true;
+    for (auto h : disk.halfedges())
+      if (disk.is_border(h)) {
+        const auto a = position_of[std::size_t(disk.source(h))], b = position_of[std::size_t(disk.target(h))];
+        const auto hr = positions.halfedge(a, b);
+        if (hr != Mesh::null_halfedge() && seam[positions.edge(hr)]) {
+          const auto& pa = uv[std::size_t(disk.source(h))];
+          const auto& pb = uv[std::size_t(disk.target(h))];
+          cut.push_back({{{pa.x(), pa.y()}, {pb.x(), pb.y()}}});
+        }
+      }
+    json steps = json::array();
+    for (const auto& s : r.steps)
+      steps.push_back({{"boundaries", s.boundaries},
+                       {"normalized_stretch_L2", s.normalized_stretch_L2},
+                       {"bijective", s.bijective},
+                       {"non_convex_inner_boundaries", s.non_convex_inner_boundaries},
+                       {"link_length", s.link_length}});
+    report["link"] = link;
+    report["cut_length"] = r.cut_length;
+    report["links"] = r.links.size();
+    report["inserted_vertices"] = r.inserted_vertices;
+    report["steps"] = steps;
+  }
+  auto uv_pm = CGAL::make_property_map(uv);
+  distortion = SMA::distortion_summary(disk, uv_pm);
+  report["bijective"] = bijective;
+  report["vertices"] = disk.number_of_vertices();
+  report["faces"] = disk.number_of_faces();
+  report["distortion"] = summary_json(distortion);
+  write_obj(output, positions, disk, uv, position_of);
+  if (!svg.empty()) {
+    SMA::IO::Svg_layout_options svg_options;
+    svg_options.draw_edges = disk.number_of_faces() < 50000;
+    svg_options.title = std::string(SMA::to_string(map.weights)) + ", faces coloured by L2 stretch";
+    SMA::IO::write_svg_layout(svg, disk, uv_pm, face_stretch(disk, uv_pm, distortion), cut, svg_options);
+  }
+  if (!json_path.empty()) {
+    std::ofstream out(json_path);
+    if (!out)
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "cannot write '" + json_path + "'");
+    out << report.dump(2) << "\n";
+  }
+  print_json(report);
+  return success;
+}
+
+} // namespace sma

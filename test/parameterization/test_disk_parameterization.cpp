@@ -1,0 +1,440 @@
+// Disk parameterization (convex_combination_parameterization.h) and distortion (distortion.h):
+// reproduction property (Prop. 10), equality with CGAL's parameterizers on the same border,
+// exact bijectivity certification, analytic distortion values, and the error policy.
+
+#define BOOST_TEST_MODULE parameterization
+#include <boost/test/unit_test.hpp>
+
+#include "param_test_meshes.h"
+#include "test_data.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/distortion.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Discrete_conformal_map_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
+#include <cmath>
+#include <string>
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+namespace SMP = CGAL::Surface_mesh_parameterization;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+using vertex_descriptor = Mesh::Vertex_index;
+using Uv_map = Mesh::Property_map<vertex_descriptor, K::Point_2>;
+
+namespace {
+
+Uv_map uv_of(Mesh& m) { return m.add_property_map<vertex_descriptor, K::Point_2>("v:uv").first; }
+
+Mesh read(const std::string& name)
+{
+  Mesh m;
+  SMA::IO::read_surface_mesh(sma_test::data_path(name), m);
+  return m;
+}
+
+bool is_border_vertex(vertex_descriptor v, const Mesh& m) { return m.is_border(v, false); }
+
+template <class F>
+void expect_error(SMA::Error_kind kind, const std::string& fragment, F f)
+{
+  try {
+    f();
+    BOOST_ERROR("no Invalid_input thrown (expected " << SMA::to_string(kind) << ")");
+  } catch (const SMA::Invalid_input& e) {
+    BOOST_CHECK_MESSAGE(e.kind() == kind, "kind " << SMA::to_string(e.kind()) << ": " << e.what());
+    BOOST_CHECK_MESSAGE(std::string(e.what()).find(fragment) != std::string::npos,
+                        "message '" << e.what() << "' lacks '" << fragment << "'");
+  }
+}
+
+// A jittered planar grid placed in a tilted plane of R^3; (x, y) are kept as the planar chart.
+struct Planar_case
+{
+  Mesh mesh;
+  std::vector<K::Point_2> chart; // by vertex index
+};
+
+Planar_case tilted_planar_grid(int n, double jitter)
+{
+  Planar_case c;
+  Mesh flat;
+  sma_test::make_grid(flat, n, n, 1. / n, jitter);
+  // Orthonormal frame of a tilted plane.
+  const K::Vector_3 e1(2. / 3, 2. / 3, 1. / 3), e2(-2. / 3, 1. / 3, 2. / 3);
+  c.mesh = flat;
+  c.chart.resize(num_vertices(flat));
+  for (auto v : vertices(flat)) {
+    const auto& p = flat.point(v);
+    c.chart[v] = K::Point_2(p.x(), p.y());
+    c.mesh.point(v) = K::Point_3(1, 2, 3) + p.x() * e1 + p.y() * e2;
+  }
+  return c;
+}
+
+// The affine map of the reproduction test. Dyadic coefficients on the dyadic border points of a
+// 16 x 16 grid: the image of the square border is exactly convex (aligned points stay aligned).
+K::Point_2 affine(const K::Point_2& p)
+{
+  return K::Point_2(0.375 + 1.75 * p.x() - 0.5 * p.y(), -0.25 + 0.5 * p.x() + 0.875 * p.y());
+}
+
+double max_deviation_from_affine(const Planar_case& c, Uv_map uv)
+{
+  double worst = 0;
+  for (auto v : vertices(c.mesh)) {
+    const K::Point_2 a = affine(c.chart[v]);
+    worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(a, get(uv, v))));
+  }
+  return worst;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(reproduction_property_of_shape_preserving_and_mean_value)
+{
+  // Proposition 10: planar triangulation, convex border mapped affinely -> the map is affine.
+  for (SMA::Weight_type w : {SMA::Weight_type::shape_preserving, SMA::Weight_type::mean_value,
+                             SMA::Weight_type::harmonic, SMA::Weight_type::uniform}) {
+    Planar_case c = tilted_planar_grid(16, 0.3);
+    Uv_map uv = uv_of(c.mesh);
+    for (auto v : vertices(c.mesh))
+      if (is_border_vertex(v, c.mesh))
+        put(uv, v, affine(c.chart[v]));
+    SMA::Convex_combination_options options;
+    options.weights = w;
+    options.border = SMA::Border_shape::given;
+    const auto report = SMA::parameterize_disk(c.mesh, uv, options);
+    BOOST_TEST_CONTEXT(SMA::to_string(w))
+    {
+      BOOST_TEST(report.certification.bijective);
+      BOOST_TEST(report.fallback_vertices == 0u);
+      const double deviation = max_deviation_from_affine(c, uv);
+      // The image has diameter ~2: 1e-12 relative.
+      if (w == SMA::Weight_type::uniform) // Tutte's map does not reproduce a jittered grid
+        BOOST_TEST(deviation > 1e-4);
+      else // harmonic weights have linear precision on planar meshes too
+        BOOST_TEST(deviation < 2e-12);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(same_uvs_as_cgal_parameterizers_on_the_same_border)
+{
+  Mesh cgal_mesh = read("mushroom.off");
+  const auto bhd = CGAL::Polygon_mesh_processing::longest_border(cgal_mesh).first;
+  struct Case
+  {
+    SMA::Weight_type ours;
+    int which;
+  };
+  for (Case c : {Case{SMA::Weight_type::uniform, 0}, Case{SMA::Weight_type::mean_value, 1},
+                 Case{SMA::Weight_type::harmonic, 2}}) {
+    Mesh m = cgal_mesh;
+    auto theirs = m.add_property_map<vertex_descriptor, K::Point_2>("v:cgal").first;
+    SMP::Error_code status;
+    if (c.which == 0)
+      status = SMP::parameterize(m, SMP::Barycentric_mapping_parameterizer_3<Mesh>(), bhd, theirs);
+    else if (c.which == 1)
+      status = SMP::parameterize(m, SMP::Mean_value_coordinates_parameterizer_3<Mesh>(), bhd, theirs);
+    else
+      status = SMP::parameterize(m, SMP::Discrete_conformal_map_parameterizer_3<Mesh>(), bhd, theirs);
+    BOOST_REQUIRE(status == SMP::OK);
+    Uv_map ours = uv_of(m);
+    for (auto v : vertices(m))
+      if (is_border_vertex(v, m))
+        put(ours, v, get(theirs, v));
+    SMA::Convex_combination_options options;
+    options.weights = c.ours;
+    options.border = SMA::Border_shape::given;
+    const auto report = SMA::parameterize_disk(m, ours, options);
+    double worst = 0;
+    for (auto v : vertices(m))
+      worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(get(ours, v), get(theirs, v))));
+    BOOST_TEST_CONTEXT(SMA::to_string(c.ours))
+    {
+      BOOST_TEST(worst < 1e-9);
+      BOOST_TEST(report.solver == (c.which == 1 ? "SparseLU" : "SimplicialLDLT"));
+      if (c.which != 2)
+        BOOST_TEST(report.certification.bijective);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(circle_border_matches_cgal_circular_arc_length_border)
+{
+  // Our circle border uses CGAL's convention: same UVs as Barycentric_mapping with its default
+  // Circular_border_arc_length_parameterizer_3, starting at the same border halfedge.
+  Mesh m = read("mushroom.off");
+  const auto summary = SMA::topology_summary(m);
+  const auto bhd = summary.boundaries.front().halfedges.front();
+  auto theirs = m.add_property_map<vertex_descriptor, K::Point_2>("v:cgal").first;
+  BOOST_REQUIRE(SMP::parameterize(m, SMP::Barycentric_mapping_parameterizer_3<Mesh>(), bhd,
+                                  theirs) == SMP::OK);
+  Uv_map ours = uv_of(m);
+  SMA::Convex_combination_options options;
+  options.weights = SMA::Weight_type::uniform;
+  SMA::parameterize_disk(m, ours, options);
+  double worst = 0;
+  for (auto v : vertices(m))
+    worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(get(ours, v), get(theirs, v))));
+  BOOST_TEST(worst < 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(every_positive_family_is_certified_bijective_on_real_disks)
+{
+  for (const char* name : {"mushroom.off", "mannequin-devil.off"}) {
+    Mesh m = read(name);
+    for (SMA::Weight_type w :
+         {SMA::Weight_type::uniform, SMA::Weight_type::inverse_distance,
+          SMA::Weight_type::shape_preserving, SMA::Weight_type::mean_value}) {
+      for (SMA::Border_shape b : {SMA::Border_shape::circle, SMA::Border_shape::square}) {
+        Uv_map uv = uv_of(m);
+        SMA::Convex_combination_options options;
+        options.weights = w;
+        options.border = b;
+        const auto report = SMA::parameterize_disk(m, uv, options);
+        BOOST_TEST_CONTEXT(name << " " << SMA::to_string(w) << " border " << int(b))
+        {
+          BOOST_TEST(report.negative_weights == 0u);
+          // On the square, an ear face with three border vertices on one side is degenerate:
+          // the certification must then say so rather than pass.
+          const auto& c = report.certification;
+          if (c.degenerate_faces == 0)
+            BOOST_TEST(c.bijective);
+          BOOST_TEST(c.negative_faces == 0u);
+          BOOST_TEST(c.outer_loops == 1u);
+          // Theorem 10: every point inside the convex border polygon (here the unit box).
+          for (auto v : vertices(m)) {
+            const auto p = get(uv, v);
+            BOOST_TEST((p.x() >= 0 && p.x() <= 1 && p.y() >= 0 && p.y() <= 1));
+          }
+        }
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(user_polygon_border_and_uniform_spacing)
+{
+  Mesh m = read("mushroom.off");
+  Uv_map uv = uv_of(m);
+  SMA::Convex_combination_options options;
+  options.border = SMA::Border_shape::polygon;
+  options.spacing = SMA::Border_spacing::uniform;
+  // A clockwise hexagon: accepted, reoriented.
+  for (int k = 0; k < 6; ++k)
+    options.polygon.push_back({std::cos(-k * std::acos(-1.) / 3), std::sin(-k * std::acos(-1.) / 3)});
+  const auto report = SMA::parameterize_disk(m, uv, options);
+  BOOST_TEST(report.certification.bijective);
+  // Every border vertex lies on the hexagon: |apothem-distance| on one of its sides.
+  std::size_t on_polygon = 0, border = 0;
+  for (auto v : vertices(m))
+    if (is_border_vertex(v, m)) {
+      ++border;
+      const auto p = get(uv, v);
+      const double angle = std::atan2(p.y(), p.x());
+      const double sector = std::floor(angle / (std::acos(-1.) / 3));
+      const double mid = (sector + 0.5) * std::acos(-1.) / 3;
+      const double apothem = std::cos(std::acos(-1.) / 6);
+      if (std::abs(p.x() * std::cos(mid) + p.y() * std::sin(mid) - apothem) < 1e-12)
+        ++on_polygon;
+    }
+  BOOST_TEST(on_polygon == border);
+
+  // A reflex polygon is rejected.
+  options.polygon = {{0, 0}, {2, 0}, {1, 0.5}, {2, 2}, {0, 2}};
+  expect_error(SMA::Error_kind::bad_parameter, "reflex",
+               [&] { SMA::parameterize_disk(m, uv, options); });
+  // A pentagram turns twice.
+  options.polygon.clear();
+  for (int k = 0; k < 5; ++k)
+    options.polygon.push_back({std::cos(k * 4 * std::acos(-1.) / 5), std::sin(k * 4 * std::acos(-1.) / 5)});
+  expect_error(SMA::Error_kind::bad_parameter, "turns",
+               [&] { SMA::parameterize_disk(m, uv, options); });
+}
+
+BOOST_AUTO_TEST_CASE(certification_detects_folds_degeneracies_and_boundary_crossings)
+{
+  Mesh m;
+  sma_test::make_grid(m, 4, 4, 1.);
+  Uv_map uv = uv_of(m);
+  auto reset = [&] {
+    for (auto v : vertices(m))
+      put(uv, v, K::Point_2(m.point(v).x(), m.point(v).y()));
+  };
+  reset();
+  BOOST_TEST(SMA::is_bijective(m, uv));
+  // Move the centre vertex (2,2) across its neighbours: folds.
+  vertex_descriptor centre;
+  for (auto v : vertices(m))
+    if (m.point(v) == K::Point_3(2, 2, 0))
+      centre = v;
+  put(uv, centre, K::Point_2(3.5, 2.2));
+  auto r = SMA::certify_bijectivity(m, uv);
+  BOOST_TEST(!r.bijective);
+  BOOST_TEST(r.negative_faces > 0u);
+  BOOST_TEST(!r.bad_faces.empty());
+  // Exactly onto a neighbour's edge line: degenerate face, decided exactly.
+  put(uv, centre, K::Point_2(2, 3)); // coincides with the vertex (2,3)'s row: collinear corners
+  r = SMA::certify_bijectivity(m, uv);
+  BOOST_TEST(!r.bijective);
+  BOOST_TEST(r.degenerate_faces > 0u);
+  // A border vertex pulled across the opposite side: boundary crosses itself.
+  reset();
+  for (auto v : vertices(m))
+    if (m.point(v) == K::Point_3(0, 2, 0))
+      put(uv, v, K::Point_2(5, 2));
+  r = SMA::certify_bijectivity(m, uv);
+  BOOST_TEST(!r.bijective);
+  // Mirror image: all faces clockwise, still a bijection.
+  for (auto v : vertices(m))
+    put(uv, v, K::Point_2(-m.point(v).x(), m.point(v).y()));
+  BOOST_TEST(SMA::is_bijective(m, uv));
+}
+
+BOOST_AUTO_TEST_CASE(harmonic_weights_report_negative_weights)
+{
+  // A sheared grid, (x, y) -> (x + 3y, y): the diagonals face two obtuse angles (~162 degrees),
+  // their cotangent weights are negative.
+  Mesh m;
+  sma_test::make_grid(m, 6, 6, 1., 0, {}, nullptr, 1, false);
+  for (auto v : vertices(m))
+    m.point(v) = K::Point_3(m.point(v).x() + 3 * m.point(v).y(), m.point(v).y(), 0);
+  Uv_map uv = uv_of(m);
+  SMA::Convex_combination_options options;
+  options.weights = SMA::Weight_type::harmonic;
+  const auto report = SMA::parameterize_disk(m, uv, options);
+  BOOST_TEST(report.negative_weights > 0u);
+  // Whatever happened, the certification agrees with an independent count of flipped faces.
+  std::size_t flipped = 0;
+  for (auto f : faces(m)) {
+    auto h = halfedge(f, m);
+    if (CGAL::orientation(get(uv, source(h, m)), get(uv, target(h, m)),
+                          get(uv, target(next(h, m), m))) != CGAL::LEFT_TURN)
+      ++flipped;
+  }
+  BOOST_TEST(report.certification.bijective == (flipped == 0));
+}
+
+BOOST_AUTO_TEST_CASE(distortion_of_single_triangles_is_analytic)
+{
+  const K::Point_3 p0(0, 0, 0), p1(1, 0, 0), p2(0, 1, 0);
+  // Isometry (a rotation): sigma = 1, 1.
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  auto d = SMA::face_distortion(p0, p1, p2, K::Point_2(0, 0), K::Point_2(c, s), K::Point_2(-s, c));
+  BOOST_TEST(d.sigma1 == 1., boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.sigma2 == 1., boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.conformal == 0., boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.angle_distortion < 1e-14);
+  // Stretch by 2 along x: sigma = 2, 1; rho = 2.
+  d = SMA::face_distortion(p0, p1, p2, K::Point_2(0, 0), K::Point_2(2, 0), K::Point_2(0, 1));
+  BOOST_TEST(d.sigma1 == 2., boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.sigma2 == 1., boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.rho == 2., boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.E2 == 2.5, boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.E3 == 4., boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.E4 == 4.25, boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.stretch_L2 == std::sqrt((0.25 + 1) / 2), boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.stretch_Linf == 1., boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.area_ratio == 2., boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.angle_distortion == std::atan(2.) - std::acos(-1.) / 4,
+             boost::test_tools::tolerance(1e-12));
+  // The same triangle in a tilted plane gives the same values (intrinsic).
+  const K::Vector_3 e1(2. / 3, 2. / 3, 1. / 3), e2(-2. / 3, 1. / 3, 2. / 3);
+  d = SMA::face_distortion(K::Point_3(1, 1, 1), K::Point_3(1, 1, 1) + e1, K::Point_3(1, 1, 1) + e2,
+                           K::Point_2(0, 0), K::Point_2(2, 0), K::Point_2(0, 1));
+  BOOST_TEST(d.sigma1 == 2., boost::test_tools::tolerance(1e-13));
+  // A shear (1 1; 0 1): singular values golden ratio phi and 1/phi.
+  d = SMA::face_distortion(p0, p1, p2, K::Point_2(0, 0), K::Point_2(1, 0), K::Point_2(1, 1));
+  const double phi = (1 + std::sqrt(5.)) / 2;
+  BOOST_TEST(d.sigma1 == phi, boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(d.sigma2 == 1 / phi, boost::test_tools::tolerance(1e-14));
+  // Flipped and degenerate UV faces: decided exactly, no NaN.
+  d = SMA::face_distortion(p0, p1, p2, K::Point_2(0, 0), K::Point_2(0, 1), K::Point_2(1, 0));
+  BOOST_TEST(d.flipped);
+  d = SMA::face_distortion(p0, p1, p2, K::Point_2(0, 0), K::Point_2(1, 1), K::Point_2(2, 2));
+  BOOST_TEST(d.degenerate_uv);
+  BOOST_TEST(std::isinf(d.rho));
+  d = SMA::face_distortion(p0, p1, K::Point_3(2, 0, 0), K::Point_2(0, 0), K::Point_2(1, 0),
+                           K::Point_2(0, 1));
+  BOOST_TEST(d.degenerate_3d);
+  BOOST_TEST(!std::isnan(d.sigma1 + d.sigma2 + d.stretch_L2));
+}
+
+BOOST_AUTO_TEST_CASE(distortion_summaries_satisfy_the_energy_identities)
+{
+  // Identity chart of a planar mesh: isometric.
+  Planar_case c = tilted_planar_grid(8, 0.2);
+  Uv_map uv = uv_of(c.mesh);
+  for (auto v : vertices(c.mesh))
+    put(uv, v, c.chart[v]);
+  auto s = SMA::distortion_summary(c.mesh, uv);
+  BOOST_TEST(s.stretch_L2 == 1., boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(s.normalized_stretch_L2 == 1., boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(s.area_3d == 1., boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(s.conformal_energy < 1e-20);
+  // Parameterized mushroom: E_C = E_D - A(phi) (Section 4.5.3) and normalised L2 stretch >= 1.
+  Mesh m = read("mushroom.off");
+  Uv_map muv = uv_of(m);
+  SMA::parameterize_disk(m, muv);
+  auto per_face = m.add_property_map<Mesh::Face_index, SMA::Face_distortion>("f:d").first;
+  s = SMA::measure_distortion(m, muv, per_face);
+  BOOST_TEST(s.flipped_faces == 0u);
+  BOOST_TEST(s.conformal_energy == s.dirichlet_energy - s.area_uv,
+             boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(s.normalized_stretch_L2 >= 1.);
+  BOOST_TEST(s.area_uv == std::acos(-1.) / 4, boost::test_tools::tolerance(0.01));
+  // The per-face map holds the values the summary was made of.
+  double area = 0;
+  for (auto f : faces(m))
+    area += get(per_face, f).area_3d;
+  BOOST_TEST(area == s.area_3d, boost::test_tools::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_the_right_kind)
+{
+  Mesh sphere;
+  CGAL::make_icosahedron(sphere, K::Point_3(0, 0, 0), 1.);
+  Uv_map uv = uv_of(sphere);
+  expect_error(SMA::Error_kind::wrong_topology, "genus 0 and 0 boundaries",
+               [&] { SMA::parameterize_disk(sphere, uv); });
+  Mesh tube;
+  sma_test::make_tube(tube, 12, 3, 1.);
+  Uv_map tuv = uv_of(tube);
+  expect_error(SMA::Error_kind::wrong_topology, "parameterize_patch",
+               [&] { SMA::parameterize_disk(tube, tuv); });
+  Mesh torus_like = read("knot1.off");
+  Uv_map kuv = uv_of(torus_like);
+  expect_error(SMA::Error_kind::wrong_topology, "global_parameterization",
+               [&] { SMA::parameterize_disk(torus_like, kuv); });
+
+  // A zero-area face: geometric weights refuse, Tutte's map works and is certified.
+  Mesh flat;
+  sma_test::make_grid(flat, 3, 3, 1.);
+  for (auto v : vertices(flat))
+    if (flat.point(v) == K::Point_3(1, 1, 0))
+      flat.point(v) = K::Point_3(2, 1.5, 0); // onto the edge (2,1)-(2,2): a collinear face
+  Uv_map fuv = uv_of(flat);
+  SMA::Convex_combination_options options;
+  options.weights = SMA::Weight_type::mean_value;
+  expect_error(SMA::Error_kind::degenerate_face, "zero area",
+               [&] { SMA::parameterize_disk(flat, fuv, options); });
+  options.weights = SMA::Weight_type::uniform;
+  BOOST_TEST(SMA::parameterize_disk(flat, fuv, options).certification.bijective);
+  auto s = SMA::distortion_summary(flat, fuv);
+  BOOST_TEST(s.degenerate_3d_faces > 0u);
+  BOOST_TEST(!std::isnan(s.stretch_L2));
+  options.inverse_distance_power = -1;
+  expect_error(SMA::Error_kind::bad_parameter, "power",
+               [&] { SMA::parameterize_disk(flat, fuv, options); });
+}
