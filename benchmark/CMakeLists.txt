@@ -23,6 +23,20 @@ sma_add_benchmark(topology bench_topology.cpp)
 sma_add_benchmark(duality bench_duality.cpp)
 sma_add_benchmark(parameterization bench_parameterization.cpp)
 
+sma_add_benchmark(smoothing_quality bench_smoothing_quality.cpp)
+# OpenMesh (Debian's libopenmesh-dev) is a peer of this benchmark only; without it, its rows are
+# skipped with a printed note.
+find_library(SMA_OPENMESH_CORE OpenMeshCore)
+find_library(SMA_OPENMESH_TOOLS OpenMeshTools)
+find_path(SMA_OPENMESH_INCLUDE OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh PATHS /usr/include)
+if(SMA_OPENMESH_CORE AND SMA_OPENMESH_TOOLS AND SMA_OPENMESH_INCLUDE)
+  target_include_directories(bench_smoothing_quality SYSTEM PRIVATE ${SMA_OPENMESH_INCLUDE})
+  target_link_libraries(bench_smoothing_quality PRIVATE ${SMA_OPENMESH_TOOLS} ${SMA_OPENMESH_CORE})
+  target_compile_definitions(bench_smoothing_quality PRIVATE SMA_HAVE_OPENMESH _USE_MATH_DEFINES)
+else()
+  message(STATUS "OpenMesh not found: bench_smoothing_quality runs without the OpenMesh peer")
+endif()
+
 # ---------------------------------------------------------------- after the last benchmark
 get_property(sma_benchmark_files GLOBAL PROPERTY SMA_BENCHMARK_FILES)
 string(REPLACE ";" "\n" sma_benchmark_lines "${sma_benchmark_files}")

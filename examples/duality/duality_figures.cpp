@@ -4,16 +4,24 @@
 //    mu = -0.5640, k = 10: sorted d_v and d_n between the two results, volume change, timing;
 //  - Figure 1.5: the reconstruction of Section 1.3.2 with noise e = 5e-6 (a) on the two start
 //    vertices, (b) on one dual vertex: sorted, un-normalised d_v and d_n against the exact mesh;
-//  - the least-squares reconstruction (1.5) against the linear one: time and error.
-// Writes duality_fig_1_7.svg and duality_fig_1_5.svg in the current folder and prints tables.
+//  - the least-squares reconstruction (1.5) against the linear one: time and error;
+//  - pictures of the cow with Gaussian noise along the normals (sigma = 0.3 x the mean edge
+//    length, fixed seed), then smoothed by the dual Laplacian and by Taubin (thesis defaults).
+// Writes duality_fig_1_7.svg, duality_fig_1_5.svg and duality_cow_{noisy,dual,taubin}.png in the
+// output folder (default: the current one) and prints tables.
 //
 // Usage: example_duality_figures [cow.off] [output folder]
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/IO/render_mesh.h>
 #include <CGAL/Surface_mesh_analysis/duality.h>
 #include <CGAL/Surface_mesh_analysis/smoothing.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -23,6 +31,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -174,9 +183,49 @@ int main(int argc, char** argv)
   std::printf("linear (1.3)-(1.4) %8.3f   %.3e\n", t_linear, el.max_vertex_distance);
   std::printf("least squares (1.5)%8.3f   %.3e   (%.0fx slower)\n", t_squares, es.max_vertex_distance,
               t_squares / t_linear);
+  // ------------------------------------------------------------------ pictures: noisy cow, smoothed
+  double h = 0;
+  for (auto e : cow.edges())
+    h += std::sqrt(CGAL::squared_distance(cow.point(cow.source(cow.halfedge(e))),
+                                          cow.point(cow.target(cow.halfedge(e)))));
+  h /= double(cow.number_of_edges());
+  Mesh noisy = cow;
+  std::mt19937 random(2026);
+  std::normal_distribution<double> gauss(0, 0.3 * h);
+  for (auto v : cow.vertices())
+    noisy.point(v) = cow.point(v) + CGAL::Polygon_mesh_processing::compute_vertex_normal(v, cow) * gauss(random);
+  Mesh noisy_dual_smoothed = noisy, noisy_taubin_smoothed = noisy;
+  SMA::dual_laplacian_smoothing(noisy_dual_smoothed, o);
+  SMA::taubin_smoothing(noisy_taubin_smoothed, o);
+  SMA::IO::Render_options<Mesh> view;
+  view.width = 480;
+  view.height = 360;
+  view.camera.azimuth_degrees = 35;
+  view.camera.elevation_degrees = 15;
+  SMA::IO::write_png(folder + "duality_cow_noisy.png", SMA::IO::render_mesh(noisy, view));
+  SMA::IO::write_png(folder + "duality_cow_dual.png", SMA::IO::render_mesh(noisy_dual_smoothed, view));
+  SMA::IO::write_png(folder + "duality_cow_taubin.png", SMA::IO::render_mesh(noisy_taubin_smoothed, view));
+  // mean distance of the vertices to the clean surface (smoothing also slides vertices along it,
+  // so vertex-to-vertex distances would not say whether the surface got closer)
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+  Tree tree(faces(cow).first, faces(cow).second, cow);
+  tree.accelerate_distance_queries();
+  auto mean_distance = [&](const Mesh& m) {
+    double sum = 0;
+    for (auto v : m.vertices())
+      sum += std::sqrt(tree.squared_distance(m.point(v)));
+    return sum / double(m.number_of_vertices());
+  };
+  const double noise_before = mean_distance(noisy);
+  const double noise_dual = mean_distance(noisy_dual_smoothed);
+  const double noise_taubin = mean_distance(noisy_taubin_smoothed);
+  std::printf("noisy cow (sigma %.3g): mean distance to the clean cow %.4g, after dual %.4g, "
+              "after Taubin %.4g\n", 0.3 * h, noise_before, noise_dual, noise_taubin);
+
   // the example checks what the doc page claims
   const bool ok = el.max_vertex_distance < 1e-9 && es.max_vertex_distance < 1e-6 &&
                   std::abs(vd - v0) < 0.1 * v0 && std::abs(vt - v0) < 0.1 * v0 &&
-                  da.max_vertex_distance >= 5e-6 * std::sqrt(3.0) * 0.999;
+                  da.max_vertex_distance >= 5e-6 * std::sqrt(3.0) * 0.999 &&
+                  noise_dual < noise_before && noise_taubin < noise_before;
   return ok ? 0 : 1;
 }

@@ -12,14 +12,15 @@
 // becomes the average of the smoothed barycenters of its faces: the barycenter of its dual face).
 // The thesis's reconstruction is not used: the smoothed barycenters violate (1.1)/(1.2).
 // Every matrix has at most three non-zeros per row (N_VF: the valence), so an iteration costs
-// O(n_F) and (1.7) O(k n_F + n_V).
+// O(n_F) and (1.7) O(k n_F + n_V). The three operators are built once per call as flat index
+// arrays (see Dual_smoother) and applied by tight loops: no sparse-matrix assembly.
 
 #include <CGAL/Surface_mesh_analysis/internal/duality/laplacian_smoothing.h>
-#include <CGAL/Surface_mesh_analysis/internal/duality/least_squares_reconstruction.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace CGAL {
@@ -27,39 +28,122 @@ namespace Surface_mesh_analysis {
 namespace internal {
 namespace duality {
 
-/// FF neighbour lists by face index: the faces across the non-border edges of each face.
-template <class TriangleMesh, class FaceIndexMap>
-std::vector<std::vector<int>> face_neighbours(const TriangleMesh& tm, const FaceIndexMap& fim)
+/// The operators of (1.7), built once from the connectivity (and, for inverse-distance weights,
+/// the input barycenters): N_FV as the three vertex indices of each face, N_FF as a
+/// `Stochastic_operator` over the faces across the non-border edges of each face, and N_VF as
+/// compressed rows of the faces of each vertex. `iterate()` applies the filter to the
+/// barycenters; `vertex_positions()` applies N_VF. Each is a loop over flat index arrays.
+class Dual_smoother
 {
-  std::vector<std::vector<int>> n(num_faces(tm));
-  for (auto f : faces(tm)) {
-    auto& row = n[get(fim, f)];
-    for (auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-      if (!is_border(opposite(h, tm), tm))
-        row.push_back(int(get(fim, face(opposite(h, tm), tm))));
+public:
+  template <class TriangleMesh, class VertexPointMap, class FaceIndexMap, class VertexIndexMap>
+  Dual_smoother(const TriangleMesh& tm, const VertexPointMap& vpm, const FaceIndexMap& fim,
+                const VertexIndexMap& vim, bool inverse_distance, bool fix_border)
+    : input_(vertex_points(tm, vpm, vim))
+  {
+    const std::size_t nv = num_vertices(tm), nf = num_faces(tm);
+    // N_FV and N_FF in one pass over the faces
+    face_vertices_.resize(3 * nf);
+    W_.offsets.assign(nf + 1, 0);
+    std::vector<std::uint32_t> neighbours(3 * nf);
+    std::vector<unsigned char> count(nf, 0);
+    std::vector<char> border(fix_border ? nv : 0, 0);
+    bool closed = true;
+    for (auto f : faces(tm)) {
+      const std::size_t i = get(fim, f);
+      int j = 0;
+      for (auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
+        face_vertices_[3 * i + std::size_t(j++)] = std::uint32_t(get(vim, target(h, tm)));
+        const auto o = opposite(h, tm);
+        if (!is_border(o, tm)) {
+          neighbours[3 * i + count[i]++] = std::uint32_t(get(fim, face(o, tm)));
+        } else {
+          closed = false;
+          if (fix_border) // the two ends of a border edge are border vertices
+            border[get(vim, source(h, tm))] = border[get(vim, target(h, tm))] = 1;
+        }
+      }
+    }
+    if (closed) {
+      // every face has three neighbours: the rows are the triples as they are
+      for (std::size_t i = 0; i < nf; ++i)
+        W_.offsets[i + 1] = std::uint32_t(3 * (i + 1));
+      W_.columns.swap(neighbours);
+    } else {
+      for (std::size_t i = 0; i < nf; ++i) {
+        W_.offsets[i + 1] = W_.offsets[i] + count[i];
+        for (unsigned char k = 0; k < count[i]; ++k)
+          W_.columns.push_back(neighbours[3 * i + k]);
+      }
+    }
+    W_.detect_stride();
+    // N_VF: the faces of each vertex
+    vf_offsets_.assign(nv + 1, 0);
+    for (std::uint32_t v : face_vertices_)
+      ++vf_offsets_[v + 1];
+    for (std::size_t i = 0; i < nv; ++i)
+      vf_offsets_[i + 1] += vf_offsets_[i];
+    vf_faces_.resize(vf_offsets_[nv]);
+    std::vector<std::uint32_t> fill(vf_offsets_.begin(), vf_offsets_.end() - 1);
+    for (std::size_t i = 0; i < 3 * nf; ++i)
+      vf_faces_[fill[face_vertices_[i]]++] = std::uint32_t(i / 3);
+    for (std::size_t v = 0; v < border.size(); ++v)
+      if (border[v])
+        fixed_.push_back(std::uint32_t(v));
+    // B = N_FV M
+    barycenters_.resize(nf);
+    const double third = 1.0 / 3.0;
+    for (std::size_t i = 0; i < nf; ++i) {
+      const auto& a = input_[face_vertices_[3 * i]];
+      const auto& b = input_[face_vertices_[3 * i + 1]];
+      const auto& c = input_[face_vertices_[3 * i + 2]];
+      for (int k = 0; k < 3; ++k)
+        barycenters_[i][k] = (a[k] + b[k] + c[k]) * third;
+    }
+    if (inverse_distance)
+      W_.set_inverse_distance_weights(barycenters_);
   }
-  return n;
-}
 
-/// The normalised face-vertex matrix N_VF (n_V x n_F): row v has 1/m_v at the m_v faces of v.
-template <class TriangleMesh, class FaceIndexMap, class VertexIndexMap>
-Row_matrix vertex_face_matrix(const TriangleMesh& tm, const FaceIndexMap& fim, const VertexIndexMap& vim)
-{
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(3 * num_faces(tm));
-  for (auto v : vertices(tm)) {
-    std::size_t m = 0;
-    for (auto f : CGAL::faces_around_target(halfedge(v, tm), tm))
-      if (f != boost::graph_traits<TriangleMesh>::null_face())
-        ++m;
-    for (auto f : CGAL::faces_around_target(halfedge(v, tm), tm))
-      if (f != boost::graph_traits<TriangleMesh>::null_face())
-        entries.emplace_back(int(get(vim, v)), int(get(fim, f)), 1.0 / double(m));
+  /// The dual vertices B, by face index.
+  const Point_array& barycenters() const { return barycenters_; }
+
+  /// k iterations of f_lambda(L') f_mu(L') on the barycenters.
+  void iterate(double lambda, double mu, unsigned k) { W_.filter(lambda, mu, k, barycenters_, tmp_); }
+
+  /// N_VF B: each vertex becomes the average of the barycenters of its faces (a vertex without a
+  /// face, and a fixed border vertex, keeps its input position).
+  Point_array vertex_positions() const
+  {
+    Point_array x(input_.size());
+    for (std::size_t v = 0; v < x.size(); ++v) {
+      const std::size_t b = vf_offsets_[v], e = vf_offsets_[v + 1];
+      if (b == e) {
+        x[v] = input_[v];
+        continue;
+      }
+      double s[3] = {0, 0, 0};
+      for (std::size_t k = b; k < e; ++k) {
+        const auto& q = barycenters_[vf_faces_[k]];
+        s[0] += q[0];
+        s[1] += q[1];
+        s[2] += q[2];
+      }
+      const double inv = 1.0 / double(e - b);
+      for (int k = 0; k < 3; ++k)
+        x[v][k] = s[k] * inv;
+    }
+    for (std::uint32_t v : fixed_)
+      x[v] = input_[v];
+    return x;
   }
-  Row_matrix N(int(num_vertices(tm)), int(num_faces(tm)));
-  N.setFromTriplets(entries.begin(), entries.end());
-  return N;
-}
+
+private:
+  Point_array input_, barycenters_, tmp_;
+  std::vector<std::uint32_t> face_vertices_;          // N_FV: 3 per face
+  Stochastic_operator W_;                             // N_FF
+  std::vector<std::uint32_t> vf_offsets_, vf_faces_;  // N_VF
+  std::vector<std::uint32_t> fixed_;                  // border vertices kept in place
+};
 
 /// (1.7) on the mesh's points; border vertices keep their input positions when `fix_border`.
 template <class TriangleMesh, class VertexPointMap, class FaceIndexMap, class VertexIndexMap>
@@ -67,18 +151,9 @@ void dual_smoothing(const TriangleMesh& tm, const VertexPointMap& vpm, const Fac
                     const VertexIndexMap& vim, double lambda, double mu, unsigned k,
                     bool inverse_distance, bool fix_border)
 {
-  const Eigen::MatrixX3d M = vertex_matrix(tm, vpm, vim);
-  const Row_matrix NFV = face_vertex_matrix(tm, fim, vim);
-  Eigen::MatrixX3d B = NFV * M;
-  const Row_matrix W = normalized_adjacency(face_neighbours(tm, fim), B, inverse_distance,
-                                            std::vector<char>());
-  lambda_mu_filter(W, lambda, mu, k, B);
-  Eigen::MatrixX3d smooth = vertex_face_matrix(tm, fim, vim) * B;
-  if (fix_border)
-    for (auto v : vertices(tm))
-      if (CGAL::is_border(v, tm))
-        smooth.row(int(get(vim, v))) = M.row(int(get(vim, v)));
-  write_vertex_matrix(tm, vpm, vim, smooth);
+  Dual_smoother smoother(tm, vpm, fim, vim, inverse_distance, fix_border);
+  smoother.iterate(lambda, mu, k);
+  write_vertex_points(tm, vpm, vim, smoother.vertex_positions());
 }
 
 } // namespace duality
