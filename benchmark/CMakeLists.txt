@@ -23,6 +23,8 @@ sma_add_benchmark(topology bench_topology.cpp)
 sma_add_benchmark(duality bench_duality.cpp)
 sma_add_benchmark(parameterization bench_parameterization.cpp)
 
+sma_add_benchmark(reeb bench_reeb.cpp)
+
 sma_add_benchmark(smoothing_quality bench_smoothing_quality.cpp)
 # OpenMesh (Debian's libopenmesh-dev) is a peer of this benchmark only; without it, its rows are
 # skipped with a printed note.

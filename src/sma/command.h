@@ -48,6 +48,24 @@ int run_dual(const Arguments& args);
 int run_reconstruct(const Arguments& args);
 int run_smooth(const Arguments& args);
 int run_param(const Arguments& args);
+int run_field(const Arguments& args);
+int run_contours(const Arguments& args);
+int run_reeb(const Arguments& args);
+
+/// The scalar field options shared by `field`, `contours` and `reeb` (field.cpp).
+struct Field_request
+{
+  std::string kind = "harmonic", direction = "0,0,1", method = "heat";
+  bool weighted = false;
+  long source = 0;
+  int samples = 32;
+};
+void add_field_options(boost::program_options::options_description& options, const std::string& name,
+                       Field_request& request);
+/// The field of `request` on `mesh`, one value per vertex index; `note` says what was chosen.
+std::vector<double> compute_field(const Mesh& mesh, const Field_request& request, std::string& note);
+/// Writes `mesh` as PLY with the vertex property "field" and its viridis colours.
+void write_colored_ply(const std::string& path, Mesh& mesh, const std::vector<double>& field);
 
 } // namespace sma
 

@@ -22,6 +22,11 @@ const std::vector<Command>& commands()
       {"smooth", "smooth a mesh: dual Laplacian (1.7), Taubin or Laplacian", run_smooth},
       {"param", "parameterize a genus-0 mesh (disk, or patch cut open) onto a convex domain: OBJ, SVG, JSON",
        run_param},
+      {"field", "compute a scalar field (harmonic, height, geodesic, ...) and write it as coloured PLY",
+       run_field},
+      {"contours", "insert iso-contours of a scalar field exactly into the mesh", run_contours},
+      {"reeb", "Reeb graph of a scalar field (extended by slicing, or exact PL) as JSON/OBJ/SVG/PNG",
+       run_reeb},
   };
   return all;
 }

@@ -85,6 +85,7 @@ struct Convex_combination_options
 template <class TriangleMesh>
 struct Bijectivity_report
 {
+  /// Face of the mesh.
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   bool bijective = false;          ///< the map is a bijection of the mesh onto its image
   std::size_t positive_faces = 0;  ///< UV triangles turning anticlockwise

@@ -73,7 +73,10 @@ struct Distortion_summary
   double stretch_Linf = 0;             ///< max Linf, (4.23)
   double normalized_stretch_L2 = 0;    ///< stretch_L2 * sqrt(area_uv / area_3d) (>= 1)
   double normalized_stretch_Linf = 0;  ///< stretch_Linf * sqrt(area_uv / area_3d)
-  double mean_E1 = 0, mean_E2 = 0, mean_E3 = 0, mean_E4 = 0; ///< area-weighted means
+  double mean_E1 = 0; ///< area-weighted mean of E1
+  double mean_E2 = 0; ///< area-weighted mean of E2
+  double mean_E3 = 0; ///< area-weighted mean of E3
+  double mean_E4 = 0; ///< area-weighted mean of E4
   double max_E1 = 0;                   ///< worst rho
   /// Area-weighted mean of max(r, 1/r), r = area_ratio / (area_uv / area_3d): 1 when every face
   /// keeps its share of the area.

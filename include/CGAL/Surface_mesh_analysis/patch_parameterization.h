@@ -88,9 +88,13 @@ struct Patch_step
 template <class Kernel>
 struct Patch_parameterization
 {
+  /// The type of the refined and of the cut meshes.
   using Mesh = CGAL::Surface_mesh<typename Kernel::Point_3>;
+  /// Vertex of `Mesh`.
   using vertex_descriptor = typename Mesh::Vertex_index;
+  /// Halfedge of `Mesh`.
   using halfedge_descriptor = typename Mesh::Halfedge_index;
+  /// Edge of `Mesh`.
   using edge_descriptor = typename Mesh::Edge_index;
 
   /// One link path on the refined mesh.

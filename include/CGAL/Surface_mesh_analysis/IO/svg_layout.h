@@ -40,6 +40,7 @@ struct Svg_layout_options
   /// Range of the colour scale of the face values; NaN: the 2nd and 98th percentiles of the
   /// finite values (a few extreme faces would otherwise flatten the scale).
   double value_min = std::numeric_limits<double>::quiet_NaN();
+  /// Upper end of the colour scale of the face values; NaN: the 98th percentile (see `value_min`).
   double value_max = std::numeric_limits<double>::quiet_NaN();
   std::string title;         ///< drawn in the top-left corner when not empty
 };

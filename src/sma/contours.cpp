@@ -1,0 +1,95 @@
+// sma contours FILE --field KIND --levels N --out refined.ply: inserts N iso-contours of a scalar
+// field into the mesh (exactly, DESIGN.md §4) and writes the refined mesh; prints the contours.
+
+#include "command.h"
+#include "json_output.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/isocontours.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace sma {
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+
+int run_contours(const Arguments& args)
+{
+  namespace po = boost::program_options;
+  po::options_description options("options");
+  std::string input, output, explicit_levels;
+  int count = 16;
+  Field_request request;
+  options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")
+      ("out,o", po::value(&output), "PLY file to write: the refined mesh with the field's colours")
+      ("levels", po::value(&count)->default_value(16),
+       "number of levels, uniformly spaced strictly between vertex values")
+      ("values", po::value(&explicit_levels), "explicit levels a,b,c (instead of --levels)");
+  add_field_options(options, "field", request);
+  po::positional_options_description positional;
+  positional.add("input", 1);
+  po::variables_map values;
+  if (!parse_arguments("contours", "FILE --field KIND --levels N [--out refined.ply]\n\nInserts "
+                                   "iso-contours of the field as edges of the mesh and prints them "
+                                   "as JSON.",
+                       args, options, positional, values))
+    return success;
+  Mesh mesh;
+  SMA::IO::read_surface_mesh(input, mesh);
+  std::string note;
+  const auto initial = compute_field(mesh, request, note);
+  auto f = mesh.add_property_map<Mesh::Vertex_index, double>("v:sma_field", 0).first;
+  for (auto v : mesh.vertices())
+    f[v] = initial[std::size_t(v)];
+  std::vector<double> levels;
+  if (!explicit_levels.empty()) {
+    std::string copy = explicit_levels;
+    std::replace(copy.begin(), copy.end(), ',', ' ');
+    std::istringstream in(copy);
+    double x;
+    while (in >> x)
+      levels.push_back(x);
+    if (!in.eof())
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                               "--values '" + explicit_levels + "' is not a list of numbers");
+  } else {
+    levels = SMA::levels_between_vertex_values(mesh, f, count);
+  }
+  const std::size_t faces_before = mesh.number_of_faces();
+  const auto result = SMA::insert_isocontours(mesh, f, levels);
+  nlohmann::json contours = nlohmann::json::array();
+  std::size_t new_vertices = 0;
+  for (const auto& c : result.contours) {
+    nlohmann::json curves = nlohmann::json::array();
+    for (const auto& curve : c.curves) {
+      double length = 0;
+      for (auto h : curve.halfedges)
+        length += std::sqrt(CGAL::to_double(
+            CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)))));
+      curves.push_back({{"edges", curve.halfedges.size()}, {"closed", curve.closed}, {"length", length}});
+    }
+    new_vertices += c.new_vertices.size();
+    contours.push_back({{"value", c.value}, {"curves", curves}});
+  }
+  if (!output.empty()) {
+    std::vector<double> field(mesh.number_of_vertices());
+    for (auto v : mesh.vertices())
+      field[std::size_t(v)] = f[v];
+    write_colored_ply(output, mesh, field);
+  }
+  print_json({{"file", input},
+              {"field", request.kind},
+              {"note", note},
+              {"levels", levels.size()},
+              {"new_vertices", new_vertices},
+              {"faces_before", faces_before},
+              {"faces_after", mesh.number_of_faces()},
+              {"moved_vertices", result.moved_vertices},
+              {"contours", contours},
+              {"out", output}});
+  return success;
+}
+
+} // namespace sma

@@ -1,0 +1,153 @@
+// sma field FILE --kind KIND --out field.ply: a scalar field of Section 3.2.2 on a mesh, written
+// as a PLY with the field (property "field") and its viridis colours. Also the field options
+// and their computation shared with `sma contours` and `sma reeb`.
+
+#include "command.h"
+#include "json_output.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/IO/render_mesh.h>
+#include <CGAL/Surface_mesh_analysis/scalar_fields.h>
+
+#include <CGAL/IO/Color.h>
+#include <CGAL/Surface_mesh/IO/PLY.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace sma {
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+
+namespace {
+
+std::array<double, 3> parse_vector(const std::string& text, const char* what)
+{
+  std::array<double, 3> v{{0, 0, 0}};
+  std::string copy = text;
+  std::replace(copy.begin(), copy.end(), ',', ' ');
+  std::istringstream in(copy);
+  if (!(in >> v[0] >> v[1] >> v[2]))
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             std::string("--") + what + " '" + text + "' is not three numbers x,y,z");
+  return v;
+}
+
+Mesh::Vertex_index vertex_at(const Mesh& mesh, long index)
+{
+  if (index < 0 || std::size_t(index) >= mesh.number_of_vertices())
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--source " + std::to_string(index) + " is not a vertex index (0 to " +
+                                 std::to_string(mesh.number_of_vertices() - 1) + ")");
+  return Mesh::Vertex_index(std::uint32_t(index));
+}
+
+} // namespace
+
+void add_field_options(boost::program_options::options_description& options, const std::string& name,
+                       Field_request& request)
+{
+  namespace po = boost::program_options;
+  options.add_options()
+      (name.c_str(), po::value(&request.kind)->default_value("harmonic"),
+       "harmonic | height | pca-height | barycenter | geodesic | integral-geodesic | rings")
+      ("direction", po::value(&request.direction)->default_value("0,0,1"), "height: direction x,y,z")
+      ("weighted", po::bool_switch(&request.weighted), "pca-height: weight the normals by face area")
+      ("source", po::value(&request.source)->default_value(0),
+       "geodesic, rings: index of the source vertex")
+      ("method", po::value(&request.method)->default_value("heat"), "geodesic: heat | exact")
+      ("samples", po::value(&request.samples)->default_value(32),
+       "integral-geodesic: number of base samples");
+}
+
+std::vector<double> compute_field(const Mesh& mesh, const Field_request& request, std::string& note)
+{
+  auto values = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+  const std::string& kind = request.kind;
+  if (kind == "height") {
+    SMA::height_field(mesh, parse_vector(request.direction, "direction"), values);
+  } else if (kind == "pca-height") {
+    const auto d = SMA::pca_height_field(mesh, values, request.weighted);
+    note = "direction " + std::to_string(d.direction[0]) + "," + std::to_string(d.direction[1]) +
+           "," + std::to_string(d.direction[2]);
+  } else if (kind == "barycenter") {
+    SMA::distance_field(mesh, SMA::vertex_barycenter(mesh), values);
+  } else if (kind == "geodesic") {
+    if (request.method != "heat" && request.method != "exact")
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                               "--method '" + request.method + "' is neither heat nor exact");
+    SMA::geodesic_distance_field(mesh, {vertex_at(mesh, request.source)}, values,
+                                 request.method == "exact" ? SMA::Geodesic_method::exact
+                                                           : SMA::Geodesic_method::heat);
+  } else if (kind == "integral-geodesic") {
+    SMA::integral_geodesic_field(mesh, request.samples, values);
+  } else if (kind == "harmonic") {
+    const auto ends = SMA::harmonic_field_between_far_vertices(mesh, values);
+    note = "minimum at vertex " + std::to_string(std::size_t(ends.first)) + ", maximum at vertex " +
+           std::to_string(std::size_t(ends.second));
+  } else if (kind == "rings") {
+    SMA::topological_distance_field(mesh, {vertex_at(mesh, request.source)}, values);
+  } else {
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "unknown field '" + kind + "' (harmonic, height, pca-height, barycenter, "
+                             "geodesic, integral-geodesic, rings)");
+  }
+  std::vector<double> out(mesh.number_of_vertices());
+  for (auto v : mesh.vertices())
+    out[std::size_t(v)] = get(values, v);
+  return out;
+}
+
+void write_colored_ply(const std::string& path, Mesh& mesh, const std::vector<double>& field)
+{
+  const double lo = *std::min_element(field.begin(), field.end());
+  const double hi = *std::max_element(field.begin(), field.end());
+  auto color = mesh.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
+  auto value = mesh.add_property_map<Mesh::Vertex_index, double>("v:field").first;
+  for (auto v : mesh.vertices()) {
+    const double f = std::size_t(v) < field.size() ? field[std::size_t(v)] : lo;
+    const auto c = SMA::IO::scalar_color(f, lo, hi);
+    color[v] = CGAL::IO::Color(c.r, c.g, c.b);
+    value[v] = f;
+  }
+  std::ofstream out(path, std::ios::binary);
+  if (!out || !CGAL::IO::write_PLY(out, mesh))
+    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + path + "'");
+  mesh.remove_property_map(color);
+  mesh.remove_property_map(value);
+}
+
+int run_field(const Arguments& args)
+{
+  namespace po = boost::program_options;
+  po::options_description options("options");
+  std::string input, output;
+  Field_request request;
+  options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")
+      ("out,o", po::value(&output), "PLY file to write, with the field and its colours");
+  add_field_options(options, "kind", request);
+  po::positional_options_description positional;
+  positional.add("input", 1);
+  po::variables_map values;
+  if (!parse_arguments("field", "FILE --kind KIND [--out field.ply]\n\nComputes a scalar field "
+                                "(thesis Section 3.2.2) and prints its range as JSON.",
+                       args, options, positional, values))
+    return success;
+  Mesh mesh;
+  SMA::IO::read_surface_mesh(input, mesh);
+  std::string note;
+  const auto field = compute_field(mesh, request, note);
+  if (!output.empty())
+    write_colored_ply(output, mesh, field);
+  print_json({{"file", input},
+              {"kind", request.kind},
+              {"min", *std::min_element(field.begin(), field.end())},
+              {"max", *std::max_element(field.begin(), field.end())},
+              {"note", note},
+              {"out", output}});
+  return success;
+}
+
+} // namespace sma

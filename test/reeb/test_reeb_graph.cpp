@@ -1,0 +1,431 @@
+// Reeb graphs (reeb_graph.h): Proposition 6 (closed surface: cycles = genus; b >= 1 boundaries:
+// g <= cycles <= 2g + b - 1) and the Morse relation (3.1) for height, harmonic and geodesic
+// fields on generated surfaces of genus 0..6 and on CGAL's meshes; the exact PL graph (item 4)
+// and the extended Reeb graph by slicing (item 3) agree on the critical counts and cycles when
+// the slicing separates the critical values.
+
+#define BOOST_TEST_MODULE reeb_graph
+#include <boost/test/unit_test.hpp>
+
+#include "test_data.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/reeb_graph.h>
+#include <CGAL/Surface_mesh_analysis/scalar_fields.h>
+#include <CGAL/Surface_mesh_analysis/test_surfaces.h>
+#include <CGAL/Surface_mesh_analysis/topological_rings.h>
+#include <CGAL/Surface_mesh_analysis/topology.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Field = Mesh::Property_map<Mesh::Vertex_index, double>;
+
+namespace {
+
+Field field_of(Mesh& m) { return m.add_property_map<Mesh::Vertex_index, double>("v:f", 0).first; }
+
+enum class Kind { height, harmonic, geodesic };
+
+void fill(Mesh& m, Field f, Kind kind)
+{
+  switch (kind) {
+    case Kind::height: SMA::height_field(m, {0.31, 0.17, 1.0}, f); break;
+    case Kind::harmonic: SMA::harmonic_field_between_far_vertices(m, f); break;
+    case Kind::geodesic: SMA::geodesic_distance_field(m, {*m.vertices().begin()}, f); break;
+  }
+}
+
+const char* name_of(Kind k)
+{
+  return k == Kind::height ? "height" : (k == Kind::harmonic ? "harmonic" : "geodesic");
+}
+
+template <class Call>
+SMA::Error_kind kind_of_call(Call&& call)
+{
+  try {
+    call();
+  } catch (const SMA::Invalid_input& e) {
+    return e.kind();
+  }
+  return SMA::Error_kind::unreadable_file;
+}
+
+/// Proposition 6 and the Morse relation on a Reeb graph of a connected surface.
+template <class G>
+void check_graph(const G& g, long genus, long boundaries, long chi, const std::string& name)
+{
+  BOOST_TEST_CONTEXT(name)
+  {
+    BOOST_TEST(g.components == 1u);
+    if (boundaries == 0)
+      BOOST_TEST(g.cycle_count() == genus);
+    else {
+      BOOST_TEST(g.cycle_count() >= genus);
+      BOOST_TEST(g.cycle_count() <= 2 * genus + boundaries - 1);
+    }
+    if (boundaries == 0) {
+      // Morse relation: chi = sum over nodes of (2 - degree) = min - saddles (with multiplicity) + max
+      long sum = 0;
+      for (std::size_t i = 0; i < g.nodes.size(); ++i)
+        sum += 2 - long(g.degree(i));
+      BOOST_TEST(sum == chi);
+      BOOST_TEST(g.count(SMA::Reeb_node_kind::minimum) >= 1u);
+      BOOST_TEST(g.count(SMA::Reeb_node_kind::maximum) >= 1u);
+    }
+    for (const auto& a : g.arcs) {
+      BOOST_TEST(g.nodes[a.lower].value <= g.nodes[a.upper].value);
+      BOOST_TEST(a.polyline.size() >= 2u);
+    }
+  }
+}
+
+/// The extended Reeb graph checks: every region genus 0 after refinement, Morse relations.
+void check_extended(const SMA::Extended_reeb_graph<Mesh>& er, const Mesh& m, long genus,
+                    long boundaries, long chi, const std::string& name)
+{
+  BOOST_TEST_CONTEXT(name)
+  {
+    BOOST_TEST(er.regions_with_genus == 0u);
+    long sum_chi = 0, arcs = 0, critical = 0;
+    for (const auto& c : er.contours)
+      arcs += !c.curve.closed;
+    for (const auto& r : er.regions) {
+      BOOST_TEST(r.genus == 0);
+      sum_chi += r.euler_characteristic;
+      if (r.kind != SMA::Reeb_node_kind::regular)
+        critical += 2 - long(r.boundary_components);
+    }
+    BOOST_TEST(sum_chi == chi + arcs);
+    if (boundaries == 0)
+      BOOST_TEST(critical == chi); // Section 3.2.1: chi = sum over critical areas of (2 - b~)
+    check_graph(er.graph, genus, boundaries, chi, name + " (ER)");
+    // every face in exactly one region, every region linked to its node or arc
+    std::size_t faces = 0;
+    for (const auto& r : er.regions) {
+      faces += r.faces.size();
+      BOOST_TEST((r.node != SMA::Reeb_graph<Mesh>::none) != (r.arc != SMA::Reeb_graph<Mesh>::none));
+    }
+    BOOST_TEST(faces == m.number_of_faces());
+  }
+}
+
+/// Levels separating the values of the PL graph's nodes, each strictly between vertex values.
+std::vector<double> separating_levels(const Mesh& m, Field f, const SMA::Reeb_graph<Mesh>& pl)
+{
+  std::vector<double> values, critical;
+  for (auto v : m.vertices())
+    values.push_back(f[v]);
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  for (const auto& n : pl.nodes)
+    critical.push_back(n.value);
+  std::sort(critical.begin(), critical.end());
+  std::vector<double> levels;
+  for (std::size_t i = 0; i + 1 < critical.size(); ++i) {
+    auto it = std::upper_bound(values.begin(), values.end(), critical[i]);
+    const double level = critical[i] + (*it - critical[i]) / 2;
+    if (critical[i] < level && level < *it && (levels.empty() || levels.back() != level))
+      levels.push_back(level);
+  }
+  return levels;
+}
+
+void run_surface(Mesh m, const std::string& name, Kind kind, bool cross_check = true)
+{
+  const auto t = SMA::topology_summary(m);
+  const long genus = t.genus, b = long(t.boundaries.size()), chi = t.euler_characteristic;
+  Field f = field_of(m);
+  fill(m, f, kind);
+  const std::string label = name + " / " + name_of(kind);
+  const auto pl = SMA::pl_reeb_graph(m, f);
+  check_graph(pl, genus, b, chi, label + " (PL)");
+  // the extended Reeb graph with a uniform slicing and refinement
+  {
+    Mesh copy = m;
+    Field g = copy.property_map<Mesh::Vertex_index, double>("v:f").first;
+    SMA::Extended_reeb_options options;
+    options.level_count = 12;
+    const auto er = SMA::extended_reeb_graph(copy, g, options);
+    check_extended(er, copy, genus, b, chi, label);
+  }
+  // cross-check: slicing between every pair of consecutive critical values of the PL graph
+  if (cross_check && b == 0 && kind == Kind::height) {
+    Mesh copy = m;
+    Field g = copy.property_map<Mesh::Vertex_index, double>("v:f").first;
+    SMA::Extended_reeb_options options;
+    options.levels = separating_levels(m, f, pl);
+    options.max_refinement_rounds = 0;
+    const auto er = SMA::extended_reeb_graph(copy, g, options);
+    BOOST_TEST_CONTEXT(label << " (PL vs ER)")
+    {
+      BOOST_TEST(er.regions_with_genus == 0u);
+      BOOST_TEST(er.graph.count(SMA::Reeb_node_kind::minimum) == pl.count(SMA::Reeb_node_kind::minimum));
+      BOOST_TEST(er.graph.count(SMA::Reeb_node_kind::maximum) == pl.count(SMA::Reeb_node_kind::maximum));
+      BOOST_TEST(er.graph.count(SMA::Reeb_node_kind::saddle) == pl.count(SMA::Reeb_node_kind::saddle));
+      BOOST_TEST(er.graph.cycle_count() == pl.cycle_count());
+      BOOST_TEST(er.graph.arcs.size() == pl.arcs.size());
+    }
+  }
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(generated_closed_surfaces_genus_0_to_6)
+{
+  for (Kind kind : {Kind::height, Kind::harmonic, Kind::geodesic}) {
+    Mesh s;
+    SMA::make_sphere(s, 6);
+    run_surface(s, "sphere", kind);
+    Mesh t;
+    SMA::make_torus(t, 16);
+    run_surface(t, "torus", kind);
+    for (int g = 2; g <= 6; ++g) {
+      Mesh m;
+      SMA::make_genus_surface(m, g, 8);
+      BOOST_TEST(SMA::genus(m) == g);
+      run_surface(m, "genus " + std::to_string(g), kind);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(generated_bordered_surfaces)
+{
+  for (Kind kind : {Kind::height, Kind::harmonic}) {
+    Mesh d;
+    SMA::make_disk(d, 6);
+    run_surface(d, "disk", kind);
+    Mesh c;
+    SMA::make_cylinder(c, 16);
+    run_surface(c, "cylinder", kind);
+    Mesh s;
+    SMA::make_sphere_with_holes(s, 4, 6);
+    run_surface(s, "sphere with 4 holes", kind);
+    Mesh t;
+    SMA::make_torus_with_holes(t, 2, 24);
+    run_surface(t, "torus with 2 holes", kind);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(cgal_meshes)
+{
+  struct Case
+  {
+    const char* file;
+    long genus;
+  };
+  for (const Case& c : {Case{"eight.off", 2}, Case{"knot1.off", 1}, Case{"femur.off", 2},
+                        Case{"elephant.off", 3}, Case{"cow.off", 0}, Case{"mech-holes-shark.off", 0}}) {
+    Mesh m;
+    SMA::IO::read_surface_mesh(sma_test::data_path(c.file), m);
+    BOOST_TEST(SMA::genus(m) == c.genus, c.file);
+    for (Kind kind : {Kind::height, Kind::harmonic})
+      run_surface(m, c.file, kind);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(torus_graph_is_known)
+{
+  // the torus of revolution standing up (height along x): one minimum, two saddles, one
+  // maximum, one cycle; lying flat (height z, tilted slightly): the same counts
+  Mesh t;
+  SMA::make_torus(t, 24);
+  Field f = field_of(t);
+  SMA::height_field(t, {1.0, 0.05, 0.02}, f);
+  const auto pl = SMA::pl_reeb_graph(t, f);
+  BOOST_TEST(pl.nodes.size() == 4u);
+  BOOST_TEST(pl.arcs.size() == 4u);
+  BOOST_TEST(pl.count(SMA::Reeb_node_kind::minimum) == 1u);
+  BOOST_TEST(pl.count(SMA::Reeb_node_kind::saddle) == 2u);
+  BOOST_TEST(pl.count(SMA::Reeb_node_kind::maximum) == 1u);
+  BOOST_TEST(pl.cycle_count() == 1);
+  // the minimum is the vertex of smallest x
+  double xmin = 1e300;
+  for (auto v : t.vertices())
+    xmin = std::min(xmin, t.point(v).x());
+  for (const auto& n : pl.nodes)
+    if (n.kind == SMA::Reeb_node_kind::minimum)
+      BOOST_TEST(t.point(n.vertex).x() == xmin);
+  // every regular vertex belongs to exactly one arc
+  std::size_t listed = 0;
+  for (const auto& a : pl.arcs)
+    listed += a.vertices.size();
+  BOOST_TEST(listed + pl.nodes.size() == t.number_of_vertices());
+}
+
+BOOST_AUTO_TEST_CASE(plateaus_and_ties_by_simulation_of_simplicity)
+{
+  // a constant field: every vertex ties; SoS orders them by index and the graph is still a
+  // valid Reeb graph of the torus
+  Mesh t;
+  SMA::make_torus(t, 10);
+  Field f = field_of(t);
+  for (auto v : t.vertices())
+    f[v] = 1.0;
+  const auto pl = SMA::pl_reeb_graph(t, f);
+  BOOST_TEST(pl.cycle_count() == 1);
+  long sum = 0;
+  for (std::size_t i = 0; i < pl.nodes.size(); ++i)
+    sum += 2 - long(pl.degree(i));
+  BOOST_TEST(sum == 0);
+  // a rounded height (plateaus)
+  Mesh g;
+  SMA::make_genus_surface(g, 3, 8);
+  Field h = field_of(g);
+  for (auto v : g.vertices())
+    h[v] = std::round(4 * g.point(v).x());
+  const auto pg = SMA::pl_reeb_graph(g, h);
+  BOOST_TEST(pg.cycle_count() == 3);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input)
+{
+  Mesh s;
+  SMA::make_sphere(s, 2);
+  Field f = field_of(s);
+  f[*s.vertices().begin()] = std::nan("");
+  const auto kind_of = [&](auto&& call) {
+    try {
+      call();
+    } catch (const SMA::Invalid_input& e) {
+      return e.kind();
+    }
+    return SMA::Error_kind::unreadable_file;
+  };
+  BOOST_TEST((kind_of([&] { SMA::pl_reeb_graph(s, f); }) == SMA::Error_kind::bad_parameter));
+  BOOST_TEST((kind_of([&] { SMA::extended_reeb_graph(s, f); }) == SMA::Error_kind::bad_parameter));
+  f[*s.vertices().begin()] = 0;
+  SMA::Extended_reeb_options none;
+  none.level_count = 0;
+  BOOST_TEST((kind_of([&] { SMA::extended_reeb_graph(s, f, none); }) == SMA::Error_kind::bad_parameter));
+}
+
+namespace {
+
+/// Checks of every ring graph: rings cover each vertex exactly once, levels are the topological
+/// distance (Proposition 8), seeds are terminal nodes of degree 1, arcs go up in level.
+void check_rings(const Mesh& m, const std::vector<Mesh::Vertex_index>& seeds,
+                 const SMA::Topological_ring_graph<Mesh>& g, const std::string& name)
+{
+  BOOST_TEST_CONTEXT(name)
+  {
+    std::vector<int> seen(m.number_of_vertices(), 0);
+    std::vector<double> level(m.number_of_vertices(), -1);
+    for (std::size_t r = 0; r < g.rings.size(); ++r)
+      for (auto v : g.rings[r]) {
+        ++seen[std::size_t(v)];
+        level[std::size_t(v)] = double(g.ring_level[r]);
+      }
+    BOOST_TEST(std::count(seen.begin(), seen.end(), 1) == long(m.number_of_vertices()));
+    BOOST_TEST(g.unreached == 0u);
+    Mesh copy = m;
+    Field d = field_of(copy);
+    SMA::topological_distance_field(copy, seeds, d);
+    for (auto v : m.vertices())
+      BOOST_TEST(level[std::size_t(v)] == d[v]);
+    std::vector<std::size_t> degree(g.nodes.size(), 0);
+    for (const auto& a : g.arcs) {
+      ++degree[a.from];
+      ++degree[a.to];
+      BOOST_TEST(g.nodes[a.from].level <= g.nodes[a.to].level);
+      BOOST_TEST(a.polyline.size() == a.rings.size() + 2);
+    }
+    std::size_t terminals = 0;
+    for (std::size_t i = 0; i < g.nodes.size(); ++i)
+      if (g.nodes[i].kind == SMA::Topological_ring_graph<Mesh>::Node_kind::terminal) {
+        ++terminals;
+        BOOST_TEST(degree[i] == 1u);
+        BOOST_TEST(bool(std::find(seeds.begin(), seeds.end(), g.nodes[i].seed) != seeds.end()));
+      }
+    BOOST_TEST(terminals == seeds.size());
+    BOOST_TEST(g.components == 1u);
+  }
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(topological_rings_on_bumpy_spheres_and_tori)
+{
+  // a sphere with k bumps along well separated directions, one seed at the tip of each bump
+  const std::vector<std::array<double, 3>> directions = {
+      {0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+  for (std::size_t k = 1; k <= directions.size(); ++k) {
+    Mesh s;
+    SMA::make_sphere(s, 10);
+    std::vector<Mesh::Vertex_index> seeds;
+    for (std::size_t b = 0; b < k; ++b) {
+      const auto& d = directions[b];
+      Mesh::Vertex_index tip = *s.vertices().begin();
+      double best = -2;
+      for (auto v : s.vertices()) {
+        const auto& p = s.point(v);
+        const double c = p.x() * d[0] + p.y() * d[1] + p.z() * d[2];
+        if (c > best) {
+          best = c;
+          tip = v;
+        }
+      }
+      seeds.push_back(tip);
+    }
+    for (auto v : s.vertices()) {
+      const auto p = s.point(v);
+      double scale = 1;
+      for (std::size_t b = 0; b < k; ++b) {
+        const auto& d = directions[b];
+        const double c = p.x() * d[0] + p.y() * d[1] + p.z() * d[2];
+        scale += 0.8 * std::exp(-(1 - c) * 12);
+      }
+      s.point(v) = Kernel::Point_3(p.x() * scale, p.y() * scale, p.z() * scale);
+    }
+    const auto g = SMA::topological_ring_graph(s, seeds);
+    check_rings(s, seeds, g, "sphere with " + std::to_string(k) + " bumps");
+    BOOST_TEST(g.cycle_count() == 0);
+    if (k >= 2)
+      BOOST_TEST(g.unions >= 1u);
+    // the representative of a bump region (the vertices of the cap) is near its tip
+    std::vector<Mesh::Vertex_index> cap;
+    for (auto v : s.vertices())
+      if (CGAL::to_double(CGAL::squared_distance(s.point(v), s.point(seeds[0]))) < 0.5)
+        cap.push_back(v);
+    const auto rep = SMA::region_representative(s, cap);
+    BOOST_TEST(CGAL::to_double(CGAL::squared_distance(s.point(rep), s.point(seeds[0]))) < 0.05);
+  }
+  // a torus: exactly one cycle, with one seed or two
+  Mesh t;
+  SMA::make_torus(t, 16);
+  const std::vector<Mesh::Vertex_index> one = {*t.vertices().begin()};
+  const auto g1 = SMA::topological_ring_graph(t, one);
+  check_rings(t, one, g1, "torus, one seed");
+  BOOST_TEST(g1.cycle_count() == 1);
+  BOOST_TEST(g1.splits >= 1u);
+  const std::vector<Mesh::Vertex_index> two = {*t.vertices().begin(),
+                                               Mesh::Vertex_index(std::uint32_t(t.number_of_vertices() / 2))};
+  const auto g2 = SMA::topological_ring_graph(t, two);
+  check_rings(t, two, g2, "torus, two seeds");
+  BOOST_TEST(g2.cycle_count() == 1);
+  // genus 3: three cycles
+  Mesh g3;
+  SMA::make_genus_surface(g3, 3, 10);
+  const std::vector<Mesh::Vertex_index> left = {*g3.vertices().begin()};
+  const auto r3 = SMA::topological_ring_graph(g3, left);
+  check_rings(g3, left, r3, "genus 3");
+  // the ring index is constant on whole rings (not a Morse function): a ring that wraps around
+  // a handle is collapsed to a point by the quotient of Proposition 8, so cycles can be lost;
+  // the exact PL Reeb graph of the same field (ties by simulation of simplicity) keeps them all
+  BOOST_TEST(r3.cycle_count() <= 3);
+  BOOST_TEST(r3.cycle_count() >= 1);
+  Field d3 = field_of(g3);
+  SMA::topological_distance_field(g3, left, d3);
+  BOOST_TEST(SMA::pl_reeb_graph(g3, d3).cycle_count() == 3);
+  BOOST_TEST((kind_of_call([&] { SMA::topological_ring_graph(t, {}); }) == SMA::Error_kind::bad_parameter));
+}
