@@ -51,6 +51,8 @@ int run_param(const Arguments& args);
 int run_field(const Arguments& args);
 int run_contours(const Arguments& args);
 int run_reeb(const Arguments& args);
+int run_bubbles(const Arguments& args);
+int run_query(const Arguments& args);
 
 /// The scalar field options shared by `field`, `contours` and `reeb` (field.cpp).
 struct Field_request

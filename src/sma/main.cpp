@@ -27,6 +27,10 @@ const std::vector<Command>& commands()
       {"contours", "insert iso-contours of a scalar field exactly into the mesh", run_contours},
       {"reeb", "Reeb graph of a scalar field (extended by slicing, or exact PL) as JSON/OBJ/SVG/PNG",
        run_reeb},
+      {"bubbles", "label vertices at several radii by blowing bubbles (Table 2.1): coloured PLY + JSON",
+       run_bubbles},
+      {"query", "vertices whose multi-scale labels match a query like \"AND [*,T,(M D)]\" (PLY in red)",
+       run_query},
   };
   return all;
 }

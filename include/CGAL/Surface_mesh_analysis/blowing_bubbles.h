@@ -1,0 +1,591 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_ANALYSIS_BLOWING_BUBBLES_H
+#define CGAL_SURFACE_MESH_ANALYSIS_BLOWING_BUBBLES_H
+
+/// \file blowing_bubbles.h
+/// "Blowing bubbles" (thesis, Sections 2.3–2.5): radii, and the morphological label of every
+/// vertex at every scale from the exact sphere–mesh intersection of `sphere_intersection.h`.
+///
+/// A vertex p at scale R_i gets one of the labels of Table 2.1 from γ(p, R_i):
+/// | components | geometric rule (L = length(γ)/R, l1 ≥ l2 the two longest) | status | label |
+/// |---|---|---|---|
+/// | 1 | L ≤ T_s | convex / concave | T tip / P pit |
+/// | 1 | T_s < L ≤ T_b | convex / concave | M mount / D dip |
+/// | 1 | L > T_b | – | B blend |
+/// | 2 | l2/l1 ≥ T_c | full / empty | L limb / W well |
+/// | 2 | l2/l1 < T_c | full / empty | J joint / F funnel |
+/// | ≥ 3 | – | full / empty | S split / H hollow |
+/// | 0 | (the ball contains p's whole connected component) | – | `none` ('.') |
+///
+/// Status (Section 2.3.4): with one curve, p is concave when ⟨N, b − p⟩ > 0 (b the curve's
+/// centroid) and convex otherwise (ties: convex). For N we use the normal of the curve's
+/// average plane (`Sphere_curve::plane_normal`), which for a closed curve is, by Stokes, the
+/// area-weighted mean normal of the region U(p, R) it bounds, rather than the thesis's average
+/// normal of the crossed triangles (`Sphere_curve::average_normal`): the latter turns away from
+/// p once the curve passes a "equator" (on a sphere of radius ρ, for R > √2 ρ) and would call
+/// the outside of a sphere concave;
+/// with several curves, p is full when Σ_k ⟨n_k, (p − b_k)/|p − b_k|⟩ ≥ 0 (n_k the unit normal
+/// of the average plane of curve k oriented by the surface, `Sphere_curve::plane_normal`): on a
+/// tube with outward normals they point towards p. Curves ending on the mesh border count as
+/// components like closed ones (see `sphere_intersection.h`).
+
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/bubbles/labels.h>
+#include <CGAL/Surface_mesh_analysis/internal/bubbles/query.h>
+#include <CGAL/Surface_mesh_analysis/internal/bubbles/segmentation.h>
+#include <CGAL/Surface_mesh_analysis/internal/bubbles/sphere_tracing.h>
+#include <CGAL/Surface_mesh_analysis/internal/topology_impl.h>
+#include <CGAL/Surface_mesh_analysis/sphere_intersection.h>
+#include <CGAL/Surface_mesh_analysis/topology.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_analysis {
+
+/// \name Radii
+/// @{
+
+/// The thesis's automatic radii (Section 2.3.1): n values uniformly spaced from R_min = the
+/// length of the shortest edge to R_max = half the diagonal of the bounding box, both included.
+///
+/// \param n the number of radii, n ≥ 2
+/// \param np optional `vertex_point_map`, `geom_traits`
+/// \throws Invalid_input as `check_surface_mesh()`; (`bad_parameter`) when n < 2, or when the
+///         shortest edge is not shorter than half the diagonal (the interval would be empty), or
+///         has zero length
+/// \note O(V + E).
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+std::vector<double> automatic_radii(const TriangleMesh& tm, int n,
+                                    const NamedParameters& np = parameters::default_values())
+{
+  check_surface_mesh(tm, "automatic_radii", Surface_requirements(), np);
+  if (n < 2)
+    internal::throw_input_error(Error_kind::bad_parameter, "automatic_radii: n = ", n,
+                                "; at least 2 radii are needed (R_min and R_max)");
+  const double rmin = edge_length_statistics(tm, np).min;
+  const double rmax = 0.5 * internal::bubbles::bounding_box_diagonal(tm, np);
+  if (!(rmin > 0) || !(rmin < rmax))
+    internal::throw_input_error(Error_kind::bad_parameter, "automatic_radii: the shortest edge (",
+                                rmin, ") must be positive and shorter than half the bounding-box diagonal (",
+                                rmax, ")");
+  std::vector<double> radii(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    radii[std::size_t(i)] = (i == n - 1) ? rmax : rmin + (rmax - rmin) * double(i) / double(n - 1);
+  return radii;
+}
+
+/// Radii given as fractions of the diagonal of the bounding box of `tm`: R_i = f_i · diagonal.
+///
+/// \param fractions finite, positive, strictly increasing
+/// \throws Invalid_input as `check_surface_mesh()`; (`bad_parameter`) when `fractions` is empty,
+///         a fraction is not finite and positive, or they are not strictly increasing
+/// \note O(V).
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+std::vector<double> diagonal_fraction_radii(const TriangleMesh& tm, const std::vector<double>& fractions,
+                                            const NamedParameters& np = parameters::default_values())
+{
+  check_surface_mesh(tm, "diagonal_fraction_radii", Surface_requirements(), np);
+  internal::bubbles::check_radii(fractions, "diagonal_fraction_radii");
+  const double d = internal::bubbles::bounding_box_diagonal(tm, np);
+  std::vector<double> radii;
+  for (double f : fractions)
+    radii.push_back(f * d);
+  internal::bubbles::check_radii(radii, "diagonal_fraction_radii");
+  return radii;
+}
+
+/// @}
+
+/// \name Labels
+/// @{
+
+/// The morphological labels of Table 2.1, plus `none`.
+enum class Bubble_label {
+  tip,    ///< T: one curve, L ≤ T_s, convex (red)
+  pit,    ///< P: one curve, L ≤ T_s, concave (blue)
+  mount,  ///< M: one curve, T_s < L ≤ T_b, convex (orange)
+  dip,    ///< D: one curve, T_s < L ≤ T_b, concave (cyan)
+  blend,  ///< B: one curve, L > T_b (pink)
+  limb,   ///< L: two curves, l2/l1 ≥ T_c, full (yellow)
+  well,   ///< W: two curves, l2/l1 ≥ T_c, empty (violet)
+  joint,  ///< J: two curves, l2/l1 < T_c, full (brown)
+  funnel, ///< F: two curves, l2/l1 < T_c, empty (gray)
+  split,  ///< S: three or more curves, full (green)
+  hollow, ///< H: three or more curves, empty ("hollow-Y", black)
+  none    ///< '.': no curve (the ball contains the whole connected component of the vertex) (white)
+};
+
+/// The letter of a label in Table 2.1 ('T', 'P', …, 'H'; '.' for `none`).
+inline char label_letter(Bubble_label label)
+{
+  return "TPMDBLWJFSH."[static_cast<int>(label)];
+}
+
+/// The feature name of a label ("tip", "pit", …, "hollow", "none").
+inline const char* label_name(Bubble_label label)
+{
+  static const char* names[] = {"tip",   "pit",   "mount",  "dip",   "blend",  "limb",
+                                "well",  "joint", "funnel", "split", "hollow", "none"};
+  return names[static_cast<int>(label)];
+}
+
+/// The colour of a label in Table 2.1, as 8-bit RGB (`none`: white).
+inline std::array<unsigned char, 3> label_color(Bubble_label label)
+{
+  static const unsigned char colors[12][3] = {
+    {230, 25, 25},  {30, 60, 220},  {255, 150, 20}, {0, 210, 230},  {255, 140, 200}, {250, 230, 30},
+    {150, 60, 200}, {130, 80, 30},  {140, 140, 140}, {40, 170, 60}, {20, 20, 20},     {255, 255, 255}};
+  const int i = static_cast<int>(label);
+  return {colors[i][0], colors[i][1], colors[i][2]};
+}
+
+/// The thresholds of Sections 2.3.2–2.3.3 (defaults: the thesis's).
+struct Label_thresholds
+{
+  double sharp = 4.442882938158366;  ///< T_s = √2·π: one curve with L ≤ T_s is sharp (tip / pit)
+  double blend = 6.283185307179586;  ///< T_b = 2π: one curve with L > T_b is a blend
+  double conic = 0.5;                ///< T_c: two curves with l2/l1 < T_c are conic (joint / funnel)
+};
+
+/// What a vertex is at one scale.
+struct Bubble_measure
+{
+  Bubble_label label = Bubble_label::none; ///< the label of Table 2.1
+  std::size_t components = 0;  ///< the number of components of γ(p, R)
+  double length_ratio = 0;     ///< L = (total length of γ) / R
+  double length_quotient = 0;  ///< l2/l1 of the two longest components (0 with fewer than two)
+  bool convex_or_full = true;  ///< the status: convex (one curve) or full (several), see the file
+};
+
+/// The label of the center `p` of `intersection` (Table 2.1, Sections 2.3.1–2.3.4).
+///
+/// \param intersection γ(p, R) as computed by `sphere_intersections()`
+/// \param p the center of the sphere
+/// \param thresholds T_s, T_b, T_c
+/// \throws nothing
+/// \note O(number of curves · log).
+template <class TriangleMesh, class GeomTraits>
+Bubble_measure classify_intersection(const Sphere_intersection<TriangleMesh, GeomTraits>& intersection,
+                                     const typename GeomTraits::Point_3& p,
+                                     const Label_thresholds& thresholds = Label_thresholds())
+{
+  std::vector<internal::bubbles::Curve_summary> summary;
+  const bool single = intersection.curves.size() == 1;
+  for (const auto& c : intersection.curves) {
+    const auto bp = c.centroid - p;
+    double status;
+    if (single) {
+      status = CGAL::to_double(c.plane_normal * bp);
+    } else {
+      const double l = std::sqrt(CGAL::to_double(bp * bp));
+      status = l > 0 ? -CGAL::to_double(c.plane_normal * bp) / l : 0;
+    }
+    summary.push_back({c.length, status});
+  }
+  const auto r = internal::bubbles::label(summary, intersection.radius, thresholds.sharp,
+                                          thresholds.blend, thresholds.conic);
+  Bubble_measure m;
+  m.label = static_cast<Bubble_label>(r.code);
+  m.components = intersection.curves.size();
+  m.length_ratio = r.length_ratio;
+  m.length_quotient = r.length_quotient;
+  m.convex_or_full = r.convex_or_full;
+  return m;
+}
+
+/// @}
+
+/// \name Multi-scale classification
+/// @{
+
+/// Options of `classify_vertices()`.
+struct Bubble_options
+{
+  Label_thresholds thresholds;                  ///< T_s, T_b, T_c
+  Arc_length arc_length = Arc_length::exact_arc; ///< how curve lengths are measured
+};
+
+/// The labels of every vertex at every scale.
+struct Bubble_classification
+{
+  /// The radii R_1 < … < R_n (the scales).
+  std::vector<double> radii;
+  /// The number of vertices (the size of the `vertex_index_map` range).
+  std::size_t vertex_count = 0;
+  /// The measures, vertex-major: `measures[v * radii.size() + i]` for vertex index v, scale i.
+  std::vector<Bubble_measure> measures;
+  /// Faces visited per center (faces of the largest region and their neighbours), summed over
+  /// all centers: the work of the traversal.
+  std::size_t faces_visited = 0;
+
+  /// The measure of vertex index `v` at scale `i`.
+  /// \throws Invalid_input (`bad_parameter`) when `v` ≥ `vertex_count` or `i` ≥ `radii.size()`
+  const Bubble_measure& at(std::size_t v, std::size_t i) const
+  {
+    if (i >= radii.size())
+      internal::throw_input_error(Error_kind::bad_parameter, "Bubble_classification: scale index ", i,
+                                  " is out of range (", radii.size(), " scales)");
+    if (v >= vertex_count)
+      internal::throw_input_error(Error_kind::bad_parameter, "Bubble_classification: vertex index ", v,
+                                  " is out of range (", vertex_count, " vertices)");
+    return measures[v * radii.size() + i];
+  }
+};
+
+/// Classifies every vertex of `tm` at every radius of `radii` (Sections 2.3–2.4): for each
+/// vertex, one traversal computes γ(p, R_i) for all radii (`sphere_intersections()`), then
+/// `classify_intersection()` labels it. Vertices are processed in parallel with
+/// `CGAL::Parallel_tag` (TBB); each vertex's result depends only on the mesh and the vertex, so
+/// the output is identical for every tag and thread count.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
+///         `CGAL::Parallel_if_available_tag`
+/// \param radii finite, positive, strictly increasing (see `automatic_radii()`)
+/// \param options thresholds and arc length measure
+/// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
+/// \throws Invalid_input as `check_surface_mesh()` (not a triangle mesh, non-manifold, …);
+///         (`bad_parameter`) for bad radii, as `sphere_intersections()`
+/// \note O(Σ_p (F_n(p) log n + Σ_i C_i(p))): per vertex, the faces inside its largest ball and
+///       the faces crossed by each sphere; O(V²) in the worst case (a ball containing the mesh).
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh,
+          class NamedParameters = parameters::Default_named_parameters>
+Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vector<double>& radii,
+                                        const Bubble_options& options = Bubble_options(),
+                                        const NamedParameters& np = parameters::default_values())
+{
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  check_surface_mesh(tm, "classify_vertices", Surface_requirements(), np);
+  internal::bubbles::check_radii(radii, "classify_vertices");
+  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                          get_const_property_map(CGAL::vertex_point, tm));
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  std::vector<vertex_descriptor> verts(vertices(tm).begin(), vertices(tm).end());
+
+  Bubble_classification out;
+  out.radii = radii;
+  out.vertex_count = verts.size();
+  out.measures.resize(verts.size() * radii.size());
+  std::vector<std::size_t> visited(verts.size(), 0);
+  Sphere_intersection_options so;
+  so.arc_length = options.arc_length;
+  const auto prototype = internal::bubbles::make_tracer(tm, np);
+
+  auto process = [&](auto& tracer, std::size_t k) {
+    const vertex_descriptor v = verts[k];
+    std::vector<face_descriptor> start;
+    for (face_descriptor f : faces_around_target(halfedge(v, tm), tm))
+      if (f != boost::graph_traits<TriangleMesh>::null_face())
+        start.push_back(f);
+    const auto p = get(vpm, v);
+    const auto result = internal::bubbles::run_public<TriangleMesh, GT>(tracer, p, start, radii, so);
+    const std::size_t vi = get(vim, v);
+    visited[k] = tracer.faces_visited;
+    for (std::size_t i = 0; i < radii.size(); ++i)
+      out.measures[vi * radii.size() + i] = classify_intersection(result[i], p, options.thresholds);
+  };
+
+#ifdef CGAL_LINKED_WITH_TBB
+  constexpr bool parallel = !std::is_convertible<ConcurrencyTag, CGAL::Sequential_tag>::value;
+#else
+  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value ||
+                    std::is_convertible<ConcurrencyTag, CGAL::Sequential_tag>::value,
+                "classify_vertices: Parallel_tag needs TBB (CGAL_LINKED_WITH_TBB)");
+  constexpr bool parallel = false;
+#endif
+  if constexpr (parallel) {
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::enumerable_thread_specific<std::decay_t<decltype(prototype)>> tracers(prototype);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, verts.size()),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        auto& tracer = tracers.local();
+                        for (std::size_t k = range.begin(); k != range.end(); ++k)
+                          process(tracer, k);
+                      });
+#endif
+  } else {
+    auto tracer = prototype;
+    for (std::size_t k = 0; k < verts.size(); ++k)
+      process(tracer, k);
+  }
+  for (std::size_t n : visited)
+    out.faces_visited += n;
+  return out;
+}
+
+/// Writes the measures of scale `scale` into a vertex property map (label, L/R, l2/l1 and
+/// component count per vertex).
+///
+/// \tparam VertexMeasureMap a writable property map from vertex descriptors to `Bubble_measure`
+/// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \throws Invalid_input (`bad_parameter`) when `scale` ≥ the number of radii, or the
+///         classification has not as many vertices as `tm`
+/// \note O(V).
+template <class TriangleMesh, class VertexMeasureMap,
+          class NamedParameters = parameters::Default_named_parameters>
+void write_scale(const TriangleMesh& tm, const Bubble_classification& classification, std::size_t scale,
+                 VertexMeasureMap measures, const NamedParameters& np = parameters::default_values())
+{
+  if (scale >= classification.radii.size())
+    internal::throw_input_error(Error_kind::bad_parameter, "write_scale: scale index ", scale,
+                                " is out of range (", classification.radii.size(), " scales)");
+  if (classification.vertex_count != num_vertices(tm))
+    internal::throw_input_error(Error_kind::bad_parameter, "write_scale: the classification has ",
+                                classification.vertex_count, " vertices, the mesh ", num_vertices(tm));
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  for (auto v : vertices(tm))
+    put(measures, v, classification.at(get(vim, v), scale));
+}
+
+/// @}
+
+/// \name Queries (Section 2.5)
+/// @{
+
+/// A parsed query such as `AND [*,*,T,*,*,M,*,*,*,*]` or `OR [(T M),*,L]`: per scale the set of
+/// allowed labels (empty: the wild card `*`), combined over the scales by AND or OR.
+struct Bubble_query
+{
+  /// True for AND (every scale must match), false for OR (some non-wild-card scale must match).
+  bool all_scales = true;
+  /// Per scale, the allowed labels; an empty set is the wild card `*`.
+  std::vector<std::vector<Bubble_label>> allowed;
+};
+
+/// Parses a query: the keyword AND or OR, then one entry per scale between square brackets,
+/// separated by commas. An entry is the wild card (a star), a letter of Table 2.1
+/// (T P M D B L W J F S H, or a dot for `none`), or letters between parentheses, such as
+/// (T M), meaning T or M at that scale. Blanks are free; keywords and letters are
+/// case-insensitive. Example: AND [*, *, T, *, *, M, *, *, *, *].
+///
+/// \param text the query
+/// \param scales the number of scales of the classification it will be applied to
+/// \throws Invalid_input (`bad_parameter`) on a syntax error, an unknown label or a number of
+///         entries different from `scales`; the message gives the position (a 0-based character
+///         offset in `text`)
+/// \note O(length of `text`).
+inline Bubble_query parse_bubble_query(const std::string& text, std::size_t scales)
+{
+  const auto parsed = internal::bubbles::Query_parser(text, scales).parse();
+  Bubble_query q;
+  q.all_scales = parsed.all;
+  for (const auto& set : parsed.allowed) {
+    q.allowed.emplace_back();
+    for (int code : set)
+      q.allowed.back().push_back(static_cast<Bubble_label>(code));
+  }
+  return q;
+}
+
+/// Whether vertex index `v` matches `query`. AND: at every scale, the label is allowed; OR: at
+/// some scale that is not a wild card, the label is allowed (a query of wild cards only matches
+/// every vertex under both).
+///
+/// \throws Invalid_input (`bad_parameter`) when the query's number of scales differs from the
+///         classification's or `v` is out of range
+/// \note O(number of scales · labels per entry).
+inline bool matches(const Bubble_query& query, const Bubble_classification& classification, std::size_t v)
+{
+  if (query.allowed.size() != classification.radii.size())
+    internal::throw_input_error(Error_kind::bad_parameter, "matches: the query has ", query.allowed.size(),
+                                " scales, the classification ", classification.radii.size());
+  bool any_constraint = false;
+  for (std::size_t i = 0; i < query.allowed.size(); ++i) {
+    const auto& set = query.allowed[i];
+    if (set.empty())
+      continue;
+    any_constraint = true;
+    const Bubble_label l = classification.at(v, i).label;
+    bool ok = false;
+    for (Bubble_label a : set)
+      ok = ok || (a == l);
+    if (query.all_scales && !ok)
+      return false;
+    if (!query.all_scales && ok)
+      return true;
+  }
+  return query.all_scales || !any_constraint;
+}
+
+/// The vertex indices that match `query`, in increasing order.
+/// \throws Invalid_input as `matches()`
+/// \note O(V · number of scales).
+inline std::vector<std::size_t> query_vertices(const Bubble_query& query,
+                                               const Bubble_classification& classification)
+{
+  std::vector<std::size_t> out;
+  for (std::size_t v = 0; v < classification.vertex_count; ++v)
+    if (matches(query, classification, v))
+      out.push_back(v);
+  return out;
+}
+
+/// @}
+
+/// \name Segmentation (Sections 2.5–2.6)
+/// @{
+
+/// Patches of vertices: connected components of the mesh edges whose ends share a class.
+struct Bubble_patches
+{
+  /// The patch of each vertex index, in [0, `patch_count`).
+  std::vector<std::size_t> vertex_patch;
+  /// The number of patches.
+  std::size_t patch_count = 0;
+  /// The class of each patch: a `Bubble_label` as int for `label_patches()`, a
+  /// `Persistence_class` as int for `persistence_patches()`, 0 for `curvature_patches()`.
+  std::vector<int> patch_class;
+  /// The patch adjacency graph: pairs (a, b), a < b, of patches joined by a mesh edge, sorted.
+  std::vector<std::pair<std::size_t, std::size_t>> adjacency;
+};
+
+/// The class of a vertex in the persistence voting of Section 2.5.
+enum class Persistence_class {
+  one,       ///< one curve at no fewer than the threshold fraction of the scales (protrusion-like)
+  two,       ///< two curves at no fewer than the threshold fraction of the scales (handle-like)
+  many,      ///< three or more curves at no fewer than the threshold fraction (branch-like)
+  transition ///< none of the above
+};
+
+namespace internal {
+namespace bubbles {
+inline void check_classification(const Bubble_classification& c, std::size_t vertices, const char* caller)
+{
+  if (c.vertex_count != vertices || c.measures.size() != c.vertex_count * c.radii.size())
+    throw_input_error(Error_kind::bad_parameter, caller, ": the classification has ", c.vertex_count,
+                      " vertices, the mesh ", vertices);
+}
+template <class Classes>
+Bubble_patches finish(Grown_patches g, const Classes& classes)
+{
+  Bubble_patches p;
+  p.patch_class.assign(g.patch_count, 0);
+  for (std::size_t v = 0; v < g.vertex_patch.size(); ++v)
+    p.patch_class[g.vertex_patch[v]] = classes(v);
+  p.vertex_patch = std::move(g.vertex_patch);
+  p.patch_count = g.patch_count;
+  p.adjacency = std::move(g.adjacency);
+  return p;
+}
+} // namespace bubbles
+} // namespace internal
+
+/// Region growing into connected patches of uniform label at scale `scale` (Section 2.5).
+///
+/// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \param np optional `vertex_index_map`
+/// \throws Invalid_input (`bad_parameter`) when `scale` is out of range or the classification
+///         does not match the mesh's vertex count
+/// \note O(V + E) (plus sorting the adjacency pairs).
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Bubble_patches label_patches(const TriangleMesh& tm, const Bubble_classification& classification,
+                             std::size_t scale, const NamedParameters& np = parameters::default_values())
+{
+  internal::bubbles::check_classification(classification, num_vertices(tm), "label_patches");
+  if (scale >= classification.radii.size())
+    internal::throw_input_error(Error_kind::bad_parameter, "label_patches: scale index ", scale,
+                                " is out of range (", classification.radii.size(), " scales)");
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  auto label = [&](std::size_t v) { return static_cast<int>(classification.at(v, scale).label); };
+  return internal::bubbles::finish(
+      internal::bubbles::grow_patches(tm, vim, [&](std::size_t a, std::size_t b) { return label(a) == label(b); }),
+      label);
+}
+
+/// The class of vertex index `v` in the persistence voting (Section 2.5): one, two or many
+/// curves at a fraction of the scales at least `threshold`, transition otherwise.
+/// \throws Invalid_input (`bad_parameter`) when `v` is out of range or `threshold` is not in (0.5, 1]
+/// \note O(number of scales).
+inline Persistence_class persistence_class(const Bubble_classification& classification, std::size_t v,
+                                           double threshold = 0.75)
+{
+  if (!(threshold > 0.5 && threshold <= 1))
+    internal::throw_input_error(Error_kind::bad_parameter, "persistence_class: threshold ", threshold,
+                                " must be in (0.5, 1] (a majority)");
+  std::size_t count[3] = {0, 0, 0};
+  const std::size_t n = classification.radii.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = classification.at(v, i).components;
+    if (k >= 1)
+      ++count[(std::min)(k, std::size_t(3)) - 1];
+  }
+  for (int c = 0; c < 3; ++c)
+    if (double(count[c]) >= threshold * double(n))
+      return static_cast<Persistence_class>(c);
+  return Persistence_class::transition;
+}
+
+/// The persistence voting segmentation (Section 2.5): patches of vertices of the same
+/// `persistence_class()` (75 % of the scales by default, as in the thesis).
+///
+/// \throws Invalid_input (`bad_parameter`) when `threshold` is not in (0.5, 1] or the
+///         classification does not match the mesh
+/// \note O(V · number of scales + E).
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Bubble_patches persistence_patches(const TriangleMesh& tm, const Bubble_classification& classification,
+                                   double threshold = 0.75,
+                                   const NamedParameters& np = parameters::default_values())
+{
+  internal::bubbles::check_classification(classification, num_vertices(tm), "persistence_patches");
+  std::vector<int> cls(classification.vertex_count);
+  for (std::size_t v = 0; v < cls.size(); ++v)
+    cls[v] = static_cast<int>(persistence_class(classification, v, threshold));
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  return internal::bubbles::finish(
+      internal::bubbles::grow_patches(tm, vim, [&](std::size_t a, std::size_t b) { return cls[a] == cls[b]; }),
+      [&](std::size_t v) { return cls[v]; });
+}
+
+/// The curvature segmentation of Section 2.6: region growing that joins the two ends p, q of a
+/// mesh edge when |L(p, R_i) − L(q, R_i)| ≤ `epsilon` (L = length/R at scale `scale`); a patch is
+/// a connected component of such edges, so values may drift along a patch by more than ε.
+///
+/// \throws Invalid_input (`bad_parameter`) when `scale` is out of range, `epsilon` is negative
+///         or not finite, or the classification does not match the mesh
+/// \note O(V + E).
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Bubble_patches curvature_patches(const TriangleMesh& tm, const Bubble_classification& classification,
+                                 std::size_t scale, double epsilon,
+                                 const NamedParameters& np = parameters::default_values())
+{
+  internal::bubbles::check_classification(classification, num_vertices(tm), "curvature_patches");
+  if (scale >= classification.radii.size())
+    internal::throw_input_error(Error_kind::bad_parameter, "curvature_patches: scale index ", scale,
+                                " is out of range (", classification.radii.size(), " scales)");
+  if (!(epsilon >= 0) || !std::isfinite(epsilon))
+    internal::throw_input_error(Error_kind::bad_parameter, "curvature_patches: epsilon ", epsilon,
+                                " must be finite and non-negative");
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  auto L = [&](std::size_t v) { return classification.at(v, scale).length_ratio; };
+  return internal::bubbles::finish(
+      internal::bubbles::grow_patches(tm, vim,
+                                      [&](std::size_t a, std::size_t b) { return std::abs(L(a) - L(b)) <= epsilon; }),
+      [](std::size_t) { return 0; });
+}
+
+/// @}
+
+} // namespace Surface_mesh_analysis
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_ANALYSIS_BLOWING_BUBBLES_H

@@ -1,0 +1,211 @@
+// sma bubbles FILE: morphological labels of Table 2.1 at several scales (thesis Sections 2.3–2.5)
+// as a coloured PLY and a JSON report; sma query FILE "AND [...]": the matching vertices in red.
+
+#include "command.h"
+#include "json_output.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/blowing_bubbles.h>
+
+#include <CGAL/IO/Color.h>
+#include <CGAL/IO/PLY.h>
+#include <CGAL/tags.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace sma {
+namespace {
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+namespace po = boost::program_options;
+using nlohmann::json;
+
+struct Radii_request
+{
+  std::string radii, fractions;
+  int automatic = 0;
+  bool chord_angle = false;
+};
+
+void add_radii_options(po::options_description& options, Radii_request& r)
+{
+  options.add_options()("radii", po::value(&r.radii), "explicit radii, comma separated, increasing")(
+      "auto", po::value(&r.automatic),
+      "N radii from the shortest edge to half the bounding-box diagonal (the thesis's default)")(
+      "fractions", po::value(&r.fractions), "radii as fractions of the bounding-box diagonal, comma separated")(
+      "chord-angle", po::bool_switch(&r.chord_angle), "measure arcs by the thesis's R*theta (default: exact arcs)");
+}
+
+std::vector<double> parse_list(const std::string& text, const std::string& option)
+{
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      std::size_t used = 0;
+      out.push_back(std::stod(item, &used));
+      if (used != item.size())
+        throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                               "--" + option + ": '" + item + "' is not a number");
+    }
+  }
+  return out;
+}
+
+std::vector<double> radii_of(const Mesh& mesh, const Radii_request& r)
+{
+  const int given = int(!r.radii.empty()) + int(r.automatic != 0) + int(!r.fractions.empty());
+  if (given != 1)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "give exactly one of --radii, --auto N, --fractions");
+  if (!r.radii.empty()) {
+    const auto radii = parse_list(r.radii, "radii");
+    SMA::internal::bubbles::check_radii(radii, "--radii");
+    return radii;
+  }
+  if (r.automatic != 0)
+    return SMA::automatic_radii(mesh, r.automatic);
+  return SMA::diagonal_fraction_radii(mesh, parse_list(r.fractions, "fractions"));
+}
+
+SMA::Bubble_classification classify(const Mesh& mesh, const std::vector<double>& radii, const Radii_request& r)
+{
+  SMA::Bubble_options options;
+  options.arc_length = r.chord_angle ? SMA::Arc_length::chord_angle : SMA::Arc_length::exact_arc;
+  return SMA::classify_vertices<CGAL::Parallel_if_available_tag>(mesh, radii, options);
+}
+
+void write_ply(const std::string& path, Mesh& mesh, const std::vector<std::array<unsigned char, 3>>& colors)
+{
+  auto color = mesh.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
+  for (auto v : mesh.vertices())
+    color[v] = CGAL::IO::Color(colors[std::size_t(v)][0], colors[std::size_t(v)][1], colors[std::size_t(v)][2]);
+  std::ofstream out(path, std::ios::binary);
+  const bool ok = out && CGAL::IO::write_PLY(out, mesh);
+  mesh.remove_property_map(color);
+  if (!ok)
+    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + path + "'");
+}
+
+json legend()
+{
+  json l = json::array();
+  for (int k = 0; k <= int(SMA::Bubble_label::none); ++k) {
+    const auto label = static_cast<SMA::Bubble_label>(k);
+    const auto c = SMA::label_color(label);
+    l.push_back({{"letter", std::string(1, SMA::label_letter(label))},
+                 {"name", SMA::label_name(label)},
+                 {"color", {c[0], c[1], c[2]}}});
+  }
+  return l;
+}
+
+} // namespace
+
+int run_bubbles(const Arguments& args)
+{
+  po::options_description options("options");
+  std::string input, output, report;
+  std::size_t scale = 0;
+  Radii_request request;
+  options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
+      "scale", po::value(&scale), "index of the scale to colour (0-based, default 0)")(
+      "out,o", po::value(&output), "PLY file to write, vertices coloured by the labels of Table 2.1")(
+      "json", po::value(&report), "JSON report file (default: stdout)");
+  add_radii_options(options, request);
+  po::positional_options_description positional;
+  positional.add("input", 1);
+  po::variables_map values;
+  if (!parse_arguments("bubbles",
+                       "FILE (--radii R1,R2,... | --auto N | --fractions F1,...) [--scale i] "
+                       "[--out labels.ply] [--json report.json]\n\nLabels every vertex at every "
+                       "radius by blowing bubbles (thesis Chapter 2, Table 2.1).",
+                       args, options, positional, values))
+    return success;
+  Mesh mesh;
+  SMA::IO::read_surface_mesh(input, mesh);
+  const auto radii = radii_of(mesh, request);
+  if (scale >= radii.size())
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--scale " + std::to_string(scale) + " is out of range (" +
+                                 std::to_string(radii.size()) + " radii)");
+  const auto start = std::chrono::steady_clock::now();
+  const auto c = classify(mesh, radii, request);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  json scales = json::array();
+  for (std::size_t i = 0; i < radii.size(); ++i) {
+    json counts = json::object();
+    for (std::size_t v = 0; v < c.vertex_count; ++v)
+      counts[std::string(1, SMA::label_letter(c.at(v, i).label))] =
+          counts.value(std::string(1, SMA::label_letter(c.at(v, i).label)), 0) + 1;
+    scales.push_back({{"radius", radii[i]}, {"labels", counts}});
+  }
+  if (!output.empty()) {
+    std::vector<std::array<unsigned char, 3>> colors(mesh.number_of_vertices());
+    for (auto v : mesh.vertices())
+      colors[std::size_t(v)] = SMA::label_color(c.at(std::size_t(v), scale).label);
+    write_ply(output, mesh, colors);
+  }
+  const json out = {{"file", input},
+                    {"vertices", c.vertex_count},
+                    {"radii", radii},
+                    {"scale", scale},
+                    {"scales", scales},
+                    {"legend", legend()},
+                    {"seconds", seconds},
+                    {"faces_visited_per_center", double(c.faces_visited) / double(c.vertex_count)},
+                    {"out", output}};
+  if (report.empty()) {
+    print_json(out);
+  } else {
+    std::ofstream file(report);
+    if (!file)
+      throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + report + "'");
+    file << out.dump(2) << "\n";
+  }
+  return success;
+}
+
+int run_query(const Arguments& args)
+{
+  po::options_description options("options");
+  std::string input, text, output;
+  Radii_request request;
+  options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
+      "query", po::value(&text)->required(), "query, e.g. \"AND [*,T,(M D)]\" (one entry per radius)")(
+      "out,o", po::value(&output), "PLY file to write, matching vertices in red");
+  add_radii_options(options, request);
+  po::positional_options_description positional;
+  positional.add("input", 1).add("query", 1);
+  po::variables_map values;
+  if (!parse_arguments("query",
+                       "FILE QUERY (--radii ... | --auto N | --fractions ...) [--out matched.ply]\n\n"
+                       "Vertices whose labels match QUERY (thesis Section 2.5): AND / OR over a "
+                       "vector of per-scale labels, '*' any, '(T M)' T or M.",
+                       args, options, positional, values))
+    return success;
+  Mesh mesh;
+  SMA::IO::read_surface_mesh(input, mesh);
+  const auto radii = radii_of(mesh, request);
+  const auto query = SMA::parse_bubble_query(text, radii.size()); // before the long computation
+  const auto c = classify(mesh, radii, request);
+  const auto matched = SMA::query_vertices(query, c);
+  if (!output.empty()) {
+    std::vector<std::array<unsigned char, 3>> colors(mesh.number_of_vertices(), {200, 200, 200});
+    for (std::size_t v : matched)
+      colors[v] = {230, 25, 25};
+    write_ply(output, mesh, colors);
+  }
+  print_json({{"file", input}, {"query", text}, {"radii", radii}, {"matched", matched.size()}, {"out", output}});
+  return success;
+}
+
+} // namespace sma
