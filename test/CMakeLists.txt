@@ -7,6 +7,13 @@ target_compile_definitions(sma_test_settings INTERFACE BOOST_TEST_DYN_LINK
   SMA_DATA_DIR="${SMA_DATA_DIR}")
 target_include_directories(sma_test_settings INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
+if(SMA_SANITIZE)
+  # GCC 12's -Wmaybe-uninitialized misfires inside CGAL's filtered predicates (Epic_converter's
+  # std::make_pair(Segment_2(), false)) once they are inlined at -O1 with the sanitizers. The
+  # Release build keeps the warning as an error.
+  target_compile_options(sma_test_settings INTERFACE -Wno-maybe-uninitialized)
+endif()
+
 # sma_add_test(NAME source...) builds test_NAME and registers it.
 function(sma_add_test name)
   add_executable(test_${name} ${ARGN})
