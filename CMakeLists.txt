@@ -55,8 +55,11 @@ include(cmake/install.cmake)
 add_library(sma_build_settings INTERFACE)
 target_compile_options(sma_build_settings INTERFACE -Wall -Wextra -Werror)
 if(SMA_SANITIZE)
+  # -fno-sanitize=bool: CGAL 5.5's Heat_method_3 (compute_divergence) swaps an uninitialised bool
+  # member, which UBSan reports inside CGAL; every other check stays on and fatal.
   target_compile_options(sma_build_settings INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+    -fsanitize=address,undefined -fno-sanitize=bool -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
   target_link_options(sma_build_settings INTERFACE -fsanitize=address,undefined)
 endif()
 target_link_libraries(sma_build_settings INTERFACE CGAL::Surface_mesh_analysis)
