@@ -1,0 +1,100 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_ANALYSIS_PROGRESS_H
+#define CGAL_SURFACE_MESH_ANALYSIS_PROGRESS_H
+
+/// \file progress.h
+/// Progress reporting and cancellation for the long operations of the package.
+///
+/// A long operation takes a `Progress_callback` in its options struct: a callable
+/// `bool(double fraction)` that receives the fraction of the work done, in [0, 1] and never
+/// decreasing, and returns `false` to cancel. A cancelled operation throws `Operation_cancelled`
+/// and leaves its input untouched (outputs may be partially written, as documented by each
+/// function). An empty callback costs one branch per reported step.
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace CGAL {
+namespace Surface_mesh_analysis {
+
+/// The callback of a long operation: receives the fraction done, returns `false` to cancel.
+using Progress_callback = std::function<bool(double fraction)>;
+
+/// Thrown by a long operation whose progress callback returned `false`.
+class Operation_cancelled : public std::runtime_error
+{
+public:
+  /// Builds the exception for the operation named `operation`.
+  explicit Operation_cancelled(const std::string& operation)
+    : std::runtime_error(operation + ": cancelled by the progress callback")
+  {}
+};
+
+namespace internal {
+
+// Counts units of work done (from any thread) and calls the user's callback each time another
+// 1/steps of the total is reached, so the callback costs nothing measurable in inner loops.
+// The callback itself runs under a mutex: users need not make it thread-safe.
+class Progress_reporter
+{
+public:
+  Progress_reporter(Progress_callback callback, std::size_t total_work,
+                    std::string operation, std::size_t steps = 200)
+      : callback_(std::move(callback)), total_(total_work == 0 ? 1 : total_work),
+      stride_(total_ / steps == 0 ? 1 : total_ / steps), operation_(std::move(operation))
+  {}
+
+  // Records `units` more units of work done; throws Operation_cancelled on a `false` reply.
+  void advance(std::size_t units = 1)
+  {
+    if (!callback_) return;
+    const std::size_t before = done_.fetch_add(units, std::memory_order_relaxed);
+    const std::size_t after = before + units;
+    if (before / stride_ != after / stride_ || after >= total_) report(after);
+  }
+
+  // Reports completion (fraction 1); throws Operation_cancelled on a `false` reply.
+  void finish() { if (callback_) report(total_); }
+
+  // True once the callback has asked to stop: parallel loops poll it to stop early.
+  bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
+
+  // Throws Operation_cancelled if the callback has asked to stop (for loops that poll).
+  void throw_if_cancelled() const
+  {
+    if (cancelled()) throw Operation_cancelled(operation_);
+  }
+
+private:
+  void report(std::size_t done)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double fraction = done >= total_ ? 1.0 : double(done) / double(total_);
+    if (fraction < last_fraction_) return;  // never report backwards
+    last_fraction_ = fraction;
+    if (!cancelled_ && !callback_(fraction)) cancelled_ = true;
+    if (cancelled_) throw Operation_cancelled(operation_);
+  }
+
+  const Progress_callback callback_;
+  const std::size_t total_;
+  const std::size_t stride_;
+  const std::string operation_;
+  std::atomic<std::size_t> done_{0};
+  std::atomic<bool> cancelled_{false};
+  std::mutex mutex_;
+  double last_fraction_ = 0.0;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_analysis
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_ANALYSIS_PROGRESS_H
