@@ -39,6 +39,8 @@ else()
   message(STATUS "OpenMesh not found: bench_smoothing_quality runs without the OpenMesh peer")
 endif()
 
+sma_add_benchmark(bubbles bench_bubbles.cpp)
+
 # ---------------------------------------------------------------- after the last benchmark
 get_property(sma_benchmark_files GLOBAL PROPERTY SMA_BENCHMARK_FILES)
 string(REPLACE ";" "\n" sma_benchmark_lines "${sma_benchmark_files}")

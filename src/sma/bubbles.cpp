@@ -3,6 +3,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "progress_bar.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/blowing_bubbles.h>
@@ -13,6 +14,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -75,10 +77,45 @@ std::vector<double> radii_of(const Mesh& mesh, const Radii_request& r)
   return SMA::diagonal_fraction_radii(mesh, parse_list(r.fractions, "fractions"));
 }
 
+const char* const bubbles_usage =
+    "FILE (--radii R1,R2,... | --auto N | --fractions F1,...) [--scale i] [--out labels.ply] "
+    "[--json report.json]\n\nLabels every vertex at every radius by blowing bubbles (thesis "
+    "Chapter 2, Table 2.1).";
+const char* const query_usage =
+    "FILE QUERY (--radii ... | --auto N | --fractions ...) [--out matched.ply]\n\nVertices whose "
+    "labels match QUERY (thesis Section 2.5): AND / OR over a vector of per-scale labels, '*' any, "
+    "'(T M)' T or M.";
+
+struct Loaded_mesh
+{
+  Mesh mesh;
+  std::vector<double> radii;
+};
+
+// Parses the arguments of `command` (positional ones named by `positional_names`), then reads
+// the mesh `input` (set by the parsing) and its radii; nothing after --help.
+std::optional<Loaded_mesh> load_mesh_and_radii(const std::string& command, const std::string& usage,
+                                               const Arguments& args, po::options_description& options,
+                                               const std::vector<const char*>& positional_names,
+                                               const std::string& input, const Radii_request& request)
+{
+  po::positional_options_description positional;
+  for (const char* name : positional_names)
+    positional.add(name, 1);
+  po::variables_map values;
+  if (!parse_arguments(command, usage, args, options, positional, values))
+    return std::nullopt;
+  Loaded_mesh loaded;
+  SMA::IO::read_surface_mesh(input, loaded.mesh);
+  loaded.radii = radii_of(loaded.mesh, request);
+  return loaded;
+}
+
 SMA::Bubble_classification classify(const Mesh& mesh, const std::vector<double>& radii, const Radii_request& r)
 {
   SMA::Bubble_options options;
   options.arc_length = r.chord_angle ? SMA::Arc_length::chord_angle : SMA::Arc_length::exact_arc;
+  options.progress = sma::progress_bar("bubbles");
   return SMA::classify_vertices<CGAL::Parallel_if_available_tag>(mesh, radii, options);
 }
 
@@ -120,18 +157,11 @@ int run_bubbles(const Arguments& args)
       "out,o", po::value(&output), "PLY file to write, vertices coloured by the labels of Table 2.1")(
       "json", po::value(&report), "JSON report file (default: stdout)");
   add_radii_options(options, request);
-  po::positional_options_description positional;
-  positional.add("input", 1);
-  po::variables_map values;
-  if (!parse_arguments("bubbles",
-                       "FILE (--radii R1,R2,... | --auto N | --fractions F1,...) [--scale i] "
-                       "[--out labels.ply] [--json report.json]\n\nLabels every vertex at every "
-                       "radius by blowing bubbles (thesis Chapter 2, Table 2.1).",
-                       args, options, positional, values))
+  auto loaded = load_mesh_and_radii("bubbles", bubbles_usage, args, options, {"input"}, input, request);
+  if (!loaded)
     return success;
-  Mesh mesh;
-  SMA::IO::read_surface_mesh(input, mesh);
-  const auto radii = radii_of(mesh, request);
+  Mesh& mesh = loaded->mesh;
+  const std::vector<double>& radii = loaded->radii;
   if (scale >= radii.size())
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                              "--scale " + std::to_string(scale) + " is out of range (" +
@@ -183,18 +213,11 @@ int run_query(const Arguments& args)
       "query", po::value(&text)->required(), "query, e.g. \"AND [*,T,(M D)]\" (one entry per radius)")(
       "out,o", po::value(&output), "PLY file to write, matching vertices in red");
   add_radii_options(options, request);
-  po::positional_options_description positional;
-  positional.add("input", 1).add("query", 1);
-  po::variables_map values;
-  if (!parse_arguments("query",
-                       "FILE QUERY (--radii ... | --auto N | --fractions ...) [--out matched.ply]\n\n"
-                       "Vertices whose labels match QUERY (thesis Section 2.5): AND / OR over a "
-                       "vector of per-scale labels, '*' any, '(T M)' T or M.",
-                       args, options, positional, values))
+  auto loaded = load_mesh_and_radii("query", query_usage, args, options, {"input", "query"}, input, request);
+  if (!loaded)
     return success;
-  Mesh mesh;
-  SMA::IO::read_surface_mesh(input, mesh);
-  const auto radii = radii_of(mesh, request);
+  Mesh& mesh = loaded->mesh;
+  const std::vector<double>& radii = loaded->radii;
   const auto query = SMA::parse_bubble_query(text, radii.size()); // before the long computation
   const auto c = classify(mesh, radii, request);
   const auto matched = SMA::query_vertices(query, c);

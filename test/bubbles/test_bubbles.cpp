@@ -14,6 +14,7 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -592,4 +593,225 @@ BOOST_AUTO_TEST_CASE(segmentations)
   BOOST_CHECK_EXCEPTION(SMA::persistence_patches(tube, t, 0.4), SMA::Invalid_input, bad);
   BOOST_CHECK_EXCEPTION(SMA::curvature_patches(tube, t, 0, -1.0), SMA::Invalid_input, bad);
   BOOST_CHECK_EXCEPTION(SMA::label_patches(sphere, t, 0), SMA::Invalid_input, bad);
+}
+
+// ---- face subsets ---------------------------------------------------------------------------------
+
+namespace {
+
+// The mesh made of the faces of `tm` with `keep[face]` alone, with vertices and faces in the same
+// relative order and every face starting at the same halfedge, so that the tracer meets the same
+// corners in the same order: its answers must then be the same to the last bit.
+Mesh submesh(const Mesh& tm, const std::vector<bool>& keep)
+{
+  // Which halfedge Surface_mesh::add_face makes halfedge(f): find the rotation once.
+  Mesh probe;
+  const auto a = probe.add_vertex(Point(0, 0, 0)), b = probe.add_vertex(Point(1, 0, 0)),
+             c = probe.add_vertex(Point(0, 1, 0));
+  const auto pf = probe.add_face(a, b, c);
+  const std::size_t first = std::size_t(probe.source(probe.halfedge(pf))); // position of the source
+  std::vector<vertex_descriptor> copy(tm.number_of_vertices());
+  std::vector<bool> used(tm.number_of_vertices(), false);
+  for (face_descriptor f : tm.faces())
+    if (keep[std::size_t(f)])
+      for (vertex_descriptor v : CGAL::vertices_around_face(tm.halfedge(f), tm))
+        used[std::size_t(v)] = true;
+  Mesh out;
+  for (vertex_descriptor v : tm.vertices())
+    if (used[std::size_t(v)])
+      copy[std::size_t(v)] = out.add_vertex(tm.point(v));
+  for (face_descriptor f : tm.faces()) {
+    if (!keep[std::size_t(f)])
+      continue;
+    auto h = tm.halfedge(f);
+    std::array<vertex_descriptor, 3> cycle;
+    for (std::size_t k = 0; k < 3; ++k, h = tm.next(h)) // source of halfedge(f) at position `first`
+      cycle[(first + k) % 3] = copy[std::size_t(tm.source(h))];
+    const face_descriptor g = out.add_face(cycle[0], cycle[1], cycle[2]);
+    BOOST_REQUIRE(g != Mesh::null_face());
+    BOOST_REQUIRE(out.source(out.halfedge(g)) == copy[std::size_t(tm.source(tm.halfedge(f)))]);
+  }
+  return out;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(face_subset_equals_the_submesh)
+{
+  // The upper hemisphere's faces (centroid above z = 0) of a sphere: a sphere centered on the cut
+  // gives open arcs ending on it; the answers equal those on the mesh of those faces alone.
+  Mesh tm;
+  SMA::make_sphere(tm, 10);
+  std::vector<bool> upper(tm.number_of_faces());
+  for (face_descriptor f : tm.faces()) {
+    double z = 0;
+    for (vertex_descriptor v : CGAL::vertices_around_face(tm.halfedge(f), tm))
+      z += tm.point(v).z();
+    upper[std::size_t(f)] = z > 0;
+  }
+  const Mesh cap = submesh(tm, upper);
+  BOOST_REQUIRE_LT(cap.number_of_faces(), tm.number_of_faces());
+  SMA::Sphere_intersection_options restricted;
+  restricted.face_subset = upper;
+  restricted.keep_region = true;
+  SMA::Sphere_intersection_options whole;
+  whole.keep_region = true;
+  const std::vector<double> radii{0.2, 0.5, 1.2, 1.9};
+  std::vector<std::size_t> cap_index(tm.number_of_vertices(), 0);
+  std::size_t next = 0;
+  std::vector<bool> in_cap(tm.number_of_vertices(), false);
+  for (face_descriptor f : tm.faces())
+    if (upper[std::size_t(f)])
+      for (vertex_descriptor v : CGAL::vertices_around_face(tm.halfedge(f), tm))
+        in_cap[std::size_t(v)] = true;
+  for (vertex_descriptor v : tm.vertices())
+    if (in_cap[std::size_t(v)])
+      cap_index[std::size_t(v)] = next++;
+  std::size_t rim_centers = 0;
+  for (vertex_descriptor v : tm.vertices()) {
+    if (!in_cap[std::size_t(v)])
+      continue;
+    const vertex_descriptor w(static_cast<Mesh::size_type>(cap_index[std::size_t(v)]));
+    const auto a = SMA::sphere_intersections(tm, v, radii, restricted);
+    const auto b = SMA::sphere_intersections(cap, w, radii, whole);
+    for (std::size_t i = 0; i < radii.size(); ++i) {
+      BOOST_REQUIRE_EQUAL(a[i].curves.size(), b[i].curves.size());
+      BOOST_CHECK_EQUAL(a[i].region.size(), b[i].region.size());
+      for (std::size_t k = 0; k < a[i].curves.size(); ++k) {
+        BOOST_CHECK_EQUAL(a[i].curves[k].length, b[i].curves[k].length);
+        BOOST_CHECK_EQUAL(a[i].curves[k].closed, b[i].curves[k].closed);
+        BOOST_CHECK_EQUAL(a[i].curves[k].arc_count, b[i].curves[k].arc_count);
+      }
+    }
+    if (!cap.is_border(w))
+      continue;
+    // On the (zigzag) cut, the smallest sphere cuts one open arc, a part of the closed curve that
+    // the whole sphere gives.
+    ++rim_centers;
+    BOOST_REQUIRE_EQUAL(a[0].curves.size(), 1u);
+    BOOST_CHECK(!a[0].curves[0].closed);
+    const auto full = SMA::sphere_intersection(tm, v, radii[0]);
+    BOOST_REQUIRE_EQUAL(full.curves.size(), 1u);
+    BOOST_CHECK(full.curves[0].closed);
+    BOOST_CHECK_LT(a[0].curves[0].length, full.curves[0].length);
+    BOOST_CHECK_GT(a[0].curves[0].length, 0.1 * full.curves[0].length);
+  }
+  BOOST_CHECK_GT(rim_centers, 10u);
+
+  auto bad = [](const SMA::Invalid_input& e) { return e.kind() == SMA::Error_kind::bad_parameter; };
+  SMA::Sphere_intersection_options wrong;
+  wrong.face_subset.assign(3, true);
+  BOOST_CHECK_EXCEPTION(SMA::sphere_intersections(tm, *tm.vertices().begin(), radii, wrong), SMA::Invalid_input, bad);
+  const vertex_descriptor south = closest_vertex(tm, Point(0, 0, -1));
+  BOOST_CHECK_EXCEPTION(SMA::sphere_intersections(tm, south, radii, restricted), SMA::Invalid_input, bad);
+}
+
+// ---- refinement of the persistence voting ---------------------------------------------------------
+
+BOOST_AUTO_TEST_CASE(refined_persistence_on_cone_sphere_tube)
+{
+  // Cone, α = 30°, at radii below half the ring spacing: every vertex has one curve at every
+  // scale (one class, one persistence patch). The apex has L = 2π sin α = π; a flank vertex away
+  // from the rim sits in a flat fan, L ≈ 2π; a rim vertex sees half a fan, L ≈ π. With the
+  // breakpoint T_s they are three patches: the apex (sharp), the flank, the rim ring (sharp).
+  Mesh cone;
+  SMA::make_cone(cone, pi / 6, 10);
+  const auto c = SMA::classify_vertices(cone, {0.03, 0.045});
+  BOOST_CHECK_EQUAL(SMA::persistence_patches(cone, c).patch_count, 1u);
+  SMA::Persistence_refinement by_curvature;
+  by_curvature.length_ratio_breaks = {SMA::Label_thresholds().sharp};
+  by_curvature.split_by_status = false; // the flat flank has no sign of curvature
+  const auto r = SMA::refined_persistence_patches(cone, c, by_curvature);
+  BOOST_CHECK_EQUAL(r.patches.patch_count, 3u);
+  const std::size_t apex = std::size_t(closest_vertex(cone, Point(0, 0, std::cos(pi / 6))));
+  const auto apex_class = SMA::refined_persistence_class(c, apex, by_curvature);
+  BOOST_CHECK(apex_class.persistence == SMA::Persistence_class::one);
+  BOOST_CHECK_EQUAL(apex_class.level, 0u);
+  BOOST_CHECK_CLOSE(apex_class.descriptor, pi, 1e-9);
+  const std::size_t apex_patch = r.patches.vertex_patch[apex];
+  BOOST_CHECK_EQUAL(std::count(r.patches.vertex_patch.begin(), r.patches.vertex_patch.end(), apex_patch), 1);
+  std::size_t rim = 0, flank = 0;
+  for (vertex_descriptor v : cone.vertices()) {
+    const auto k = SMA::refined_persistence_class(c, std::size_t(v), by_curvature);
+    if (cone.is_border(v)) {
+      ++rim;
+      BOOST_CHECK_EQUAL(k.level, 0u);
+    } else if (std::size_t(v) != apex) {
+      ++flank;
+      BOOST_CHECK_EQUAL(k.level, 1u);
+      BOOST_CHECK_GT(k.descriptor, 0.9 * 2 * pi);
+    }
+  }
+  BOOST_CHECK_GT(rim, 0u);
+  BOOST_CHECK_GT(flank, 0u);
+
+  // Sphere: one class, rounded (T_s < L ≤ T_b), convex; reversed: concave. One patch each.
+  Mesh sphere;
+  SMA::make_sphere(sphere, 8);
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto s = SMA::classify_vertices(sphere, {0.3, 0.5});
+    const auto p = SMA::refined_persistence_patches(sphere, s);
+    BOOST_REQUIRE_EQUAL(p.patches.patch_count, 1u);
+    BOOST_CHECK(p.patch_refinement[0].persistence == SMA::Persistence_class::one);
+    BOOST_CHECK_EQUAL(p.patch_refinement[0].level, 1u);
+    BOOST_CHECK_EQUAL(p.patch_refinement[0].convex_or_full, pass == 0);
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(sphere);
+  }
+
+  // Tube: the middle is "two", cylindrical (l2/l1 ≈ 1 > T_c: level 1) and full; reversed: empty.
+  Mesh tube;
+  SMA::make_cylinder(tube, 12, 0.1, 4);
+  const std::size_t mid = std::size_t(closest_vertex(tube, Point(0.1, 0, 2)));
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto t = SMA::classify_vertices(tube, {0.05, 0.5, 0.6, 0.7});
+    const auto k = SMA::refined_persistence_class(t, mid);
+    BOOST_CHECK(k.persistence == SMA::Persistence_class::two);
+    BOOST_CHECK_EQUAL(k.level, 1u);
+    BOOST_CHECK_GT(k.descriptor, 0.97);
+    BOOST_CHECK_EQUAL(k.convex_or_full, pass == 0);
+    // Without breakpoints or status, the refinement is the plain persistence voting.
+    SMA::Persistence_refinement none;
+    none.length_ratio_breaks.clear();
+    none.length_quotient_breaks.clear();
+    none.split_by_status = false;
+    BOOST_CHECK(SMA::refined_persistence_patches(tube, t, none).patches.vertex_patch ==
+                SMA::persistence_patches(tube, t).vertex_patch);
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(tube);
+  }
+  auto bad = [](const SMA::Invalid_input& e) { return e.kind() == SMA::Error_kind::bad_parameter; };
+  SMA::Persistence_refinement unsorted;
+  unsorted.length_ratio_breaks = {2, 1};
+  BOOST_CHECK_EXCEPTION(SMA::refined_persistence_class(c, 0, unsorted), SMA::Invalid_input, bad);
+}
+
+// ---- progress -------------------------------------------------------------------------------------
+
+BOOST_AUTO_TEST_CASE(classify_vertices_reports_progress_and_cancels)
+{
+  Mesh tm;
+  SMA::make_torus(tm, 12, 1.0, 0.3);
+  const std::vector<double> radii{0.2, 0.6};
+  for (int parallel = 0; parallel < 2; ++parallel) {
+    std::vector<double> seen;
+    SMA::Bubble_options options;
+    options.progress = [&](double f) {
+      seen.push_back(f);
+      return true;
+    };
+    const auto c = parallel ? SMA::classify_vertices<CGAL::Parallel_if_available_tag>(tm, radii, options)
+                            : SMA::classify_vertices<CGAL::Sequential_tag>(tm, radii, options);
+    BOOST_CHECK_EQUAL(c.vertex_count, tm.number_of_vertices());
+    BOOST_REQUIRE_GE(seen.size(), 2u);
+    BOOST_CHECK(std::is_sorted(seen.begin(), seen.end()));
+    BOOST_CHECK_GT(seen.front(), 0.0);
+    BOOST_CHECK_EQUAL(seen.back(), 1.0);
+    int calls = 0;
+    options.progress = [&](double) { return ++calls < 3; };
+    auto run = [&] {
+      return parallel ? SMA::classify_vertices<CGAL::Parallel_if_available_tag>(tm, radii, options)
+                      : SMA::classify_vertices<CGAL::Sequential_tag>(tm, radii, options);
+    };
+    BOOST_CHECK_THROW(run(), SMA::Operation_cancelled);
+    BOOST_CHECK_EQUAL(calls, 3);
+  }
 }

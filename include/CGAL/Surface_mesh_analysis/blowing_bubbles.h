@@ -37,6 +37,7 @@
 #include <CGAL/Surface_mesh_analysis/internal/bubbles/segmentation.h>
 #include <CGAL/Surface_mesh_analysis/internal/bubbles/sphere_tracing.h>
 #include <CGAL/Surface_mesh_analysis/internal/topology_impl.h>
+#include <CGAL/Surface_mesh_analysis/progress.h>
 #include <CGAL/Surface_mesh_analysis/sphere_intersection.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
@@ -50,6 +51,7 @@
 #include <tbb/parallel_for.h>
 #endif
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -222,6 +224,9 @@ struct Bubble_options
 {
   Label_thresholds thresholds;                  ///< T_s, T_b, T_c
   Arc_length arc_length = Arc_length::exact_arc; ///< how curve lengths are measured
+  /// Called with the fraction of the vertices done (from any thread, serialised); returning
+  /// false cancels `classify_vertices()` with `Operation_cancelled`. Empty: no reporting.
+  Progress_callback progress;
 };
 
 /// The labels of every vertex at every scale.
@@ -260,10 +265,11 @@ struct Bubble_classification
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
 ///         `CGAL::Parallel_if_available_tag`
 /// \param radii finite, positive, strictly increasing (see `automatic_radii()`)
-/// \param options thresholds and arc length measure
+/// \param options thresholds, arc length measure and progress callback
 /// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
 /// \throws Invalid_input as `check_surface_mesh()` (not a triangle mesh, non-manifold, …);
 ///         (`bad_parameter`) for bad radii, as `sphere_intersections()`
+/// \throws Operation_cancelled when `options.progress` returns false (nothing is returned)
 /// \note O(Σ_p (F_n(p) log n + Σ_i C_i(p))): per vertex, the faces inside its largest ball and
 ///       the faces crossed by each sphere; O(V²) in the worst case (a ball containing the mesh).
 template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh,
@@ -274,7 +280,6 @@ Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vecto
 {
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   check_surface_mesh(tm, "classify_vertices", Surface_requirements(), np);
   internal::bubbles::check_radii(radii, "classify_vertices");
   auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
@@ -289,20 +294,20 @@ Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vecto
   std::vector<std::size_t> visited(verts.size(), 0);
   Sphere_intersection_options so;
   so.arc_length = options.arc_length;
-  const auto prototype = internal::bubbles::make_tracer(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const auto prototype = internal::bubbles::make_tracer(tm, np, std::vector<bool>(), "classify_vertices");
+  internal::Progress_reporter reporter(options.progress, verts.size(), "classify_vertices");
 
   auto process = [&](auto& tracer, std::size_t k) {
     const vertex_descriptor v = verts[k];
-    std::vector<face_descriptor> start;
-    for (face_descriptor f : faces_around_target(halfedge(v, tm), tm))
-      if (f != boost::graph_traits<TriangleMesh>::null_face())
-        start.push_back(f);
+    const auto start = internal::bubbles::start_faces(tm, v, tracer, fim);
     const auto p = get(vpm, v);
     const auto result = internal::bubbles::run_public<TriangleMesh, GT>(tracer, p, start, radii, so);
     const std::size_t vi = get(vim, v);
     visited[k] = tracer.faces_visited;
     for (std::size_t i = 0; i < radii.size(); ++i)
       out.measures[vi * radii.size() + i] = classify_intersection(result[i], p, options.thresholds);
+    reporter.advance();
   };
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -319,7 +324,7 @@ Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vecto
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, verts.size()),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                         auto& tracer = tracers.local();
-                        for (std::size_t k = range.begin(); k != range.end(); ++k)
+                        for (std::size_t k = range.begin(); k != range.end() && !reporter.cancelled(); ++k)
                           process(tracer, k);
                       });
 #endif
@@ -328,10 +333,28 @@ Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vecto
     for (std::size_t k = 0; k < verts.size(); ++k)
       process(tracer, k);
   }
+  reporter.throw_if_cancelled();
+  reporter.finish();
   for (std::size_t n : visited)
     out.faces_visited += n;
   return out;
 }
+
+namespace internal {
+namespace bubbles {
+// Throws unless `scale` is a scale of `c` and `c` has `vertices` vertices.
+inline void check_scale(const Bubble_classification& c, std::size_t scale, std::size_t vertices,
+                        const char* caller)
+{
+  if (scale >= c.radii.size())
+    throw_input_error(Error_kind::bad_parameter, caller, ": scale index ", scale, " is out of range (",
+                      c.radii.size(), " scales)");
+  if (c.vertex_count != vertices || c.measures.size() != c.vertex_count * c.radii.size())
+    throw_input_error(Error_kind::bad_parameter, caller, ": the classification has ", c.vertex_count,
+                      " vertices, the mesh ", vertices);
+}
+} // namespace bubbles
+} // namespace internal
 
 /// Writes the measures of scale `scale` into a vertex property map (label, L/R, l2/l1 and
 /// component count per vertex).
@@ -346,12 +369,7 @@ template <class TriangleMesh, class VertexMeasureMap,
 void write_scale(const TriangleMesh& tm, const Bubble_classification& classification, std::size_t scale,
                  VertexMeasureMap measures, const NamedParameters& np = parameters::default_values())
 {
-  if (scale >= classification.radii.size())
-    internal::throw_input_error(Error_kind::bad_parameter, "write_scale: scale index ", scale,
-                                " is out of range (", classification.radii.size(), " scales)");
-  if (classification.vertex_count != num_vertices(tm))
-    internal::throw_input_error(Error_kind::bad_parameter, "write_scale: the classification has ",
-                                classification.vertex_count, " vertices, the mesh ", num_vertices(tm));
+  internal::bubbles::check_scale(classification, scale, num_vertices(tm), "write_scale");
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   for (auto v : vertices(tm))
     put(measures, v, classification.at(get(vim, v), scale));
@@ -501,10 +519,7 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 Bubble_patches label_patches(const TriangleMesh& tm, const Bubble_classification& classification,
                              std::size_t scale, const NamedParameters& np = parameters::default_values())
 {
-  internal::bubbles::check_classification(classification, num_vertices(tm), "label_patches");
-  if (scale >= classification.radii.size())
-    internal::throw_input_error(Error_kind::bad_parameter, "label_patches: scale index ", scale,
-                                " is out of range (", classification.radii.size(), " scales)");
+  internal::bubbles::check_scale(classification, scale, num_vertices(tm), "label_patches");
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   auto label = [&](std::size_t v) { return static_cast<int>(classification.at(v, scale).label); };
   return internal::bubbles::finish(
@@ -556,6 +571,148 @@ Bubble_patches persistence_patches(const TriangleMesh& tm, const Bubble_classifi
       [&](std::size_t v) { return cls[v]; });
 }
 
+/// The refinement of the persistence voting by the geometric descriptors (Section 2.5,
+/// Figure 2.18(b)): within the class `one`, vertices are told apart by their curvature, the mean
+/// of L = length/R over the scales where they have one curve; within the class `two`, by the
+/// mean relative length l2/l1 over the scales where they have two curves (near 1: cylindrical;
+/// small: conic); and, optionally, every class by its majority status over those scales
+/// (convex / concave, full / empty). A descriptor is binned by increasing breakpoints.
+struct Persistence_refinement
+{
+  /// The persistence threshold of `persistence_class()`, in (0.5, 1].
+  double threshold = 0.75;
+  /// Breakpoints of the mean L splitting the class `one`: level k when exactly k breakpoints are
+  /// < the mean. Default T_s and T_b of Table 2.1: sharp (≤ T_s), rounded, blend-like (> T_b).
+  std::vector<double> length_ratio_breaks = {Label_thresholds().sharp, Label_thresholds().blend};
+  /// Breakpoints of the mean l2/l1 splitting the class `two`, as above. Default T_c: conic
+  /// (l2/l1 ≤ T_c, level 0) or cylindrical (level 1).
+  std::vector<double> length_quotient_breaks = {Label_thresholds().conic};
+  /// Whether to split the classes `one`, `two` and `many` by their majority status too.
+  bool split_by_status = true;
+};
+
+/// The refined class of a vertex (see `Persistence_refinement`).
+struct Refined_persistence_class
+{
+  /// The persistence class.
+  Persistence_class persistence = Persistence_class::transition;
+  /// The level of the class's descriptor (mean L for `one`, mean l2/l1 for `two`); 0 otherwise.
+  std::size_t level = 0;
+  /// The majority status over the scales of the class, ties counting as convex / full; true
+  /// when not split by status and for `transition`.
+  bool convex_or_full = true;
+  /// The mean descriptor (mean L for `one`, mean l2/l1 for `two`, 0 otherwise).
+  double descriptor = 0;
+
+  /// Same class, level and status (the descriptor is not compared).
+  bool same_class(const Refined_persistence_class& other) const
+  {
+    return persistence == other.persistence && level == other.level && convex_or_full == other.convex_or_full;
+  }
+};
+
+namespace internal {
+namespace bubbles {
+inline void check_breaks(const std::vector<double>& breaks, const char* what)
+{
+  for (std::size_t i = 0; i < breaks.size(); ++i)
+    if (!std::isfinite(breaks[i]) || (i > 0 && !(breaks[i] > breaks[i - 1])))
+      throw_input_error(Error_kind::bad_parameter, "Persistence_refinement: ", what,
+                        " must be finite and strictly increasing (entry ", i, " is ", breaks[i], ")");
+}
+inline std::size_t level_of(double value, const std::vector<double>& breaks)
+{
+  return std::size_t(std::lower_bound(breaks.begin(), breaks.end(), value) - breaks.begin());
+}
+} // namespace bubbles
+} // namespace internal
+
+/// The refined persistence class of vertex index `v` (see `Persistence_refinement`).
+/// \throws Invalid_input (`bad_parameter`) when `v` is out of range, the threshold is not in
+///         (0.5, 1] or a list of breakpoints is not finite and strictly increasing
+/// \note O(number of scales + number of breakpoints).
+inline Refined_persistence_class refined_persistence_class(const Bubble_classification& classification,
+                                                           std::size_t v,
+                                                           const Persistence_refinement& refinement = {})
+{
+  internal::bubbles::check_breaks(refinement.length_ratio_breaks, "length_ratio_breaks");
+  internal::bubbles::check_breaks(refinement.length_quotient_breaks, "length_quotient_breaks");
+  Refined_persistence_class r;
+  r.persistence = persistence_class(classification, v, refinement.threshold);
+  if (r.persistence == Persistence_class::transition)
+    return r;
+  // The scales that voted for the class: their descriptors and statuses.
+  const std::size_t wanted = std::size_t(r.persistence) + 1; // 1, 2, or 3 for "3 or more"
+  double sum = 0;
+  std::size_t count = 0, convex = 0;
+  for (std::size_t i = 0; i < classification.radii.size(); ++i) {
+    const Bubble_measure& m = classification.at(v, i);
+    if ((std::min)(m.components, std::size_t(3)) != wanted)
+      continue;
+    ++count;
+    convex += m.convex_or_full ? 1 : 0;
+    sum += (r.persistence == Persistence_class::one) ? m.length_ratio : m.length_quotient;
+  }
+  if (refinement.split_by_status)
+    r.convex_or_full = 2 * convex >= count;
+  if (r.persistence == Persistence_class::one) {
+    r.descriptor = sum / double(count);
+    r.level = internal::bubbles::level_of(r.descriptor, refinement.length_ratio_breaks);
+  } else if (r.persistence == Persistence_class::two) {
+    r.descriptor = sum / double(count);
+    r.level = internal::bubbles::level_of(r.descriptor, refinement.length_quotient_breaks);
+  }
+  return r;
+}
+
+/// The persistence voting segmentation refined by the geometric descriptors (Section 2.5): patches
+/// of vertices of the same `refined_persistence_class()`.
+struct Refined_persistence_patches
+{
+  /// The patches; `patch_class` holds the `Persistence_class` as int, as `persistence_patches()`.
+  Bubble_patches patches;
+  /// The refined class of each patch, its descriptor averaged over the patch's vertices.
+  std::vector<Refined_persistence_class> patch_refinement;
+};
+
+/// The persistence voting segmentation refined by the geometric descriptors (Section 2.5,
+/// Figure 2.18(b)): region growing over mesh edges whose ends have the same refined class
+/// (persistence class, descriptor level and status). With no breakpoints and no status split,
+/// the patches are those of `persistence_patches()`.
+///
+/// \throws Invalid_input (`bad_parameter`) as `refined_persistence_class()`, or when the
+///         classification does not match the mesh
+/// \note O(V · (number of scales + breakpoints) + E).
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Refined_persistence_patches refined_persistence_patches(const TriangleMesh& tm,
+                                                        const Bubble_classification& classification,
+                                                        const Persistence_refinement& refinement = {},
+                                                        const NamedParameters& np = parameters::default_values())
+{
+  internal::bubbles::check_classification(classification, num_vertices(tm), "refined_persistence_patches");
+  std::vector<Refined_persistence_class> cls;
+  cls.reserve(classification.vertex_count);
+  for (std::size_t v = 0; v < classification.vertex_count; ++v)
+    cls.push_back(refined_persistence_class(classification, v, refinement));
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  Refined_persistence_patches out;
+  out.patches = internal::bubbles::finish(
+      internal::bubbles::grow_patches(tm, vim, [&](std::size_t a, std::size_t b) { return cls[a].same_class(cls[b]); }),
+      [&](std::size_t v) { return int(cls[v].persistence); });
+  out.patch_refinement.resize(out.patches.patch_count);
+  std::vector<std::size_t> size(out.patches.patch_count, 0);
+  std::vector<double> sum(out.patches.patch_count, 0);
+  for (std::size_t v = 0; v < cls.size(); ++v) {
+    const std::size_t k = out.patches.vertex_patch[v];
+    out.patch_refinement[k] = cls[v];
+    ++size[k];
+    sum[k] += cls[v].descriptor;
+  }
+  for (std::size_t k = 0; k < size.size(); ++k)
+    out.patch_refinement[k].descriptor = sum[k] / double(size[k]);
+  return out;
+}
+
 /// The curvature segmentation of Section 2.6: region growing that joins the two ends p, q of a
 /// mesh edge when |L(p, R_i) − L(q, R_i)| ≤ `epsilon` (L = length/R at scale `scale`); a patch is
 /// a connected component of such edges, so values may drift along a patch by more than ε.
@@ -568,10 +725,7 @@ Bubble_patches curvature_patches(const TriangleMesh& tm, const Bubble_classifica
                                  std::size_t scale, double epsilon,
                                  const NamedParameters& np = parameters::default_values())
 {
-  internal::bubbles::check_classification(classification, num_vertices(tm), "curvature_patches");
-  if (scale >= classification.radii.size())
-    internal::throw_input_error(Error_kind::bad_parameter, "curvature_patches: scale index ", scale,
-                                " is out of range (", classification.radii.size(), " scales)");
+  internal::bubbles::check_scale(classification, scale, num_vertices(tm), "curvature_patches");
   if (!(epsilon >= 0) || !std::isfinite(epsilon))
     internal::throw_input_error(Error_kind::bad_parameter, "curvature_patches: epsilon ", epsilon,
                                 " must be finite and non-negative");

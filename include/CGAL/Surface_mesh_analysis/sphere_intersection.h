@@ -22,17 +22,27 @@
 /// two curves, as for the sphere of radius R − ε.
 ///
 /// **Algorithm** (all radii of one center in one traversal): each vertex and edge met gets the
-/// index of the smallest ball it meets (binary search, O(log n) exact predicates); the index of
+/// index of the smallest ball it meets (a vertex: a guess from its double distance verified by
+/// two exact tests, or a binary search; an edge: its ends' smaller index unless the center
+/// projects strictly inside it, then a binary search of point–segment tests); the index of
 /// the first ball whose region U contains a face is a bottleneck path value, computed by a
 /// Dijkstra with a bucket queue of n integer keys; a face is then crossed by the spheres from its
 /// entry index up to the index of its last vertex to enter, and only those (face, radius) pairs
 /// are traced. Cost: O(F_n log n + Σ_i C_i) for F_n the faces of U(p, R_n) (plus their
-/// neighbours) and C_i the faces crossed by the i-th sphere, instead of n full traversals.
+/// neighbours) and C_i the faces crossed by the i-th sphere, instead of n full traversals. The
+/// mesh is copied once into flat arrays, and the per-center scratch is reused (stamps), so a
+/// center costs nothing proportional to the mesh outside U(p, R_n).
 ///
 /// **Meshes with boundary.** A curve that reaches a border edge ends there: it is reported as an
 /// open curve (`Sphere_curve::closed` false), and the pieces of the mesh border inside the ball
 /// are not part of γ. So a sphere centered near a border gives open arcs, and on a sphere with
 /// three holes (the pants) a sphere crossing the three holes gives three open curves.
+///
+/// **Face subsets.** `Sphere_intersection_options::face_subset` restricts everything to a subset
+/// of the faces: U(p, R) grows only through faces of the subset, and an edge between a face of the
+/// subset and one outside it (or the mesh border) is a border, on which curves end as above. The
+/// answer is the one for the mesh made of the subset's faces alone (the test builds that mesh and
+/// compares): a sphere centered on the rim of a hemisphere cut out of a sphere gives one open arc.
 ///
 /// **Geometry** is computed in double from the kernel's coordinates, once per crossing point
 /// (from the edge's canonical direction, so both faces use the same point), and never feeds back
@@ -71,6 +81,9 @@ struct Sphere_intersection_options
   Arc_length arc_length = Arc_length::exact_arc; ///< how arc lengths are measured
   bool keep_curve_points = false; ///< fill `Sphere_curve::points` (the crossing points in order)
   bool keep_region = false;       ///< fill `Sphere_intersection::region` (the faces of U(p, R))
+  /// The face subset, by face index (the `face_index_map`'s): empty for every face, else one
+  /// entry per face, true for the faces of the subset (see the file's description).
+  std::vector<bool> face_subset;
 };
 
 /// One connected component of γ(p, R).
@@ -166,23 +179,41 @@ Sphere_curve<GeomTraits> to_public(const Traced_curve& t)
 }
 
 template <class TriangleMesh, class NamedParameters>
-auto make_tracer(const TriangleMesh& tm, const NamedParameters& np)
+auto make_tracer(const TriangleMesh& tm, const NamedParameters& np, const std::vector<bool>& face_subset,
+                 const std::string& caller)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  if (!face_subset.empty() && face_subset.size() != num_faces(tm))
+    throw_input_error(Error_kind::bad_parameter, caller, ": the face subset has ", face_subset.size(),
+                      " entries, the mesh ", num_faces(tm), " faces");
   auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, tm));
   const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  return Sphere_tracer<TriangleMesh, decltype(vpm), GT, decltype(vim), decltype(fim)>(tm, vpm, gt, vim, fim);
+  return Sphere_tracer<GT, face_descriptor>(
+      make_flat_mesh<typename GT::Point_3>(tm, vpm, vim, fim, face_subset), gt);
+}
+
+// The face indices around vertex p that belong to the tracer's face subset.
+template <class TriangleMesh, class Tracer, class FaceIndexMap>
+std::vector<std::size_t> start_faces(const TriangleMesh& tm,
+                                     typename boost::graph_traits<TriangleMesh>::vertex_descriptor p,
+                                     const Tracer& tracer, FaceIndexMap fim)
+{
+  std::vector<std::size_t> start;
+  for (auto f : faces_around_target(halfedge(p, tm), tm))
+    if (f != boost::graph_traits<TriangleMesh>::null_face() && tracer.mesh().allowed[get(fim, f)])
+      start.push_back(get(fim, f));
+  return start;
 }
 
 template <class TriangleMesh, class GT, class Tracer>
 std::vector<Sphere_intersection<TriangleMesh, GT>>
-run_public(Tracer& tracer, const typename GT::Point_3& c,
-           const std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>& start,
+run_public(Tracer& tracer, const typename GT::Point_3& c, const std::vector<std::size_t>& start,
            const std::vector<double>& radii, const Sphere_intersection_options& options)
 {
   tracer.chord_angle = (options.arc_length == Arc_length::chord_angle);
@@ -209,14 +240,15 @@ run_public(Tracer& tracer, const typename GT::Point_3& c,
 /// \param tm a manifold triangle mesh, with or without boundary, any number of components
 /// \param p the center vertex
 /// \param radii finite, positive, strictly increasing
-/// \param options arc length measure, and whether to keep curve points and regions
+/// \param options arc length measure, whether to keep curve points and regions, face subset
 /// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
 /// \return one `Sphere_intersection` per radius, in the order of `radii`
 /// \pre nothing beyond what is checked
 /// \throws Invalid_input (`empty_mesh`, `not_triangle_mesh`, `non_finite_coordinates`,
 ///         `non_manifold_vertex`, `non_manifold_edge`) from `check_surface_mesh()`;
 ///         (`bad_parameter`) when `radii` is empty, a radius is not finite and positive, or the
-///         radii are not strictly increasing
+///         radii are not strictly increasing, when `options.face_subset` is neither empty nor of
+///         one entry per face, or when no face around `p` is in it
 /// \note O(V + F) to set up, then O(F_n log n + Σ_i C_i) (F_n: faces of U(p, R_n) and their
 ///       neighbours, C_i: faces crossed by the i-th sphere); the entry check is O(V + F) too.
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
@@ -228,14 +260,14 @@ sphere_intersections(const TriangleMesh& tm,
                      const NamedParameters& np = parameters::default_values())
 {
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   check_surface_mesh(tm, "sphere_intersections", Surface_requirements(), np);
   internal::bubbles::check_radii(radii, "sphere_intersections");
-  auto tracer = internal::bubbles::make_tracer(tm, np);
-  std::vector<face_descriptor> start;
-  for (face_descriptor f : faces_around_target(halfedge(p, tm), tm))
-    if (f != boost::graph_traits<TriangleMesh>::null_face())
-      start.push_back(f);
+  auto tracer = internal::bubbles::make_tracer(tm, np, options.face_subset, "sphere_intersections");
+  const auto start =
+      internal::bubbles::start_faces(tm, p, tracer, CGAL::get_initialized_face_index_map(tm, np));
+  if (start.empty())
+    internal::throw_input_error(Error_kind::bad_parameter,
+                                "sphere_intersections: no face of the center vertex is in the face subset");
   auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                           get_const_property_map(CGAL::vertex_point, tm));
   return internal::bubbles::run_public<TriangleMesh, GT>(tracer, get(vpm, p), start, radii, options);
@@ -248,6 +280,7 @@ sphere_intersections(const TriangleMesh& tm,
 /// \param f the face of the center
 /// \param c the center, assumed to lie on `f` (not checked: the region grows from `f` anyway)
 /// \throws Invalid_input as the vertex overload, and (`bad_parameter`) when `f` is the null face
+///         or not in `options.face_subset`
 /// \note same complexity as the vertex overload.
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 std::vector<Sphere_intersection<TriangleMesh, typename GetGeomTraits<TriangleMesh, NamedParameters>::type>>
@@ -263,8 +296,12 @@ sphere_intersections(const TriangleMesh& tm,
   internal::bubbles::check_radii(radii, "sphere_intersections");
   if (f == boost::graph_traits<TriangleMesh>::null_face())
     internal::throw_input_error(Error_kind::bad_parameter, "sphere_intersections: the face of the center is the null face");
-  auto tracer = internal::bubbles::make_tracer(tm, np);
-  return internal::bubbles::run_public<TriangleMesh, GT>(tracer, c, {f}, radii, options);
+  auto tracer = internal::bubbles::make_tracer(tm, np, options.face_subset, "sphere_intersections");
+  const std::size_t fi = get(CGAL::get_initialized_face_index_map(tm, np), f);
+  if (!tracer.mesh().allowed[fi])
+    internal::throw_input_error(Error_kind::bad_parameter,
+                                "sphere_intersections: the face of the center is not in the face subset");
+  return internal::bubbles::run_public<TriangleMesh, GT>(tracer, c, {fi}, radii, options);
 }
 
 /// U(p, R) and γ(p, R) for one radius: `sphere_intersections(tm, p, {R}, options, np)[0]`.
