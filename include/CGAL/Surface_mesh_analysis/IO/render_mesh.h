@@ -346,7 +346,7 @@ std::vector<Vec3> scene_points(const TriangleMesh& tm, const Geometry& geometry,
       points.push_back(geometry.positions[geometry.index(v)]);
   for (const auto& polyline : polylines)
     for (const auto& p : polyline.points)
-      points.push_back(to_vec3(p));
+      points.push_back(p);
   return points;
 }
 
@@ -405,8 +405,8 @@ inline void draw_polylines(const std::vector<IO::Highlighted_polyline>& polyline
     const double radius = 0.5 * polyline.width * supersampling;
     const std::size_t segments = points.size() < 2 ? points.size() : points.size() - (polyline.closed ? 0 : 1);
     for (std::size_t k = 0; k < segments; ++k)
-      rasterize_segment(buffer, view.project(to_vec3(points[k])),
-                        view.project(to_vec3(points[(k + 1) % points.size()])), radius, depth_tolerance,
+      rasterize_segment(buffer, view.project(points[k]),
+                        view.project(points[(k + 1) % points.size()]), radius, depth_tolerance,
                         polyline.color);
   }
 }
@@ -457,7 +457,7 @@ Image render_mesh(const TriangleMesh& tm,
     bounds.add(p);
 
   const Camera& camera = options.camera;
-  render::View view(render::camera_frame(render::to_vec3(camera.up), camera.azimuth_degrees,
+  render::View view(render::camera_frame(camera.up, camera.azimuth_degrees,
                                          camera.elevation_degrees),
                     bounds, camera.projection == Projection::perspective, camera.field_of_view_degrees);
   const int s = options.supersampling;

@@ -9,6 +9,8 @@
 // image. Plain doubles: the picture needs no exactness, and this keeps the renderer independent
 // of the mesh's kernel.
 
+#include <CGAL/Surface_mesh_analysis/internal/vector_3_helpers.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -20,27 +22,7 @@ namespace Surface_mesh_analysis {
 namespace internal {
 namespace render {
 
-struct Vec3
-{
-  double x = 0, y = 0, z = 0;
-};
-
-inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline Vec3 operator*(double s, const Vec3& a) { return {s * a.x, s * a.y, s * a.z}; }
-inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline Vec3 cross(const Vec3& a, const Vec3& b)
-{
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-inline double length(const Vec3& a) { return std::sqrt(dot(a, a)); }
-/// `a` scaled to unit length; the zero vector stays zero (a degenerate face has no normal).
-inline Vec3 normalized(const Vec3& a)
-{
-  const double l = length(a);
-  return l > 0 ? (1.0 / l) * a : Vec3();
-}
-inline Vec3 to_vec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+CGAL_SMA_USE_VECTOR_3_HELPERS;
 
 /// Axis-aligned bounds of a point set.
 struct Bounds
@@ -52,14 +34,14 @@ struct Bounds
 
   void add(const Vec3& p)
   {
-    min = {(std::min)(min.x, p.x), (std::min)(min.y, p.y), (std::min)(min.z, p.z)};
-    max = {(std::max)(max.x, p.x), (std::max)(max.y, p.y), (std::max)(max.z, p.z)};
+    min = {(std::min)(min[0], p[0]), (std::min)(min[1], p[1]), (std::min)(min[2], p[2])};
+    max = {(std::max)(max[0], p[0]), (std::max)(max[1], p[1]), (std::max)(max[2], p[2])};
   }
   Vec3 center() const { return 0.5 * (min + max); }
   /// Half the diagonal; 1 for a single point so that the camera still has a scale.
   double radius() const
   {
-    const double r = 0.5 * length(max - min);
+    const double r = 0.5 * norm(max - min);
     return r > 0 ? r : 1.0;
   }
 };
@@ -68,7 +50,7 @@ struct Bounds
 /// points from the scene to the camera.
 struct Camera_frame
 {
-  Vec3 right, up, toward_viewer;
+  Vec3 right{}, up{}, toward_viewer{};
 };
 
 /// Azimuth rotates the viewpoint around `up` (counter-clockwise seen from the tip of `up`),
@@ -80,7 +62,7 @@ inline Camera_frame camera_frame(Vec3 up, double azimuth_degrees, double elevati
 {
   const double pi = 3.14159265358979323846;
   up = normalized(up);
-  const std::array<double, 3> a = {std::abs(up.x), std::abs(up.y), std::abs(up.z)};
+  const std::array<double, 3> a = {std::abs(up[0]), std::abs(up[1]), std::abs(up[2])};
   const int dominant = int(std::max_element(a.begin(), a.end()) - a.begin());
   const Vec3 axis = dominant == 0 ? Vec3{0, 1, 0} : dominant == 1 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
   const Vec3 front = normalized(axis - dot(axis, up) * up);
@@ -179,7 +161,7 @@ private:
   }
 
   Camera_frame frame_;
-  Vec3 center_, eye_;
+  Vec3 center_{}, eye_{};
   bool perspective_;
   double scale_ = 1, u_center_ = 0, v_center_ = 0, half_width_ = 0, half_height_ = 0;
 };
