@@ -2,6 +2,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "mesh_output.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/duality.h>
@@ -19,8 +20,6 @@ namespace {
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using nlohmann::json;
-using Rational_kernel = CGAL::Simple_cartesian<CGAL::Gmpq>;
-using Rational_mesh = CGAL::Surface_mesh<Rational_kernel::Point_3>;
 
 /// OFF with exact rational coordinates "n/d" (read back by `sma reconstruct --exact`).
 void write_rational_off(const std::string& path, const Rational_mesh& m)
@@ -66,30 +65,26 @@ int run_dual(const Arguments& args)
 {
   namespace po = boost::program_options;
   po::options_description options("options");
-  std::string input, output;
+  In_out_files files{"triangle mesh (OFF, OBJ, PLY, STL)", "dual polygon mesh to write (OFF, OBJ, PLY)"};
   bool exact = false;
-  options.add_options()("input", po::value(&input)->required(), "triangle mesh (OFF, OBJ, PLY, STL)")(
-      "output", po::value(&output)->required(), "dual polygon mesh to write (OFF, OBJ, PLY)")(
+  options.add_options()(
       "exact", po::bool_switch(&exact),
       "compute the barycenters with exact rationals and write them as n/d in OFF (lossless; "
       "read back by sma reconstruct --exact)");
-  po::positional_options_description positional;
-  positional.add("input", 1).add("output", 1);
-  po::variables_map values;
-  if (!parse_arguments("dual", "IN OUT [--exact]\n\nWrites the barycentric dual of IN: one vertex per "
-                               "face at its barycenter, one face per interior vertex\n(border "
-                               "vertices have none). Prints a JSON summary with the face classes "
-                               "of Table 1.1.",
-                       args, options, positional, values))
+  if (!files.parse("dual", "IN OUT [--exact]\n\nWrites the barycentric dual of IN: one vertex per "
+                                    "face at its barycenter, one face per interior vertex\n(border "
+                                    "vertices have none). Prints a JSON summary with the face classes "
+                                    "of Table 1.1.",
+                   args, options))
     return success;
   Mesh mesh;
-  SMA::IO::read_surface_mesh(input, mesh);
+  SMA::IO::read_surface_mesh(files.input, mesh);
   const auto primal = SMA::topology_summary(mesh);
   std::size_t border_vertices = 0;
   for (auto v : mesh.vertices())
     border_vertices += bool(CGAL::is_border(v, mesh));
-  json report = {{"input", input},
-                 {"output", output},
+  json report = {{"input", files.input},
+                 {"output", files.output},
                  {"exact", exact},
                  {"primal",
                   {{"vertices", mesh.number_of_vertices()},
@@ -97,28 +92,19 @@ int run_dual(const Arguments& args)
                    {"faces", mesh.number_of_faces()},
                    {"euler_characteristic", primal.euler_characteristic}}}};
   if (exact) {
-    if (SMA::IO::internal::lower_case_extension(output) != "off")
+    if (SMA::IO::internal::lower_case_extension(files.output) != "off")
       throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                                "--exact writes rational coordinates, which only OFF can hold: '" +
-                                   output + "' is not .off");
+                                   files.output + "' is not .off");
     Rational_mesh exact_mesh, dual;
-    CGAL::Cartesian_converter<Kernel, Rational_kernel> convert;
-    for (auto v : mesh.vertices())
-      exact_mesh.add_vertex(convert(mesh.point(v)));
-    for (auto f : mesh.faces()) {
-      std::vector<Rational_mesh::Vertex_index> vs;
-      for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-        vs.push_back(Rational_mesh::Vertex_index(std::size_t(v)));
-      exact_mesh.add_face(vs);
-    }
+    copy_mesh(mesh, exact_mesh, CGAL::Cartesian_converter<Kernel, Rational_kernel>());
     SMA::dual_mesh(exact_mesh, dual);
-    write_rational_off(output, dual);
+    write_rational_off(files.output, dual);
     report["dual"] = dual_json(dual, border_vertices);
   } else {
     Mesh dual;
     SMA::dual_mesh(mesh, dual);
-    if (!CGAL::IO::write_polygon_mesh(output, dual, CGAL::parameters::stream_precision(17)))
-      throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + output + "'");
+    write_mesh(files.output, dual);
     report["dual"] = dual_json(dual, border_vertices);
   }
   print_json(report);

@@ -3,6 +3,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "mesh_output.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/duality.h>
@@ -24,8 +25,6 @@ namespace {
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using nlohmann::json;
-using Rational_kernel = CGAL::Simple_cartesian<CGAL::Gmpq>;
-using Rational_mesh = CGAL::Surface_mesh<Rational_kernel::Point_3>;
 using Polygons = std::vector<std::vector<std::size_t>>;
 
 [[noreturn]] void unreadable(const std::string& path, const std::string& why)
@@ -131,60 +130,50 @@ int run_reconstruct(const Arguments& args)
 {
   namespace po = boost::program_options;
   po::options_description options("options");
-  std::string input, output, reference;
+  In_out_files files{"dual polygon mesh (OFF; OBJ, PLY without --exact)",
+                     "triangle mesh to write (OFF, OBJ, PLY, STL)"};
+  std::string reference;
   bool exact = false;
-  options.add_options()("input", po::value(&input)->required(), "dual polygon mesh (OFF; OBJ, PLY without --exact)")(
-      "output", po::value(&output)->required(), "triangle mesh to write (OFF, OBJ, PLY, STL)")(
+  options.add_options()(
       "exact", po::bool_switch(&exact),
       "read the coordinates as exact rationals (n/d as written by sma dual --exact) and "
       "reconstruct exactly")(
       "reference", po::value(&reference),
       "the original mesh (same vertex order): report the max vertex error of the reconstruction");
-  po::positional_options_description positional;
-  positional.add("input", 1).add("output", 1);
-  po::variables_map values;
-  if (!parse_arguments("reconstruct", "DUAL OUT [--exact] [--reference MESH]\n\nRebuilds the closed "
-                                      "triangle mesh whose barycentric dual is DUAL (one vertex per "
-                                      "dual face,\none triangle per dual vertex) by the linear "
-                                      "algorithm (1.3)-(1.4), in n_F steps. Prints a JSON report.",
-                       args, options, positional, values))
+  if (!files.parse("reconstruct", "DUAL OUT [--exact] [--reference MESH]\n\nRebuilds the closed "
+                                           "triangle mesh whose barycentric dual is DUAL (one vertex per "
+                                           "dual face,\none triangle per dual vertex) by the linear "
+                                           "algorithm (1.3)-(1.4), in n_F steps. Prints a JSON report.",
+                   args, options))
     return success;
   Mesh out;
   json report;
   if (exact) {
     std::vector<Rational_kernel::Point_3> points;
     Polygons polygons;
-    read_rational_off(input, points, polygons);
+    read_rational_off(files.input, points, polygons);
     Rational_mesh dual, primal;
-    soup_to_mesh(points, polygons, dual, input);
+    soup_to_mesh(points, polygons, dual, files.input);
     const auto result = SMA::reconstruct_from_dual(dual, primal);
     report = report_json(result.report);
-    CGAL::Cartesian_converter<Rational_kernel, Kernel> convert;
     std::size_t inexact = 0;
-    for (auto v : primal.vertices()) {
-      const auto& p = primal.point(v);
-      out.add_vertex(convert(p));
+    for (auto v : primal.vertices())
       for (int k = 0; k < 3; ++k)
-        inexact += CGAL::Gmpq(CGAL::to_double(p[k])) != p[k];
-    }
+        inexact += CGAL::Gmpq(CGAL::to_double(primal.point(v)[k])) != primal.point(v)[k];
     report["coordinates_not_representable_as_double"] = inexact;
-    for (auto f : primal.faces()) {
-      std::vector<Mesh::Vertex_index> vs;
-      for (auto v : CGAL::vertices_around_face(primal.halfedge(f), primal))
-        vs.push_back(Mesh::Vertex_index(std::size_t(v)));
-      out.add_face(vs);
-    }
+    copy_mesh(primal, out, CGAL::Cartesian_converter<Rational_kernel, Kernel>());
   } else {
     std::vector<Kernel::Point_3> points;
     Polygons polygons;
-    SMA::IO::internal::check_readable(input);
-    SMA::IO::internal::read_soup(input, SMA::IO::internal::checked_format(input), points, polygons);
+    SMA::IO::internal::check_readable(files.input);
+    SMA::IO::internal::read_soup(files.input, SMA::IO::internal::checked_format(files.input), points,
+                                 polygons);
     Mesh dual;
-    soup_to_mesh(points, polygons, dual, input);
+    soup_to_mesh(points, polygons, dual, files.input);
     report = report_json(SMA::reconstruct_from_dual(dual, out).report);
   }
-  report["input"] = input;
-  report["output"] = output;
+  report["input"] = files.input;
+  report["output"] = files.output;
   report["vertices"] = out.number_of_vertices();
   report["faces"] = out.number_of_faces();
   if (!reference.empty()) {
@@ -195,8 +184,7 @@ int run_reconstruct(const Arguments& args)
     report["mean_vertex_error"] = d.mean_vertex_distance;
     report["max_normal_error"] = d.max_normal_distance;
   }
-  if (!CGAL::IO::write_polygon_mesh(output, out, CGAL::parameters::stream_precision(17)))
-    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + output + "'");
+  write_mesh(files.output, out);
   print_json(report);
   return success;
 }

@@ -3,6 +3,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "mesh_output.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/smoothing.h>
@@ -23,25 +24,21 @@ int run_smooth(const Arguments& args)
   namespace SMA = CGAL::Surface_mesh_analysis;
   using nlohmann::json;
   po::options_description options("options");
-  std::string input, output, method = "dual", weights = "uniform";
+  In_out_files files{"triangle mesh (OFF, OBJ, PLY, STL)", "smoothed mesh to write"};
+  std::string method = "dual", weights = "uniform";
   SMA::Smoothing_options o;
   bool free_border = false;
-  options.add_options()("input", po::value(&input)->required(), "triangle mesh (OFF, OBJ, PLY, STL)")(
-      "output", po::value(&output)->required(), "smoothed mesh to write")(
-      "method", po::value(&method)->default_value("dual"), "dual | taubin | laplacian")(
+  options.add_options()("method", po::value(&method)->default_value("dual"), "dual | taubin | laplacian")(
       "lambda", po::value(&o.lambda)->default_value(0.6), "shrinking step, in (0, 1]")(
       "mu", po::value(&o.mu)->default_value(-0.5640), "inflating step, in [-1, 0) (dual, taubin)")(
       "iterations", po::value(&o.iterations)->default_value(10), "k, in [1, 1000000]")(
       "weights", po::value(&weights)->default_value("uniform"), "uniform | inverse-distance")(
       "free-border", po::bool_switch(&free_border), "smooth the border vertices too (default: fixed)");
-  po::positional_options_description positional;
-  positional.add("input", 1).add("output", 1);
-  po::variables_map values;
-  if (!parse_arguments("smooth", "IN OUT [--method dual|taubin|laplacian] [--lambda L] [--mu M] "
-                                 "[--iterations K]\n\nSmooths IN (defaults of the thesis: dual "
-                                 "Laplacian smoothing (1.7), lambda 0.6, mu -0.564, k 10)\nand "
-                                 "writes OUT; prints a JSON summary.",
-                       args, options, positional, values))
+  if (!files.parse("smooth", "IN OUT [--method dual|taubin|laplacian] [--lambda L] [--mu M] "
+                                      "[--iterations K]\n\nSmooths IN (defaults of the thesis: dual "
+                                      "Laplacian smoothing (1.7), lambda 0.6, mu -0.564, k 10)\nand "
+                                      "writes OUT; prints a JSON summary.",
+                   args, options))
     return success;
   if (method != "dual" && method != "taubin" && method != "laplacian")
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
@@ -55,7 +52,7 @@ int run_smooth(const Arguments& args)
                              "unknown --weights '" + weights + "' (uniform or inverse-distance)");
   o.fix_border = !free_border;
   Mesh mesh;
-  SMA::IO::read_surface_mesh(input, mesh);
+  SMA::IO::read_surface_mesh(files.input, mesh);
   const Mesh before = mesh;
   const bool closed = CGAL::is_closed(mesh);
   const auto start = std::chrono::steady_clock::now();
@@ -73,8 +70,8 @@ int run_smooth(const Arguments& args)
     mean_move += d;
   }
   mean_move /= double(mesh.number_of_vertices());
-  json report = {{"input", input},
-                 {"output", output},
+  json report = {{"input", files.input},
+                 {"output", files.output},
                  {"method", method},
                  {"lambda", o.lambda},
                  {"mu", method == "laplacian" ? json(nullptr) : json(o.mu)},
@@ -93,8 +90,7 @@ int run_smooth(const Arguments& args)
     report["volume_after"] = v1;
     report["relative_volume_change"] = v0 != 0 ? (v1 - v0) / v0 : 0.0;
   }
-  if (!CGAL::IO::write_polygon_mesh(output, mesh, CGAL::parameters::stream_precision(17)))
-    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + output + "'");
+  write_mesh(files.output, mesh);
   print_json(report);
   return success;
 }

@@ -7,12 +7,15 @@
 #include "test_data.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 
 #include <CGAL/Cartesian_converter.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <array>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -93,6 +96,42 @@ CGAL::Surface_mesh<Point> triakis_tetrahedron()
     t.push_back({f[2], f[0], c});
   }
   return mesh_from<Point>(p, t);
+}
+
+/// Checks that `run()` throws Invalid_input of kind `kind` whose message contains `text`.
+template <class Kind, class Run>
+void check_throws_saying(Kind kind, const std::string& text, const Run& run)
+{
+  try {
+    run();
+    BOOST_FAIL("no exception");
+  } catch (const CGAL::Surface_mesh_analysis::Invalid_input& e) {
+    BOOST_TEST(int(e.kind()) == int(kind), e.what());
+    BOOST_TEST(std::string(e.what()).find(text) != std::string::npos, e.what());
+  }
+}
+
+/// The union of `parts` (disjoint copies, in one mesh) with its triangles in a shuffled order
+/// (fixed seed): a face order that is not spatially coherent, and several components.
+inline Mesh shuffled_union(const std::vector<Mesh>& parts, unsigned seed)
+{
+  std::vector<Epick::Point_3> points;
+  std::vector<std::array<int, 3>> triangles;
+  for (const Mesh& m : parts) {
+    const int offset = int(points.size());
+    for (auto v : m.vertices())
+      points.push_back(m.point(v));
+    for (auto f : m.faces()) {
+      std::array<int, 3> t;
+      int k = 0;
+      for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+        t[std::size_t(k++)] = offset + int(std::size_t(v));
+      triangles.push_back(t);
+    }
+  }
+  std::mt19937 random(seed);
+  std::shuffle(triangles.begin(), triangles.end(), random);
+  return mesh_from(points, triangles);
 }
 
 } // namespace sma_test

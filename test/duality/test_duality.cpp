@@ -463,6 +463,56 @@ double mean_radius_error(const Mesh& m)
   return sum / double(m.number_of_vertices());
 }
 
+// The fused sweep of Taubin's pair of steps (used for large meshes) must give, bit for bit, the
+// values of two plain steps: checked with the threshold lowered, on the closed dual graph (rows
+// of 3), the vertex graph of a closed mesh, and on a disk (fixed border rows, weighted rows).
+BOOST_AUTO_TEST_CASE(fused_sweep_equals_two_plain_steps)
+{
+  namespace D = SMA::internal::duality;
+  std::size_t fused = 0; // cases where the sweep was planned (the band fits the order)
+  auto check = [&fused](D::Stochastic_operator W, D::Point_array x, const std::string& name,
+                        bool expect_far = false) {
+    W.fusion_threshold_rows = 0;
+    W.prepare();
+    BOOST_TEST_MESSAGE(name << ": band " << W.band << ", " << W.far_rows.size() << " far rows");
+    if (W.band == 0)
+      return;
+    ++fused;
+    if (expect_far) // the rows taking their mu step at the end are exercised too
+      BOOST_TEST(!W.far_rows.empty(), name);
+    D::Point_array y = x, tmp, plain(x.size());
+    W.filter(0.6, -0.564, 3, x, tmp);
+    for (int i = 0; i < 3; ++i) {
+      W.step(y, plain, 0.6);
+      y.swap(plain);
+      W.step(y, plain, -0.564);
+      y.swap(plain);
+    }
+    BOOST_TEST((x == y), name);
+  };
+  for (const Mesh& m : {torus(24), read_data_mesh("cow.off")}) {
+    const bool wraps = m.number_of_faces() != 5804u; // the torus's last ring meets its first
+    const auto vpm = get(CGAL::vertex_point, m);
+    const auto vim = get(CGAL::vertex_index, m);
+    const auto fim = get(CGAL::face_index, m);
+    const D::Dual_smoother dual(m, vpm, fim, vim, false, true);
+    check(dual.face_operator(), dual.barycenters(), "dual graph", wraps);
+    std::vector<char> border;
+    check(D::vertex_operator(m, vim, true, border), D::vertex_points(m, vpm, vim), "vertex graph", wraps);
+  }
+  Mesh disk;
+  SMA::make_disk(disk, 24, 1.0);
+  const auto vpm = get(CGAL::vertex_point, disk);
+  const auto vim = get(CGAL::vertex_index, disk);
+  const D::Point_array x = D::vertex_points(disk, vpm, vim);
+  std::vector<char> border;
+  D::Stochastic_operator W = D::vertex_operator(disk, vim, true, border);
+  check(W, x, "disk, fixed border");
+  W.set_inverse_distance_weights(x);
+  check(W, x, "disk, inverse-distance weights");
+  BOOST_TEST(fused >= 4u); // the dual graphs, and the disk's vertex graph with and without weights
+}
+
 BOOST_AUTO_TEST_CASE(filters_match_independent_loops)
 {
   const Mesh cow = read_data_mesh("cow.off");

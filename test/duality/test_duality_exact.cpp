@@ -83,13 +83,8 @@ BOOST_AUTO_TEST_CASE(rationals_symbolic_start_is_exact_too)
   const EMesh tm = convert_mesh<Rational>(sphere);
   EMesh dual, out;
   SMA::dual_mesh(tm, dual);
-  try {
-    SMA::reconstruct_from_dual(dual, out);
-    BOOST_FAIL("no exception");
-  } catch (const SMA::Invalid_input& e) {
-    BOOST_TEST(int(e.kind()) == int(SMA::Error_kind::wrong_topology));
-    BOOST_TEST(std::string(e.what()).find("1-dimensional") != std::string::npos, e.what());
-  }
+  check_throws_saying(SMA::Error_kind::wrong_topology, "1-dimensional",
+                      [&] { SMA::reconstruct_from_dual(dual, out); });
   const auto b = SMA::face_barycenters(sphere);
   Mesh copy = sphere;
   try {
@@ -123,5 +118,42 @@ BOOST_AUTO_TEST_CASE(exact_arithmetic_detects_the_smallest_inconsistency)
     } catch (const SMA::Invalid_input& e) {
       BOOST_TEST(int(e.kind()) == int(SMA::Error_kind::bad_parameter), e.what());
     }
+  }
+}
+
+// The propagation sweeps the faces in their order and goes back for the faces it passed; any
+// order, and several components (the first grown by the sweep, the others breadth-first, one of
+// them by the symbolic start), must give back every point exactly. Every face either finds a
+// vertex by (1.3) or checks the three it has, and each component finds all its vertices but
+// the two of its start: n_F - (n_V - 2 c) checks.
+BOOST_AUTO_TEST_CASE(any_face_order_and_several_components_are_exact)
+{
+  Mesh icosphere, genus;
+  SMA::make_sphere(icosphere, 2, 1.0); // no edge of odd vertices: symbolic start
+  SMA::make_genus_surface(genus, 2, 8);
+  for (unsigned seed : {1u, 2u}) {
+    const Mesh input = shuffled_union({read_data_mesh("cow.off"), icosphere, genus}, seed);
+    using EMesh = CGAL::Surface_mesh<Rational::Point_3>;
+    const EMesh tm = convert_mesh<Rational>(input);
+    const auto b = SMA::face_barycenters(tm);
+    EMesh out = tm;
+    for (auto v : out.vertices())
+      out.point(v) = CGAL::ORIGIN; // the result must come from the barycenters
+    const auto report = SMA::reconstruct_geometry_from_barycenters(out, CGAL::make_property_map(b));
+    BOOST_TEST(report.starts.size() == 3u);
+    std::size_t symbolic = 0, faces = 0;
+    for (const auto& s : report.starts) {
+      symbolic += s.method == SMA::Reconstruction_report::Start_method::symbolic;
+      faces += s.faces;
+    }
+    BOOST_TEST(symbolic == 1u);
+    BOOST_TEST(faces == tm.number_of_faces());
+    BOOST_TEST(report.steps == tm.number_of_faces());
+    BOOST_TEST(report.checked_faces == tm.number_of_faces() - (tm.number_of_vertices() - 2 * 3));
+    BOOST_TEST(report.max_face_residual == 0.0);
+    std::size_t different = 0;
+    for (auto v : tm.vertices())
+      different += !(out.point(v) == tm.point(v));
+    BOOST_TEST(different == 0u, "seed " << seed << ": " << different << " vertices differ");
   }
 }

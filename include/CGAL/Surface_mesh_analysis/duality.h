@@ -275,6 +275,20 @@ struct Reconstruction_report
 namespace internal {
 namespace duality {
 
+// The entry check of the reconstructions from barycenters, which read no coordinate of `tm`:
+// a non-empty manifold triangle mesh; the message starts with `caller`.
+template <class TriangleMesh, class NamedParameters>
+void check_connectivity(const TriangleMesh& tm, const NamedParameters& np, const char* caller)
+{
+  try {
+    check_not_empty(tm);
+    check_triangle_mesh(tm, np);
+    check_manifold(tm, np);
+  } catch (const Invalid_input& e) {
+    throw Invalid_input(e.kind(), std::string(caller) + ": " + e.what());
+  }
+}
+
 template <class GT, class TriangleMesh, class Barycenter, class FaceIndexMap, class VertexIndexMap,
           class SetPoint>
 Reconstruction_report run_linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
@@ -288,24 +302,9 @@ Reconstruction_report run_linear_reconstruction(const TriangleMesh& tm, const Ba
     throw_input_error(Error_kind::bad_parameter, caller, ": relative_tolerance must be a finite ",
                       "number ≥ 0 and start_noise finite; got ", options.relative_tolerance, " and ",
                       options.start_noise);
-  // bounding box of the barycenters, for the relative tolerance
-  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  for (auto f : faces(tm)) {
-    const auto& b = barycenter(f);
-    for (int k = 0; k < 3; ++k) {
-      const double x = CGAL::to_double(b[k]);
-      if (!std::isfinite(x))
-        throw_input_error(Error_kind::non_finite_coordinates, caller, ": the barycenter of face ",
-                          get(fim, f), " has a non-finite coordinate");
-      lo[k] = (std::min)(lo[k], x);
-      hi[k] = (std::max)(hi[k], x);
-    }
-  }
-  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                    (hi[2] - lo[2]) * (hi[2] - lo[2]));
   const bool validate = options.validate && options.start_noise == 0;
   const auto stats = linear_reconstruction<GT>(tm, barycenter, fim, vim, set_point,
-                                               options.relative_tolerance * diagonal, validate,
+                                               options.relative_tolerance, validate,
                                                options.start_noise, caller);
   Reconstruction_report report;
   for (const auto& s : stats.starts)
@@ -352,13 +351,7 @@ reconstruct_geometry_from_barycenters(TriangleMesh& tm, const BarycenterMap& bar
                                       const NamedParameters& np = parameters::default_values())
 {
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  try {
-    check_not_empty(tm);
-    check_triangle_mesh(tm, np);
-    check_manifold(tm, np);
-  } catch (const Invalid_input& e) {
-    throw Invalid_input(e.kind(), std::string("reconstruct_geometry_from_barycenters: ") + e.what());
-  }
+  internal::duality::check_connectivity(tm, np, "reconstruct_geometry_from_barycenters");
   auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                           get_property_map(CGAL::vertex_point, tm));
   auto fim = CGAL::get_initialized_face_index_map(tm, np);
@@ -580,13 +573,7 @@ template <class TriangleMesh, class BarycenterMap,
 Least_squares_report least_squares_reconstruction(TriangleMesh& tm, const BarycenterMap& barycenters,
                                                   const NamedParameters& np = parameters::default_values())
 {
-  try {
-    check_not_empty(tm);
-    check_triangle_mesh(tm, np);
-    check_manifold(tm, np);
-  } catch (const Invalid_input& e) {
-    throw Invalid_input(e.kind(), std::string("least_squares_reconstruction: ") + e.what());
-  }
+  internal::duality::check_connectivity(tm, np, "least_squares_reconstruction");
   auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                           get_property_map(CGAL::vertex_point, tm));
   using Point = typename boost::property_traits<decltype(vpm)>::value_type;

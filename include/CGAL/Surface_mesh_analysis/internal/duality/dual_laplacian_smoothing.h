@@ -76,7 +76,7 @@ public:
           W_.columns.push_back(neighbours[3 * i + k]);
       }
     }
-    W_.detect_stride();
+    W_.prepare();
     // N_VF: the faces of each vertex
     vf_offsets_.assign(nv + 1, 0);
     for (std::uint32_t v : face_vertices_)
@@ -106,6 +106,9 @@ public:
 
   /// The dual vertices B, by face index.
   const Point_array& barycenters() const { return barycenters_; }
+
+  /// N_FF, the operator of the dual graph.
+  const Stochastic_operator& face_operator() const { return W_; }
 
   /// k iterations of f_lambda(L') f_mu(L') on the barycenters.
   void iterate(double lambda, double mu, unsigned k) { W_.filter(lambda, mu, k, barycenters_, tmp_); }
@@ -151,9 +154,8 @@ void dual_smoothing(const TriangleMesh& tm, const VertexPointMap& vpm, const Fac
                     const VertexIndexMap& vim, double lambda, double mu, unsigned k,
                     bool inverse_distance, bool fix_border)
 {
-  Dual_smoother smoother(tm, vpm, fim, vim, inverse_distance, fix_border);
-  smoother.iterate(lambda, mu, k);
-  write_vertex_points(tm, vpm, vim, smoother.vertex_positions());
+  smooth_and_write(Dual_smoother(tm, vpm, fim, vim, inverse_distance, fix_border), tm, vpm, vim, lambda,
+                   mu, k);
 }
 
 } // namespace duality

@@ -23,10 +23,12 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -41,27 +43,50 @@ using Point_array = std::vector<std::array<double, 3>>;
 /// (a fixed point: f_s(L) leaves it in place). `weights` is empty when every row is uniform
 /// (1 / row size); `stride` > 0 when every row has exactly `stride` entries (the dual graph of a
 /// closed triangle mesh: 3), which lets the loop skip the offsets.
+///
+/// Taubin's pair of steps f_mu(L) f_lambda(L) is applied in one sweep when the rows' neighbours
+/// are close in index (a band of half-width `band`): the lambda step of row i is written to a
+/// ring buffer of the last 2 band + 1 rows, and the mu step of row i - band, whose neighbours'
+/// lambda values are all in the ring by then, is written in place over x (no later lambda step
+/// reads it). The few rows with a neighbour beyond the band (on a torus, where the last ring of
+/// faces meets the first) keep their lambda values aside and take their mu step at the end. Each
+/// value is computed by the same expression as in `step()`, so the result is bit for bit that of
+/// two separate steps; the sweep reads and writes x once per pair instead of twice each, which
+/// is what an iteration costs once the points no longer fit in the cache.
 struct Stochastic_operator
 {
+  using Point = std::array<double, 3>;
   std::vector<std::uint32_t> offsets; // n + 1
   std::vector<std::uint32_t> columns;
   std::vector<double> weights;        // empty: uniform
   std::size_t stride = 0;
+  /// The fused sweep is planned from this many rows on: where the two buffers of the plain steps
+  /// (2 x 24 bytes per row) exceed 2 MiB, half the L2 cache of the machines measured, and the
+  /// plain steps become bound by memory traffic; below, two plain steps are as fast (the tests
+  /// lower it to check that both give the same values).
+  std::size_t fusion_threshold_rows = (std::size_t(1) << 20) / sizeof(Point);
+  // the fused sweep (see above); band == 0: not used
+  std::size_t band = 0, ring_size = 0;
+  std::vector<std::uint32_t> far_rows;  // rows taking their mu step at the end, sorted
+  std::vector<std::uint32_t> kept_rows; // rows whose lambda value is kept for them, sorted
+  std::vector<std::uint32_t> kept_slot; // kept_rows[kept_slot[i]] == i for a kept row i
 
   std::size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
 
-  /// Sets `stride` when all rows have the same non-zero size.
-  void detect_stride()
+  /// To be called once the rows are built: sets `stride` when all rows have the same non-zero
+  /// size, and plans the fused sweep.
+  void prepare()
   {
     stride = 0;
     const std::size_t n = size();
     if (n == 0)
       return;
     const std::size_t s = offsets[1] - offsets[0];
-    for (std::size_t i = 0; i < n; ++i)
-      if (offsets[i + 1] - offsets[i] != s)
-        return;
-    stride = s;
+    bool same = true;
+    for (std::size_t i = 0; i < n && same; ++i)
+      same = offsets[i + 1] - offsets[i] == s;
+    stride = same ? s : 0;
+    plan_fused_sweep();
   }
 
   /// Replaces uniform rows by inverse-distance weights 1 / |p_i - p_j| normalised per row; a row
@@ -95,62 +120,23 @@ struct Stochastic_operator
   /// One step y = f_s(L) x = x + s (W x - x).
   void step(const Point_array& x, Point_array& y, double s) const
   {
-    const std::size_t n = size();
-    const std::uint32_t* col = columns.data();
-    const std::array<double, 3>* X = x.data();
-    std::array<double, 3>* Y = y.data();
-    if (stride == 3 && weights.empty()) {
-      // closed dual graph, uniform weights: the common case of (1.7), unrolled
-      const double third = 1.0 / 3.0;
-      for (std::size_t i = 0; i < n; ++i, col += 3) {
-        const auto& a = X[col[0]];
-        const auto& b = X[col[1]];
-        const auto& c = X[col[2]];
-        const auto& xi = X[i];
-        for (int k = 0; k < 3; ++k)
-          Y[i][k] = xi[k] + s * ((a[k] + b[k] + c[k]) * third - xi[k]);
-      }
-      return;
-    }
-    const std::uint32_t* off = offsets.data();
-    const double* w = weights.empty() ? nullptr : weights.data();
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t b = off[i], e = off[i + 1];
-      const auto& xi = X[i];
-      if (b == e) {
-        Y[i] = xi;
-        continue;
-      }
-      double sx = 0, sy = 0, sz = 0;
-      if (w) {
-        for (std::size_t k = b; k < e; ++k) {
-          const auto& q = X[col[k]];
-          sx += w[k] * q[0];
-          sy += w[k] * q[1];
-          sz += w[k] * q[2];
-        }
-      } else {
-        for (std::size_t k = b; k < e; ++k) {
-          const auto& q = X[col[k]];
-          sx += q[0];
-          sy += q[1];
-          sz += q[2];
-        }
-        const double inv = 1.0 / double(e - b);
-        sx *= inv;
-        sy *= inv;
-        sz *= inv;
-      }
-      Y[i][0] = xi[0] + s * (sx - xi[0]);
-      Y[i][1] = xi[1] + s * (sy - xi[1]);
-      Y[i][2] = xi[2] + s * (sz - xi[2]);
-    }
+    with_layout([&](auto layout) {
+      const Point* X = x.data();
+      auto read = [X](std::uint32_t k) -> const Point& { return X[k]; };
+      for (std::size_t i = 0; i < size(); ++i)
+        row<decltype(layout)::value>(i, X[i], read, s, y[i]);
+    });
   }
 
   /// k times x <- f_lambda(L) f_mu(L) x (mu == 0: k times f_lambda only, plain Laplacian);
-  /// `tmp` is a work buffer of the size of x.
+  /// `tmp` is a work buffer.
   void filter(double lambda, double mu, unsigned k, Point_array& x, Point_array& tmp) const
   {
+    if (mu != 0 && band > 0) {
+      for (unsigned i = 0; i < k; ++i)
+        with_layout([&](auto layout) { fused_pair<decltype(layout)::value>(lambda, mu, x, tmp); });
+      return;
+    }
     tmp.resize(x.size());
     for (unsigned i = 0; i < k; ++i) {
       step(x, tmp, lambda);
@@ -160,6 +146,166 @@ struct Stochastic_operator
         x.swap(tmp);
       }
     }
+  }
+
+private:
+  /// The three shapes of rows, each with its own loop: the closed dual graph with uniform
+  /// weights (the common case of (1.7), unrolled), compressed rows with uniform weights, and
+  /// compressed rows with weights.
+  enum Layout { uniform_stride_3, uniform_rows, weighted_rows };
+
+  /// Calls `run(std::integral_constant<Layout, L>())` with the layout of this matrix.
+  template <class Run>
+  void with_layout(const Run& run) const
+  {
+    if (!weights.empty())
+      run(std::integral_constant<Layout, weighted_rows>());
+    else if (stride == 3)
+      run(std::integral_constant<Layout, uniform_stride_3>());
+    else
+      run(std::integral_constant<Layout, uniform_rows>());
+  }
+
+  /// out = f_s(L) x at row i, with x_i = `xi` and the neighbours' values read by `read(j)`.
+  template <Layout L, class Read>
+  void row(std::size_t i, const Point& xi, const Read& read, double s, Point& out) const
+  {
+    if constexpr (L == uniform_stride_3) {
+      const std::uint32_t* col = columns.data() + 3 * i;
+      const Point& a = read(col[0]);
+      const Point& b = read(col[1]);
+      const Point& c = read(col[2]);
+      const double keep = 1 - s, share = s * (1.0 / 3.0);
+      // computed into a local first: `out` might alias the inputs, and the compiler would
+      // reload them after each store
+      const Point r = {{keep * xi[0] + share * (a[0] + b[0] + c[0]),
+                        keep * xi[1] + share * (a[1] + b[1] + c[1]),
+                        keep * xi[2] + share * (a[2] + b[2] + c[2])}};
+      out = r;
+    } else {
+      const std::size_t b = offsets[i], e = offsets[i + 1];
+      if (b == e) {
+        out = xi;
+        return;
+      }
+      double sx = 0, sy = 0, sz = 0;
+      if constexpr (L == weighted_rows) {
+        for (std::size_t k = b; k < e; ++k) {
+          const Point& q = read(columns[k]);
+          sx += weights[k] * q[0];
+          sy += weights[k] * q[1];
+          sz += weights[k] * q[2];
+        }
+      } else {
+        for (std::size_t k = b; k < e; ++k) {
+          const Point& q = read(columns[k]);
+          sx += q[0];
+          sy += q[1];
+          sz += q[2];
+        }
+      }
+      // f_s(L) x_i = (1 - s) x_i + s (W x)_i
+      const double keep = 1 - s, share = L == weighted_rows ? s : s / double(e - b);
+      const Point r = {{keep * xi[0] + share * sx, keep * xi[1] + share * sy, keep * xi[2] + share * sz}};
+      out = r;
+    }
+  }
+
+  /// Chooses the band: the smallest power of two (up to 2^13, a ring of at most 768 KiB) beyond
+  /// which at most 1/8 of the rows have a neighbour; band = 0 (two plain steps) when none fits
+  /// or the matrix is small.
+  void plan_fused_sweep()
+  {
+    band = 0;
+    far_rows.clear();
+    kept_rows.clear();
+    kept_slot.clear();
+    const std::size_t n = size();
+    if (n < 64 || n < fusion_threshold_rows)
+      return;
+    std::vector<std::uint32_t> reach(n, 0); // farthest neighbour of each row, in index distance
+    std::size_t beyond[15] = {0};           // rows whose reach exceeds 2^b
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+        const std::size_t j = columns[k];
+        reach[i] = std::uint32_t((std::max)(std::size_t(reach[i]), j > i ? j - i : i - j));
+      }
+      for (int b = 0; b < 15; ++b)
+        beyond[b] += reach[i] > (std::size_t(1) << b);
+    }
+    int chosen = -1;
+    for (int b = 0; b < 14 && chosen < 0; ++b)
+      if (beyond[b] <= n / 8 && (std::size_t(4) << b) < n)
+        chosen = b;
+    if (chosen < 0)
+      return;
+    band = std::size_t(1) << chosen;
+    ring_size = 4 * band; // a power of two (indices are masked) of at least 2 band + 1 rows
+    // both ends of every link beyond the band are far; a far row's mu step needs its neighbours'
+    // lambda values, and its own
+    std::vector<char> far(n, 0), kept(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (reach[i] > band) {
+        far[i] = 1;
+        for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+          const std::size_t j = columns[k];
+          if ((j > i ? j - i : i - j) > band)
+            far[j] = 1;
+        }
+      }
+    for (std::size_t i = 0; i < n; ++i)
+      if (far[i]) {
+        kept[i] = 1;
+        for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k)
+          kept[columns[k]] = 1;
+      }
+    kept_slot.assign(n, 0); // read at the kept rows only
+    for (std::size_t i = 0; i < n; ++i) {
+      if (far[i])
+        far_rows.push_back(std::uint32_t(i));
+      if (kept[i]) {
+        kept_slot[i] = std::uint32_t(kept_rows.size());
+        kept_rows.push_back(std::uint32_t(i));
+      }
+    }
+  }
+
+  /// x <- f_mu(L) f_lambda(L) x in one sweep (see the class comment); `buffer` holds the ring
+  /// and then the kept lambda values.
+  template <Layout L>
+  void fused_pair(double lambda, double mu, Point_array& x, Point_array& buffer) const
+  {
+    const std::size_t n = size(), mask = ring_size - 1;
+    buffer.resize(ring_size + kept_rows.size());
+    Point* X = x.data();
+    Point* ring = buffer.data();
+    Point* kept = ring + ring_size;
+    auto read_x = [X](std::uint32_t k) -> const Point& { return X[k]; };
+    auto read_ring = [ring, mask](std::uint32_t k) -> const Point& { return ring[k & mask]; };
+    std::size_t next_kept = 0, next_far = 0;
+    auto lambda_step = [&](std::size_t i) {
+      Point& t = ring[i & mask];
+      row<L>(i, X[i], read_x, lambda, t);
+      if (next_kept < kept_rows.size() && kept_rows[next_kept] == i)
+        kept[next_kept++] = t;
+    };
+    auto mu_step = [&](std::size_t j) {
+      if (next_far < far_rows.size() && far_rows[next_far] == j)
+        ++next_far; // its neighbours are not all in the ring: at the end
+      else
+        row<L>(j, ring[j & mask], read_ring, mu, X[j]);
+    };
+    for (std::size_t i = 0; i < band; ++i)
+      lambda_step(i);
+    for (std::size_t i = band; i < n; ++i) {
+      lambda_step(i);
+      mu_step(i - band);
+    }
+    for (std::size_t j = n - band; j < n; ++j)
+      mu_step(j);
+    auto read_kept = [&](std::uint32_t k) -> const Point& { return kept[kept_slot[k]]; };
+    for (const std::uint32_t j : far_rows)
+      row<L>(j, read_kept(j), read_kept, mu, X[j]);
   }
 };
 
@@ -219,7 +365,7 @@ Stochastic_operator vertex_operator(const TriangleMesh& tm, const VertexIndexMap
     if (fill[t] < W.offsets[t + 1])
       W.columns[fill[t]++] = std::uint32_t(get(vim, source(h, tm)));
   }
-  W.detect_stride();
+  W.prepare();
   return W;
 }
 
@@ -240,6 +386,8 @@ public:
 
   /// The positions, by vertex index (the input, then the filtered ones).
   Point_array& points() { return points_; }
+  /// The positions, by vertex index (as `Dual_smoother::vertex_positions()`).
+  const Point_array& vertex_positions() const { return points_; }
 
   /// k iterations of the filter on `points()`.
   void iterate(double lambda, double mu, unsigned k) { W_.filter(lambda, mu, k, points_, tmp_); }
@@ -249,14 +397,22 @@ private:
   Stochastic_operator W_;
 };
 
+/// k iterations of `smoother` (a `Primal_smoother` or a `Dual_smoother`), then its vertex
+/// positions written to the points of the mesh.
+template <class Smoother, class TriangleMesh, class VertexPointMap, class VertexIndexMap>
+void smooth_and_write(Smoother&& smoother, const TriangleMesh& tm, const VertexPointMap& vpm,
+                      const VertexIndexMap& vim, double lambda, double mu, unsigned k)
+{
+  smoother.iterate(lambda, mu, k);
+  write_vertex_points(tm, vpm, vim, smoother.vertex_positions());
+}
+
 /// The primal filter: Laplacian (mu == 0) or Taubin's lambda|mu, k times.
 template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
 void primal_smoothing(const TriangleMesh& tm, const VertexPointMap& vpm, const VertexIndexMap& vim,
                       double lambda, double mu, unsigned k, bool inverse_distance, bool fix_border)
 {
-  Primal_smoother smoother(tm, vpm, vim, inverse_distance, fix_border);
-  smoother.iterate(lambda, mu, k);
-  write_vertex_points(tm, vpm, vim, smoother.points());
+  smooth_and_write(Primal_smoother(tm, vpm, vim, inverse_distance, fix_border), tm, vpm, vim, lambda, mu, k);
 }
 
 } // namespace duality

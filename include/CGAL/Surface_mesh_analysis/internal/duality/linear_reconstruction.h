@@ -38,7 +38,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -75,50 +77,203 @@ constexpr bool is_exact_number_type()
   return std::is_same<typename CGAL::Algebraic_structure_traits<FT>::Is_exact, CGAL::Tag_true>::value;
 }
 
+/// The connectivity the propagation needs, as a flat array indexed by face index, read in one
+/// pass over the faces: the propagation then touches 24 contiguous bytes per face instead of
+/// following halfedge handles of the mesh. Corner k of face f is target(h_k) with
+/// h_0 = halfedge(f), h_{k+1} = next(h_k); edge k of f is h_k, from corner k+2 (mod 3) to corner
+/// k, and `across[k]` is the face on its other side (`none` on the border).
+struct Flat_triangles
+{
+  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  struct Face
+  {
+    std::uint32_t corner[3];
+    std::uint32_t across[3];
+  };
+  std::vector<Face> faces;
+
+  /// Index of the corner of face f at vertex v (v is a corner of f).
+  int corner_of(std::uint32_t f, std::uint32_t v) const
+  {
+    const auto& c = faces[f].corner;
+    return c[0] == v ? 0 : c[1] == v ? 1 : 2;
+  }
+
+  /// The fan of faces around corner k of face f, walked across the edges: its number of faces
+  /// and whether it is open (a border vertex). Valences are needed only at the candidates of a
+  /// start edge, so they are computed on demand rather than stored for every vertex.
+  struct Fan { std::size_t faces = 0; bool border = false; };
+  Fan fan(std::uint32_t f, int k) const
+  {
+    const std::uint32_t v = faces[f].corner[k];
+    Fan fan;
+    std::uint32_t g = f;
+    int m = k;
+    do { // forward: across the edge from v to the next corner
+      ++fan.faces;
+      g = faces[g].across[(m + 1) % 3];
+      if (g == none) {
+        fan.border = true;
+        break;
+      }
+      m = corner_of(g, v);
+    } while (g != f && fan.faces <= faces.size());
+    for (g = f, m = k; fan.border;) { // backward from f: across the edge ending at v
+      g = faces[g].across[m];
+      if (g == none)
+        break;
+      m = corner_of(g, v);
+      ++fan.faces;
+    }
+    return fan;
+  }
+  /// number of edges at the vertex: its faces, plus one for a (manifold) border vertex
+  std::size_t valence(std::uint32_t f, int k) const
+  {
+    const Fan r = fan(f, k);
+    return r.faces + std::size_t(r.border);
+  }
+  bool odd_interior(std::uint32_t f, int k) const
+  {
+    const Fan r = fan(f, k);
+    return !r.border && r.faces % 2 == 1;
+  }
+};
+
+/// The bounding box of the barycenters (for the relative tolerance), which also rejects a
+/// non-finite barycenter.
+struct Bounding_box
+{
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+
+  template <class Point>
+  void add(const Point& b, std::size_t face_index, const char* caller)
+  {
+    for (int k = 0; k < 3; ++k) {
+      const double x = CGAL::to_double(b[k]);
+      if (!std::isfinite(x))
+        throw_input_error(Error_kind::non_finite_coordinates, caller, ": the barycenter of face ",
+                          face_index, " has a non-finite coordinate");
+      lo[k] = (std::min)(lo[k], x);
+      hi[k] = (std::max)(hi[k], x);
+    }
+  }
+  double diagonal() const
+  {
+    return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                     (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  }
+};
+
+/// Reads the connectivity of `tm` into `flat` and the face descriptors by index into `face_of`,
+/// in one pass over the faces, which also checks the barycenters; returns the diagonal of their
+/// bounding box. Throws on a non-finite barycenter. The caller has checked that the indices fit
+/// in 32 bits.
+template <class TriangleMesh, class Barycenter, class FaceIndexMap, class VertexIndexMap>
+double read_flat_triangles(const TriangleMesh& tm, const Barycenter& barycenter, const FaceIndexMap& fim,
+                           const VertexIndexMap& vim, Flat_triangles& flat,
+                           std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>& face_of,
+                           const char* caller)
+{
+  flat.faces.resize(num_faces(tm));
+  face_of.resize(num_faces(tm));
+  Bounding_box box;
+  for (auto f : faces(tm)) {
+    const std::size_t i = get(fim, f);
+    face_of[i] = f;
+    auto& face_i = flat.faces[i];
+    auto h = halfedge(f, tm);
+    for (int k = 0; k < 3; ++k, h = next(h, tm)) {
+      face_i.corner[k] = std::uint32_t(get(vim, target(h, tm)));
+      const auto o = opposite(h, tm);
+      face_i.across[k] = is_border(o, tm) ? Flat_triangles::none : std::uint32_t(get(fim, face(o, tm)));
+    }
+    box.add(barycenter(f), i, caller);
+  }
+  return box.diagonal();
+}
+
+/// sum_i (-1)^{i+1} b_i over the faces around corner k of face f, the first being f and the
+/// second the face across the edge after corner k (the order of CGAL's halfedges_around_target
+/// from edge k, as `alternating_barycenter_sum()`); the vertex is interior. Sets `valence`.
+template <class Vector, class B>
+Vector alternating_sum_around_corner(const Flat_triangles& flat, const B& b, std::uint32_t f, int k,
+                                     std::size_t& valence)
+{
+  const std::uint32_t v = flat.faces[f].corner[k];
+  Vector sum = CGAL::NULL_VECTOR;
+  bool plus = true;
+  valence = 0;
+  std::uint32_t g = f;
+  int m = k;
+  do {
+    sum = plus ? sum + b(g) : sum - b(g);
+    plus = !plus;
+    ++valence;
+    g = flat.faces[g].across[(m + 1) % 3];
+    m = flat.corner_of(g, v);
+  } while (g != f);
+  return sum;
+}
+
+/// The coefficients (a, c) of a vertex P + a S + c T of the symbolic start (see the top of this
+/// file). They obey the recurrence of (1.3), a_u = -a_p - a_q, which can grow exponentially along
+/// the propagation: overflow is detected and reported instead of wrapping.
+struct Symbolic_coefficients
+{
+  std::int64_t a = 0, c = 0;
+};
+
 /// Reconstructs the vertex positions of `tm` from `barycenter(f)` and writes them with
 /// `set_point(v, Vector)` (position vector from the origin).
-/// `tolerance` is absolute (ignored with an exact number type: there the residual must be 0);
-/// `validate` false skips the consistency check (noise studies); `start_noise` is added to the
-/// three coordinates of the two start vertices of every component (Section 1.3.3).
+/// `relative_tolerance` is relative to the diagonal of the bounding box of the barycenters
+/// (ignored with an exact number type: there the residual must be 0); `validate` false skips the
+/// consistency check (noise studies); `start_noise` is added to the three coordinates of the two
+/// start vertices of every component (Section 1.3.3).
+///
+/// Propagation order and cost. The first component with an edge of odd interior vertices (for
+/// a connected mesh, the mesh) is solved during one sweep over `faces(tm)`: each face is solved
+/// as soon as the sweep finds two of its vertices known, and a face already passed that becomes
+/// solvable (it shares an edge with a face just solved) is solved at once, through a stack. A
+/// mesh's face order is usually spatially coherent, so the sweep reads the mesh and the points
+/// almost sequentially, like one pass over the faces; any order is correct, and the stack keeps
+/// every face solved exactly once. The residual check against the tolerance (relative to the
+/// bounding box of the barycenters, known only at the end of the sweep) is decided after the
+/// sweep, before any point is written: it reports the face of largest residual. Faces left (other
+/// components, symbolic starts) are then read into a flat array (`read_flat_triangles`) and grown
+/// breadth-first over it. With exact arithmetic the order does not matter; in doubles it decides
+/// how the rounding errors propagate. The points are written in one pass over the vertices.
 template <class GeomTraits, class TriangleMesh, class Barycenter, class FaceIndexMap,
           class VertexIndexMap, class SetPoint>
 Linear_reconstruction_stats
 linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
                       const FaceIndexMap& fim, const VertexIndexMap& vim, const SetPoint& set_point,
-                      double tolerance, bool validate, double start_noise, const char* caller)
+                      double relative_tolerance, bool validate, double start_noise, const char* caller)
 {
-  using Traits = boost::graph_traits<TriangleMesh>;
-  using halfedge_descriptor = typename Traits::halfedge_descriptor;
-  using face_descriptor = typename Traits::face_descriptor;
   using Vector = typename GeomTraits::Vector_3;
   using FT = typename GeomTraits::FT;
   constexpr bool exact = is_exact_number_type<FT>();
+  constexpr std::uint32_t none = Flat_triangles::none;
 
-  const std::size_t nv = num_vertices(tm), nf = num_faces(tm);
-  std::vector<face_descriptor> face_of(nf);
-  for (auto f : faces(tm))
-    face_of[get(fim, f)] = f;
-
-  // valences and border flags in one pass over the halfedges
-  std::vector<std::size_t> valence(nv, 0);
-  std::vector<char> border(nv, 0);
-  for (auto h : halfedges(tm)) {
-    const std::size_t t = get(vim, target(h, tm));
-    ++valence[t];
-    if (is_border(h, tm))
-      border[t] = 1;
-  }
-  auto is_odd_interior = [&](std::size_t i) { return !border[i] && valence[i] % 2 == 1; };
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  const std::size_t nv = num_vertices(tm), nf_size = num_faces(tm);
+  if ((std::max)(nv, nf_size) >= std::size_t(none))
+    throw_input_error(Error_kind::bad_parameter, caller, ": the mesh has ", nf_size, " faces and ", nv,
+                      " vertices; fewer than 2^32 - 1 of each are supported");
+  const std::uint32_t nf = std::uint32_t(nf_size);
+  Flat_triangles flat; // read only when faces are left after the sweep
+  std::vector<face_descriptor> face_of;
+  auto b = [&](std::uint32_t f) { return barycenter(face_of[f]) - CGAL::ORIGIN; };
+  double diagonal = 0;
 
   std::vector<Vector> P(nv, Vector(CGAL::NULL_VECTOR));
-  std::vector<long> a(nv, 0), c(nv, 0);
+  std::vector<Symbolic_coefficients> sym; // allocated for the first symbolic component only
   std::vector<char> known(nv, 0), visited(nf, 0);
-  std::vector<face_descriptor> queue;
-  queue.reserve(nf);
+  std::vector<std::uint32_t> queue; // faces of the components grown breadth-first
   Linear_reconstruction_stats stats;
   const Vector noise(start_noise, start_noise, start_noise);
 
-  struct Equation { long A, C; Vector R; std::size_t face; };
+  struct Equation { std::int64_t A, C; Vector R; std::size_t face; };
   std::vector<Equation> equations; // of the symbolic start
 
   auto fail_residual = [&](std::size_t face_index, double residual) {
@@ -132,6 +287,10 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
                                    "relative_tolerance)",
                       "; for smoothed or rounded barycenters use least_squares_reconstruction");
   };
+  // With doubles the tolerance needs the bounding box, known after the sweep: the largest
+  // residual (and a NaN, which no comparison would catch) is kept and judged at the end.
+  std::size_t worst_face = 0, nan_face = 0;
+  bool nan_seen = false;
   auto check_residual = [&](const Vector& R, std::size_t face_index) {
     ++stats.checked_faces;
     if (exact) {
@@ -143,103 +302,210 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
       }
     } else {
       const double r = std::sqrt(CGAL::to_double(R.squared_length()));
-      stats.max_face_residual = (std::max)(stats.max_face_residual, r);
-      if (validate && !(r <= tolerance))
-        fail_residual(face_index, r);
+      if (r > stats.max_face_residual) {
+        stats.max_face_residual = r;
+        worst_face = face_index;
+      } else if (!(r == r) && !nan_seen) {
+        nan_seen = true;
+        nan_face = face_index;
+      }
     }
   };
+  auto sum3 = [&](std::int64_t x, std::int64_t y, std::int64_t z, std::size_t face_index) {
+    std::int64_t s;
+    if (__builtin_add_overflow(x, y, &s) || __builtin_add_overflow(s, z, &s) || s == INT64_MIN)
+      throw_input_error(Error_kind::wrong_topology, caller, ": the symbolic start (used because the ",
+                        "component has no edge of two interior vertices of odd valence) overflows ",
+                        "64-bit coefficients at face ", face_index, ": the propagation (1.3) amplifies ",
+                        "them exponentially on this mesh; a mesh with two adjacent interior vertices of ",
+                        "odd valence starts by (1.4) instead and has no such limit");
+    return s;
+  };
 
-  // Grows from `start` (a face whose vertices include the two known start vertices) over the
-  // faces reachable across edges; returns the number of faces visited.
-  auto propagate = [&](face_descriptor start) {
+  // One step at face f, which has at least two known vertices: (1.3) gives the third, or, when
+  // the three are known, the face is a consistency check (an equation of the symbolic start).
+  auto solve = [&](std::uint32_t f, const std::uint32_t* idx, const Vector& bf, auto symbolic_tag) {
+    constexpr bool symbolic = decltype(symbolic_tag)::value;
+    visited[f] = 1;
+    ++stats.steps;
+    const Vector b3 = bf * 3;
+    const int unknown = !known[idx[0]] ? 0 : !known[idx[1]] ? 1 : !known[idx[2]] ? 2 : -1;
+    if (unknown >= 0) {
+      const std::uint32_t u = idx[unknown], p = idx[(unknown + 1) % 3], q = idx[(unknown + 2) % 3];
+      P[u] = b3 - P[p] - P[q];
+      known[u] = 1;
+      if constexpr (symbolic) {
+        sym[u].a = -sum3(sym[p].a, sym[q].a, 0, f);
+        sym[u].c = -sum3(sym[p].c, sym[q].c, 0, f);
+      }
+      return;
+    }
+    const Vector R = b3 - P[idx[0]] - P[idx[1]] - P[idx[2]];
+    if constexpr (symbolic) {
+      const std::int64_t A = sum3(sym[idx[0]].a, sym[idx[1]].a, sym[idx[2]].a, f);
+      const std::int64_t C = sum3(sym[idx[0]].c, sym[idx[1]].c, sym[idx[2]].c, f);
+      if (A != 0 || C != 0) {
+        equations.push_back({A, C, R, f});
+        return;
+      }
+    }
+    check_residual(R, f);
+  };
+
+  // Grows breadth-first from face `start` (whose vertices include the two known start vertices)
+  // over the faces reachable across edges, appending them to `queue`; returns their number.
+  auto grow_breadth_first = [&](std::uint32_t start, auto symbolic_tag) {
     std::size_t head = queue.size();
     const std::size_t first = head;
-    visited[get(fim, start)] = 1;
+    visited[start] = 1;
     queue.push_back(start);
     while (head < queue.size()) {
-      const face_descriptor f = queue[head++];
-      const halfedge_descriptor h = halfedge(f, tm);
-      const std::size_t idx[3] = {get(vim, source(h, tm)), get(vim, target(h, tm)),
-                                  get(vim, target(next(h, tm), tm))};
-      const Vector b3 = (barycenter(f) - CGAL::ORIGIN) * 3;
-      const int unknown = !known[idx[0]] ? 0 : !known[idx[1]] ? 1 : !known[idx[2]] ? 2 : -1;
-      if (unknown >= 0) {
-        // (1.3): the two others are known, since f was reached across one of their edges
-        const std::size_t u = idx[unknown], p = idx[(unknown + 1) % 3], q = idx[(unknown + 2) % 3];
-        P[u] = b3 - P[p] - P[q];
-        a[u] = -a[p] - a[q];
-        c[u] = -c[p] - c[q];
-        known[u] = 1;
-      } else {
-        const long A = a[idx[0]] + a[idx[1]] + a[idx[2]];
-        const long C = c[idx[0]] + c[idx[1]] + c[idx[2]];
-        const Vector R = b3 - P[idx[0]] - P[idx[1]] - P[idx[2]];
-        if (A == 0 && C == 0)
-          check_residual(R, get(fim, f));
-        else
-          equations.push_back({A, C, R, get(fim, f)});
-      }
-      ++stats.steps;
-      for (auto g : CGAL::halfedges_around_face(h, tm)) {
-        const auto o = opposite(g, tm);
-        if (is_border(o, tm))
-          continue;
-        const std::size_t fo = get(fim, face(o, tm));
-        if (!visited[fo]) {
-          visited[fo] = 1;
-          queue.push_back(face(o, tm));
+      const std::uint32_t f = queue[head++];
+      solve(f, flat.faces[f].corner, b(f), symbolic_tag); // reached across an edge: two known vertices
+      for (const std::uint32_t g : flat.faces[f].across)
+        if (g != none && !visited[g]) {
+          visited[g] = 1;
+          queue.push_back(g);
         }
-      }
     }
     return queue.size() - first;
   };
 
+  // The sweep described above, from the known start vertices of the first (1.4) component; it
+  // also checks the barycenters and measures their bounding box. Returns the faces solved.
+  auto sweep = [&]() {
+    std::vector<char> passed(nf, 0);
+    std::vector<face_descriptor> stack;
+    Bounding_box box;
+    std::uint32_t c[3];
+    auto read_corners = [&](face_descriptor f) {
+      const auto h0 = halfedge(f, tm), h1 = next(h0, tm);
+      c[0] = std::uint32_t(get(vim, target(h0, tm)));
+      c[1] = std::uint32_t(get(vim, target(h1, tm)));
+      c[2] = std::uint32_t(get(vim, target(next(h1, tm), tm)));
+      return int(known[c[0]]) + int(known[c[1]]) + int(known[c[2]]);
+    };
+    auto collect_passed_neighbours = [&](face_descriptor f) {
+      for (auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
+        const auto o = opposite(h, tm);
+        if (is_border(o, tm))
+          continue;
+        const auto g = face(o, tm);
+        const std::size_t j = get(fim, g);
+        if (passed[j] && !visited[j])
+          stack.push_back(g);
+      }
+    };
+    for (auto f : faces(tm)) {
+      const std::uint32_t i = std::uint32_t(get(fim, f));
+      passed[i] = 1;
+      const auto bf = barycenter(f);
+      box.add(bf, i, caller);
+      if (visited[i] || read_corners(f) < 2)
+        continue;
+      solve(i, c, bf - CGAL::ORIGIN, std::false_type());
+      collect_passed_neighbours(f);
+      while (!stack.empty()) {
+        const face_descriptor g = stack.back();
+        stack.pop_back();
+        const std::uint32_t j = std::uint32_t(get(fim, g));
+        if (visited[j])
+          continue;
+        read_corners(g); // across an edge of a solved face: two known vertices
+        solve(j, c, barycenter(g) - CGAL::ORIGIN, std::false_type());
+        collect_passed_neighbours(g);
+      }
+    }
+    diagonal = box.diagonal();
+    return stats.steps;
+  };
+
+  // (1.4) on an edge from w to v of odd interior vertices, alpha and beta being the alternating
+  // sums around v (valence n1) and w (valence n2)
+  auto start_on_odd_edge = [&](std::uint32_t iv, std::uint32_t iw, const Vector& alpha, std::size_t n1,
+                               const Vector& beta, std::size_t n2) {
+    P[iw] = alpha * 2 - beta + noise;
+    P[iv] = beta * 2 - alpha + noise;
+    known[iv] = known[iw] = 1;
+    Component_start s;
+    s.method = Start_method::odd_valence_edge;
+    s.v = iv; s.w = iw; s.valence_v = n1; s.valence_w = n2;
+    return s;
+  };
+
+  // the first start by (1.4), found on the mesh (valences by walking the rings)
+  {
+    auto odd_interior = [&](auto v) { return !CGAL::is_border(v, tm) && degree(v, tm) % 2 == 1; };
+    for (auto f : faces(tm)) {
+      bool found = false;
+      for (auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
+        if (!odd_interior(target(h, tm)) || !odd_interior(source(h, tm)))
+          continue;
+        const std::uint32_t iv = std::uint32_t(get(vim, target(h, tm)));
+        const std::uint32_t iw = std::uint32_t(get(vim, source(h, tm)));
+        std::size_t n1 = 0, n2 = 0;
+        const Vector alpha = alternating_barycenter_sum<Vector>(h, tm, barycenter, n1);
+        const Vector beta = alternating_barycenter_sum<Vector>(opposite(h, tm), tm, barycenter, n2);
+        Component_start s = start_on_odd_edge(iv, iw, alpha, n1, beta, n2);
+        s.faces = sweep();
+        stats.starts.push_back(s);
+        found = true;
+        break;
+      }
+      if (found)
+        break;
+    }
+  }
+  if (stats.steps < nf)
+    diagonal = read_flat_triangles(tm, barycenter, fim, vim, flat, face_of, caller);
+
   // thesis's start, (1.4), on each component that has an edge of odd interior vertices
-  for (std::size_t fi = 0; fi < nf; ++fi) {
+  for (std::uint32_t fi = 0; fi < nf; ++fi) {
     if (visited[fi])
       continue;
-    const face_descriptor f = face_of[fi];
-    for (auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
-      const std::size_t iv = get(vim, target(h, tm)), iw = get(vim, source(h, tm));
-      if (!is_odd_interior(iv) || !is_odd_interior(iw))
+    for (int k = 0; k < 3; ++k) {
+      const int kw = (k + 2) % 3;
+      if (!flat.odd_interior(fi, k) || !flat.odd_interior(fi, kw))
         continue;
+      // edge k runs from w to v; around w the ring starts from the face across it
+      const std::uint32_t iv = flat.faces[fi].corner[k], iw = flat.faces[fi].corner[kw];
       std::size_t n1 = 0, n2 = 0;
-      const Vector alpha = alternating_barycenter_sum<Vector>(h, tm, barycenter, n1);
-      const Vector beta = alternating_barycenter_sum<Vector>(opposite(h, tm), tm, barycenter, n2);
-      P[iw] = alpha * 2 - beta + noise;
-      P[iv] = beta * 2 - alpha + noise;
-      known[iv] = known[iw] = 1;
-      Component_start s;
-      s.method = Start_method::odd_valence_edge;
-      s.v = iv; s.w = iw; s.valence_v = n1; s.valence_w = n2;
-      s.faces = propagate(f);
+      const Vector alpha = alternating_sum_around_corner<Vector>(flat, b, fi, k, n1);
+      const std::uint32_t g = flat.faces[fi].across[k];
+      const Vector beta = alternating_sum_around_corner<Vector>(flat, b, g, flat.corner_of(g, iw), n2);
+      Component_start s = start_on_odd_edge(iv, iw, alpha, n1, beta, n2);
+      s.faces = grow_breadth_first(fi, std::false_type());
       stats.starts.push_back(s);
       break;
     }
   }
 
   // symbolic start on the components left
-  for (std::size_t fi = 0; fi < nf; ++fi) {
+  for (std::uint32_t fi = 0; fi < nf; ++fi) {
     if (visited[fi])
       continue;
-    const face_descriptor f = face_of[fi];
-    const halfedge_descriptor h = halfedge(f, tm);
-    const std::size_t iv = get(vim, target(h, tm)), iw = get(vim, source(h, tm));
-    a[iv] = 1; c[iv] = 0; known[iv] = 1;
-    a[iw] = 0; c[iw] = 1; known[iw] = 1;
+    sym.resize(nv);
+    const std::uint32_t iv = flat.faces[fi].corner[0], iw = flat.faces[fi].corner[2];
+    sym[iv] = {1, 0};
+    sym[iw] = {0, 1};
+    known[iv] = known[iw] = 1;
     equations.clear();
     const std::size_t begin = queue.size();
     Component_start s;
     s.method = Start_method::symbolic;
-    s.v = iv; s.w = iw; s.valence_v = valence[iv]; s.valence_w = valence[iw];
-    s.faces = propagate(f);
+    s.v = iv; s.w = iw; s.valence_v = flat.valence(fi, 0); s.valence_w = flat.valence(fi, 2);
+    s.faces = grow_breadth_first(fi, std::true_type());
     stats.starts.push_back(s);
 
+    // two independent equations: e.A g.C != g.A e.C, decided exactly (products in 128 bits)
+    auto cross = [](const Equation& e, const Equation& g) {
+      return __int128(e.A) * g.C - __int128(g.A) * e.C;
+    };
     std::size_t first = equations.size(), second = equations.size();
     for (std::size_t i = 0; i < equations.size() && second == equations.size(); ++i) {
       if (first == equations.size())
         first = i;
-      else if (equations[first].A * equations[i].C - equations[i].A * equations[first].C != 0)
+      else if (cross(equations[first], equations[i]) != 0)
         second = i;
     }
     if (second == equations.size()) {
@@ -256,23 +522,28 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
     }
     const Equation& e1 = equations[first];
     const Equation& e2 = equations[second];
-    const FT det = FT(e1.A * e2.C - e2.A * e1.C);
-    const Vector S = (e1.R * FT(e2.C) - e2.R * FT(e1.C)) / det + noise;
-    const Vector T = (e2.R * FT(e1.A) - e1.R * FT(e2.A)) / det + noise;
-    for (std::size_t q = begin; q < queue.size(); ++q) {
-      const halfedge_descriptor g = halfedge(queue[q], tm);
-      for (auto k : CGAL::halfedges_around_face(g, tm)) {
-        const std::size_t u = get(vim, target(k, tm));
-        if (a[u] != 0 || c[u] != 0) {
-          P[u] = P[u] + S * FT(a[u]) + T * FT(c[u]);
-          a[u] = c[u] = 0;
+    auto ft = [](std::int64_t x) { return FT(x); };
+    const FT det = ft(e1.A) * ft(e2.C) - ft(e2.A) * ft(e1.C);
+    const Vector S = (e1.R * ft(e2.C) - e2.R * ft(e1.C)) / det + noise;
+    const Vector T = (e2.R * ft(e1.A) - e1.R * ft(e2.A)) / det + noise;
+    for (std::size_t q = begin; q < queue.size(); ++q)
+      for (const std::uint32_t u : flat.faces[queue[q]].corner) {
+        auto& cu = sym[u];
+        if (cu.a != 0 || cu.c != 0) {
+          P[u] = P[u] + S * ft(cu.a) + T * ft(cu.c);
+          cu = {0, 0};
         }
       }
-    }
     for (const Equation& e : equations)
-      check_residual(e.R - S * FT(e.A) - T * FT(e.C), e.face);
+      check_residual(e.R - S * ft(e.A) - T * ft(e.C), e.face);
   }
 
+  if (validate && !exact) {
+    if (nan_seen)
+      fail_residual(nan_face, std::numeric_limits<double>::quiet_NaN());
+    if (!(stats.max_face_residual <= relative_tolerance * diagonal))
+      fail_residual(worst_face, stats.max_face_residual);
+  }
   for (auto v : vertices(tm))
     set_point(v, P[get(vim, v)]);
   return stats;
