@@ -6,7 +6,11 @@
 //   Discrete_conformal_map_parameterizer_3 vs Weight_type::harmonic
 // Ours includes its entry checks and the exact bijectivity certification; CGAL's run includes
 // its own border parameterization and solve. Rows: case, faces, ours_ms, cgal_ms, ratio.
-// After each row, a comment line gives the largest UV difference and ours' time per face.
+// After each row, a comment line gives the largest UV difference and ours' time per face; at the
+// end, a table of ours' time per face on the generated disks from 10K to 1M faces (the solver is
+// chosen automatically: direct factorisation below Convex_combination_options::
+// iterative_threshold_... free vertices, multigrid-preconditioned CG / BiCGSTAB above), and the
+// ratio of the largest disk's time per face to the smallest's (flat would be 1).
 
 #include "bench_harness.h"
 
@@ -21,6 +25,7 @@
 #include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -47,9 +52,19 @@ Outcome run_cgal(Mesh& m, Mesh::Halfedge_index bhd, Uv_map uv)
   return {SMP::parameterize(m, Parameterizer(), bhd, uv) == SMP::OK};
 }
 
-void compare(const std::string& name, Mesh& m, const sma_bench::Settings& settings,
-             const sma_bench::Table& table)
+// Ours' microseconds per face of the three families, and the solver used.
+struct Per_face
 {
+  std::size_t faces = 0;
+  std::array<double, 3> us{};
+  std::array<std::string, 3> solver;
+};
+
+Per_face compare(const std::string& name, Mesh& m, const sma_bench::Settings& settings,
+                 const sma_bench::Table& table)
+{
+  Per_face per_face;
+  per_face.faces = m.number_of_faces();
   const auto bhd = SMA::topology_summary(m).boundaries.front().halfedges.front();
   Uv_map ours = m.add_property_map<Mesh::Vertex_index, K::Point_2>("v:ours").first;
   Uv_map theirs = m.add_property_map<Mesh::Vertex_index, K::Point_2>("v:cgal").first;
@@ -59,8 +74,11 @@ void compare(const std::string& name, Mesh& m, const sma_bench::Settings& settin
     options.weights = family == 0   ? SMA::Weight_type::uniform
                       : family == 1 ? SMA::Weight_type::mean_value
                                     : SMA::Weight_type::harmonic;
+    std::string solver;
     const auto t_ours = sma_bench::best_of(reps, [&] {
-      return Outcome{SMA::parameterize_disk(m, ours, options).certification.bijective};
+      const auto report = SMA::parameterize_disk(m, ours, options);
+      solver = report.solver;
+      return Outcome{report.certification.bijective};
     });
     const auto t_cgal = sma_bench::best_of(reps, [&] {
       if (family == 0)
@@ -75,9 +93,30 @@ void compare(const std::string& name, Mesh& m, const sma_bench::Settings& settin
     const char* peer = family == 0 ? "barycentric" : family == 1 ? "mean-value" : "conformal-map";
     table.row(name + " " + SMA::to_string(options.weights) + "/" + peer, m.number_of_faces(),
               t_ours.best_ms, t_cgal.best_ms);
-    std::printf("#   max |uv_ours - uv_cgal| = %.2e, ours %.3f us/face, certified %s, cgal %s\n",
-                worst, 1000 * t_ours.best_ms / double(m.number_of_faces()),
+    per_face.us[std::size_t(family)] = 1000 * t_ours.best_ms / double(m.number_of_faces());
+    per_face.solver[std::size_t(family)] = solver;
+    std::printf("#   max |uv_ours - uv_cgal| = %.2e, ours %.3f us/face (%s), certified %s, cgal %s\n",
+                worst, per_face.us[std::size_t(family)], solver.c_str(),
                 t_ours.result.ok ? "bijective" : "NOT bijective", t_cgal.result.ok ? "OK" : "failed");
+  }
+  return per_face;
+}
+
+void print_per_face(const std::vector<Per_face>& disks)
+{
+  std::printf("# ours' time per face on the generated disks (us/face, solver)\n");
+  std::printf("# %10s %25s %25s %25s\n", "faces", "uniform", "mean-value", "harmonic");
+  for (const auto& d : disks) {
+    std::printf("# %10zu", d.faces);
+    for (std::size_t f = 0; f < 3; ++f)
+      std::printf(" %10.3f %-14s", d.us[f], d.solver[f].substr(0, 14).c_str());
+    std::printf("\n");
+  }
+  if (disks.size() > 1) {
+    std::printf("# largest / smallest disk, time per face:");
+    for (std::size_t f = 0; f < 3; ++f)
+      std::printf(" %.2f", disks.back().us[f] / disks.front().us[f]);
+    std::printf("\n");
   }
 }
 
@@ -95,8 +134,10 @@ int main(int argc, char** argv)
     SMA::IO::read_surface_mesh(sma_bench::mesh_path(name), m);
     compare(name, m, settings, table);
   }
-  // Generated disks lifted onto the saddle z = 0.3 (x^2 - y^2): 6 n^2 faces.
-  std::vector<int> rings = settings.smoke ? std::vector<int>{41} : std::vector<int>{41, 129, 408};
+  // Generated disks lifted onto the saddle z = 0.3 (x^2 - y^2): 6 n^2 faces, 10K to 1M.
+  std::vector<int> rings =
+      settings.smoke ? std::vector<int>{41} : std::vector<int>{41, 71, 129, 200, 408};
+  std::vector<Per_face> disks;
   for (int n : rings) {
     Mesh m;
     SMA::make_disk(m, n, 1.);
@@ -104,7 +145,8 @@ int main(int argc, char** argv)
       const auto& p = m.point(v);
       m.point(v) = K::Point_3(p.x(), p.y(), 0.3 * (p.x() * p.x() - p.y() * p.y()));
     }
-    compare("saddle disk n=" + std::to_string(n), m, settings, table);
+    disks.push_back(compare("saddle disk n=" + std::to_string(n), m, settings, table));
   }
+  print_per_face(disks);
   return 0;
 }

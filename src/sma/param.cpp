@@ -4,6 +4,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "progress_bar.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/IO/svg_layout.h>
@@ -113,7 +114,7 @@ int run_param(const Arguments& args)
   namespace po = boost::program_options;
   po::options_description options("options");
   std::string input, output, weights = "shape-preserving", border = "circle", spacing = "arc-length",
-                             svg, json_path, link = "bifurcations";
+                             svg, json_path, link = "bifurcations", solver = "automatic";
   double power = 1, alpha = 1, beta = 1, lambda = 1;
   long source = -1;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
@@ -129,6 +130,9 @@ int run_param(const Arguments& args)
       "several boundaries: bifurcations | no-bifurcations | source | dijkstra (default "
       "bifurcations)")("source", po::value(&source), "source vertex index of --link source")(
       "lambda", po::value(&lambda), "lambda of --link dijkstra, in [0, 1] (default 1: length only)")(
+      "solver", po::value(&solver),
+      "automatic | direct | iterative: sparse factorisation or multigrid-preconditioned "
+      "CG/BiCGSTAB (default automatic: iterative for large meshes)")(
       "svg", po::value(&svg), "write the UV layout, faces coloured by L2 stretch, cut in red")(
       "json", po::value(&json_path), "write the distortion statistics as JSON");
   po::positional_options_description positional;
@@ -157,6 +161,10 @@ int run_param(const Arguments& args)
   map.inverse_distance_power = power;
   map.conformal_alpha = alpha;
   map.conformal_beta = beta;
+  map.solver = parse_choice<SMA::Linear_solver>("solver", solver,
+                                                {{"automatic", SMA::Linear_solver::automatic},
+                                                 {"direct", SMA::Linear_solver::direct},
+                                                 {"iterative", SMA::Linear_solver::iterative}});
   enum Link { bif, nobif, src, dij };
   const Link link_choice = parse_choice<Link>(
       "link", link, {{"bifurcations", bif}, {"no-bifurcations", nobif}, {"source", src}, {"dijkstra", dij}});
@@ -179,9 +187,11 @@ int run_param(const Arguments& args)
   bool bijective = false;
   if (topology.genus == 0 && topology.boundaries.size() == 1 && topology.components.size() == 1) {
     auto uv_map = mesh.add_property_map<Mesh::Vertex_index, Point_2>("v:uv").first;
+    map.progress = sma::progress_bar("param");
     const auto r = SMA::parameterize_disk(mesh, uv_map, map);
     bijective = r.certification.bijective;
     report["solver"] = r.solver;
+    report["solver_iterations"] = r.solver_iterations;
     report["negative_weights"] = r.negative_weights;
     report["shape_preserving_fallback_vertices"] = r.fallback_vertices;
     positions = mesh;
@@ -198,6 +208,7 @@ int run_param(const Arguments& args)
                                       : SMA::Link_mode::bifurcations;
     patch.method = link_choice == dij ? SMA::Link_method::dijkstra : SMA::Link_method::straight_segment;
     patch.dijkstra_lambda = lambda;
+    patch.progress = sma::progress_bar("param");
     if (source >= 0)
       patch.source_vertex = std::size_t(source);
     const auto r = SMA::parameterize_patch(mesh, patch);

@@ -1,4 +1,5 @@
 sma_add_test(parameterization test_disk_parameterization.cpp test_patch_parameterization.cpp)
+sma_add_test(sparse_solvers test_sparse_solvers.cpp)
 
 # The command line: a disk, a patch with four boundaries, and a torus that must be refused.
 if(TARGET sma)

@@ -153,19 +153,26 @@ BOOST_AUTO_TEST_CASE(same_uvs_as_cgal_parameterizers_on_the_same_border)
     for (auto v : vertices(m))
       if (is_border_vertex(v, m))
         put(ours, v, get(theirs, v));
-    SMA::Convex_combination_options options;
-    options.weights = c.ours;
-    options.border = SMA::Border_shape::given;
-    const auto report = SMA::parameterize_disk(m, ours, options);
-    double worst = 0;
-    for (auto v : vertices(m))
-      worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(get(ours, v), get(theirs, v))));
-    BOOST_TEST_CONTEXT(SMA::to_string(c.ours))
-    {
-      BOOST_TEST(worst < 1e-9);
-      BOOST_TEST(report.solver == (c.which == 1 ? "SparseLU" : "SimplicialLDLT"));
-      if (c.which != 2)
-        BOOST_TEST(report.certification.bijective);
+    for (auto solver : {SMA::Linear_solver::direct, SMA::Linear_solver::iterative}) {
+      SMA::Convex_combination_options options;
+      options.weights = c.ours;
+      options.border = SMA::Border_shape::given;
+      options.solver = solver;
+      const auto report = SMA::parameterize_disk(m, ours, options);
+      double worst = 0;
+      for (auto v : vertices(m))
+        worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(get(ours, v), get(theirs, v))));
+      const bool direct = solver == SMA::Linear_solver::direct;
+      BOOST_TEST_CONTEXT(SMA::to_string(c.ours) << (direct ? " direct" : " iterative"))
+      {
+        BOOST_TEST(worst < 1e-9);
+        if (direct)
+          BOOST_TEST(report.solver == (c.which == 1 ? "SparseLU" : "SimplicialLDLT"));
+        else
+          BOOST_TEST(report.solver == (c.which == 1 ? "AMG-BiCGSTAB" : "AMG-CG"));
+        if (c.which != 2)
+          BOOST_TEST(report.certification.bijective);
+      }
     }
   }
 }

@@ -15,6 +15,7 @@
 /// keeps the orientation of the faces (anticlockwise faces stay anticlockwise in UV).
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/progress.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -67,6 +68,20 @@ enum class Border_spacing {
   uniform     ///< equally spaced
 };
 
+/// How the sparse linear system of a convex-combination map is solved.
+enum class Linear_solver {
+  /// direct below `Convex_combination_options::iterative_threshold_symmetric` (or
+  /// `iterative_threshold_nonsymmetric`) free vertices, iterative from there on (the direct
+  /// factorisation's fill grows like n^1.5 on a mesh)
+  automatic,
+  /// sparse Cholesky (`SimplicialLDLT`) for symmetric weights, sparse LU otherwise
+  direct,
+  /// algebraic-multigrid-preconditioned conjugate gradients (symmetric weights) or BiCGSTAB
+  /// (the others), iterated to a relative residual of 1e-13; if that is not reached within the
+  /// iteration cap the direct solver is used instead (`Parameterization_report::solver` says so)
+  iterative
+};
+
 /// Options of `parameterize_disk()` (package-specific, beside CGAL's named parameters).
 struct Convex_combination_options
 {
@@ -79,6 +94,17 @@ struct Convex_combination_options
   /// Corners of the user polygon (`Border_shape::polygon`), in either orientation; the border
   /// starts at `polygon[0]`.
   std::vector<std::array<double, 2>> polygon;
+  Linear_solver solver = Linear_solver::automatic; ///< how the linear system is solved
+  /// With `Linear_solver::automatic`, the symmetric systems (uniform, inverse-distance, harmonic
+  /// weights) with at least this many free vertices are solved iteratively; below it the sparse
+  /// Cholesky factorisation is faster (measured, see doc/pages/parameterization.md).
+  std::size_t iterative_threshold_symmetric = 25000;
+  /// The same for the non-symmetric systems (shape-preserving, mean-value, conformal weights),
+  /// whose LU factorisation costs more than a Cholesky one: the iteration wins earlier.
+  std::size_t iterative_threshold_nonsymmetric = 2500;
+  /// Called with the fraction done by `parameterize_disk()` and
+  /// `parameterize_with_free_boundaries()`; returning false cancels (`Operation_cancelled`).
+  Progress_callback progress;
 };
 
 /// The result of `certify_bijectivity()`. All decisions are exact predicates on the UVs.
@@ -106,7 +132,10 @@ struct Parameterization_report
   std::size_t free_vertices = 0;     ///< unknowns of the linear system
   std::size_t negative_weights = 0;  ///< negative edge weights (harmonic, conformal): folds possible
   std::size_t fallback_vertices = 0; ///< shape-preserving vertices that used mean-value weights
-  std::string solver;                ///< "SimplicialLDLT" (symmetric weights) or "SparseLU"
+  /// "SimplicialLDLT" or "SparseLU" (direct), "AMG-CG" or "AMG-BiCGSTAB" (iterative), or a
+  /// direct solver's name followed by why the iteration was abandoned
+  std::string solver;
+  std::size_t solver_iterations = 0; ///< iterations of the iterative solver (0 when direct)
   Bijectivity_report<TriangleMesh> certification; ///< exact certification of the result
 };
 
@@ -357,6 +386,7 @@ void copy_statistics(const Solve_statistics& stats, Report& report)
   report.negative_weights = stats.negative_weights;
   report.fallback_vertices = stats.fallback_vertices;
   report.solver = stats.solver;
+  report.solver_iterations = stats.iterations;
 }
 
 } // namespace parameterization
@@ -383,8 +413,11 @@ void copy_statistics(const Solve_statistics& stats, Report& report)
 /// \pre `tm` is a connected manifold triangle mesh of genus 0 with one boundary; every face has
 ///      non-zero area unless `options.weights` is `uniform` (zero-area faces make the geometric
 ///      weights undefined, so they are rejected rather than turned into NaN)
-/// \complexity O(n) to build the system, plus one sparse factorisation (Cholesky for symmetric
-///      weights, LU otherwise), plus the certification
+/// \complexity O(n) to build the system, plus the solve: below the
+///      `options.iterative_threshold_...` free vertices one sparse factorisation (Cholesky for
+///      symmetric weights, LU otherwise, about n^1.5 on a mesh), above it an algebraic-multigrid
+///      preconditioned Krylov solve (about linear), plus the certification
+/// \throws Operation_cancelled when `options.progress` returns false
 /// \throws Invalid_input `wrong_topology` (the message gives the genus and boundary count found
 ///      and the function to use instead), `degenerate_face`, `bad_parameter` (non-convex or too
 ///      small polygon, non-convex given border, singular conformal system), and the kinds of
@@ -402,6 +435,7 @@ parameterize_disk(const TriangleMesh& tm, VertexUVMap uv_map,
   Surface_requirements requirements;
   requirements.allow_degenerate_faces = options.weights == Weight_type::uniform;
   requirements.require_connected = true;
+  internal::Progress_reporter progress(options.progress, P::progress_units, caller);
   check_surface_mesh(tm, caller, requirements, np);
   if (!(options.inverse_distance_power >= 0) || !std::isfinite(options.inverse_distance_power))
     internal::throw_input_error(Error_kind::bad_parameter, caller,
@@ -422,12 +456,16 @@ parameterize_disk(const TriangleMesh& tm, VertexUVMap uv_map,
 
   Parameterization_report<TriangleMesh> report;
   report.border_vertices = loop.size();
-  P::copy_statistics(P::solve_convex_combination(tm, vpm, vim, fixed, uv, options, caller), report);
+  P::Progress_stages stages(progress);
+  stages.to(0.05);
+  P::copy_statistics(
+      P::solve_convex_combination(tm, vpm, vim, fixed, uv, options, caller, &stages), report);
   for (auto v : vertices(tm)) {
     const auto& p = uv[get(vim, v)];
     put(uv_map, v, Point_2(p[0], p[1]));
   }
   report.certification = certify_bijectivity(tm, uv_map, np);
+  progress.finish();
   return report;
 }
 

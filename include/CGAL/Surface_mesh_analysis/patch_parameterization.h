@@ -64,6 +64,9 @@ struct Patch_options
   /// Index (in the vertex index map) of the source vertex of `Link_mode::source_point`; it must
   /// be a border vertex, and its boundary becomes the outer one.
   std::size_t source_vertex = std::size_t(-1);
+  /// Called with the fraction done (one step per map of the cut loop); returning false cancels
+  /// (`Operation_cancelled`). `map.progress` is not used here.
+  Progress_callback progress;
 };
 
 /// What `parameterize_with_free_boundaries()` did.
@@ -178,7 +181,7 @@ std::size_t count_non_convex_loops(const Mesh& m, UvOf uv, const Loops& loops, s
 /// \complexity O(n) plus one sparse factorisation plus the certification
 /// \throws Invalid_input `wrong_topology` (genus and boundaries found, and the function to use),
 ///         `bad_parameter` (`outer` is not a border halfedge, polygon problems), and the kinds of
-///         `check_surface_mesh()`
+///         `check_surface_mesh()`; `Operation_cancelled` when `options.progress` returns false
 template <class TriangleMesh, class VertexUVMap,
           class NamedParameters = parameters::Default_named_parameters>
 Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
@@ -218,7 +221,10 @@ Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
   Free_boundary_report<TriangleMesh> report;
   report.border_vertices = loop.size();
   report.inner_boundaries = summary.boundaries.size() - 1;
-  P::copy_statistics(P::solve_convex_combination(tm, vpm, vim, fixed, uv, options, caller), report);
+  internal::Progress_reporter progress(options.progress, P::progress_units, caller);
+  P::Progress_stages stages(progress);
+  P::copy_statistics(
+      P::solve_convex_combination(tm, vpm, vim, fixed, uv, options, caller, &stages), report);
   for (auto v : vertices(tm)) {
     const auto& p = uv[get(vim, v)];
     put(uv_map, v, Point_2(p[0], p[1]));
@@ -229,6 +235,7 @@ Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
   report.non_convex_inner_boundaries = P::count_non_convex_loops(
       tm, [&](auto v) { return get(uv_map, v); }, loops, outer_index);
   report.certification = certify_bijectivity(tm, uv_map, np);
+  progress.finish();
   return report;
 }
 
@@ -250,7 +257,8 @@ Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
 /// \throws Invalid_input `wrong_topology` (genus or boundaries), `bad_parameter` (source vertex
 ///         not on a boundary of the patch, outer boundary index out of range, lambda outside
 ///         [0, 1], `Border_shape::given`, a straight link requested on a map that folds), and
-///         the kinds of `check_surface_mesh()` and `parameterize_disk()`
+///         the kinds of `check_surface_mesh()` and `parameterize_disk()`; `Operation_cancelled`
+///         when `options.progress` returns false
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Patch_parameterization<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
 parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_options(),
@@ -333,6 +341,8 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
   std::vector<std::vector<Rvertex>> link_vertices;
   const std::size_t initial_vertices = r.mesh.number_of_vertices();
   const std::size_t max_steps = summary.boundaries.size() + 1;
+  // One unit per map: k boundaries take k maps (k - 1 cuts); the last is reported by finish().
+  internal::Progress_reporter progress(options.progress, summary.boundaries.size(), caller);
   for (std::size_t step = 0;; ++step) {
     if (step > max_steps)
       throw std::runtime_error("parameterize_patch: the cut does not reduce the boundaries");
@@ -388,6 +398,7 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
       result.disk = D;
       break;
     }
+    progress.advance();
 
     std::vector<Rvertex> link;
     if (options.method == Link_method::straight_segment) {
@@ -552,6 +563,7 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
   r.mesh.remove_property_map(r.outer);
   r.mesh.remove_property_map(r.origin);
   result.refined = std::move(r.mesh);
+  progress.finish();
   return result;
 }
 

@@ -15,11 +15,17 @@
 // The other families (mean value, shape preserving, conformal) give non-symmetric rows, solved
 // by a sparse LU with COLAMD ordering. Both solve the two coordinates with one factorisation, and
 // only the free vertices are unknowns (no identity rows for fixed vertices).
+// Large systems (Convex_combination_options::iterative_threshold_...) are solved instead by
+// conjugate gradients or BiCGSTAB preconditioned by algebraic multigrid (internal/solvers/),
+// whose cost grows linearly where the factorisations' fill grows like n^1.5; the iteration falls
+// back to the factorisation when it does not converge.
 // This header is included by convex_combination_parameterization.h after its public types.
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/shape_preserving_weights.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/weights.h>
+#include <CGAL/Surface_mesh_analysis/internal/solvers/krylov.h>
+#include <CGAL/Surface_mesh_analysis/progress.h>
 #include <CGAL/Surface_mesh_analysis/internal/topology_impl.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -48,6 +54,31 @@ struct Solve_statistics
   std::size_t fallback_vertices = 0;  ///< shape-preserving vertices that used mean value
   bool symmetric = false;
   std::string solver;
+  std::size_t iterations = 0;         ///< of the iterative solver
+};
+
+/// Units of work of the progress reporters of the parameterization functions.
+constexpr std::size_t progress_units = 1000;
+
+/// Reports fractions of one operation (out of `progress_units`) to a Progress_reporter, which
+/// counts increments: this keeps the running total.
+class Progress_stages
+{
+public:
+  explicit Progress_stages(Progress_reporter& reporter) : reporter_(reporter) {}
+  // Advances to `fraction` of the operation (never backwards).
+  void to(double fraction)
+  {
+    const auto target = std::size_t(fraction * double(progress_units));
+    if (target > done_ && target <= progress_units) {
+      reporter_.advance(target - done_);
+      done_ = target;
+    }
+  }
+
+private:
+  Progress_reporter& reporter_;
+  std::size_t done_ = 0;
 };
 
 inline bool is_symmetric_family(Weight_type w)
@@ -167,7 +198,7 @@ template <class TM, class VPM, class VIM>
 Solve_statistics solve_convex_combination(const TM& tm, VPM vpm, VIM vim,
                                           const std::vector<char>& fixed, std::vector<Uv>& uv,
                                           const Convex_combination_options& opt,
-                                          const char* caller)
+                                          const char* caller, Progress_stages* stages = nullptr)
 {
   using vertex_descriptor = typename boost::graph_traits<TM>::vertex_descriptor;
   Solve_statistics stats;
@@ -235,29 +266,24 @@ Solve_statistics solve_convex_combination(const TM& tm, VPM vpm, VIM vim,
   Eigen::SparseMatrix<double> A{long(m), long(m)};
   A.setFromTriplets(triplets.begin(), triplets.end());
   A.makeCompressed();
+  // Progress: the system is built at 20%, solved at 90% (the certification follows).
+  if (stages)
+    stages->to(0.2);
+  const std::size_t threshold = stats.symmetric ? opt.iterative_threshold_symmetric
+                                                : opt.iterative_threshold_nonsymmetric;
+  const bool iterative = opt.solver == Linear_solver::iterative ||
+                         (opt.solver == Linear_solver::automatic && m >= threshold);
+  solvers::Iterative_settings settings;
+  if (stages)
+    settings.progress = [stages](double f) { stages->to(0.2 + 0.7 * f); };
   Eigen::MatrixXd x;
-  bool ok = false;
-  if (stats.symmetric) {
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
-    if (ldlt.info() == Eigen::Success) {
-      x = ldlt.solve(rhs);
-      ok = ldlt.info() == Eigen::Success;
-      stats.solver = "SimplicialLDLT";
-    }
-  }
-  if (!ok) {
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-    lu.analyzePattern(A);
-    lu.factorize(A);
-    if (lu.info() == Eigen::Success) {
-      x = lu.solve(rhs);
-      ok = lu.info() == Eigen::Success;
-    }
-    stats.solver = "SparseLU";
-  }
-  if (ok)
-    for (long r = 0; r < long(m) && ok; ++r)
-      ok = std::isfinite(x(r, 0)) && std::isfinite(x(r, 1));
+  const solvers::Solve_outcome outcome =
+      solvers::solve(A, rhs, x, stats.symmetric, iterative, settings);
+  stats.solver = outcome.solver;
+  stats.iterations = std::size_t(outcome.iterations);
+  if (stages)
+    stages->to(0.9);
+  const bool ok = outcome.ok;
   if (!ok)
     throw_input_error(Error_kind::bad_parameter, caller, ": the linear system of the ",
                       to_string(opt.weights), " weights is singular for this mesh",

@@ -1,0 +1,325 @@
+// The iterative solvers of internal/solvers/ (algebraic-multigrid preconditioned CG and
+// BiCGSTAB) against the direct factorisations, on systems built here independently of the
+// parameterization code, and the parameterizations they give; the fallback when the iteration
+// does not converge; the progress callbacks of parameterize_disk and parameterize_patch; the
+// iterative solve of the harmonic fields (scalar_fields.h).
+
+#define BOOST_TEST_MODULE sparse_solvers
+#include <boost/test/unit_test.hpp>
+
+#include "param_test_meshes.h"
+#include "test_data.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/internal/solvers/cotangent_dirichlet.h>
+#include <CGAL/Surface_mesh_analysis/internal/solvers/krylov.h>
+#include <CGAL/Surface_mesh_analysis/patch_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/test_surfaces.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <array>
+#include <cmath>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+namespace SOL = CGAL::Surface_mesh_analysis::internal::solvers;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+using vertex_descriptor = Mesh::Vertex_index;
+using Uv_map = Mesh::Property_map<vertex_descriptor, K::Point_2>;
+
+namespace {
+
+Mesh read(const std::string& name)
+{
+  Mesh m;
+  SMA::IO::read_surface_mesh(sma_test::data_path(name), m);
+  return m;
+}
+
+Mesh saddle_disk(int rings)
+{
+  Mesh m;
+  SMA::make_disk(m, rings, 1.);
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    m.point(v) = K::Point_3(p.x(), p.y(), 0.3 * (p.x() * p.x() - p.y() * p.y()));
+  }
+  return m;
+}
+
+// The Dirichlet problem of a mesh with its border vertices fixed at their (x, y): unknowns are
+// the interior vertices, row i is sum_j w_ij (u_i - u_j) = 0 with
+// - symmetric: w_ij = 1 / |x_i - x_j| (an SPD stiffness matrix);
+// - otherwise: the same weights normalised by row (sum 1), a non-symmetric M-matrix like the
+//   mean-value rows.
+struct Dirichlet_system
+{
+  SOL::Col_matrix A;
+  Eigen::MatrixXd B;
+};
+
+Dirichlet_system dirichlet_system(const Mesh& m, bool symmetric)
+{
+  std::vector<long> unknown(m.number_of_vertices(), -1);
+  long count = 0;
+  for (auto v : m.vertices())
+    if (!m.is_border(v, false))
+      unknown[std::size_t(v)] = count++;
+  Dirichlet_system s;
+  s.B = Eigen::MatrixXd::Zero(count, 2);
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (auto v : m.vertices()) {
+    const long r = unknown[std::size_t(v)];
+    if (r < 0)
+      continue;
+    double total = 0;
+    std::vector<std::pair<vertex_descriptor, double>> row;
+    for (auto h : CGAL::halfedges_around_target(m.halfedge(v), m)) {
+      const vertex_descriptor u = m.source(h);
+      const double w = 1 / std::sqrt(CGAL::squared_distance(m.point(u), m.point(v)));
+      row.emplace_back(u, w);
+      total += w;
+    }
+    const double scale = symmetric ? 1 : 1 / total;
+    for (const auto& [u, w] : row) {
+      triplets.emplace_back(r, r, w * scale);
+      const long c = unknown[std::size_t(u)];
+      if (c >= 0) {
+        triplets.emplace_back(r, c, -w * scale);
+      } else {
+        s.B(r, 0) += w * scale * m.point(u).x();
+        s.B(r, 1) += w * scale * m.point(u).y();
+      }
+    }
+  }
+  s.A.resize(count, count);
+  s.A.setFromTriplets(triplets.begin(), triplets.end());
+  s.A.makeCompressed();
+  return s;
+}
+
+double relative_difference(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y)
+{
+  return (x - y).norm() / y.norm();
+}
+
+double max_uv_difference(const Mesh& m, Uv_map a, Uv_map b)
+{
+  double worst = 0;
+  for (auto v : m.vertices())
+    worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(a[v], b[v])));
+  return worst;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(amg_cg_and_bicgstab_equal_the_direct_solutions)
+{
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  meshes.emplace_back("mannequin-devil.off", read("mannequin-devil.off"));
+  meshes.emplace_back("lion-head.off", read("lion-head.off"));
+  meshes.emplace_back("saddle disk 60", saddle_disk(60));
+  for (const auto& [name, m] : meshes)
+    for (bool symmetric : {true, false}) {
+      BOOST_TEST_CONTEXT(name << (symmetric ? " symmetric" : " non-symmetric"))
+      {
+        const Dirichlet_system s = dirichlet_system(m, symmetric);
+        BOOST_TEST_REQUIRE(s.A.rows() > 2000); // several levels, not just the coarse solve
+        Eigen::MatrixXd direct, iterative;
+        const auto d = SOL::direct_solve(s.A, s.B, direct, symmetric);
+        BOOST_TEST_REQUIRE(d.ok);
+        const auto it = SOL::solve(s.A, s.B, iterative, symmetric, true);
+        BOOST_TEST(it.ok);
+        BOOST_TEST(!it.fell_back);
+        BOOST_TEST(it.solver == (symmetric ? "AMG-CG" : "AMG-BiCGSTAB"));
+        BOOST_TEST(it.iterations < 60); // multigrid, not plain Krylov (thousands of iterations)
+        BOOST_TEST(relative_difference(iterative, direct) < 1e-10);
+        // The residual the solver claims, recomputed here.
+        for (long c = 0; c < 2; ++c)
+          BOOST_TEST((s.B.col(c) - s.A * iterative.col(c)).norm() / s.B.col(c).norm() <= 1e-13);
+        // Deterministic: a second solve gives the same bits.
+        Eigen::MatrixXd again;
+        SOL::solve(s.A, s.B, again, symmetric, true);
+        BOOST_TEST((again.array() == iterative.array()).all());
+      }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(a_solve_that_does_not_converge_falls_back_to_the_direct_solver)
+{
+  const Mesh m = saddle_disk(40);
+  for (bool symmetric : {true, false}) {
+    const Dirichlet_system s = dirichlet_system(m, symmetric);
+    Eigen::MatrixXd direct, capped;
+    SOL::direct_solve(s.A, s.B, direct, symmetric);
+    SOL::Iterative_settings settings;
+    settings.max_iterations = 1;
+    const auto out = SOL::solve(s.A, s.B, capped, symmetric, true, settings);
+    BOOST_TEST(out.ok);
+    BOOST_TEST(out.fell_back);
+    BOOST_TEST(out.solver.find(symmetric ? "SimplicialLDLT" : "SparseLU") == 0);
+    BOOST_TEST(out.solver.find("did not converge") != std::string::npos);
+    BOOST_TEST(relative_difference(capped, direct) < 1e-14);
+  }
+  // A matrix with a zero diagonal entry has no smoother: no hierarchy, the direct solver answers.
+  SOL::Col_matrix A(2, 2);
+  A.insert(0, 1) = 1;
+  A.insert(1, 0) = 1;
+  A.insert(1, 1) = 1;
+  Eigen::MatrixXd B(2, 1), X;
+  B << 1, 3;
+  SOL::Iterative_settings settings;
+  settings.amg.coarsest_size = 1; // force a multigrid level on this 2 x 2 system
+  const auto out = SOL::solve(A, B, X, false, true, settings);
+  BOOST_TEST(out.ok);
+  BOOST_TEST(out.fell_back);
+  BOOST_TEST(std::abs(X(0, 0) - 2) < 1e-14); // x1 = 1, x0 + x1 = 3
+  BOOST_TEST(std::abs(X(1, 0) - 1) < 1e-14);
+}
+
+BOOST_AUTO_TEST_CASE(forced_iterative_parameterizations_equal_the_direct_ones)
+{
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  meshes.emplace_back("mannequin-devil.off", read("mannequin-devil.off"));
+  meshes.emplace_back("lion-head.off", read("lion-head.off"));
+  meshes.emplace_back("saddle disk 60", saddle_disk(60));
+  for (auto& [name, m] : meshes) {
+    Uv_map direct = m.add_property_map<vertex_descriptor, K::Point_2>("v:direct").first;
+    Uv_map iterative = m.add_property_map<vertex_descriptor, K::Point_2>("v:iterative").first;
+    for (auto w : {SMA::Weight_type::uniform, SMA::Weight_type::inverse_distance,
+                   SMA::Weight_type::shape_preserving, SMA::Weight_type::mean_value,
+                   SMA::Weight_type::harmonic}) {
+      BOOST_TEST_CONTEXT(name << " " << SMA::to_string(w))
+      {
+        SMA::Convex_combination_options options;
+        options.weights = w;
+        options.solver = SMA::Linear_solver::direct;
+        const auto rd = SMA::parameterize_disk(m, direct, options);
+        options.solver = SMA::Linear_solver::iterative;
+        const auto ri = SMA::parameterize_disk(m, iterative, options);
+        BOOST_TEST(ri.solver.find("AMG-") == 0);
+        BOOST_TEST(ri.solver_iterations > 0);
+        BOOST_TEST(rd.solver_iterations == 0);
+        BOOST_TEST(max_uv_difference(m, iterative, direct) < 1e-9);
+        BOOST_TEST(ri.certification.bijective == rd.certification.bijective);
+        if (w != SMA::Weight_type::harmonic) // positive weights: Theorem 10
+          BOOST_TEST(SMA::is_bijective(m, iterative));
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(automatic_choice_follows_the_threshold)
+{
+  Mesh m = saddle_disk(20); // about 1100 free vertices: below both default thresholds
+  Uv_map uv = m.add_property_map<vertex_descriptor, K::Point_2>("v:uv").first;
+  SMA::Convex_combination_options options;
+  options.weights = SMA::Weight_type::mean_value;
+  BOOST_TEST(SMA::parameterize_disk(m, uv, options).solver == "SparseLU");
+  options.iterative_threshold_nonsymmetric = 100;
+  BOOST_TEST(SMA::parameterize_disk(m, uv, options).solver == "AMG-BiCGSTAB");
+  options.weights = SMA::Weight_type::uniform;
+  BOOST_TEST(SMA::parameterize_disk(m, uv, options).solver == "SimplicialLDLT");
+  options.iterative_threshold_symmetric = 100;
+  BOOST_TEST(SMA::parameterize_disk(m, uv, options).solver == "AMG-CG");
+}
+
+// Fractions seen by a callback: increasing, in [0, 1], ending at 1.
+void check_fractions(const std::vector<double>& seen)
+{
+  BOOST_TEST_REQUIRE(!seen.empty());
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    BOOST_TEST(seen[i] >= 0.);
+    BOOST_TEST(seen[i] <= 1.);
+    if (i > 0)
+      BOOST_TEST(seen[i] > seen[i - 1]);
+  }
+  BOOST_TEST(seen.back() == 1.);
+}
+
+BOOST_AUTO_TEST_CASE(progress_of_parameterize_disk_and_cancellation)
+{
+  Mesh m = saddle_disk(40);
+  Uv_map uv = m.add_property_map<vertex_descriptor, K::Point_2>("v:uv").first;
+  for (auto solver : {SMA::Linear_solver::direct, SMA::Linear_solver::iterative}) {
+    SMA::Convex_combination_options options;
+    options.solver = solver;
+    std::vector<double> seen;
+    options.progress = [&](double f) {
+      seen.push_back(f);
+      return true;
+    };
+    SMA::parameterize_disk(m, uv, options);
+    check_fractions(seen);
+    if (solver == SMA::Linear_solver::iterative)
+      BOOST_TEST(seen.size() > 5); // the iterations report too
+    int calls = 0;
+    options.progress = [&](double) { return ++calls < 3; };
+    BOOST_CHECK_THROW(SMA::parameterize_disk(m, uv, options), SMA::Operation_cancelled);
+    BOOST_TEST(calls == 3);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(progress_of_parameterize_patch_and_cancellation)
+{
+  // A square grid with three square holes: four boundaries, three cuts.
+  Mesh m;
+  sma_test::make_grid(m, 12, 12, 1., 0., {{2, 2}, {6, 6}, {9, 3}});
+  SMA::Patch_options options;
+  std::vector<double> seen;
+  options.progress = [&](double f) {
+    seen.push_back(f);
+    return true;
+  };
+  const auto result = SMA::parameterize_patch(m, options);
+  BOOST_TEST(result.bijective);
+  check_fractions(seen);
+  BOOST_TEST(seen.size() >= 4); // one report per cut and the end
+  options.progress = [](double) { return false; };
+  BOOST_CHECK_THROW(SMA::parameterize_patch(m, options), SMA::Operation_cancelled);
+}
+
+BOOST_AUTO_TEST_CASE(iterative_harmonic_field_equals_the_factorised_one)
+{
+  // The Dirichlet problem of harmonic_field(): a sphere with its two poles fixed at 0 and 1.
+  Mesh m;
+  SMA::make_sphere(m, 40);
+  std::vector<std::array<std::size_t, 3>> triangles;
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    triangles.push_back({std::size_t(m.source(h)), std::size_t(m.target(h)),
+                         std::size_t(m.target(m.next(h)))});
+  }
+  std::vector<std::array<double, 3>> points;
+  std::size_t lowest = 0, highest = 0;
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    points.push_back({p.x(), p.y(), p.z()});
+    if (p.z() < points[lowest][2])
+      lowest = std::size_t(v);
+    if (p.z() > points[highest][2])
+      highest = std::size_t(v);
+  }
+  std::vector<bool> fixed(points.size(), false);
+  std::vector<double> direct(points.size(), 0.);
+  fixed[lowest] = fixed[highest] = true;
+  direct[highest] = 1;
+  std::vector<double> iterative = direct;
+  BOOST_TEST_REQUIRE(SOL::solve_cotangent_dirichlet(triangles, points, fixed, direct, std::size_t(-1)));
+  BOOST_TEST_REQUIRE(SOL::solve_cotangent_dirichlet(triangles, points, fixed, iterative, 0));
+  double worst = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    worst = (std::max)(worst, std::abs(iterative[i] - direct[i]));
+    // Maximum principle: the values stay between the constraints.
+    BOOST_TEST(direct[i] >= -1e-12);
+    BOOST_TEST(direct[i] <= 1 + 1e-12);
+  }
+  BOOST_TEST(worst < 1e-10);
+}
