@@ -4,11 +4,13 @@
 //    is the cost floor of producing a mesh of that size: one copy of the input mesh. The row
 //    "per vertex" reports nanoseconds per inserted contour vertex (ours) against nanoseconds
 //    per input face of the copy (peer); linear scaling shows as a constant per-vertex time;
-// 2. the exact PL Reeb graph (pl_reeb_graph) against the floor of its O(n log n) term: sorting
-//    the vertex values;
+// 2. the exact PL Reeb graph (pl_reeb_graph, a link-cut-tree sweep, O(m log m)) against the
+//    floor of its O(n log n) term, sorting the vertex values, for a height field (few critical
+//    vertices) and a random field (about a third of the vertices critical);
 // 3. the harmonic field (harmonic_field_between_far_vertices: one sparse Cholesky factor-and-
-//    solve) against CGAL's Heat_method_3 (construction, which factors two matrices, and one
-//    distance estimate) on the same mesh.
+//    solve, or multigrid-preconditioned CG from 25K free vertices on) against CGAL's
+//    Heat_method_3 (construction, which factors two matrices, and one distance estimate) on the
+//    same mesh.
 //
 // Usage: bench_reeb [--smoke] [--repetitions N]
 
@@ -26,6 +28,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -96,31 +99,59 @@ int main(int argc, char** argv)
                  1e6 * copy.best_ms / double(faces));
   }
 
-  sma_bench::Table reeb("pl_reeb_graph: ours vs sorting the vertex values (n log n floor)");
+  // pl_reeb_graph of the field `name` on every case, against sorting its values
+  const auto pl_rows = [&](const std::string& title, const std::string& name) {
+    sma_bench::Table table(title);
+    for (auto& c : cases) {
+      auto f = c.mesh.property_map<Mesh::Vertex_index, double>(name).first;
+      const auto ours = sma_bench::best_of(settings.repetitions, [&] { return SMA::pl_reeb_graph(c.mesh, f).arcs.size(); });
+      const auto floor = sma_bench::best_of(settings.repetitions, [&] {
+        std::vector<double> values;
+        for (auto v : c.mesh.vertices())
+          values.push_back(f[v]);
+        std::sort(values.begin(), values.end());
+        return values.size();
+      });
+      table.row(c.name, c.mesh.number_of_vertices(), ours.best_ms, floor.best_ms);
+    }
+  };
+  pl_rows("pl_reeb_graph: ours vs sorting the vertex values (n log n floor)", "v:f");
+  // a random field: about a third of the vertices are critical, the worst case of the former
+  // slab algorithm (O(n k)); the link-cut sweep stays O(m log m)
   for (auto& c : cases) {
-    auto f = c.mesh.property_map<Mesh::Vertex_index, double>("v:f").first;
-    const auto ours = sma_bench::best_of(settings.repetitions, [&] { return SMA::pl_reeb_graph(c.mesh, f).arcs.size(); });
-    const auto floor = sma_bench::best_of(settings.repetitions, [&] {
-      std::vector<double> values;
-      for (auto v : c.mesh.vertices())
-        values.push_back(f[v]);
-      std::sort(values.begin(), values.end());
-      return values.size();
-    });
-    reeb.row(c.name, c.mesh.number_of_vertices(), ours.best_ms, floor.best_ms);
+    auto r = c.mesh.add_property_map<Mesh::Vertex_index, double>("v:random", 0).first;
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> uniform(0, 1);
+    for (auto v : c.mesh.vertices())
+      r[v] = uniform(random);
+  }
+  pl_rows("pl_reeb_graph, random field: ours vs sorting the vertex values (n log n floor)", "v:random");
+  // the same inputs: the link-cut sweep against the slab algorithm, whose O(n log n + X) memory
+  // and time for X (edge, critical level) crossings limit it to the meshes with X <= 2e7
+  sma_bench::Table former("random field: the sweep vs the slab algorithm (X crossings), same input");
+  for (auto& c : cases) {
+    auto r = c.mesh.property_map<Mesh::Vertex_index, double>("v:random").first;
+    std::vector<Mesh::Vertex_index> by_index;
+    std::vector<double> value;
+    const auto in = SMA::internal::reeb::pl_reeb_input(c.mesh, r, get(CGAL::vertex_index, c.mesh), by_index, value);
+    if (SMA::internal::reeb::level_crossings(in) > 20000000)
+      continue;
+    const auto sweep = sma_bench::best_of(settings.repetitions, [&] { return SMA::internal::reeb::sweep_reeb_graph(in).arcs.size(); });
+    const auto slab = sma_bench::best_of(settings.repetitions, [&] { return SMA::internal::reeb::slab_reeb_graph(in).arcs.size(); });
+    former.row(c.name, c.mesh.number_of_vertices(), sweep.best_ms, slab.best_ms);
   }
 
-  sma_bench::Table harmonic("harmonic field (cotangent, SimplicialLDLT) vs CGAL Heat_method_3");
+  sma_bench::Table harmonic("harmonic field (cotangent; LDLT, AMG-CG from 25K vertices) vs CGAL Heat_method_3");
   for (auto& c : cases) {
-    if (c.mesh.number_of_faces() > 200000)
-      continue; // one factorisation of 1M faces is minutes with the other builds running
+    // The peer factors two matrices: at 1M faces that is a minute or more, so one run there.
+    const int reps = c.mesh.number_of_faces() > 200000 ? 1 : settings.repetitions;
     auto g = c.mesh.add_property_map<Mesh::Vertex_index, double>("v:g", 0).first;
-    const auto ours = sma_bench::best_of(settings.repetitions, [&] {
+    const auto ours = sma_bench::best_of(reps, [&] {
       SMA::harmonic_field_between_far_vertices(c.mesh, g);
       return g[*c.mesh.vertices().begin()];
     });
     auto d = c.mesh.add_property_map<Mesh::Vertex_index, double>("v:d", 0).first;
-    const auto peer = sma_bench::best_of(settings.repetitions, [&] {
+    const auto peer = sma_bench::best_of(reps, [&] {
       CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh> heat(c.mesh);
       heat.add_source(*c.mesh.vertices().begin());
       heat.estimate_geodesic_distances(d);

@@ -66,6 +66,16 @@ void add_field_options(boost::program_options::options_description& options, con
                        Field_request& request);
 /// The field of `request` on `mesh`, one value per vertex index; `note` says what was chosen.
 std::vector<double> compute_field(const Mesh& mesh, const Field_request& request, std::string& note);
+/// Adds the field options (under --`field_option`) and the positional FILE (`options` declares
+/// "input") and parses `args`; false when --help was asked (see `parse_arguments()`).
+bool parse_field_command(const std::string& command, const std::string& usage, const Arguments& args,
+                         boost::program_options::options_description& options,
+                         const std::string& field_option, Field_request& request);
+/// Reads the mesh file `input` into `mesh` and computes the field of `request` on it.
+std::vector<double> read_mesh_and_field(const std::string& input, const Field_request& request, Mesh& mesh,
+                                        std::string& note);
+/// The vertex property "v:sma_field" of `mesh`, filled with `values` (one per vertex index).
+Mesh::Property_map<Mesh::Vertex_index, double> store_field(Mesh& mesh, const std::vector<double>& values);
 /// Writes `mesh` as PLY with the vertex property "field" and its viridis colours.
 void write_colored_ply(const std::string& path, Mesh& mesh, const std::vector<double>& field);
 

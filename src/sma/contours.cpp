@@ -3,8 +3,8 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "progress_bar.h"
 
-#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/isocontours.h>
 
 #include <algorithm>
@@ -27,22 +27,14 @@ int run_contours(const Arguments& args)
       ("levels", po::value(&count)->default_value(16),
        "number of levels, uniformly spaced strictly between vertex values")
       ("values", po::value(&explicit_levels), "explicit levels a,b,c (instead of --levels)");
-  add_field_options(options, "field", request);
-  po::positional_options_description positional;
-  positional.add("input", 1);
-  po::variables_map values;
-  if (!parse_arguments("contours", "FILE --field KIND --levels N [--out refined.ply]\n\nInserts "
-                                   "iso-contours of the field as edges of the mesh and prints them "
-                                   "as JSON.",
-                       args, options, positional, values))
+  if (!parse_field_command("contours", "FILE --field KIND --levels N [--out refined.ply]\n\nInserts "
+                                       "iso-contours of the field as edges of the mesh and prints "
+                                       "them as JSON.",
+                           args, options, "field", request))
     return success;
   Mesh mesh;
-  SMA::IO::read_surface_mesh(input, mesh);
   std::string note;
-  const auto initial = compute_field(mesh, request, note);
-  auto f = mesh.add_property_map<Mesh::Vertex_index, double>("v:sma_field", 0).first;
-  for (auto v : mesh.vertices())
-    f[v] = initial[std::size_t(v)];
+  auto f = store_field(mesh, read_mesh_and_field(input, request, mesh, note));
   std::vector<double> levels;
   if (!explicit_levels.empty()) {
     std::string copy = explicit_levels;
@@ -58,7 +50,9 @@ int run_contours(const Arguments& args)
     levels = SMA::levels_between_vertex_values(mesh, f, count);
   }
   const std::size_t faces_before = mesh.number_of_faces();
-  const auto result = SMA::insert_isocontours(mesh, f, levels);
+  SMA::Isocontour_options<Mesh> iso_options;
+  iso_options.progress = progress_bar("contours");
+  const auto result = SMA::insert_isocontours(mesh, f, levels, CGAL::parameters::default_values(), iso_options);
   nlohmann::json contours = nlohmann::json::array();
   std::size_t new_vertices = 0;
   for (const auto& c : result.contours) {

@@ -119,6 +119,32 @@ void write_colored_ply(const std::string& path, Mesh& mesh, const std::vector<do
   mesh.remove_property_map(value);
 }
 
+bool parse_field_command(const std::string& command, const std::string& usage, const Arguments& args,
+                         boost::program_options::options_description& options,
+                         const std::string& field_option, Field_request& request)
+{
+  add_field_options(options, field_option, request);
+  boost::program_options::positional_options_description positional;
+  positional.add("input", 1);
+  boost::program_options::variables_map values;
+  return parse_arguments(command, usage, args, options, positional, values);
+}
+
+std::vector<double> read_mesh_and_field(const std::string& input, const Field_request& request, Mesh& mesh,
+                                        std::string& note)
+{
+  SMA::IO::read_surface_mesh(input, mesh);
+  return compute_field(mesh, request, note);
+}
+
+Mesh::Property_map<Mesh::Vertex_index, double> store_field(Mesh& mesh, const std::vector<double>& values)
+{
+  auto f = mesh.add_property_map<Mesh::Vertex_index, double>("v:sma_field", 0).first;
+  for (auto v : mesh.vertices())
+    f[v] = values[std::size_t(v)];
+  return f;
+}
+
 int run_field(const Arguments& args)
 {
   namespace po = boost::program_options;
@@ -127,18 +153,13 @@ int run_field(const Arguments& args)
   Field_request request;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")
       ("out,o", po::value(&output), "PLY file to write, with the field and its colours");
-  add_field_options(options, "kind", request);
-  po::positional_options_description positional;
-  positional.add("input", 1);
-  po::variables_map values;
-  if (!parse_arguments("field", "FILE --kind KIND [--out field.ply]\n\nComputes a scalar field "
-                                "(thesis Section 3.2.2) and prints its range as JSON.",
-                       args, options, positional, values))
+  if (!parse_field_command("field", "FILE --kind KIND [--out field.ply]\n\nComputes a scalar field "
+                                    "(thesis Section 3.2.2) and prints its range as JSON.",
+                           args, options, "kind", request))
     return success;
   Mesh mesh;
-  SMA::IO::read_surface_mesh(input, mesh);
   std::string note;
-  const auto field = compute_field(mesh, request, note);
+  const auto field = read_mesh_and_field(input, request, mesh, note);
   if (!output.empty())
     write_colored_ply(output, mesh, field);
   print_json({{"file", input},

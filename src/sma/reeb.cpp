@@ -5,9 +5,9 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "progress_bar.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/png.h>
-#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/IO/render_mesh.h>
 #include <CGAL/Surface_mesh_analysis/reeb_graph.h>
 
@@ -50,8 +50,10 @@ nlohmann::json graph_json(const Graph& g)
                            {"position", n.position}, {"degree", g.degree(i)}};
     if (n.vertex != Mesh::null_vertex())
       node["vertex"] = std::size_t(n.vertex);
-    if (n.region != Graph::none)
+    if (n.region != Graph::none) {
       node["region"] = n.region;
+      node["shape"] = SMA::to_string(n.shape); // degenerate / handle-like extremal areas
+    }
     nodes.push_back(node);
   }
   for (const auto& a : g.arcs)
@@ -167,25 +169,17 @@ int run_reeb(const Arguments& args)
       ("out,o", po::value(&obj_path), "write the graph as OBJ polylines (+ .mtl colours per kind)")
       ("svg", po::value(&svg_path), "write an SVG drawing of the graph (f upwards)")
       ("png", po::value(&png_path), "write a picture of the mesh, its contours and the graph");
-  add_field_options(options, "field", request);
-  po::positional_options_description positional;
-  positional.add("input", 1);
-  po::variables_map values;
-  if (!parse_arguments("reeb", "FILE --field KIND [--levels N] [--json graph.json] [--out graph.obj]"
-                               " [--svg graph.svg] [--png picture.png]\n\nThe Reeb graph of a scalar "
-                               "field on the mesh.",
-                       args, options, positional, values))
+  if (!parse_field_command("reeb", "FILE --field KIND [--levels N] [--json graph.json] [--out graph.obj]"
+                                   " [--svg graph.svg] [--png picture.png]\n\nThe Reeb graph of a "
+                                   "scalar field on the mesh.",
+                           args, options, "field", request))
     return success;
   if (method != "er" && method != "pl")
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--graph '" + method + "' is neither er nor pl");
   Mesh mesh;
-  SMA::IO::read_surface_mesh(input, mesh);
-  const auto topology = SMA::topology_summary(mesh);
   std::string note;
-  const auto initial = compute_field(mesh, request, note);
-  auto f = mesh.add_property_map<Mesh::Vertex_index, double>("v:sma_field", 0).first;
-  for (auto v : mesh.vertices())
-    f[v] = initial[std::size_t(v)];
+  auto f = store_field(mesh, read_mesh_and_field(input, request, mesh, note));
+  const auto topology = SMA::topology_summary(mesh);
   Graph graph;
   nlohmann::json report;
   std::vector<SMA::IO::Highlighted_polyline> curves;
@@ -195,6 +189,7 @@ int run_reeb(const Arguments& args)
   } else {
     SMA::Extended_reeb_options er_options;
     er_options.level_count = count;
+    er_options.progress = progress_bar("reeb");
     const auto er = SMA::extended_reeb_graph(mesh, f, er_options);
     graph = er.graph;
     report = graph_json(graph);

@@ -7,38 +7,19 @@
 #define BOOST_TEST_MODULE scalar_fields
 #include <boost/test/unit_test.hpp>
 
+#include "reeb_test_utils.h"
+
 #include <CGAL/Surface_mesh_analysis/scalar_fields.h>
 #include <CGAL/Surface_mesh_analysis/test_surfaces.h>
-
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <cmath>
 #include <limits>
 #include <vector>
 
-namespace SMA = CGAL::Surface_mesh_analysis;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using Field = Mesh::Property_map<Mesh::Vertex_index, double>;
-
 namespace {
 
-Field field_of(Mesh& m, const char* name = "v:f")
-{
-  return m.add_property_map<Mesh::Vertex_index, double>(name, 0).first;
-}
-
-template <class Call>
-SMA::Error_kind kind_of(Call&& call)
-{
-  try {
-    call();
-  } catch (const SMA::Invalid_input& e) {
-    return e.kind();
-  }
-  return SMA::Error_kind::unreadable_file; // nothing thrown
-}
+using reeb_test::field_of;
+using reeb_test::kind_of;
 
 Mesh::Vertex_index extreme_vertex(const Mesh& m, int axis, bool largest)
 {

@@ -35,6 +35,7 @@
 /// (`Exact_predicates_exact_constructions_kernel` gives exact points).
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/progress.h>
 #include <CGAL/Surface_mesh_analysis/internal/reeb/contour_insertion.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
@@ -112,9 +113,10 @@ struct Isocontour_options
   /// `interpolate_on_split()`).
   std::function<void(vertex_descriptor v, vertex_descriptor a, vertex_descriptor b, double t)>
       on_new_vertex;
-  /// Called after each level with the fraction done; returning false stops the insertion
-  /// (the contours not inserted are then empty).
-  std::function<bool(double)> progress;
+  /// Called after each level with the fraction of the levels inserted (increasing, ending at
+  /// 1); returning false throws `Operation_cancelled`, leaving the mesh a valid mesh with the
+  /// levels inserted so far (see progress.h).
+  Progress_callback progress;
 };
 
 /// A callback for `Isocontour_options::on_new_vertex` that sets `map[v] = (1 − t) map[a] +
@@ -193,7 +195,8 @@ void check_scalar_field(const TriangleMesh& tm, const std::vector<double>& value
 /// \throws Invalid_input of the kind found by `check_surface_mesh()` (degenerate input faces
 ///         included, kind `degenerate_face`); `bad_parameter` when the field is NaN or infinite
 ///         at a vertex, or a level is not finite, or two levels are equal. The mesh is not
-///         modified when it throws.
+///         modified when it throws these. `Operation_cancelled` when `options.progress` returns
+///         false (the mesh then holds the levels inserted so far).
 /// \note O(n log n + K) time for n input elements and K created vertices (each level touches
 ///       only the edges it crosses).
 template <class TriangleMesh, class VertexScalarMap,
@@ -228,7 +231,13 @@ insert_isocontours(TriangleMesh& tm, VertexScalarMap field, const std::vector<do
   internal::reeb::Contour_inserter<TriangleMesh, VertexScalarMap, decltype(vpm), GT,
                                    Isocontour_insertion<TriangleMesh>>
       inserter(tm, field, vpm, gt, options.on_new_vertex);
-  inserter.run(levels, result, options.progress);
+  internal::Progress_reporter reporter(options.progress, levels.size(), caller);
+  const std::function<bool(double)> each_level = [&](double) {
+    reporter.advance();
+    return true;
+  };
+  inserter.run(levels, result, options.progress ? each_level : std::function<bool(double)>());
+  reporter.finish();
   return result;
 }
 

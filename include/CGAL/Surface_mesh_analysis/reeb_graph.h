@@ -22,6 +22,7 @@
 #include <CGAL/Surface_mesh_analysis/internal/reeb/extended_reeb_graph.h>
 #include <CGAL/Surface_mesh_analysis/internal/reeb/pl_reeb_graph.h>
 #include <CGAL/Surface_mesh_analysis/isocontours.h>
+#include <CGAL/Surface_mesh_analysis/progress.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -34,6 +35,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -70,6 +72,34 @@ inline const char* to_string(Reeb_node_kind kind)
   return "unknown";
 }
 
+/// How a maximum or minimum area with several contours meets the rest of the surface (Section
+/// 3.2.1: "a region with two boundary components with the same iso-value identifies either a
+/// degenerate critical area of f, or a handle-like maximum or minimum critical point", told apart
+/// by the inclusion relations of its contours).
+///
+/// On a surface we read the inclusion intrinsically: the contours of the area are nested when
+/// each of them separates the rest of the surface, i.e. beyond each contour lies its own part of
+/// the surface (a plateau with pits: the outer contour contains the pits' contours, and the area
+/// is a non-isolated extremum, a crest or a crater rim); they are side by side, joined beyond the
+/// area, when two of them lead to the same part (the two feet of an arch standing on the body):
+/// the area is the top (or bottom) of a handle and lies on a cycle of the Reeb graph.
+enum class Reeb_area_shape {
+  simple,     ///< not a maximum or minimum area with two or more contours
+  degenerate, ///< every contour separates: one contains all the others (non-isolated extremum)
+  handle_like ///< two of its contours are joined beyond the area: the top or bottom of a handle
+};
+
+/// A short stable name: "simple", "degenerate", "handle-like".
+inline const char* to_string(Reeb_area_shape shape)
+{
+  switch (shape) {
+    case Reeb_area_shape::simple: return "simple";
+    case Reeb_area_shape::degenerate: return "degenerate";
+    case Reeb_area_shape::handle_like: return "handle-like";
+  }
+  return "unknown";
+}
+
 /// A Reeb graph: nodes (critical points or critical areas) and arcs oriented by increasing f.
 template <class TriangleMesh>
 struct Reeb_graph
@@ -91,6 +121,9 @@ struct Reeb_graph
     std::size_t region = none;
     /// PL graph: alternations between lower and upper neighbours around the vertex.
     int link_alternations = 0;
+    /// ER graph: degenerate or handle-like for a maximum or minimum area with several contours
+    /// (see `Reeb_area_shape`); `simple` otherwise and for the PL graph.
+    Reeb_area_shape shape = Reeb_area_shape::simple;
   };
 
   /// An arc, from a lower to an upper node.
@@ -156,6 +189,29 @@ inline std::size_t graph_components(std::size_t nodes,
   return c;
 }
 
+/// Degenerate or handle-like (Reeb_area_shape) for region `r` of an extended Reeb graph: the
+/// parts of the surface beyond its contours are the classes of the other regions joined across
+/// every contour that does not bound `r`; the contours are nested when they all lead to
+/// different classes. O(regions + contours) per area.
+template <class ER>
+Reeb_area_shape area_shape(const ER& er, std::size_t r)
+{
+  Union_find beyond(er.regions.size());
+  for (const auto& c : er.contours)
+    if (c.below != r && c.above != r)
+      beyond.unite(c.below, c.above);
+  std::vector<std::size_t> parts;
+  for (const auto& c : er.contours) {
+    if (c.below == c.above) // a contour with r on both sides closes a loop through r by itself
+      continue;
+    if (c.below == r || c.above == r)
+      parts.push_back(beyond.find(c.below == r ? c.above : c.below));
+  }
+  std::sort(parts.begin(), parts.end());
+  const bool joined = std::adjacent_find(parts.begin(), parts.end()) != parts.end();
+  return joined ? Reeb_area_shape::handle_like : Reeb_area_shape::degenerate;
+}
+
 template <class Graph>
 void set_components(Graph& g)
 {
@@ -165,45 +221,23 @@ void set_components(Graph& g)
   g.components = graph_components(g.nodes.size(), arcs);
 }
 
-} // namespace reeb
-} // namespace internal
-
-/// \name The exact PL Reeb graph
-/// @{
-
-/// The Reeb graph of the piecewise-linear field `field` from the order of the vertices (see
-/// `internal/reeb/pl_reeb_graph.h`). Critical vertices: an interior vertex whose link does not
-/// alternate exactly twice between lower and upper neighbours, a border vertex whose link path
-/// does not alternate exactly once. Nodes of degree 2 (one arc below and one above) are merged
-/// into their arcs, so every node is a minimum, a maximum or a saddle; a monkey saddle of
-/// multiplicity m has degree m + 2. Each arc lists the regular vertices it represents and a
-/// polyline through the barycenters of groups of them.
-///
-/// \tparam VertexScalarMap readable vertex property map with `double` values
-/// \param np optional `vertex_point_map`, `vertex_index_map`
-/// \throws Invalid_input: the kinds of `check_surface_mesh()`; `bad_parameter` for a NaN or
-///         infinite value. (`std::logic_error` would signal an internal inconsistency.)
-/// \note O(n log n + X α(n)) for X (edge, critical level) crossings; the mesh is not modified.
-template <class TriangleMesh, class VertexScalarMap,
-          class NamedParameters = parameters::Default_named_parameters>
-Reeb_graph<TriangleMesh> pl_reeb_graph(const TriangleMesh& tm, const VertexScalarMap& field,
-                                       const NamedParameters& np = parameters::default_values())
+/// The input of the sweep (`compute_pl_reeb_graph()`) for `field` on `tm`: ranks by (f, index),
+/// edges, triangles as edge triples, links around the vertices; also the vertices by index and
+/// the field's values by index.
+template <class TM, class VertexScalarMap, class VIM>
+Pl_reeb_input pl_reeb_input(const TM& tm, const VertexScalarMap& field, const VIM& vim,
+                            std::vector<typename boost::graph_traits<TM>::vertex_descriptor>& by_index,
+                            std::vector<double>& value)
 {
-  using Traits = boost::graph_traits<TriangleMesh>;
-  using vertex_descriptor = typename Traits::vertex_descriptor;
-  using edge_descriptor = typename Traits::edge_descriptor;
-  check_surface_mesh(tm, "pl_reeb_graph", Surface_requirements(), np);
-  check_scalar_field(tm, field, "pl_reeb_graph", np);
-  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  auto vpm = internal::vertex_point_map(tm, np);
+  using edge_descriptor = typename boost::graph_traits<TM>::edge_descriptor;
   const std::size_t n = num_vertices(tm);
-  std::vector<vertex_descriptor> by_index(n);
-  std::vector<double> value(n);
+  by_index.resize(n);
+  value.resize(n);
   for (auto v : vertices(tm)) {
     by_index[get(vim, v)] = v;
     value[get(vim, v)] = get(field, v);
   }
-  internal::reeb::Pl_reeb_input in;
+  Pl_reeb_input in;
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -237,6 +271,45 @@ Reeb_graph<TriangleMesh> pl_reeb_graph(const TriangleMesh& tm, const VertexScala
     for (auto h : CGAL::halfedges_around_target(start, tm))
       in.link[i].push_back(get(vim, source(h, tm)));
   }
+  return in;
+}
+
+} // namespace reeb
+} // namespace internal
+
+/// \name The exact PL Reeb graph
+/// @{
+
+/// The Reeb graph of the piecewise-linear field `field` from the order of the vertices (see
+/// `internal/reeb/pl_reeb_graph.h`). Critical vertices: an interior vertex whose link does not
+/// alternate exactly twice between lower and upper neighbours, a border vertex whose link path
+/// does not alternate exactly once. Nodes of degree 2 (one arc below and one above) are merged
+/// into their arcs, so every node is a minimum, a maximum or a saddle; a monkey saddle of
+/// multiplicity m has degree m + 2. Each arc lists the regular vertices it represents and a
+/// polyline through the barycenters of groups of them.
+///
+/// \tparam VertexScalarMap readable vertex property map with `double` values
+/// \param np optional `vertex_point_map`, `vertex_index_map`
+/// \throws Invalid_input: the kinds of `check_surface_mesh()`; `bad_parameter` for a NaN or
+///         infinite value. (`std::logic_error` would signal an internal inconsistency.)
+/// \note O((n + m) log m) amortized for m edges: union-find over edge pieces between critical
+///       levels when there are at most 8m (edge, critical level) crossings, otherwise a sweep
+///       with a link-cut tree (see `internal/reeb/pl_reeb_graph.h`); the mesh is not modified.
+template <class TriangleMesh, class VertexScalarMap,
+          class NamedParameters = parameters::Default_named_parameters>
+Reeb_graph<TriangleMesh> pl_reeb_graph(const TriangleMesh& tm, const VertexScalarMap& field,
+                                       const NamedParameters& np = parameters::default_values())
+{
+  using Traits = boost::graph_traits<TriangleMesh>;
+  using vertex_descriptor = typename Traits::vertex_descriptor;
+  check_surface_mesh(tm, "pl_reeb_graph", Surface_requirements(), np);
+  check_scalar_field(tm, field, "pl_reeb_graph", np);
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  auto vpm = internal::vertex_point_map(tm, np);
+  const std::size_t n = num_vertices(tm);
+  std::vector<vertex_descriptor> by_index(n);
+  std::vector<double> value(n);
+  const internal::reeb::Pl_reeb_input in = internal::reeb::pl_reeb_input(tm, field, vim, by_index, value);
   const auto out = internal::reeb::compute_pl_reeb_graph(in);
   if (out.anomalies != 0) // never seen; a bug, not bad input: say so rather than answer wrongly
     throw std::logic_error("pl_reeb_graph: internal error: " + std::to_string(out.anomalies) +
@@ -344,9 +417,11 @@ struct Reeb_region
   std::size_t boundary_components = 0;    ///< b̃: boundary cycles (contours and mesh border)
   long genus = 0;                         ///< (2 − χ − b̃)/2
   Reeb_node_kind kind = Reeb_node_kind::regular; ///< classification (Section 3.2.1)
-  /// A maximum or minimum area with two or more contours at one level (degenerate or
-  /// handle-like in the thesis' terms).
+  /// A maximum or minimum area with two or more contours (degenerate or handle-like in the
+  /// thesis' terms, told apart by `shape`).
   bool multiple_contours = false;
+  /// Degenerate or handle-like when `multiple_contours`, `simple` otherwise.
+  Reeb_area_shape shape = Reeb_area_shape::simple;
   double value = 0;                        ///< mean f over its vertices
   std::array<double, 3> barycenter{{0, 0, 0}}; ///< area-weighted barycenter
   std::size_t node = Reeb_graph<TriangleMesh>::none; ///< its node in the merged graph, if critical
@@ -387,6 +462,10 @@ struct Extended_reeb_options
   std::vector<double> levels;
   /// Rounds of refinement allowed: each round adds one level inside every region of genus ≥ 1.
   int max_refinement_rounds = 32;
+  /// Receives the fraction done (increasing, ending at 1): round r of the slicing covers
+  /// [1 − 2^−r, 1 − 2^−(r+1)]; returning false throws `Operation_cancelled` (the mesh then
+  /// holds the contours inserted so far). See progress.h.
+  Progress_callback progress;
 };
 
 /// The extended Reeb graph of `field` (Section 3.2.1). Inserts the contours of the levels into
@@ -400,7 +479,8 @@ struct Extended_reeb_options
 /// \tparam VertexScalarMap read-write vertex property map (double) that grows with the mesh
 /// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
 /// \throws Invalid_input: the kinds of `insert_isocontours()`; `bad_parameter` when
-///         `level_count` < 1 and no level is given.
+///         `level_count` < 1 and no level is given; `Operation_cancelled` when
+///         `options.progress` returns false.
 /// \note O(R (n log n + K)) for R rounds: each round re-labels the regions.
 template <class TriangleMesh, class VertexScalarMap,
           class NamedParameters = parameters::Default_named_parameters>
@@ -435,9 +515,27 @@ extended_reeb_graph(TriangleMesh& tm, VertexScalarMap field,
   std::vector<long> chi;
   std::vector<std::size_t> boundaries;
 
+  // progress: round r spans [1 - 2^-r, 1 - 2^-(r+1)], 90% of it for its contours
+  constexpr std::size_t progress_units = std::size_t(1) << 30;
+  internal::Progress_reporter reporter(options.progress, progress_units, caller);
+  std::size_t reported = 0;
+  const auto report = [&](double fraction) {
+    const std::size_t target = (std::min)(progress_units, std::size_t(fraction * double(progress_units)));
+    if (target > reported) {
+      reporter.advance(target - reported);
+      reported = target;
+    }
+  };
   for (int round = 0;; ++round) {
+    const double round_begin = 1 - std::ldexp(1.0, -round), round_end = 1 - std::ldexp(1.0, -round - 1);
     if (!next_levels.empty()) {
-      auto inserted = insert_isocontours(tm, field, next_levels, np);
+      Isocontour_options<TriangleMesh> iso_options;
+      if (options.progress)
+        iso_options.progress = [&](double x) {
+          report(round_begin + 0.9 * (round_end - round_begin) * x);
+          return true;
+        };
+      auto inserted = insert_isocontours(tm, field, next_levels, np, iso_options);
       for (auto& c : inserted.contours)
         all_contours.push_back(std::move(c));
     }
@@ -455,6 +553,7 @@ extended_reeb_graph(TriangleMesh& tm, VertexScalarMap field,
       if ((2 - chi[r] - long(boundaries[r])) / 2 >= 1)
         with_genus.push_back(r);
     }
+    report(round_end);
     er.refinement_rounds = std::size_t(round);
     er.regions_with_genus = with_genus.size();
     if (with_genus.empty() || round >= options.max_refinement_rounds)
@@ -579,6 +678,9 @@ extended_reeb_graph(TriangleMesh& tm, VertexScalarMap field,
     R.multiple_contours = (R.kind == Reeb_node_kind::minimum && up >= 2) ||
                           (R.kind == Reeb_node_kind::maximum && down >= 2);
   }
+  for (std::size_t r = 0; r < er.regions.size(); ++r)
+    if (er.regions[r].multiple_contours)
+      er.regions[r].shape = internal::reeb::area_shape(er, r);
   // merged graph: nodes = critical regions
   auto& g = er.graph;
   for (std::size_t r = 0; r < er.regions.size(); ++r) {
@@ -591,6 +693,7 @@ extended_reeb_graph(TriangleMesh& tm, VertexScalarMap field,
     node.value = R.value;
     node.position = R.barycenter;
     node.region = r;
+    node.shape = R.shape;
     g.nodes.push_back(node);
   }
   // arcs: from each critical region upwards through each contour above it, across regular regions
@@ -621,6 +724,7 @@ extended_reeb_graph(TriangleMesh& tm, VertexScalarMap field,
     }
   }
   internal::reeb::set_components(g);
+  reporter.finish();
   return er;
 }
 

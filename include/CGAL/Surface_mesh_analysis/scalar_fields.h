@@ -26,6 +26,7 @@
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/reeb/harmonic_field.h>
+#include <CGAL/Surface_mesh_analysis/internal/solvers/cotangent_dirichlet.h>
 #include <CGAL/Surface_mesh_analysis/isocontours.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
@@ -395,14 +396,16 @@ struct Harmonic_constraint
 
 /// Harmonic field with Dirichlet constraints (Section 3.2.2, system (3.2)): Δf = 0 with the
 /// cotangent weights w_ij = cot α_ij + cot β_ij at every free vertex, f = value at each
-/// constraint; solved by a sparse Cholesky factorisation (Eigen `SimplicialLDLT`). With one
+/// constraint; solved by a sparse Cholesky factorisation (Eigen `SimplicialLDLT`), or, from
+/// 25000 free vertices on, by conjugate gradients preconditioned by algebraic multigrid to a
+/// relative residual of 1e-13 (falling back to the factorisation if that is not reached). With one
 /// minimum and one maximum constraint, f has no other local extremum (discrete maximum
 /// principle, exact for non-obtuse meshes).
 /// \pre every connected component holds at least one constraint
 /// \throws Invalid_input: the kinds of `check_surface_mesh()`; `bad_parameter` when the
 ///         constraints are empty, a value is not finite, a vertex is constrained twice to
 ///         different values (contradictory), or a component has no constraint.
-/// \note one sparse factorisation, O(n^1.5) typical.
+/// \note one sparse factorisation, O(n^1.5) typical, below 25000 free vertices; about O(n) above.
 template <class TriangleMesh, class VertexScalarMap,
           class NamedParameters = parameters::Default_named_parameters>
 void harmonic_field(const TriangleMesh& tm,
@@ -451,7 +454,7 @@ void harmonic_field(const TriangleMesh& tm,
   std::vector<std::array<double, 3>> points(n);
   for (auto v : vertices(tm))
     points[get(vim, v)] = internal::reeb::point_of(tm, v, np);
-  if (!internal::reeb::solve_harmonic(triangles, points, fixed, values))
+  if (!internal::solvers::solve_cotangent_dirichlet(triangles, points, fixed, values))
     internal::throw_input_error(Error_kind::bad_parameter, caller,
                                 ": the Laplace system could not be factored (degenerate geometry)");
   for (auto v : vertices(tm))

@@ -12,11 +12,19 @@
 /// distance from the seeds (`topological_distance_field()` in scalar_fields.h). It depends on the
 /// connectivity only, hence it is invariant under every affine map of the mesh.
 ///
-/// Limitation: the ring index is constant on whole rings, so it is not a Morse function; where a
-/// ring wraps around a handle, the quotient collapses it and the graph has fewer cycles than the
-/// surface has handles (the torus of the tests keeps its cycle; a genus-3 plate may lose one).
-/// `pl_reeb_graph()` of `topological_distance_field()` breaks the ties by simulation of
-/// simplicity and always has genus-many cycles on a closed surface.
+/// The graph is built as that quotient (see `internal/reeb/ring_expansion.h`): the rings are the
+/// level sets at integer levels, and between two consecutive levels each connected piece of the
+/// level sets (a "band" of triangles) is one arc of the quotient. A ring that meets the next one
+/// on both sides of a hole is therefore joined to it twice. A ring collapsed to a point would
+/// still lose a cycle where it carries a handle itself (its neighbourhood has genus ≥ 1, the
+/// test of Section 3.2.1 for regions); such a ring is refined: its vertices become events one
+/// at a time, in the order of their indices (simulation of simplicity). Then on a closed surface
+/// the graph has as many independent cycles as the surface has handles (Proposition 6). On a
+/// surface with border the genus test counts bands, not boundary curves, and may miss a handle:
+/// g ≤ cycles ≤ 2g + b − 1 is not guaranteed there.
+///
+/// Seeds (Section 3.3: the centroids of the high-curvature regions) are given, or computed from
+/// the blowing-bubbles classification by `bubble_seeds()`.
 ///
 /// Decision where the thesis is silent: a ring that terminates gives an end node, so that every
 /// arc has two ends and the graph is the Reeb graph of Proposition 8 (the thesis draws no branch
@@ -32,6 +40,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <deque>
@@ -51,9 +60,10 @@ struct Topological_ring_graph
 
   /// What a node is.
   enum class Node_kind {
-    terminal,  ///< a representative vertex (a seed)
-    branching, ///< rings collided (union) and/or a ring met itself (split)
-    end        ///< a ring that could not expand any more (termination)
+    terminal,  ///< a representative vertex (a seed; adjacent seeds share one ring and one node)
+    branching, ///< rings collided (union) and/or a ring met itself (split), at a ring or at a
+               ///< vertex of a refined ring
+    end        ///< a ring that could not expand any more (termination) and is no union
   };
   /// A node of the graph: a seed or an event of the ring expansion.
   struct Node
@@ -62,14 +72,14 @@ struct Topological_ring_graph
     std::size_t level = 0;                  ///< ring index (topological distance) of the event
     std::array<double, 3> position{{0, 0, 0}}; ///< seed point, or centroid of the rings involved
     vertex_descriptor seed = boost::graph_traits<TriangleMesh>::null_vertex(); ///< terminal only
-    std::vector<std::size_t> rings;         ///< rings ending (or starting) at the event
+    std::vector<std::size_t> rings;         ///< the ring of the event (or of the seed)
   };
   /// An arc: consecutive rings between two events.
   struct Arc
   {
     std::size_t from = 0;                    ///< node where the arc starts (lower level)
     std::size_t to = 0;                      ///< node where it ends
-    std::vector<std::size_t> rings;          ///< its consecutive rings
+    std::vector<std::size_t> rings;          ///< its regular rings, in order (may be empty)
     std::vector<std::array<double, 3>> polyline; ///< from, ring centroids, to
   };
 
@@ -79,10 +89,12 @@ struct Topological_ring_graph
   std::vector<std::array<double, 3>> ring_centroid; ///< centroid of each ring's vertices
   std::vector<Node> nodes;                      ///< nodes
   std::vector<Arc> arcs;                        ///< arcs
-  std::size_t unions = 0;        ///< events where two or more rings collided
-  std::size_t splits = 0;        ///< events where a ring split
+  std::size_t unions = 0;        ///< rings joined to two or more bands below (rings collided)
+  std::size_t splits = 0;        ///< rings joined to two or more bands above (a ring split)
   std::size_t terminations = 0;  ///< rings that terminated
   std::size_t unreached = 0;     ///< vertices of components without a seed (in no ring)
+  /// Rings whose neighbourhood carries a handle, swept one vertex at a time (see the file).
+  std::size_t refined_rings = 0;
   std::size_t components = 0;    ///< connected components of the graph
 
   /// Independent cycles of the graph: arcs − nodes + components.
@@ -100,7 +112,7 @@ struct Topological_ring_graph
 ///        see `region_representative()`); duplicates are ignored
 /// \param np optional `vertex_point_map`, `vertex_index_map`
 /// \throws Invalid_input: the kinds of `check_surface_mesh()`; `bad_parameter` when `seeds` is
-///         empty. O(n).
+///         empty. O((n + m) log m) amortized for m edges (plus O(degree) per edge lookup).
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Topological_ring_graph<TriangleMesh> topological_ring_graph(
     const TriangleMesh& tm,
@@ -122,10 +134,16 @@ Topological_ring_graph<TriangleMesh> topological_ring_graph(
     for (auto w : CGAL::vertices_around_target(v, tm))
       adjacency[get(vim, v)].push_back(get(vim, w));
   }
+  std::vector<std::array<std::size_t, 3>> triangles;
+  triangles.reserve(num_faces(tm));
+  for (auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    triangles.push_back({get(vim, source(h, tm)), get(vim, target(h, tm)), get(vim, target(next(h, tm), tm))});
+  }
   std::vector<std::size_t> s;
   for (auto v : seeds)
     s.push_back(get(vim, v));
-  const auto out = internal::reeb::expand_rings(adjacency, s);
+  const auto out = internal::reeb::expand_rings(adjacency, triangles, s);
   const auto point = [&](std::size_t i) {
     const auto& p = get(vpm, by_index[i]);
     return std::array<double, 3>{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
@@ -155,6 +173,8 @@ Topological_ring_graph<TriangleMesh> topological_ring_graph(
     if (gn.kind == G::Node_kind::terminal) {
       gn.seed = by_index[out.rings[node.rings.front()].front()];
       gn.position = point(out.rings[node.rings.front()].front());
+    } else if (node.vertex != std::size_t(-1)) {
+      gn.position = point(node.vertex); // an event at one vertex of a refined ring
     } else {
       for (std::size_t r : node.rings)
         for (int d = 0; d < 3; ++d)
@@ -176,6 +196,7 @@ Topological_ring_graph<TriangleMesh> topological_ring_graph(
   g.unions = out.unions;
   g.splits = out.splits;
   g.terminations = out.terminations;
+  g.refined_rings = std::size_t(std::count(out.refined.begin(), out.refined.end(), char(1)));
   for (std::size_t v = 0; v < n; ++v)
     g.unreached += out.ring_of[v] == std::size_t(-1);
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
@@ -230,6 +251,70 @@ typename boost::graph_traits<TriangleMesh>::vertex_descriptor region_representat
       }
   }
   return last;
+}
+
+/// Representative vertices (seeds) from the blowing-bubbles classification, Section 3.3 step 1:
+/// the high-curvature regions are the connected components (through mesh edges) of the vertices
+/// whose label at scale `scale` is one of `labels` (the thesis's red areas: tips, the ends of
+/// protrusions); each region gives its `region_representative()`, the vertex farthest from the
+/// region's boundary ("the centroid of Γ_i"). Regions are listed by their smallest vertex index.
+///
+/// \tparam Classification `Bubble_classification` of blowing_bubbles.h (include that header);
+///         any type with `at(vertex index, scale).label` and `radii`
+/// \tparam Label `Bubble_label`
+/// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \param labels the labels of the high-curvature regions, for example `{Bubble_label::tip}`
+/// \param np optional `vertex_index_map`
+/// \throws Invalid_input (`bad_parameter`) when `labels` is empty, `scale` is out of range or
+///         the classification does not have one entry per vertex of `tm`. O(n).
+/// \returns the seeds, possibly none (no vertex has one of the labels)
+template <class TriangleMesh, class Classification, class Label,
+          class NamedParameters = parameters::Default_named_parameters>
+std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>
+bubble_seeds(const TriangleMesh& tm, const Classification& classification, std::size_t scale,
+             const std::vector<Label>& labels, const NamedParameters& np = parameters::default_values())
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  if (labels.empty())
+    internal::throw_input_error(Error_kind::bad_parameter, "bubble_seeds: no label given");
+  if (scale >= classification.radii.size())
+    internal::throw_input_error(Error_kind::bad_parameter, "bubble_seeds: scale ", scale,
+                                " is out of range (", classification.radii.size(), " scales)");
+  if (classification.vertex_count != num_vertices(tm))
+    internal::throw_input_error(Error_kind::bad_parameter, "bubble_seeds: the classification has ",
+                                classification.vertex_count, " vertices, the mesh ", num_vertices(tm));
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const std::size_t n = num_vertices(tm);
+  std::vector<vertex_descriptor> by_index(n);
+  std::vector<char> feature(n, 0), done(n, 0);
+  for (auto v : vertices(tm)) {
+    const std::size_t i = get(vim, v);
+    by_index[i] = v;
+    const auto label = classification.at(i, scale).label;
+    feature[i] = std::find(labels.begin(), labels.end(), label) != labels.end();
+  }
+  std::vector<vertex_descriptor> seeds, region, stack;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!feature[i] || done[i])
+      continue;
+    region.clear();
+    done[i] = 1;
+    stack.assign(1, by_index[i]);
+    while (!stack.empty()) {
+      const vertex_descriptor v = stack.back();
+      stack.pop_back();
+      region.push_back(v);
+      for (auto w : CGAL::vertices_around_target(v, tm)) {
+        const std::size_t j = get(vim, w);
+        if (feature[j] && !done[j]) {
+          done[j] = 1;
+          stack.push_back(w);
+        }
+      }
+    }
+    seeds.push_back(region_representative(tm, region, np));
+  }
+  return seeds;
 }
 
 } // namespace Surface_mesh_analysis

@@ -12,21 +12,33 @@
 // this order; its nodes are the critical vertices and its arcs are the connected components of
 // the surface minus the level-set components through the critical vertices.
 //
-// Those components are computed with two union-find structures over "pieces", without touching
-// the mesh (in the spirit of the level-set tracking of Cole-McLaughlin et al. 2004 / Parsa 2012,
-// but with a union-find per level instead of a balanced tree per contour):
+// The level sets are tracked by a sweep in that order (Parsa 2012, "A deterministic O(m log m)
+// time algorithm for the Reeb graph"): just above the rank of the vertex being swept, the level
+// set is a graph whose nodes are the mesh edges it crosses and whose links are the triangles it
+// crosses, each triangle joining its two crossed edges; its connected components are the
+// level-set components, i.e. the open arcs of the Reeb graph. A triangle with vertices of ranks
+// p < q < r joins (pq, pr) from p to q, then (pr, qr) from q to r: every link is inserted knowing
+// when it will be deleted. Such offline dynamic connectivity is a maximum spanning forest keyed
+// by deletion time, kept with a link-cut tree: a new link closing a cycle replaces the link of
+// earliest deletion on the cycle when that one leaves earlier, so a tree link, when it leaves,
+// has no alive replacement. Each component keeps the arc it belongs to at its tree's root: a
+// tree changes only at the vertex being swept, and every changed tree then contains an edge of
+// that vertex's upper star (or vanishes), which relabels it. O((n + m) log m) amortized for m
+// edges, whatever the number of critical values.
+//
+// The former algorithm of the package, `slab_reeb_graph()`, computes the arcs as the classes of
+// "pieces" of edges between consecutive critical levels with two union-find structures:
 //   P(e, i)  the part of edge e in the open slab between critical ranks K_i and K_{i+1};
 //   Q(e, j)  the point of edge e at the critical rank K_j (when K_j is strictly inside e);
 //   V(j)     the critical vertex of rank K_j.
-// A triangle meets every slab in a convex (connected) set: its pieces of a slab are united. It
-// meets the level K_j in one segment: its two points at that level are united (level structure).
-// Across level K_j, P(e, j-1) and P(e, j) are united unless Q(e, j) is in the component of V(j)
-// (the singular component, which becomes the node). The work is O(n log n + X α(n)), X the
-// number of (edge, critical level) crossings; X is O(n) for fields with O(1) critical values per
-// edge, which is the common case, and O(n k) in the worst case for k critical vertices.
+// A triangle meets every slab in a connected set: its pieces of a slab are united. It meets the
+// level K_j in one segment: its two points at that level are united (level structure). Across
+// level K_j, P(e, j-1) and P(e, j) are united unless Q(e, j) is in the component of V(j).
+// O(n log n + X alpha(n)) for X (edge, critical level) crossings: O(n k) in the worst case, but
+// with a constant several times smaller than the sweep's. `compute_pl_reeb_graph()` counts X
+// first (O(m log k)) and uses it when X <= 8 m, the sweep otherwise: O(m log m) always.
 
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Surface_mesh_analysis/internal/reeb/link_cut_tree.h>
 
 #include <algorithm>
 #include <array>
@@ -102,7 +114,142 @@ inline int link_alternations(std::size_t v, const Pl_reeb_input& in)
   return changes;
 }
 
-inline Pl_reeb_output compute_pl_reeb_graph(const Pl_reeb_input& in)
+/// The sweep of the file's comment.
+inline Pl_reeb_output sweep_reeb_graph(const Pl_reeb_input& in)
+{
+  constexpr std::size_t npos = std::size_t(-1);
+  const std::size_t n = in.rank.size(), m = in.edges.size(), T = in.triangles.size();
+  Pl_reeb_output out;
+  std::vector<std::size_t> by_rank(n);
+  for (std::size_t v = 0; v < n; ++v)
+    by_rank[in.rank[v]] = v;
+  // per vertex: the edges of its lower and upper star, the triangles where it is the lowest,
+  // middle or highest vertex; per triangle its edges pq, pr, qr
+  std::vector<std::vector<std::size_t>> lower_edges(n), upper_edges(n), tri_at(n);
+  for (std::size_t e = 0; e < m; ++e) {
+    std::size_t a = in.edges[e][0], b = in.edges[e][1];
+    if (in.rank[b] < in.rank[a])
+      std::swap(a, b);
+    upper_edges[a].push_back(e);
+    lower_edges[b].push_back(e);
+  }
+  const auto low_end = [&](std::size_t e) {
+    return in.rank[in.edges[e][0]] < in.rank[in.edges[e][1]] ? in.edges[e][0] : in.edges[e][1];
+  };
+  const auto high_end = [&](std::size_t e) {
+    return in.rank[in.edges[e][0]] < in.rank[in.edges[e][1]] ? in.edges[e][1] : in.edges[e][0];
+  };
+  std::vector<std::array<std::size_t, 3>> tri_edges(T); // pq, pr, qr
+  std::vector<std::array<std::size_t, 3>> tri_ranks(T); // p, q, r
+  for (std::size_t t = 0; t < T; ++t) {
+    // pr is the edge whose ends are the lowest and the highest vertex of the triangle
+    std::array<std::size_t, 3> es = in.triangles[t];
+    std::sort(es.begin(), es.end(), [&](std::size_t x, std::size_t y) {
+      return in.rank[high_end(x)] - in.rank[low_end(x)] < in.rank[high_end(y)] - in.rank[low_end(y)];
+    });
+    const std::size_t pr = es[2];
+    const bool first_low = low_end(es[0]) == low_end(pr);
+    const std::size_t pq = first_low ? es[0] : es[1], qr = first_low ? es[1] : es[0];
+    tri_edges[t] = {pq, pr, qr};
+    tri_ranks[t] = {in.rank[low_end(pr)], in.rank[high_end(pq)], in.rank[high_end(pr)]};
+    for (std::size_t k = 0; k < 3; ++k)
+      tri_at[by_rank[tri_ranks[t][k]]].push_back(t);
+  }
+
+  // the forest: nodes 0..m-1 the edges, m + t the link of triangle t
+  Link_cut_forest forest(m + T);
+  std::vector<char> in_tree(T, 0);
+  std::vector<std::array<std::size_t, 2>> joined(T); // the two edges a triangle's link joins
+  const auto remove_link = [&](std::size_t t) {
+    if (in_tree[t]) {
+      forest.cut(m + t, joined[t][0]);
+      forest.cut(m + t, joined[t][1]);
+      in_tree[t] = 0;
+    }
+  };
+  const auto add_link = [&](std::size_t t, std::size_t x, std::size_t y, std::size_t deletion) {
+    joined[t] = {x, y};
+    forest.set_weight(m + t, deletion);
+    if (forest.connected(x, y)) {
+      const std::size_t u = forest.path_min(x, y); // a triangle's link: edges weigh infinite
+      if (forest.weight(u) >= deletion)
+        return; // the cycle's links all outlive this one: it stays out of the forest
+      remove_link(u - m);
+    }
+    forest.link(m + t, x);
+    forest.link(m + t, y);
+    in_tree[t] = 1;
+  };
+
+  std::vector<std::size_t> arc_at_root(m + T, npos); // per tree root: the arc of its component
+  std::vector<std::size_t> lower_arcs, upper_roots;
+  for (std::size_t rv = 0; rv < n; ++rv) {
+    const std::size_t v = by_rank[rv];
+    // the arcs arriving at v: components just below v through its lower star
+    lower_arcs.clear();
+    for (std::size_t e : lower_edges[v])
+      lower_arcs.push_back(arc_at_root[forest.find_root(e)]);
+    std::sort(lower_arcs.begin(), lower_arcs.end());
+    lower_arcs.erase(std::unique(lower_arcs.begin(), lower_arcs.end()), lower_arcs.end());
+    // sweep past v: links ending at v leave, then the links starting at v come
+    for (std::size_t t : tri_at[v])
+      if (tri_ranks[t][0] != rv)
+        remove_link(t);
+    for (std::size_t t : tri_at[v]) {
+      const auto& e = tri_edges[t];
+      if (tri_ranks[t][0] == rv)
+        add_link(t, e[0], e[1], tri_ranks[t][1]);
+      else if (tri_ranks[t][1] == rv)
+        add_link(t, e[1], e[2], tri_ranks[t][2]);
+    }
+    upper_roots.clear();
+    for (std::size_t e : upper_edges[v])
+      upper_roots.push_back(forest.find_root(e));
+    std::sort(upper_roots.begin(), upper_roots.end());
+    upper_roots.erase(std::unique(upper_roots.begin(), upper_roots.end()), upper_roots.end());
+
+    const int changes = link_alternations(v, in);
+    if (changes == (in.border[v] ? 1 : 2)) { // regular: one component continues its arc
+      if (lower_arcs.size() != 1 || upper_roots.size() != 1 || lower_arcs[0] == npos) {
+        ++out.anomalies;
+        continue;
+      }
+      arc_at_root[upper_roots[0]] = lower_arcs[0];
+      out.arcs[lower_arcs[0]].vertices.push_back(v);
+      continue;
+    }
+    const std::size_t j = out.critical.size();
+    out.critical.push_back(v);
+    out.link_changes.push_back(changes);
+    for (std::size_t a : lower_arcs) {
+      if (a == npos) {
+        ++out.anomalies;
+        continue;
+      }
+      out.arcs[a].upper = j;
+    }
+    for (std::size_t root : upper_roots) {
+      arc_at_root[root] = out.arcs.size();
+      Pl_reeb_output::Arc arc;
+      arc.lower = j;
+      arc.upper = npos;
+      out.arcs.push_back(std::move(arc));
+    }
+  }
+  // every arc ends at a critical vertex; one that does not is an internal error
+  std::vector<Pl_reeb_output::Arc> closed;
+  for (auto& a : out.arcs) {
+    if (a.upper == npos)
+      ++out.anomalies;
+    else
+      closed.push_back(std::move(a));
+  }
+  out.arcs.swap(closed);
+  return out;
+}
+
+/// The slab algorithm of the file's comment.
+inline Pl_reeb_output slab_reeb_graph(const Pl_reeb_input& in)
 {
   const std::size_t n = in.rank.size();
   Pl_reeb_output out;
@@ -253,6 +400,33 @@ inline Pl_reeb_output compute_pl_reeb_graph(const Pl_reeb_input& in)
     out.arcs.push_back(std::move(arc));
   }
   return out;
+}
+
+/// The critical ranks (by the link test) and X, the number of (edge, critical level) crossings.
+inline std::size_t level_crossings(const Pl_reeb_input& in)
+{
+  const std::size_t n = in.rank.size();
+  std::vector<std::size_t> K; // critical ranks, increasing
+  std::vector<std::size_t> by_rank(n);
+  for (std::size_t v = 0; v < n; ++v)
+    by_rank[in.rank[v]] = v;
+  for (std::size_t r = 0; r < n; ++r)
+    if (link_alternations(by_rank[r], in) != (in.border[by_rank[r]] ? 1 : 2))
+      K.push_back(r);
+  std::size_t X = 0;
+  for (const auto& e : in.edges) {
+    const std::size_t a = (std::min)(in.rank[e[0]], in.rank[e[1]]), b = (std::max)(in.rank[e[0]], in.rank[e[1]]);
+    X += std::size_t(std::lower_bound(K.begin(), K.end(), b) - std::upper_bound(K.begin(), K.end(), a));
+  }
+  return X;
+}
+
+/// The PL Reeb graph: the slab algorithm when its O(n log n + X) is O(m) (X <= 8 m, fields with
+/// few critical values per edge, the common case, where it is several times faster), the sweep
+/// otherwise; O(m log m) in all cases. Both give the same graph (tested).
+inline Pl_reeb_output compute_pl_reeb_graph(const Pl_reeb_input& in)
+{
+  return level_crossings(in) <= 8 * in.edges.size() ? slab_reeb_graph(in) : sweep_reeb_graph(in);
 }
 
 } // namespace reeb

@@ -27,7 +27,7 @@ namespace solvers {
 // benchmark/bench_reeb, as for the parameterizations' symmetric systems).
 constexpr std::size_t harmonic_iterative_threshold = 25000;
 
-// As internal::reeb::solve_harmonic: `triangles` are vertex index triples, `points` 3 doubles
+// `triangles` are vertex index triples, `points` 3 doubles
 // per vertex, `fixed[i]` true for a constrained vertex whose value is `values[i]`; on return
 // `values` holds the field everywhere. Returns false when the system is singular (a free
 // component without constraint) or the solution is not finite.
