@@ -33,6 +33,28 @@ namespace Surface_mesh_analysis {
 namespace internal {
 namespace parameterization {
 
+/// After an edge split made the new vertex w, splits the quadrilateral face of `into_w` (a
+/// halfedge ending at w) by the diagonal from w to the vertex after `out_of_w` (the next
+/// halfedge leaving w in that face), setting the corner UVs: `uv_w` at w, `uv_after_w` at the
+/// target of `out_of_w`. Both halves keep the input face `origin`.
+template <class K>
+void split_face_from_new_vertex(Refined_mesh<K>& r,
+                                typename Refined_mesh<K>::halfedge_descriptor into_w,
+                                typename Refined_mesh<K>::halfedge_descriptor out_of_w,
+                                const typename K::Point_2& uv_w,
+                                const typename K::Point_2& uv_after_w, std::size_t origin)
+{
+  auto& R = r.mesh;
+  r.corner_uv[into_w] = uv_w;
+  r.corner_uv[out_of_w] = uv_after_w;
+  const auto n = R.next(out_of_w);
+  const auto diagonal = CGAL::Euler::split_face(into_w, n, R); // w -> the opposite vertex
+  r.corner_uv[diagonal] = r.corner_uv[n];
+  r.corner_uv[R.opposite(diagonal)] = r.corner_uv[into_w];
+  r.origin[R.face(diagonal)] = origin;
+  r.origin[R.face(R.opposite(diagonal))] = origin;
+}
+
 /// Splits the edge of `h` (x -> y, a halfedge with a face) at the parameter t from x, in 3D and
 /// in the corner UVs of both incident faces, then splits both faces through their opposite
 /// vertex. Returns the halfedge x -> w of the face of h, w the new vertex.
@@ -68,29 +90,10 @@ split_edge_at(Refined_mesh<K>& r, typename Refined_mesh<K>::halfedge_descriptor 
   r.seam[R.edge(hn)] = seam;
   r.outer[R.edge(hn)] = outer;
   // Now hn: x -> w, h: w -> y, o: y -> w, opposite(hn): w -> x.
-  if (has_f) {
-    r.corner_uv[hn] = lerp2(fx, fy);
-    r.corner_uv[h] = fy;
-    // Face (x, w, y, c): connect w and c.
-    const halfedge_descriptor n = R.next(h); // y -> c
-    const halfedge_descriptor h3 = CGAL::Euler::split_face(hn, n, R); // w -> c
-    r.corner_uv[h3] = r.corner_uv[n];
-    r.corner_uv[R.opposite(h3)] = r.corner_uv[hn];
-    r.origin[R.face(h3)] = origin_f;
-    r.origin[R.face(R.opposite(h3))] = origin_f;
-  }
-  if (has_g) {
-    const halfedge_descriptor on = R.opposite(hn); // w -> x
-    r.corner_uv[o] = lerp2(gx, gy);
-    r.corner_uv[on] = gx;
-    // Face (y, w, x, d): connect w and d.
-    const halfedge_descriptor n = R.next(on); // x -> d
-    const halfedge_descriptor h3 = CGAL::Euler::split_face(o, n, R); // w -> d
-    r.corner_uv[h3] = r.corner_uv[n];
-    r.corner_uv[R.opposite(h3)] = r.corner_uv[o];
-    r.origin[R.face(h3)] = origin_g;
-    r.origin[R.face(R.opposite(h3))] = origin_g;
-  }
+  if (has_f) // face (x, w, y, c): connect w and c
+    split_face_from_new_vertex(r, hn, h, lerp2(fx, fy), fy, origin_f);
+  if (has_g) // face (y, w, x, d): connect w and d
+    split_face_from_new_vertex(r, o, R.opposite(hn), lerp2(gx, gy), gx, origin_g);
   return hn;
 }
 
