@@ -8,24 +8,30 @@
 //  1. dual Laplacian smoothing (1.7) against Taubin's smoothing on the primal, same mesh, same
 //     lambda, mu, k = 10: the peer is our own Taubin (the filter the thesis compares with), built
 //     on the same kernel (Stochastic_operator: compressed rows, contiguous x, y, z per point, the
-//     same in-cache sweep), so that the comparison is of the two filters, not of two
-//     implementations. Three tables: the whole public call (setup included), the setup alone
-//     (reading the points and building the operators; for the dual also B = N_FV M and, after
-//     the filter, N_VF B), and the cost of one iteration (one lambda step and one mu step),
-//     timed separately on the internal smoothers;
-//  2. the linear reconstruction (1.3)-(1.4) against its cost floor, one pass over the faces of
-//     the same Surface_mesh that reads each face's three vertices (halfedge, next, target) and
-//     their points and writes one point (the barycenter) per face into a vector; rows: the core
-//     (reading the mesh into flat arrays, propagation, writing the points; no entry check) with
-//     and without the validation (the residual check of every face reached with three known
-//     vertices, against the relative tolerance), the public call (entry checks: triangles,
-//     manifold) with and without validation, and reconstruct_from_dual (which also builds the
-//     connectivity of the primal with Euler::add_face and checks (1.1) on the even dual faces)
-//     with and without validation;
+//     same sweeps of several steps over the points), so that the comparison is of the two
+//     filters, not of two implementations. Tables: the whole public call (setup included), the
+//     setup alone (reading the points and building the operators; for the dual also B = N_FV M
+//     and, after the filter, N_VF B), and the cost of one iteration (one lambda step and one mu
+//     step) of the filter alone, with the fused sweeps (the default) and with plain steps, the
+//     four runs interleaved, median over the repetitions of 10-iteration runs / 10;
+//  2. the linear reconstruction (1.3)-(1.4) against its cost floor: one pass over the faces of
+//     the same Surface_mesh with the reconstruction's input and output and nothing else, that
+//     reads each face's barycenter (its dual data) and its three corners (halfedge, next,
+//     target) and writes the points of its three vertices into the mesh, with no arithmetic
+//     linking one face to the next (the one pass of the former floor, which reads the three
+//     points of each face and writes its barycenter, is printed beside it); rows: the core (the
+//     propagation over the mesh, writing the points; no entry check) with and without the
+//     validation (the residual check of every face reached with three known vertices, against
+//     the relative tolerance), the public call (entry checks: triangles, manifold) with and
+//     without validation, all interleaved with the floor, medians; then reconstruct_from_dual
+//     (which also builds the connectivity of the primal with Euler::add_face and checks (1.1) on
+//     the even dual faces) with and without validation; times are the thread's CPU time (the
+//     machine is shared: time taken by other processes is not counted);
 //  3. the linear reconstruction (public call, default options) against the least-squares
 //     baseline (1.5), the public least_squares_reconstruction(): Eigen SimplicialLDLT (AMD
 //     ordering) on N_FV^T N_FV, the assembly, factorisation and three solves timed (up to 200K
-//     faces; the factorisation is super-linear).
+//     faces; the factorisation is super-linear), interleaved, medians of 5 runs (thread CPU
+//     time; Eigen's factorisation is single-threaded).
 // The ratio column is ours / peer. Time per face is printed for the flatness check.
 //
 // Usage: bench_duality [--smoke] [--repetitions N]
@@ -40,9 +46,11 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 #include <string>
 #include <utility>
@@ -53,8 +61,8 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace D = SMA::internal::duality;
 
-// The floor of the reconstruction: one pass over the faces reading their three vertices and
-// writing their barycenters.
+// The former floor of the reconstruction: one pass over the faces reading their three vertices
+// and writing their barycenters (the inverse task; printed for comparison).
 std::vector<Kernel::Point_3> barycenters_one_pass(const Mesh& m)
 {
   std::vector<Kernel::Point_3> b(m.number_of_faces());
@@ -67,6 +75,19 @@ std::vector<Kernel::Point_3> barycenters_one_pass(const Mesh& m)
                                         (p.z() + q.z() + r.z()) / 3);
   }
   return b;
+}
+
+// The floor of the reconstruction (see the top): each face's barycenter read once, its three
+// corners found, their points written.
+void barycenter_to_corners_one_pass(Mesh& m, const std::vector<Kernel::Point_3>& b)
+{
+  for (auto f : m.faces()) {
+    const Kernel::Point_3& p = b[std::size_t(f)];
+    const auto h = m.halfedge(f), h1 = m.next(h);
+    m.point(m.target(h)) = p;
+    m.point(m.target(h1)) = p;
+    m.point(m.target(m.next(h1))) = p;
+  }
 }
 
 // A torus of the given resolution whose doubles are exact for the reconstruction (see the top).
@@ -83,22 +104,44 @@ Mesh benchmark_torus(int resolution)
   return m;
 }
 
-// Best wall-clock time of `ours` and of `peer`, run alternately `repetitions` times each.
-template <class Ours, class Peer>
-std::pair<double, double> best_of_alternating(int repetitions, Ours&& ours, Peer&& peer)
+// The CPU time of the calling thread (user and system), as a chrono clock: on a loaded machine
+// the time other processes take from us is not counted (their pollution of the caches is).
+struct Thread_cpu_clock
 {
-  double best[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-  auto time = [](auto&& run) {
-    const auto start = std::chrono::steady_clock::now();
-    volatile auto kept = run(); // kept, so that the work cannot be dropped
-    (void)kept;
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  };
-  for (int k = 0; k < repetitions; ++k) {
-    best[0] = (std::min)(best[0], time(ours));
-    best[1] = (std::min)(best[1], time(peer));
+  using duration = std::chrono::nanoseconds;
+  using rep = duration::rep;
+  using period = duration::period;
+  using time_point = std::chrono::time_point<Thread_cpu_clock>;
+  static constexpr bool is_steady = true;
+  static time_point now()
+  {
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return time_point(duration(rep(t.tv_sec) * 1000000000 + rep(t.tv_nsec)));
   }
-  return {best[0], best[1]};
+};
+
+// Median times of `runs` on `Clock` (default: wall clock), run in turn (one of each per
+// repetition), so that a change of the machine's load affects them all.
+template <class Clock = std::chrono::steady_clock, class... Runs>
+std::vector<double> medians_of_interleaved(int repetitions, Runs&&... runs)
+{
+  std::vector<std::vector<double>> times(sizeof...(Runs));
+  for (int k = 0; k < repetitions; ++k) {
+    std::size_t i = 0;
+    auto time = [&](auto&& run) {
+      const auto start = Clock::now();
+      run();
+      times[i++].push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    };
+    (time(runs), ...);
+  }
+  std::vector<double> medians;
+  for (auto& t : times) {
+    std::sort(t.begin(), t.end());
+    medians.push_back(t[t.size() / 2]);
+  }
+  return medians;
 }
 
 int main(int argc, char** argv)
@@ -116,112 +159,140 @@ int main(int argc, char** argv)
 
   {
     const sma_bench::Table table("dual_laplacian_smoothing (ours) vs taubin_smoothing (peer), k = 10, "
-                                 "whole call");
+                                 "whole call, median");
     for (const Mesh& m : meshes) {
       Mesh c = m, d = m; // smoothed again and again: the cost does not depend on the positions
-      const auto t = best_of_alternating(
-          reps, [&] { SMA::dual_laplacian_smoothing(c, o); return c.number_of_vertices(); },
-          [&] { SMA::taubin_smoothing(d, o); return d.number_of_vertices(); });
-      table.row("torus smoothing", m.number_of_faces(), t.first, t.second);
+      const auto t = medians_of_interleaved(reps, [&] { SMA::dual_laplacian_smoothing(c, o); },
+                                            [&] { SMA::taubin_smoothing(d, o); });
+      table.row("torus smoothing", m.number_of_faces(), t[0], t[1]);
     }
   }
   {
     const sma_bench::Table setup("dual (ours) vs taubin (peer): setup (operators, N_FV M and N_VF B "
-                                 "for the dual)");
-    std::vector<std::pair<double, double>> iteration_ms;
+                                 "for the dual), median");
+    std::vector<std::pair<double, double>> iteration_ms, plain_ms;
+    std::vector<std::pair<std::size_t, std::size_t>> plans; // steps per sweep
     for (const Mesh& m : meshes) {
       const auto vpm = get(CGAL::vertex_point, m);
       const auto vim = get(CGAL::vertex_index, m);
       const auto fim = get(CGAL::face_index, m);
-      const auto t = best_of_alternating(
-          reps,
-          [&] {
-            D::Dual_smoother s(m, vpm, fim, vim, false, true);
-            return s.vertex_positions().size();
-          },
-          [&] {
-            D::Primal_smoother s(m, vpm, vim, false, true);
-            return s.points().size();
-          });
-      setup.row("torus smoothing setup", m.number_of_faces(), t.first, t.second);
-      D::Dual_smoother ds(m, vpm, fim, vim, false, true);
-      D::Primal_smoother ps(m, vpm, vim, false, true);
+      std::size_t kept = 0; // so that the work cannot be dropped
+      const auto t = medians_of_interleaved(
+          reps, [&] { kept += D::Dual_smoother(m, vpm, fim, vim, false, true).vertex_positions().size(); },
+          [&] { kept += D::Primal_smoother(m, vpm, vim, false, true).points().size(); });
+      setup.row("torus smoothing setup", m.number_of_faces(), t[0], t[1]);
+      if (kept == 0)
+        std::printf("  (no points)\n");
+      // the filters alone, on the operators the smoothers build: fused sweeps (as planned by
+      // default) and plain steps (fusion disabled), on copies of the same points
+      const D::Dual_smoother ds(m, vpm, fim, vim, false, true);
+      std::vector<char> border;
+      const D::Stochastic_operator dual_fused = ds.face_operator();
+      const D::Stochastic_operator taubin_fused = D::vertex_operator(m, vim, true, border);
+      D::Stochastic_operator dual_plain = dual_fused, taubin_plain = taubin_fused;
+      for (D::Stochastic_operator* W : {&dual_plain, &taubin_plain}) {
+        W->fusion_threshold_rows = std::numeric_limits<std::size_t>::max();
+        W->prepare();
+      }
+      D::Point_array b = ds.barycenters(), p = D::vertex_points(m, vpm, vim), tmp;
       const unsigned k = 10;
-      const auto it = best_of_alternating(
-          reps, [&] { ds.iterate(o.lambda, o.mu, k); return ds.barycenters().size(); },
-          [&] { ps.iterate(o.lambda, o.mu, k); return ps.points().size(); });
-      iteration_ms.push_back({it.first / k, it.second / k});
+      auto filter = [&](const D::Stochastic_operator& W, D::Point_array& x) {
+        return [&] { W.filter(o.lambda, o.mu, k, x, tmp); };
+      };
+      const auto ms = medians_of_interleaved(reps, filter(dual_fused, b), filter(taubin_fused, p),
+                                             filter(dual_plain, b), filter(taubin_plain, p));
+      iteration_ms.push_back({ms[0] / k, ms[1] / k});
+      plain_ms.push_back({ms[2] / k, ms[3] / k});
+      plans.push_back({dual_fused.fused_steps, taubin_fused.fused_steps});
     }
     const sma_bench::Table iteration("dual (ours) vs taubin (peer): one iteration (lambda and mu "
-                                     "steps), best of 10-iteration runs / 10");
-    for (std::size_t i = 0; i < meshes.size(); ++i)
+                                     "steps), fused sweeps (default), median of 10-iteration runs / 10");
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
       iteration.row("torus smoothing iteration", meshes[i].number_of_faces(), iteration_ms[i].first,
                     iteration_ms[i].second);
+      std::printf("  steps per sweep: dual %zu, taubin %zu (0: plain steps)\n", plans[i].first,
+                  plans[i].second);
+    }
+    const sma_bench::Table plain("dual (ours) vs taubin (peer): one iteration, plain steps (no "
+                                 "fusion), same runs");
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+      plain.row("torus smoothing iteration, plain", meshes[i].number_of_faces(), plain_ms[i].first,
+                plain_ms[i].second);
+      std::printf("  fused / plain: dual %.3f, taubin %.3f\n", iteration_ms[i].first / plain_ms[i].first,
+                  iteration_ms[i].second / plain_ms[i].second);
+    }
   }
   SMA::Reconstruction_options unvalidated;
   unvalidated.validate = false;
   {
     const sma_bench::Table table("linear reconstruction (ours) vs one pass over the faces reading "
-                                 "their vertices, writing their barycenters (floor)");
+                                 "their barycenters, writing their vertices (floor), median thread "
+                                 "CPU time");
     for (const Mesh& m : meshes) {
       const auto b = SMA::face_barycenters(m);
       const auto bmap = CGAL::make_property_map(b);
-      Mesh c = m;
+      Mesh c = m, floor_mesh = m;
       const auto vim = get(CGAL::vertex_index, c);
       const auto fim = get(CGAL::face_index, c);
       const auto vpm = get(CGAL::vertex_point, c);
       auto barycenter = [&](auto f) { return get(bmap, f); };
       auto set_point = [&](auto v, const Kernel::Vector_3& x) { put(vpm, v, CGAL::ORIGIN + x); };
-      auto floor = [&] { return barycenters_one_pass(m).size(); };
+      std::size_t kept = 0; // so that the work cannot be dropped
       auto core = [&](const SMA::Reconstruction_options& opt) {
         return [&, opt] {
-          return D::run_linear_reconstruction<Kernel>(c, barycenter, fim, vim, set_point, opt, "bench")
-              .steps;
+          kept += D::run_linear_reconstruction<Kernel>(c, barycenter, fim, vim, set_point, opt, "bench").steps;
         };
       };
       auto call = [&](const SMA::Reconstruction_options& opt) {
-        return [&, opt] { return SMA::reconstruct_geometry_from_barycenters(c, bmap, opt).steps; };
+        return [&, opt] { kept += SMA::reconstruct_geometry_from_barycenters(c, bmap, opt).steps; };
       };
+      const auto t = medians_of_interleaved<Thread_cpu_clock>(
+          reps, core(unvalidated), core(SMA::Reconstruction_options()), call(unvalidated),
+          call(SMA::Reconstruction_options()), [&] { barycenter_to_corners_one_pass(floor_mesh, b); },
+          [&] { kept += barycenters_one_pass(m).size(); },
+          [&] { D::check_connectivity(c, CGAL::parameters::default_values(), "bench"); });
       const std::size_t nf = m.number_of_faces();
-      auto row = [&](const char* name, const std::pair<double, double>& t) {
-        table.row(name, nf, t.first, t.second);
-        std::printf("  %.1f ns per face (floor %.1f)\n", 1e6 * t.first / double(nf),
-                    1e6 * t.second / double(nf));
+      const double floor_ms = t[4];
+      auto row = [&](const char* name, double ms) {
+        table.row(name, nf, ms, floor_ms);
+        std::printf("  %.1f ns per face (floor %.1f)\n", 1e6 * ms / double(nf), 1e6 * floor_ms / double(nf));
       };
-      row("core, no validation", best_of_alternating(reps, core(unvalidated), floor));
-      row("core, validated (default)", best_of_alternating(reps, core(SMA::Reconstruction_options()), floor));
-      row("call, no validation", best_of_alternating(reps, call(unvalidated), floor));
-      row("call, validated (default)", best_of_alternating(reps, call(SMA::Reconstruction_options()), floor));
-      const auto checks = best_of_alternating(reps, [&] {
-        D::check_connectivity(c, CGAL::parameters::default_values(), "bench");
-        return 0;
-      }, floor);
-      std::printf("  entry checks alone (check_triangle_mesh, check_manifold) %.3f ms; max vertex "
-                  "error %.3g\n", checks.first, SMA::mesh_deviation(m, c).max_vertex_distance);
+      row("core, no validation", t[0]);
+      row("core, validated (default)", t[1]);
+      row("call, no validation", t[2]);
+      row("call, validated (default)", t[3]);
+      std::printf("  former floor (points read, barycenters written) %.1f ns per face; entry checks "
+                  "alone (check_triangle_mesh, check_manifold) %.3f ms; max vertex error %.3g%s\n",
+                  1e6 * t[5] / double(nf), t[6], SMA::mesh_deviation(m, c).max_vertex_distance,
+                  kept == 0 ? " (nothing done)" : "");
       Mesh dual, primal;
       SMA::dual_mesh(m, dual);
       auto from_dual = [&](const SMA::Reconstruction_options& opt) {
-        return [&, opt] { return SMA::reconstruct_from_dual(dual, primal, opt).report.steps; };
+        return [&, opt] { kept += SMA::reconstruct_from_dual(dual, primal, opt).report.steps; };
       };
-      const int few = (std::min)(reps, 3);
-      row("from dual, no validation", best_of_alternating(few, from_dual(unvalidated), floor));
-      row("from dual, validated", best_of_alternating(few, from_dual(SMA::Reconstruction_options()), floor));
+      const auto d = medians_of_interleaved<Thread_cpu_clock>((std::min)(reps, 3), from_dual(unvalidated),
+                                            from_dual(SMA::Reconstruction_options()),
+                                            [&] { barycenter_to_corners_one_pass(floor_mesh, b); });
+      table.row("from dual, no validation", nf, d[0], d[2]);
+      table.row("from dual, validated", nf, d[1], d[2]);
     }
   }
   {
     const sma_bench::Table table("reconstruct_geometry_from_barycenters, default options (ours) vs "
-                                 "least_squares_reconstruction (1.5, peer)");
+                                 "least_squares_reconstruction (1.5, peer), median thread CPU "
+                                 "time of 5");
     for (const Mesh& m : meshes) {
       if (m.number_of_faces() > 200000)
         continue;
       const auto b = SMA::face_barycenters(m);
       Mesh c = m, d = m;
-      const auto t = best_of_alternating(
-          (std::min)(reps, 3),
-          [&] { return SMA::reconstruct_geometry_from_barycenters(c, CGAL::make_property_map(b)).steps; },
-          [&] { return SMA::least_squares_reconstruction(d, CGAL::make_property_map(b)).max_face_residual; });
-      table.row("torus reconstruction", m.number_of_faces(), t.first, t.second);
-      std::printf("  least squares is %.0f times slower\n", t.second / t.first);
+      double kept = 0;
+      const auto t = medians_of_interleaved<Thread_cpu_clock>(
+          settings.smoke ? 1 : 5,
+          [&] { kept += double(SMA::reconstruct_geometry_from_barycenters(c, CGAL::make_property_map(b)).steps); },
+          [&] { kept += SMA::least_squares_reconstruction(d, CGAL::make_property_map(b)).max_face_residual; });
+      table.row("torus reconstruction", m.number_of_faces(), t[0], t[1]);
+      std::printf("  least squares is %.0f times slower%s\n", t[1] / t[0], kept < 0 ? " (?)" : "");
     }
   }
   return 0;

@@ -16,7 +16,8 @@
 // (analytic for the sphere and the torus; for the cow the distance to the clean mesh, CGAL's AABB
 // tree), the mean angle in degrees between each face's normal and that face's normal on the clean
 // mesh, the volume change relative to the clean volume, and the time of the smoothing call alone
-// (best of N; for OpenMesh without the conversion of the mesh). Then rows case, size, ours, peer,
+// (median of N, all the methods run in turn repetition by repetition; for OpenMesh without the
+// conversion of the mesh). Then rows case, size, ours, peer,
 // ratio (ours / peer) of the mean distance and of the time, dual (ours) against each peer.
 //
 // Usage: bench_smoothing_quality [--smoke] [--repetitions N]
@@ -168,46 +169,54 @@ void run_case(const std::string& name, const Mesh& clean, const std::function<do
   const double sigma = 0.3 * h;
   const Mesh noisy = add_normal_noise(clean, sigma);
   const SMA::Smoothing_options o; // thesis defaults: lambda 0.6, mu -0.5640, k 10
-  std::vector<Row> rows;
-  // best of N timings of `smooth` alone (the copy of the noisy mesh is not timed)
+  auto milliseconds = [](const std::function<void()>& run) {
+    const auto start = std::chrono::steady_clock::now();
+    run();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  // each method smooths a fresh copy of the noisy mesh into its argument and returns the time
+  // of the smoothing alone (not of the copy, nor of OpenMesh's conversions)
+  std::vector<std::pair<std::string, std::function<double(Mesh&)>>> methods;
   auto ours = [&](const std::string& method, const std::function<void(Mesh&)>& smooth) {
-    Mesh out;
-    double best = 1e300;
-    for (int i = 0; i < settings.repetitions; ++i) {
+    methods.emplace_back(method, [&, smooth](Mesh& out) {
       out = noisy;
-      const auto start = std::chrono::steady_clock::now();
-      smooth(out);
-      best = (std::min)(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    }
-    Row r{method, measure(out, clean, distance)};
-    r.quality.ms = best;
-    rows.push_back(r);
+      return milliseconds([&] { smooth(out); });
+    });
   };
   ours("dual_laplacian (ours)", [&](Mesh& m) { SMA::dual_laplacian_smoothing(m, o); });
   ours("taubin (ours)", [&](Mesh& m) { SMA::taubin_smoothing(m, o); });
   ours("laplacian (ours)", [&](Mesh& m) { SMA::laplacian_smoothing(m, o); });
 #ifdef SMA_HAVE_OPENMESH
-  {
-    double best = 1e300;
-    Mesh out = noisy;
-    for (int i = 0; i < settings.repetitions; ++i) {
-      OMesh om = to_openmesh(noisy);
-      const auto start = std::chrono::steady_clock::now();
+  methods.emplace_back("OpenMesh JacobiLaplace (peer)", [&](Mesh& out) {
+    OMesh om = to_openmesh(noisy);
+    const double ms = milliseconds([&] {
       om.request_vertex_normals();
       om.request_face_normals();
       om.update_normals();
       OpenMesh::Smoother::JacobiLaplaceSmootherT<OMesh> smoother(om);
       smoother.initialize(smoother.Tangential_and_Normal, smoother.C0);
       smoother.smooth(o.iterations);
-      best = (std::min)(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-      from_openmesh(om, out);
-    }
-    Row r{"OpenMesh JacobiLaplace (peer)", measure(out, clean, distance)};
-    r.quality.ms = best;
-    rows.push_back(r);
-  }
+    });
+    out = noisy;
+    from_openmesh(om, out);
+    return ms;
+  });
 #endif
   ours("CGAL smooth_shape (peer)", [&](Mesh& m) { PMP::smooth_shape(m, 1.5 * h * h); });
+  // the methods run in turn, repetition by repetition, so that a change of the machine's load
+  // affects them all; the median time of each is reported
+  std::vector<Mesh> out(methods.size());
+  std::vector<std::vector<double>> ms(methods.size());
+  for (int k = 0; k < settings.repetitions; ++k)
+    for (std::size_t i = 0; i < methods.size(); ++i)
+      ms[i].push_back(methods[i].second(out[i]));
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < methods.size(); ++i) {
+    std::sort(ms[i].begin(), ms[i].end());
+    Row r{methods[i].first, measure(out[i], clean, distance)};
+    r.quality.ms = ms[i][ms[i].size() / 2];
+    rows.push_back(r);
+  }
   print_quality(name, clean.number_of_faces(), sigma, measure(noisy, clean, distance), rows);
   all.emplace_back(name + " " + std::to_string(clean.number_of_faces()), rows);
 }

@@ -120,8 +120,17 @@ int main(int argc, char** argv)
   // ------------------------------------------------------------------ Figure 1.7
   SMA::Smoothing_options o; // lambda 0.6, mu -0.5640, k 10
   Mesh dual = cow, taubin = cow;
-  const double t_dual = milliseconds([&] { dual = cow; SMA::dual_laplacian_smoothing(dual, o); });
-  const double t_taubin = milliseconds([&] { taubin = cow; SMA::taubin_smoothing(taubin, o); });
+  // the time of each call alone (the copy of the input is not timed), dual and Taubin in turn so
+  // that a change of the machine's load affects both, median of 11
+  std::vector<double> dual_ms, taubin_ms;
+  for (int i = 0; i < 11; ++i) {
+    dual = cow;
+    dual_ms.push_back(milliseconds([&] { SMA::dual_laplacian_smoothing(dual, o); }, 1));
+    taubin = cow;
+    taubin_ms.push_back(milliseconds([&] { SMA::taubin_smoothing(taubin, o); }, 1));
+  }
+  const double t_dual = sorted(dual_ms)[dual_ms.size() / 2];
+  const double t_taubin = sorted(taubin_ms)[taubin_ms.size() / 2];
   const double v0 = CGAL::Polygon_mesh_processing::volume(cow);
   const double vd = CGAL::Polygon_mesh_processing::volume(dual);
   const double vt = CGAL::Polygon_mesh_processing::volume(taubin);

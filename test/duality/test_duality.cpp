@@ -14,6 +14,7 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -288,6 +289,71 @@ BOOST_AUTO_TEST_CASE(symbolic_start_when_no_odd_edge)
   BOOST_TEST(SMA::mesh_deviation(m, out).max_vertex_distance <= 1e-9);
 }
 
+BOOST_AUTO_TEST_CASE(symbolic_coefficients_overflow_is_reported)
+{
+  // On icospheres the integer coefficients of the symbolic start grow exponentially along the
+  // propagation (measured: largest |a| 10, 236, 7503, 304986 for n = 2, 4, 6, 8, about 35 times
+  // per step of 2) and pass 2^63 at n = 26: the documented wrong_topology error must come,
+  // not a wrapped coefficient (a silently wrong mesh), and the mesh must be left as it was.
+  const Mesh m = sphere(26);
+  for (auto e : m.edges())
+    BOOST_TEST_REQUIRE((m.degree(m.vertex(e, 0)) % 2 == 0 || m.degree(m.vertex(e, 1)) % 2 == 0));
+  const auto b = SMA::face_barycenters(m);
+  Mesh out = m;
+  for (auto v : out.vertices())
+    out.point(v) = Point(0, 0, 0);
+  try {
+    SMA::reconstruct_geometry_from_barycenters(out, CGAL::make_property_map(b));
+    BOOST_FAIL("no Invalid_input thrown");
+  } catch (const SMA::Invalid_input& e) {
+    BOOST_TEST(int(e.kind()) == int(SMA::Error_kind::wrong_topology), SMA::to_string(e.kind()));
+    BOOST_TEST(std::string(e.what()).find("overflows 64-bit coefficients") != std::string::npos, e.what());
+  }
+  for (auto v : out.vertices())
+    BOOST_TEST(out.point(v) == Point(0, 0, 0));
+}
+
+BOOST_AUTO_TEST_CASE(non_finite_barycenters_are_rejected)
+{
+  // the sweep only sums the coordinates and looks for the culprit when the sum is not finite:
+  // the face named must be the one, wherever it is, and a sum that merely overflows must not
+  // reject finite barycenters
+  const Mesh m = torus(12);
+  const auto clean = SMA::face_barycenters(m);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = HUGE_VAL;
+  for (const std::size_t k : {std::size_t(0), clean.size() / 2, clean.size() - 1})
+    for (const Point bad : {Point(nan, 0, 0), Point(0, 0, -inf)}) {
+      auto b = clean;
+      b[k] = bad;
+      Mesh out = m;
+      try {
+        SMA::reconstruct_geometry_from_barycenters(out, CGAL::make_property_map(b));
+        BOOST_FAIL("no Invalid_input thrown");
+      } catch (const SMA::Invalid_input& e) {
+        BOOST_TEST(int(e.kind()) == int(SMA::Error_kind::non_finite_coordinates), e.what());
+        BOOST_TEST(std::string(e.what()).find("face " + std::to_string(k) + " ") != std::string::npos,
+                   e.what());
+      }
+    }
+  // coordinates up to about 2^1015, multiples of 3 * 2^992 (exact barycenters and steps of
+  // (1.3)): their sum over the faces overflows, each one is finite
+  Mesh big = torus(48);
+  CGAL::Euler::flip_edge(big.halfedge(*big.edges().begin()), big); // odd valences: (1.4) applies
+  for (auto v : big.vertices()) {
+    auto scaled = [](double x) { return std::ldexp(3 * std::round((x + 2) * (1 << 20)), 992); };
+    big.point(v) = Point(scaled(big.point(v).x()), scaled(big.point(v).y()), scaled(big.point(v).z()));
+  }
+  const auto b = SMA::face_barycenters(big);
+  double sum = 0;
+  for (const Point& p : b)
+    sum += p.x() + p.y() + p.z();
+  BOOST_TEST_REQUIRE(!std::isfinite(sum));
+  Mesh out = big;
+  const auto report = SMA::reconstruct_geometry_from_barycenters(out, CGAL::make_property_map(b));
+  BOOST_TEST(report.max_face_residual == 0.0);
+  BOOST_TEST(SMA::mesh_deviation(big, out).max_vertex_distance == 0.0);
+}
+
 BOOST_AUTO_TEST_CASE(undetermined_meshes_are_reported)
 {
   for (const Mesh& m : {octahedron<Point>(), triakis_tetrahedron<Point>()}) {
@@ -463,32 +529,50 @@ double mean_radius_error(const Mesh& m)
   return sum / double(m.number_of_vertices());
 }
 
-// The fused sweep of Taubin's pair of steps (used for large meshes) must give, bit for bit, the
-// values of two plain steps: checked with the threshold lowered, on the closed dual graph (rows
-// of 3), the vertex graph of a closed mesh, and on a disk (fixed border rows, weighted rows).
-BOOST_AUTO_TEST_CASE(fused_sweep_equals_two_plain_steps)
+// The fused sweeps (used for large meshes: several lambda and mu steps per pass over the points)
+// must give, bit for bit, the values of plain steps: checked with the threshold lowered, with at
+// most 2, 3 and 5 steps per sweep and as many as the plan allows, for Taubin's filter (6 steps)
+// and the Laplacian one (7 steps: with 2 per sweep, the last is a plain step), on the closed dual
+// graph (rows of 3), the vertex graph of a closed mesh, and on a disk (fixed border rows,
+// weighted rows); rows are deferred at every step of the sweeps (on the torus and the disk).
+BOOST_AUTO_TEST_CASE(fused_sweeps_equal_plain_steps)
 {
   namespace D = SMA::internal::duality;
-  std::size_t fused = 0; // cases where the sweep was planned (the band fits the order)
-  auto check = [&fused](D::Stochastic_operator W, D::Point_array x, const std::string& name,
-                        bool expect_far = false) {
-    W.fusion_threshold_rows = 0;
-    W.prepare();
-    BOOST_TEST_MESSAGE(name << ": band " << W.band << ", " << W.far_rows.size() << " far rows");
-    if (W.band == 0)
-      return;
-    ++fused;
-    if (expect_far) // the rows taking their mu step at the end are exercised too
-      BOOST_TEST(!W.far_rows.empty(), name);
-    D::Point_array y = x, tmp, plain(x.size());
-    W.filter(0.6, -0.564, 3, x, tmp);
-    for (int i = 0; i < 3; ++i) {
-      W.step(y, plain, 0.6);
-      y.swap(plain);
-      W.step(y, plain, -0.564);
-      y.swap(plain);
+  // cases where sweeps were planned, of more than 2 steps, with rows deferred from step 3 on
+  std::size_t fused = 0, multi_step = 0, deep_deferral = 0;
+  auto check = [&](D::Stochastic_operator W, const D::Point_array& input, const std::string& name,
+                   bool expect_far = false) {
+    for (std::size_t limit : {2, 3, 5, 0}) {
+      W.fusion_threshold_rows = 0;
+      W.steps_per_sweep_limit = limit;
+      W.deferred_rows_divisor = 2; // deferred rows at every step of the sweep, on the torus
+      W.prepare();
+      BOOST_TEST_MESSAGE(name << ", limit " << limit << ": band " << W.band << ", "
+                         << W.fused_steps << " steps per sweep, " << W.far_count() << " far rows, "
+                         << W.kept_count() << " kept rows");
+      if (W.band == 0)
+        return;
+      ++fused;
+      multi_step += W.fused_steps > 2;
+      deep_deferral += std::any_of(W.deferred_from.begin(), W.deferred_from.end(),
+                                   [&](unsigned f) { return f >= 3 && f <= W.fused_steps; });
+      BOOST_TEST((limit == 0 || W.fused_steps <= limit), name);
+      if (expect_far) { // the deferred rows are exercised too
+        BOOST_TEST(W.far_count() > 0u, name);
+        BOOST_TEST(W.kept_count() > W.far_count(), name);
+      }
+      for (double mu : {-0.564, 0.0}) {
+        const unsigned k = mu != 0 ? 3 : 7, steps = mu != 0 ? 2 * k : k;
+        D::Point_array x = input, y = input, tmp, plain(input.size());
+        W.filter(0.6, mu, k, x, tmp);
+        for (unsigned t = 0; t < steps; ++t) {
+          W.step(y, plain, mu != 0 && t % 2 == 1 ? mu : 0.6);
+          y.swap(plain);
+        }
+        BOOST_TEST((x == y), name << ", limit " << limit << ", mu " << mu);
+        BOOST_TEST((x != input), name); // the filter moved the points
+      }
     }
-    BOOST_TEST((x == y), name);
   };
   for (const Mesh& m : {torus(24), read_data_mesh("cow.off")}) {
     const bool wraps = m.number_of_faces() != 5804u; // the torus's last ring meets its first
@@ -510,7 +594,10 @@ BOOST_AUTO_TEST_CASE(fused_sweep_equals_two_plain_steps)
   check(W, x, "disk, fixed border");
   W.set_inverse_distance_weights(x);
   check(W, x, "disk, inverse-distance weights");
-  BOOST_TEST(fused >= 4u); // the dual graphs, and the disk's vertex graph with and without weights
+  // the dual graphs, and the disk's vertex graph with and without weights, at four limits each
+  BOOST_TEST(fused >= 16u);
+  BOOST_TEST(multi_step >= 4u);
+  BOOST_TEST(deep_deferral >= 2u);
 }
 
 BOOST_AUTO_TEST_CASE(filters_match_independent_loops)

@@ -338,7 +338,10 @@ Reconstruction_report run_linear_reconstruction(const TriangleMesh& tm, const Ba
 /// \pre `tm` is a non-empty manifold triangle mesh (checked; its coordinates are not read)
 /// \throws Invalid_input `wrong_topology` when a component's barycenters do not determine its
 ///         vertices (no edge of two interior odd-valence vertices and fewer than two independent
-///         face equations: for example every vertex of even valence); `bad_parameter` when
+///         face equations: for example every vertex of even valence), and when the integer
+///         coefficients of the symbolic start would overflow 64 bits (they can grow
+///         exponentially along the propagation: `make_sphere()` of resolution 26, 13520 faces; the
+///         points of `tm` are then left unchanged); `bad_parameter` when
 ///         `options.validate` and a face residual exceeds the tolerance (the barycenters are not
 ///         those of a mesh with this connectivity); `non_finite_coordinates` for a non-finite
 ///         barycenter; `bad_parameter` for a negative or non-finite tolerance

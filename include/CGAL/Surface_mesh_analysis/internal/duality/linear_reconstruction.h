@@ -36,6 +36,7 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -140,23 +141,52 @@ struct Flat_triangles
   }
 };
 
+/// One flag per element (vertex or face), packed in 64-bit words. Unlike an array of bytes,
+/// whose char lvalues may alias any object, writing a flag does not force the compiler to reload
+/// the positions and the mesh's arrays in the hot loop of the propagation; and it is 8 times
+/// smaller, so that the flags of a million faces stay in the cache.
+class Flags
+{
+  std::vector<std::uint64_t> words_;
+
+public:
+  explicit Flags(std::size_t n) : words_((n + 63) / 64, 0) {}
+  bool operator[](std::size_t i) const { return (words_[i >> 6] >> (i & 63)) & 1; }
+  void set(std::size_t i) { words_[i >> 6] |= std::uint64_t(1) << (i & 63); }
+  void reset(std::size_t i) { words_[i >> 6] &= ~(std::uint64_t(1) << (i & 63)); }
+};
+
 /// The bounding box of the barycenters (for the relative tolerance), which also rejects a
-/// non-finite barycenter.
+/// non-finite barycenter: `add()` throws at once; `add_unchecked()`, for the hot loop, only adds
+/// the coordinates to a running sum, which is infinite or NaN after the loop when one of them
+/// was (or, rarely, when the sum overflowed), so that `may_have_non_finite()` tells whether a
+/// second pass with `add()` must look for the culprit: no branch per coordinate, and a
+/// dependency chain of one addition per face.
 struct Bounding_box
 {
   double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  double coordinate_sum = 0;
+
+  template <class Point>
+  void add_unchecked(const Point& b)
+  {
+    const double x[3] = {CGAL::to_double(b[0]), CGAL::to_double(b[1]), CGAL::to_double(b[2])};
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = (std::min)(lo[k], x[k]);
+      hi[k] = (std::max)(hi[k], x[k]);
+    }
+    coordinate_sum += (x[0] + x[1]) + x[2];
+  }
+  bool may_have_non_finite() const { return !std::isfinite(coordinate_sum); }
 
   template <class Point>
   void add(const Point& b, std::size_t face_index, const char* caller)
   {
-    for (int k = 0; k < 3; ++k) {
-      const double x = CGAL::to_double(b[k]);
-      if (!std::isfinite(x))
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(CGAL::to_double(b[k])))
         throw_input_error(Error_kind::non_finite_coordinates, caller, ": the barycenter of face ",
                           face_index, " has a non-finite coordinate");
-      lo[k] = (std::min)(lo[k], x);
-      hi[k] = (std::max)(hi[k], x);
-    }
+    add_unchecked(b);
   }
   double diagonal() const
   {
@@ -243,6 +273,14 @@ struct Symbolic_coefficients
 /// components, symbolic starts) are then read into a flat array (`read_flat_triangles`) and grown
 /// breadth-first over it. With exact arithmetic the order does not matter; in doubles it decides
 /// how the rounding errors propagate. The points are written in one pass over the vertices.
+///
+/// What one face of the sweep costs (it is memory-bound; measured in benchmark/bench_duality):
+/// its corners (halfedge, next, target), its barycenter, three known flags, and (1.3) or the
+/// residual; neighbours are looked at only while some passed face waits (`pending`), the case
+/// (which corner is new) is a predicted branch, the flags are 32-bit (char stores would make the
+/// compiler reload everything), and a non-finite barycenter is looked for only when the running
+/// sum of the coordinates is not finite. None of this changes the order of the faces or of the
+/// operations (3 b - x_p - x_q, p and q the corners after u): not a bit of the result.
 template <class GeomTraits, class TriangleMesh, class Barycenter, class FaceIndexMap,
           class VertexIndexMap, class SetPoint>
 Linear_reconstruction_stats
@@ -266,9 +304,14 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   auto b = [&](std::uint32_t f) { return barycenter(face_of[f]) - CGAL::ORIGIN; };
   double diagonal = 0;
 
-  std::vector<Vector> P(nv, Vector(CGAL::NULL_VECTOR));
+  // Not set to 0 first (the default constructor of a vector of doubles leaves it as it is): only
+  // known positions are read, and a vertex in no face (the public calls reject them) gets 0.
+  std::vector<Vector> P(nv);
   std::vector<Symbolic_coefficients> sym; // allocated for the first symbolic component only
-  std::vector<char> known(nv, 0), visited(nf, 0);
+  // uint32 rather than char flags: a char store may alias any object, so that the compiler would
+  // reload the positions and the mesh's arrays after each one in the hot loop
+  std::vector<std::uint32_t> known(nv, 0);
+  Flags visited(nf);
   std::vector<std::uint32_t> queue; // faces of the components grown breadth-first
   Linear_reconstruction_stats stats;
   const Vector noise(start_noise, start_noise, start_noise);
@@ -288,12 +331,15 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
                       "; for smoothed or rounded barycenters use least_squares_reconstruction");
   };
   // With doubles the tolerance needs the bounding box, known after the sweep: the largest
-  // residual (and a NaN, which no comparison would catch) is kept and judged at the end.
+  // residual (and a NaN, which no comparison would catch) is kept and judged at the end. The
+  // squared residuals are compared, so that no square root is taken per face: sqrt is monotone
+  // and correctly rounded, hence sqrt of the largest square is the largest residual, bit for bit.
   std::size_t worst_face = 0, nan_face = 0;
   bool nan_seen = false;
+  double max_squared_residual = 0;
   auto check_residual = [&](const Vector& R, std::size_t face_index) {
     ++stats.checked_faces;
-    if (exact) {
+    if constexpr (exact) {
       if (R != CGAL::NULL_VECTOR) {
         const double r = std::sqrt(CGAL::to_double(R.squared_length()));
         stats.max_face_residual = (std::max)(stats.max_face_residual, r);
@@ -301,13 +347,15 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
           fail_residual(face_index, r);
       }
     } else {
-      const double r = std::sqrt(CGAL::to_double(R.squared_length()));
-      if (r > stats.max_face_residual) {
-        stats.max_face_residual = r;
-        worst_face = face_index;
-      } else if (!(r == r) && !nan_seen) {
-        nan_seen = true;
-        nan_face = face_index;
+      const double r2 = CGAL::to_double(R.squared_length());
+      if (!(r2 <= max_squared_residual)) { // larger, or NaN: one predicted branch for both
+        if (r2 > max_squared_residual) {
+          max_squared_residual = r2;
+          worst_face = face_index;
+        } else if (!nan_seen) {
+          nan_seen = true;
+          nan_face = face_index;
+        }
       }
     }
   };
@@ -322,28 +370,22 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
     return s;
   };
 
-  // One step at face f, which has at least two known vertices: (1.3) gives the third, or, when
-  // the three are known, the face is a consistency check (an equation of the symbolic start).
-  auto solve = [&](std::uint32_t f, const std::uint32_t* idx, const Vector& bf, auto symbolic_tag) {
-    constexpr bool symbolic = decltype(symbolic_tag)::value;
-    visited[f] = 1;
-    ++stats.steps;
-    const Vector b3 = bf * 3;
-    const int unknown = !known[idx[0]] ? 0 : !known[idx[1]] ? 1 : !known[idx[2]] ? 2 : -1;
-    if (unknown >= 0) {
-      const std::uint32_t u = idx[unknown], p = idx[(unknown + 1) % 3], q = idx[(unknown + 2) % 3];
-      P[u] = b3 - P[p] - P[q];
-      known[u] = 1;
-      if constexpr (symbolic) {
-        sym[u].a = -sum3(sym[p].a, sym[q].a, 0, f);
-        sym[u].c = -sum3(sym[p].c, sym[q].c, 0, f);
-      }
-      return;
+  // (1.3) at face f: its corner u is unknown, p and q (the next corners) are known.
+  auto new_vertex = [&](std::uint32_t f, const Vector& b3, std::uint32_t u, std::uint32_t p,
+                        std::uint32_t q, auto symbolic_tag) {
+    P[u] = b3 - P[p] - P[q];
+    known[u] = 1;
+    if constexpr (decltype(symbolic_tag)::value) {
+      sym[u].a = -sum3(sym[p].a, sym[q].a, 0, f);
+      sym[u].c = -sum3(sym[p].c, sym[q].c, 0, f);
     }
-    const Vector R = b3 - P[idx[0]] - P[idx[1]] - P[idx[2]];
-    if constexpr (symbolic) {
-      const std::int64_t A = sum3(sym[idx[0]].a, sym[idx[1]].a, sym[idx[2]].a, f);
-      const std::int64_t C = sum3(sym[idx[0]].c, sym[idx[1]].c, sym[idx[2]].c, f);
+  };
+  // A face whose three corners are known: a consistency check, or an equation of the symbolic start.
+  auto closing_face = [&](std::uint32_t f, const Vector& b3, const std::uint32_t* c, auto symbolic_tag) {
+    const Vector R = b3 - P[c[0]] - P[c[1]] - P[c[2]];
+    if constexpr (decltype(symbolic_tag)::value) {
+      const std::int64_t A = sum3(sym[c[0]].a, sym[c[1]].a, sym[c[2]].a, f);
+      const std::int64_t C = sum3(sym[c[0]].c, sym[c[1]].c, sym[c[2]].c, f);
       if (A != 0 || C != 0) {
         equations.push_back({A, C, R, f});
         return;
@@ -351,20 +393,42 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
     }
     check_residual(R, f);
   };
+  // One step at face f of corners c[0..2] and barycenter bf: (1.3) gives the unknown corner when
+  // two are known, or the face is closing when the three are; false (nothing done) when fewer
+  // than two are known. One branch per case, rather than a corner index computed from the
+  // flags: the sequence of cases follows the mesh and is predicted, so that the loads of the
+  // next faces need not wait for the flags written by this one (a measured 15% per face).
+  auto solve = [&](std::uint32_t f, const std::uint32_t* c, const Vector& bf, auto symbolic_tag) {
+    const bool k0 = known[c[0]] != 0, k1 = known[c[1]] != 0, k2 = known[c[2]] != 0;
+    if (k0 && k1) {
+      if (k2)
+        closing_face(f, bf * 3, c, symbolic_tag);
+      else
+        new_vertex(f, bf * 3, c[2], c[0], c[1], symbolic_tag);
+    } else if (k1 && k2) {
+      new_vertex(f, bf * 3, c[0], c[1], c[2], symbolic_tag);
+    } else if (k2 && k0) {
+      new_vertex(f, bf * 3, c[1], c[2], c[0], symbolic_tag);
+    } else {
+      return false;
+    }
+    ++stats.steps;
+    return true;
+  };
 
   // Grows breadth-first from face `start` (whose vertices include the two known start vertices)
   // over the faces reachable across edges, appending them to `queue`; returns their number.
   auto grow_breadth_first = [&](std::uint32_t start, auto symbolic_tag) {
     std::size_t head = queue.size();
     const std::size_t first = head;
-    visited[start] = 1;
+    visited.set(start);
     queue.push_back(start);
     while (head < queue.size()) {
       const std::uint32_t f = queue[head++];
       solve(f, flat.faces[f].corner, b(f), symbolic_tag); // reached across an edge: two known vertices
       for (const std::uint32_t g : flat.faces[f].across)
         if (g != none && !visited[g]) {
-          visited[g] = 1;
+          visited.set(g);
           queue.push_back(g);
         }
     }
@@ -373,49 +437,63 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
 
   // The sweep described above, from the known start vertices of the first (1.4) component; it
   // also checks the barycenters and measures their bounding box. Returns the faces solved.
+  // `deferred` marks the faces passed with fewer than two known vertices and not solved yet,
+  // `pending` counts them: while it is 0 (on a mesh whose face order is coherent, almost always),
+  // no face has to look at its neighbours. After the sweep, the faces visited are the others.
   auto sweep = [&]() {
-    std::vector<char> passed(nf, 0);
+    Flags deferred(nf);
+    std::size_t pending = 0;
     std::vector<face_descriptor> stack;
     Bounding_box box;
-    std::uint32_t c[3];
-    auto read_corners = [&](face_descriptor f) {
+    // returned by value, so that the corners stay in registers
+    auto corners = [&](face_descriptor f) {
       const auto h0 = halfedge(f, tm), h1 = next(h0, tm);
-      c[0] = std::uint32_t(get(vim, target(h0, tm)));
-      c[1] = std::uint32_t(get(vim, target(h1, tm)));
-      c[2] = std::uint32_t(get(vim, target(next(h1, tm), tm)));
-      return int(known[c[0]]) + int(known[c[1]]) + int(known[c[2]]);
+      return std::array<std::uint32_t, 3>{{std::uint32_t(get(vim, target(h0, tm))),
+                                           std::uint32_t(get(vim, target(h1, tm))),
+                                           std::uint32_t(get(vim, target(next(h1, tm), tm)))}};
     };
-    auto collect_passed_neighbours = [&](face_descriptor f) {
+    auto collect_deferred_neighbours = [&](face_descriptor f) {
+      if (pending == 0)
+        return;
       for (auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
         const auto o = opposite(h, tm);
         if (is_border(o, tm))
           continue;
         const auto g = face(o, tm);
-        const std::size_t j = get(fim, g);
-        if (passed[j] && !visited[j])
+        if (deferred[get(fim, g)]) // not solved: solving clears the mark
           stack.push_back(g);
       }
     };
     for (auto f : faces(tm)) {
       const std::uint32_t i = std::uint32_t(get(fim, f));
-      passed[i] = 1;
       const auto bf = barycenter(f);
-      box.add(bf, i, caller);
-      if (visited[i] || read_corners(f) < 2)
+      box.add_unchecked(bf);
+      if (!solve(i, corners(f).data(), bf - CGAL::ORIGIN, std::false_type())) {
+        deferred.set(i);
+        ++pending;
         continue;
-      solve(i, c, bf - CGAL::ORIGIN, std::false_type());
-      collect_passed_neighbours(f);
+      }
+      collect_deferred_neighbours(f);
       while (!stack.empty()) {
         const face_descriptor g = stack.back();
         stack.pop_back();
         const std::uint32_t j = std::uint32_t(get(fim, g));
-        if (visited[j])
+        if (!deferred[j]) // pushed more than once, solved already
           continue;
-        read_corners(g); // across an edge of a solved face: two known vertices
-        solve(j, c, barycenter(g) - CGAL::ORIGIN, std::false_type());
-        collect_passed_neighbours(g);
+        deferred.reset(j);
+        --pending;
+        // across an edge of a solved face: two known vertices
+        solve(j, corners(g).data(), barycenter(g) - CGAL::ORIGIN, std::false_type());
+        collect_deferred_neighbours(g);
       }
     }
+    if (pending != 0) // faces of other components are left
+      for (std::uint32_t j = 0; j < nf; ++j)
+        if (!deferred[j])
+          visited.set(j);
+    if (box.may_have_non_finite())
+      for (auto f : faces(tm)) // throws at the first culprit, if any
+        Bounding_box().add(barycenter(f), get(fim, f), caller);
     diagonal = box.diagonal();
     return stats.steps;
   };
@@ -460,7 +538,7 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
     diagonal = read_flat_triangles(tm, barycenter, fim, vim, flat, face_of, caller);
 
   // thesis's start, (1.4), on each component that has an edge of odd interior vertices
-  for (std::uint32_t fi = 0; fi < nf; ++fi) {
+  for (std::uint32_t fi = 0; fi < nf && stats.steps < nf; ++fi) { // stops when all are solved
     if (visited[fi])
       continue;
     for (int k = 0; k < 3; ++k) {
@@ -481,13 +559,14 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   }
 
   // symbolic start on the components left
-  for (std::uint32_t fi = 0; fi < nf; ++fi) {
+  for (std::uint32_t fi = 0; fi < nf && stats.steps < nf; ++fi) { // stops when all are solved
     if (visited[fi])
       continue;
     sym.resize(nv);
     const std::uint32_t iv = flat.faces[fi].corner[0], iw = flat.faces[fi].corner[2];
-    sym[iv] = {1, 0};
+    sym[iv] = {1, 0}; // P + a S + c T with P = 0
     sym[iw] = {0, 1};
+    P[iv] = P[iw] = Vector(CGAL::NULL_VECTOR);
     known[iv] = known[iw] = 1;
     equations.clear();
     const std::size_t begin = queue.size();
@@ -538,14 +617,18 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
       check_residual(e.R - S * ft(e.A) - T * ft(e.C), e.face);
   }
 
+  if constexpr (!exact)
+    stats.max_face_residual = std::sqrt(max_squared_residual);
   if (validate && !exact) {
     if (nan_seen)
       fail_residual(nan_face, std::numeric_limits<double>::quiet_NaN());
     if (!(stats.max_face_residual <= relative_tolerance * diagonal))
       fail_residual(worst_face, stats.max_face_residual);
   }
-  for (auto v : vertices(tm))
-    set_point(v, P[get(vim, v)]);
+  for (auto v : vertices(tm)) {
+    const std::size_t i = get(vim, v);
+    set_point(v, known[i] ? P[i] : Vector(CGAL::NULL_VECTOR));
+  }
   return stats;
 }
 
