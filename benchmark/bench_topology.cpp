@@ -196,6 +196,19 @@ bool run_case(const std::string& name, const Mesh& mesh, const sma_bench::Settin
   return false;
 }
 
+/// Times check_manifold (the entry check of every public function; on a valid mesh, its fast
+/// path) against PMP::non_manifold_vertices, which a user would call to make the same check.
+void run_entry_check(const std::string& name, const Mesh& mesh, const sma_bench::Settings& settings,
+                     const sma_bench::Table& table)
+{
+  const auto ours = sma_bench::best_of(settings.repetitions, [&] {
+    SMA::check_manifold(mesh);
+    return true;
+  });
+  const auto peer = sma_bench::best_of(settings.repetitions, [&] { return peer_non_manifold_vertices(mesh).empty(); });
+  table.row(name, num_faces(mesh), ours.best_ms, peer.best_ms);
+}
+
 int main(int argc, char** argv)
 {
   const auto settings = sma_bench::parse_arguments(
@@ -209,8 +222,15 @@ int main(int argc, char** argv)
     bool agree = true;
     for (const auto& file : files)
       agree = run_case(file, read_mesh(file), settings, table) && agree;
+    const Mesh large = settings.smoke ? Mesh() : large_armadillo();
     if (!settings.smoke)
-      agree = run_case("armadillo.off, Loop x2", large_armadillo(), settings, table) && agree;
+      agree = run_case("armadillo.off, Loop x2", large, settings, table) && agree;
+
+    const sma_bench::Table checks("check_manifold (valid mesh: fast path) vs PMP::non_manifold_vertices; size = faces");
+    for (const auto& file : files)
+      run_entry_check(file, read_mesh(file), settings, checks);
+    if (!settings.smoke)
+      run_entry_check("armadillo.off, Loop x2", large, settings, checks);
     return agree ? 0 : 1;
   } catch (const SMA::Invalid_input& e) {
     std::cerr << e.what() << '\n';

@@ -17,6 +17,7 @@
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/generators.h>
 
 #include <boost/mpl/list.hpp>
@@ -162,6 +163,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(known_topology_of_cgal_meshes, Mesh, Mesh_types)
       BOOST_TEST(summary.boundaries.size() == known.boundaries);
       BOOST_TEST(summary.is_closed() == (known.boundaries == 0));
       BOOST_TEST(summary.is_manifold());
+      BOOST_TEST(SMA::internal::is_quickly_seen_manifold(mesh)); // check_manifold's fast path
       BOOST_TEST(summary.is_triangle_mesh());
       BOOST_TEST(summary.isolated_vertices == 0u);
       BOOST_TEST(summary.faces == num_faces(mesh));
@@ -290,8 +292,38 @@ BOOST_AUTO_TEST_CASE(bow_tie_vertex_is_non_manifold)
   BOOST_REQUIRE(s.components.size() == 2u);
   BOOST_TEST(s.components[0].euler_characteristic == 1);
   BOOST_TEST(s.components[1].euler_characteristic == 1);
+  BOOST_TEST(!SMA::internal::is_quickly_seen_manifold(mesh));
   BOOST_CHECK_EXCEPTION(SMA::check_manifold(mesh), SMA::Invalid_input,
                         message_contains("non-manifold vertex: the faces around vertex 0"));
+}
+
+BOOST_AUTO_TEST_CASE(fast_manifold_test_agrees_with_the_fans_after_removing_faces)
+{
+  // Removing faces along the border removes edges (garbage in the Surface_mesh) and can pinch
+  // vertices; the fast path of check_manifold() must agree with the full fan analysis each time.
+  Surface_mesh mesh;
+  SMA::IO::read_surface_mesh(sma_test::data_path("mech-holes-shark.off"), mesh);
+  int pinched = 0;
+  for (int k = 0; k < 40; ++k) {
+    Surface_mesh::Halfedge_index border;
+    for (auto h : mesh.halfedges())
+      if (mesh.is_border(h) && !mesh.is_border(mesh.opposite(h))) {
+        border = h;
+        if (k % 2 == 0)
+          break; // alternate between the first and the last border halfedge
+      }
+    BOOST_REQUIRE(border != Surface_mesh::null_halfedge());
+    CGAL::Euler::remove_face(mesh.opposite(border), mesh);
+    const auto summary = SMA::topology_summary(mesh);
+    const bool manifold = summary.non_manifold_vertices.empty() && summary.isolated_vertices == 0;
+    pinched += !manifold;
+    BOOST_TEST(SMA::internal::is_quickly_seen_manifold(mesh) == manifold);
+    if (manifold)
+      BOOST_CHECK_NO_THROW(SMA::check_manifold(mesh));
+    else
+      BOOST_CHECK_THROW(SMA::check_manifold(mesh), SMA::Invalid_input);
+  }
+  BOOST_TEST_MESSAGE(pinched << " of 40 removals left a non-manifold vertex");
 }
 
 // ------------------------------------------------------------------ entry checks
@@ -326,6 +358,7 @@ BOOST_AUTO_TEST_CASE(entry_checks_name_the_element)
   CGAL::make_triangle(Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), with_isolated);
   with_isolated.add_vertex(Point(3, 3, 3));
   BOOST_TEST(SMA::topology_summary(with_isolated).isolated_vertices == 1u);
+  BOOST_TEST(!SMA::internal::is_quickly_seen_manifold(with_isolated));
   BOOST_CHECK_EXCEPTION(SMA::check_manifold(with_isolated), SMA::Invalid_input,
                         message_contains("isolated vertex: vertex 3"));
 }

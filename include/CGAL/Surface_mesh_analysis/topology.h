@@ -231,6 +231,8 @@ void check_finite_coordinates(const PolygonMesh& pm,
 template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
 void check_manifold(const PolygonMesh& pm, const NamedParameters& np = parameters::default_values())
 {
+  if (internal::is_quickly_seen_manifold(pm))
+    return;
   auto vim = CGAL::get_initialized_vertex_index_map(pm, np);
   for (auto e : edges(pm)) {
     auto h = halfedge(e, pm);

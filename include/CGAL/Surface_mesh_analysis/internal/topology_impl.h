@@ -10,7 +10,9 @@
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/internal/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -112,6 +114,47 @@ Vertex_fans<PolygonMesh> vertex_fans(const PolygonMesh& pm)
       fans.representatives.push_back(h);
   }
   return fans;
+}
+
+/// Number of halfedges in use: num_halfedges() of a `CGAL::Surface_mesh` also counts the removed
+/// ones (it bounds the indices), which a mesh edited with Euler operations keeps until
+/// collect_garbage().
+template <class Point>
+std::size_t number_of_halfedges_in_use(const CGAL::Surface_mesh<Point>& sm)
+{
+  return sm.number_of_halfedges();
+}
+
+template <class PolygonMesh>
+std::size_t number_of_halfedges_in_use(const PolygonMesh& pm)
+{
+  return CGAL::internal::exact_num_halfedges(pm);
+}
+
+/// The fast acceptance test of `check_manifold()`: true when every vertex has an incident face,
+/// one cycle of incoming halfedges (h -> opposite(next(h))) with at most one border halfedge,
+/// no edge has two border halfedges, and these cycles cover all halfedges (so that no vertex has
+/// a second cycle). One walk around each vertex, no work arrays: on a valid mesh, which is the
+/// common case, it costs about a third of `vertex_fans()` with its checks. False does not say
+/// what is wrong: the full checks then find and name the culprit.
+template <class PolygonMesh>
+bool is_quickly_seen_manifold(const PolygonMesh& pm)
+{
+  std::size_t halfedges_seen = 0;
+  for (auto v : vertices(pm)) {
+    const auto first = halfedge(v, pm);
+    if (first == boost::graph_traits<PolygonMesh>::null_halfedge())
+      return false;
+    int borders = 0;
+    auto h = first;
+    do {
+      if (is_border(h, pm) && (++borders > 1 || is_border(opposite(h, pm), pm)))
+        return false;
+      ++halfedges_seen;
+      h = opposite(next(h, pm), pm);
+    } while (h != first);
+  }
+  return halfedges_seen == number_of_halfedges_in_use(pm);
 }
 
 /// Vertices with more than one fan, in the order of `vertices(pm)`.
