@@ -815,3 +815,64 @@ BOOST_AUTO_TEST_CASE(classify_vertices_reports_progress_and_cancels)
     BOOST_CHECK_EQUAL(calls, 3);
   }
 }
+
+// ---- work counters and center subsets (what bench_bubbles reports) -------------------------------
+
+// faces_crossed = Σ over centers and radii of the faces of U(p, R_i) with a vertex not strictly
+// inside the ball (the (face, radius) pairs the tracer traces), computed here from the regions of
+// sphere_intersections() and an independent inside test.
+BOOST_AUTO_TEST_CASE(faces_crossed_counts_the_traced_pairs)
+{
+  Mesh tm;
+  SMA::make_torus(tm, 14, 1.0, 0.35);
+  const auto radii = SMA::automatic_radii(tm, 5);
+  const auto c = SMA::classify_vertices(tm, radii);
+  SMA::Sphere_intersection_options keep;
+  keep.keep_region = true;
+  std::size_t pairs = 0, largest_regions = 0;
+  for (vertex_descriptor v : tm.vertices()) {
+    const auto all = SMA::sphere_intersections(tm, v, radii, keep);
+    for (std::size_t i = 0; i < radii.size(); ++i)
+      for (face_descriptor f : all[i].region) {
+        bool all_inside = true;
+        for (vertex_descriptor w : CGAL::vertices_around_face(tm.halfedge(f), tm))
+          all_inside = all_inside && CGAL::compare_squared_distance(tm.point(v), tm.point(w), radii[i] * radii[i]) ==
+                                         CGAL::SMALLER;
+        pairs += all_inside ? 0 : 1;
+      }
+    largest_regions += all.back().region.size();
+  }
+  BOOST_CHECK_GT(pairs, 0u);
+  BOOST_CHECK_EQUAL(c.faces_crossed, pairs);
+  BOOST_CHECK_EQUAL(c.faces_visited, largest_regions);
+  const auto p = SMA::classify_vertices<CGAL::Parallel_if_available_tag>(tm, radii);
+  BOOST_CHECK_EQUAL(p.faces_crossed, c.faces_crossed);
+}
+
+// The benchmark's subset of centers (every k-th vertex) gets the measures of the full run.
+BOOST_AUTO_TEST_CASE(subset_of_centers_equals_the_full_run)
+{
+  Mesh tm;
+  SMA::make_sphere(tm, 10, 1.0);
+  const auto radii = SMA::automatic_radii(tm, 4);
+  const auto full = SMA::classify_vertices(tm, radii);
+  std::vector<vertex_descriptor> centers;
+  for (std::size_t k = 0; k < tm.number_of_vertices(); k += 7)
+    centers.push_back(vertex_descriptor(static_cast<Mesh::size_type>(k)));
+  const auto part = SMA::internal::bubbles::classify_centers<CGAL::Sequential_tag>(
+      tm, radii, centers, SMA::Bubble_options(), CGAL::parameters::default_values());
+  BOOST_REQUIRE_EQUAL(part.measures.size(), full.measures.size());
+  std::size_t compared = 0;
+  for (vertex_descriptor v : centers)
+    for (std::size_t i = 0; i < radii.size(); ++i) {
+      const auto& a = part.at(std::size_t(v), i);
+      const auto& b = full.at(std::size_t(v), i);
+      BOOST_CHECK(a.label == b.label);
+      BOOST_CHECK_EQUAL(a.components, b.components);
+      BOOST_CHECK_EQUAL(a.length_ratio, b.length_ratio);
+      ++compared;
+    }
+  BOOST_CHECK_EQUAL(compared, centers.size() * radii.size());
+  BOOST_CHECK_GT(part.faces_visited, 0u);
+  BOOST_CHECK_LT(part.faces_visited, full.faces_visited);
+}

@@ -241,6 +241,9 @@ struct Bubble_classification
   /// Faces visited per center (faces of the largest region and their neighbours), summed over
   /// all centers: the work of the traversal.
   std::size_t faces_visited = 0;
+  /// (Face, radius) pairs traced, summed over all centers: Σ_i C_i per center, the faces crossed
+  /// by each sphere, the work of the tracing.
+  std::size_t faces_crossed = 0;
 
   /// The measure of vertex index `v` at scale `i`.
   /// \throws Invalid_input (`bad_parameter`) when `v` ≥ `vertex_count` or `i` ≥ `radii.size()`
@@ -256,55 +259,43 @@ struct Bubble_classification
   }
 };
 
-/// Classifies every vertex of `tm` at every radius of `radii` (Sections 2.3–2.4): for each
-/// vertex, one traversal computes γ(p, R_i) for all radii (`sphere_intersections()`), then
-/// `classify_intersection()` labels it. Vertices are processed in parallel with
-/// `CGAL::Parallel_tag` (TBB); each vertex's result depends only on the mesh and the vertex, so
-/// the output is identical for every tag and thread count.
-///
-/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
-///         `CGAL::Parallel_if_available_tag`
-/// \param radii finite, positive, strictly increasing (see `automatic_radii()`)
-/// \param options thresholds, arc length measure and progress callback
-/// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
-/// \throws Invalid_input as `check_surface_mesh()` (not a triangle mesh, non-manifold, …);
-///         (`bad_parameter`) for bad radii, as `sphere_intersections()`
-/// \throws Operation_cancelled when `options.progress` returns false (nothing is returned)
-/// \note O(Σ_p (F_n(p) log n + Σ_i C_i(p))): per vertex, the faces inside its largest ball and
-///       the faces crossed by each sphere; O(V²) in the worst case (a ball containing the mesh).
-template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh,
-          class NamedParameters = parameters::Default_named_parameters>
-Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vector<double>& radii,
-                                        const Bubble_options& options = Bubble_options(),
-                                        const NamedParameters& np = parameters::default_values())
+namespace internal {
+namespace bubbles {
+
+// classify_vertices() on the vertices `centers` only (the others keep the default measure and
+// count no visited face): the benchmark's deterministic subsets of centers use it too.
+template <class ConcurrencyTag, class TriangleMesh, class NamedParameters>
+Bubble_classification
+classify_centers(const TriangleMesh& tm, const std::vector<double>& radii,
+                 const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& centers,
+                 const Bubble_options& options, const NamedParameters& np)
 {
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   check_surface_mesh(tm, "classify_vertices", Surface_requirements(), np);
-  internal::bubbles::check_radii(radii, "classify_vertices");
+  check_radii(radii, "classify_vertices");
   auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                           get_const_property_map(CGAL::vertex_point, tm));
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  std::vector<vertex_descriptor> verts(vertices(tm).begin(), vertices(tm).end());
 
   Bubble_classification out;
   out.radii = radii;
-  out.vertex_count = verts.size();
-  out.measures.resize(verts.size() * radii.size());
-  std::vector<std::size_t> visited(verts.size(), 0);
+  out.vertex_count = num_vertices(tm);
+  out.measures.resize(out.vertex_count * radii.size());
+  std::vector<std::size_t> visited(centers.size(), 0), crossed(centers.size(), 0);
   Sphere_intersection_options so;
   so.arc_length = options.arc_length;
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const auto prototype = internal::bubbles::make_tracer(tm, np, std::vector<bool>(), "classify_vertices");
-  internal::Progress_reporter reporter(options.progress, verts.size(), "classify_vertices");
+  const auto prototype = make_tracer(tm, np, std::vector<bool>(), "classify_vertices");
+  Progress_reporter reporter(options.progress, centers.size(), "classify_vertices");
 
   auto process = [&](auto& tracer, std::size_t k) {
-    const vertex_descriptor v = verts[k];
-    const auto start = internal::bubbles::start_faces(tm, v, tracer, fim);
+    const auto v = centers[k];
+    const auto start = start_faces(tm, v, tracer, fim);
     const auto p = get(vpm, v);
-    const auto result = internal::bubbles::run_public<TriangleMesh, GT>(tracer, p, start, radii, so);
+    const auto result = run_public<TriangleMesh, GT>(tracer, p, start, radii, so);
     const std::size_t vi = get(vim, v);
     visited[k] = tracer.faces_visited;
+    crossed[k] = tracer.faces_crossed;
     for (std::size_t i = 0; i < radii.size(); ++i)
       out.measures[vi * radii.size() + i] = classify_intersection(result[i], p, options.thresholds);
     reporter.advance();
@@ -321,7 +312,7 @@ Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vecto
   if constexpr (parallel) {
 #ifdef CGAL_LINKED_WITH_TBB
     tbb::enumerable_thread_specific<std::decay_t<decltype(prototype)>> tracers(prototype);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, verts.size()),
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, centers.size()),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                         auto& tracer = tracers.local();
                         for (std::size_t k = range.begin(); k != range.end() && !reporter.cancelled(); ++k)
@@ -330,14 +321,50 @@ Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vecto
 #endif
   } else {
     auto tracer = prototype;
-    for (std::size_t k = 0; k < verts.size(); ++k)
+    for (std::size_t k = 0; k < centers.size(); ++k)
       process(tracer, k);
   }
   reporter.throw_if_cancelled();
   reporter.finish();
-  for (std::size_t n : visited)
-    out.faces_visited += n;
+  for (std::size_t k = 0; k < centers.size(); ++k) {
+    out.faces_visited += visited[k];
+    out.faces_crossed += crossed[k];
+  }
   return out;
+}
+
+} // namespace bubbles
+} // namespace internal
+
+/// Classifies every vertex of `tm` at every radius of `radii` (Sections 2.3–2.4): for each
+/// vertex, one traversal computes γ(p, R_i) for all radii (`sphere_intersections()`), then
+/// `classify_intersection()` labels it. Vertices are processed in parallel with
+/// `CGAL::Parallel_tag` (TBB); each vertex's result depends only on the mesh and the vertex, so
+/// the output is identical for every tag and thread count.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
+///         `CGAL::Parallel_if_available_tag`
+/// \param radii finite, positive, strictly increasing (see `automatic_radii()`)
+/// \param options thresholds, arc length measure and progress callback
+/// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
+/// \throws Invalid_input as `check_surface_mesh()` (not a triangle mesh, non-manifold, …);
+///         (`bad_parameter`) for bad radii, as `sphere_intersections()`
+/// \throws Operation_cancelled when `options.progress` returns false (nothing is returned)
+/// \note O(Σ_p (F_n(p) + n + Σ_i C_i(p))): per vertex, the faces inside its largest ball and
+///       the faces crossed by each sphere (`Bubble_classification::faces_visited` and
+///       `faces_crossed` count them); O(V²) in the worst case (a ball containing the mesh, as
+///       with the automatic radii, whose largest is half the diagonal). Measured on armadillo.off
+///       and bunny00.off with 10 automatic radii: 2.0 to 2.2 times a bare breadth-first search
+///       over the faces of each largest ball (`benchmark/bench_bubbles.cpp`, documentation page).
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh,
+          class NamedParameters = parameters::Default_named_parameters>
+Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vector<double>& radii,
+                                        const Bubble_options& options = Bubble_options(),
+                                        const NamedParameters& np = parameters::default_values())
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  const std::vector<vertex_descriptor> all(vertices(tm).begin(), vertices(tm).end());
+  return internal::bubbles::classify_centers<ConcurrencyTag>(tm, radii, all, options, np);
 }
 
 namespace internal {

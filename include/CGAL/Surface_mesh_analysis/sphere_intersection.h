@@ -22,16 +22,22 @@
 /// two curves, as for the sphere of radius R − ε.
 ///
 /// **Algorithm** (all radii of one center in one traversal): each vertex and edge met gets the
-/// index of the smallest ball it meets (a vertex: a guess from its double distance verified by
-/// two exact tests, or a binary search; an edge: its ends' smaller index unless the center
-/// projects strictly inside it, then a binary search of point–segment tests); the index of
-/// the first ball whose region U contains a face is a bottleneck path value, computed by a
-/// Dijkstra with a bucket queue of n integer keys; a face is then crossed by the spheres from its
-/// entry index up to the index of its last vertex to enter, and only those (face, radius) pairs
-/// are traced. Cost: O(F_n log n + Σ_i C_i) for F_n the faces of U(p, R_n) (plus their
+/// index of the smallest ball it meets (a vertex: a guess from its double distance certified by
+/// a floating-point filter or verified by two exact tests, a binary search of exact tests in the
+/// rare remaining case; an edge: its ends' smaller index unless the center projects strictly
+/// inside it, then a binary search of point–segment tests); the index of the first ball whose
+/// region U contains a face is a bottleneck path value, computed by a Dijkstra whose queue has
+/// one bucket per radius index (a breadth-first search inside each bucket, O(1) per face); a face
+/// is crossed by the spheres from its entry index up to the index of its last vertex to enter,
+/// and its arcs for exactly those radii are made when it is popped; each radius's arcs are then
+/// chained into curves. Cost: O(F_n + n + Σ_i C_i) for F_n the faces of U(p, R_n) (plus their
 /// neighbours) and C_i the faces crossed by the i-th sphere, instead of n full traversals. The
-/// mesh is copied once into flat arrays, and the per-center scratch is reused (stamps), so a
-/// center costs nothing proportional to the mesh outside U(p, R_n).
+/// mesh is copied once into flat 32-bit arrays, and the per-center scratch is reused (one word
+/// per vertex, edge and face, invalidated by a growing base), so a center costs nothing
+/// proportional to the mesh outside U(p, R_n). Measured (`benchmark/bench_bubbles.cpp`, see the
+/// bubbles documentation page): with 10 automatic radii on armadillo.off and bunny00.off, 2.0 to
+/// 2.2 times a bare breadth-first search that visits each face of U(p, R_n) once with the same
+/// exact inside test, the cost floor of any method.
 ///
 /// **Meshes with boundary.** A curve that reaches a border edge ends there: it is reported as an
 /// open curve (`Sphere_curve::closed` false), and the pieces of the mesh border inside the ball
@@ -189,6 +195,10 @@ auto make_tracer(const TriangleMesh& tm, const NamedParameters& np, const std::v
   if (!face_subset.empty() && face_subset.size() != num_faces(tm))
     throw_input_error(Error_kind::bad_parameter, caller, ": the face subset has ", face_subset.size(),
                       " entries, the mesh ", num_faces(tm), " faces");
+  if (!fits_flat_indices(num_vertices(tm), num_faces(tm)))
+    throw_input_error(Error_kind::bad_parameter, caller, ": the mesh has ", num_vertices(tm), " vertices and ",
+                      num_faces(tm), " faces; the sphere tracer indexes them in 32 bits (at most ",
+                      std::size_t(no_index) / 8, " of each)");
   auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, tm));
   const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
@@ -248,8 +258,9 @@ run_public(Tracer& tracer, const typename GT::Point_3& c, const std::vector<std:
 ///         `non_manifold_vertex`, `non_manifold_edge`) from `check_surface_mesh()`;
 ///         (`bad_parameter`) when `radii` is empty, a radius is not finite and positive, or the
 ///         radii are not strictly increasing, when `options.face_subset` is neither empty nor of
-///         one entry per face, or when no face around `p` is in it
-/// \note O(V + F) to set up, then O(F_n log n + Σ_i C_i) (F_n: faces of U(p, R_n) and their
+///         one entry per face, when no face around `p` is in it, or when the mesh has more than
+///         2²⁹ vertices or faces (the tracer's indices are 32-bit)
+/// \note O(V + F) to set up, then O(F_n + n + Σ_i C_i) (F_n: faces of U(p, R_n) and their
 ///       neighbours, C_i: faces crossed by the i-th sphere); the entry check is O(V + F) too.
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 std::vector<Sphere_intersection<TriangleMesh, typename GetGeomTraits<TriangleMesh, NamedParameters>::type>>

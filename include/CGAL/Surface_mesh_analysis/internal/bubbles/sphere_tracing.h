@@ -12,20 +12,23 @@
 //
 // 1. index of a vertex v = the smallest i with |v − c|² < R_i² (compare_squared_distance, exact),
 //    n when v is in no ball; index of an edge = the smallest i with d²(c, edge) < R_i² (exact
-//    point–segment comparison). Both by binary search over the radii: O(log n) predicates.
+//    point–segment comparison): its ends' smaller index unless the center projects strictly
+//    inside the edge, then a binary search of segment tests below that bound.
 // 2. entry index of a face = the smallest i with the face in U(c, R_i): the faces of U(c, R_i) are
 //    those reachable from the start faces through edges of index ≤ i, so the entry index is a
-//    bottleneck (minimax) path value, computed by a Dijkstra with a bucket queue of n integer keys
-//    (no floating-point key is ever compared).
+//    bottleneck (minimax) path value, computed by a Dijkstra whose queue is a bucket queue with
+//    one bucket per radius index (a breadth-first search inside each bucket): O(1) per face, and
+//    no floating-point key is ever compared.
 // 3. a face of entry index e whose vertices have the largest index m is crossed by the spheres
-//    e … m − 1 (for i ≥ m it is inside the ball); it is put in the crossed list of each of them.
-// 4. for each radius, the crossed faces are traced: the crossing points of a face are listed
-//    around it (an edge with ends in/out has one, out/in one, out/out crossed two), each point
-//    being an exit (in → out along the face's boundary) or an entry; each exit is joined to the
-//    next entry by an arc of the circle in the face's plane (T ∩ B is convex, so its boundary
-//    alternates boundary pieces and arcs in cyclic order). A crossing point is named by its edge
-//    and its rank along the edge, so the two faces of an edge name it the same way and arcs are
-//    chained into curves without comparing coordinates. Curves that reach a border edge end there.
+//    e … m − 1 (for i ≥ m it is inside the ball); its arcs for those radii are made when it is
+//    popped (step 4), while its data are in cache, and appended to each radius's arc list.
+// 4. the arcs of a crossed face: its crossing points are listed around it (an edge with ends
+//    in/out has one, out/in one, out/out crossed two), each point being an exit (in → out along
+//    the face's boundary) or an entry; each exit is joined to the next entry by an arc of the
+//    circle in the face's plane (T ∩ B is convex, so its boundary alternates boundary pieces and
+//    arcs in cyclic order). A crossing point is named by its edge and its rank along the edge, so
+//    the two faces of an edge name it the same way, and the arcs of each radius are chained into
+//    curves without comparing coordinates. Curves that reach a border edge end there.
 //
 // The ball is open: a vertex exactly on a sphere is outside, an edge at distance exactly R is not
 // crossed; this is the combinatorics of the sphere of radius R − ε for every small ε > 0, hence
@@ -35,19 +38,28 @@
 // from the kernel's coordinates and never feeds back into a decision.
 
 // Implementation (the per-center cost is what the benchmark measures against a bare BFS):
-// - the mesh is copied once into flat arrays (`Flat_mesh`: corners 3f + k, their vertices, edges
-//   and opposite corners, coordinates, normals), shared read-only by the tracers of all threads;
-// - a tracer owns mesh-sized scratch arrays allocated once and invalidated per center by stamps
-//   (no per-center allocation of mesh-sized containers, no hashing);
+// - the mesh is copied once into flat arrays of 32-bit indices (`Flat_mesh`: corners 3f + k,
+//   their vertices and opposite corners, coordinates), shared read-only by the tracers of all
+//   threads; an edge is named by the smaller of its two corners, so no edge table is read;
+// - a tracer owns mesh-sized scratch arrays allocated once: one 32-bit word per vertex, edge and
+//   face, holding its radius index (or entry index) for the current center, invalidated per
+//   center by a growing base instead of clearing (see `start_center_words()`); no per-center
+//   allocation of mesh-sized containers;
+// - a crossed face's arcs are made when the traversal pops it, with the face's corners, vertex
+//   indices, coordinates and normal at hand (computing them later would read them again from
+//   memory); each radius's arcs are then chained through a small open-addressing table from
+//   crossing point to arcs, sized to that radius's arcs so that it stays in cache;
 // - a face subset (option) is applied when the flat copy is made: an edge between an allowed
 //   face and another one has no opposite corner, so it is a border for the traversal and the
 //   curves alike;
 // - the inside test of a vertex, |v − c|² < R_i², is decided exactly: with a double kernel by a
 //   certified floating-point filter (below) and the kernel's predicate when the filter cannot
-//   decide; the radius index of a vertex is guessed from the double distance and then verified
-//   by two such tests;
+//   decide; the radius index of a vertex is guessed from the double distance (a branch-free
+//   count over the few R_i²) and certified by the filter's margin against its two neighbours,
+//   the kernel deciding only when d² is within rounding of one of them;
 // - an edge's index is the smaller of its ends' unless the center projects strictly inside the
-//   edge (two exact `angle_3` signs), the only case where the segment test is needed.
+//   edge (two exact angle signs, filtered in double like the inside test), the only case where
+//   the segment test is needed.
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Surface_mesh_analysis/internal/vector_3_helpers.h>
@@ -71,7 +83,24 @@ namespace bubbles {
 CGAL_SMA_USE_VECTOR_3_HELPERS;
 
 constexpr double two_pi = 6.283185307179586476925286766559;
-constexpr std::size_t no_index = std::size_t(-1);
+
+/// Indices of the flat mesh (vertices, corners, edges, faces, crossing points): 32 bits.
+using Index = std::uint32_t;
+constexpr Index no_index = Index(-1);
+
+/// Whether a mesh with `vertices` vertices and `faces` faces fits 32-bit `Index`es: the largest
+/// index is that of a crossing point, 2 per edge, at most 6 per face.
+inline bool fits_flat_indices(std::size_t vertices, std::size_t faces)
+{
+  const std::size_t limit = std::size_t(no_index) / 8;
+  return vertices < limit && faces < limit;
+}
+
+/// The unit normal of the triangle (a, b, c), zero if it is degenerate.
+inline Vec3 triangle_normal(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return normalized(cross(b - a, c - a));
+}
 
 /// One traced curve, in doubles (converted to the kernel's types by the public layer).
 struct Traced_curve
@@ -100,19 +129,19 @@ struct Flat_mesh
 {
   std::vector<Point_3> points;              // by vertex index
   std::vector<Vec3> coords;                 // by vertex index, in double
-  std::vector<std::size_t> corner_vertex;   // 3f + k → source vertex index
-  std::vector<std::size_t> corner_edge;     // 3f + k → edge id
-  std::vector<std::size_t> corner_opposite; // 3f + k → opposite corner, no_index at a border
-  std::vector<std::size_t> edge_vertex;     // 2e, 2e + 1: ends, smaller vertex index first
-  std::vector<Vec3> normals;                // by face index, unit (zero if degenerate)
+  std::vector<Index> corner_vertex;         // 3f + k → source vertex index
+  std::vector<Index> corner_opposite;       // 3f + k → opposite corner, no_index at a border
   std::vector<char> allowed;                // by face index: in the face subset
   std::vector<face_descriptor> faces;       // by face index
 
-  static std::size_t next_corner(std::size_t c) { return c % 3 == 2 ? c - 2 : c + 1; }
-  std::size_t edge_count() const { return edge_vertex.size() / 2; }
+  static Index next_corner(Index c) { return c % 3 == 2 ? c - 2 : c + 1; }
+  /// An edge is named by the smaller of its two corners (its only corner at a border), so the
+  /// two faces of an edge name it alike without an edge table.
+  static Index edge_corner(Index c, Index opposite) { return opposite < c ? opposite : c; }
 };
 
 /// Copies `tm` into a `Flat_mesh`; `subset`, when not empty, is the face subset by face index.
+/// \pre `fits_flat_indices(num_vertices(tm), num_faces(tm))` (checked by the caller)
 template <class Point_3, class TriangleMesh, class VertexPointMap, class VertexIndexMap, class FaceIndexMap>
 std::shared_ptr<const Flat_mesh<Point_3, typename boost::graph_traits<TriangleMesh>::face_descriptor>>
 make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
@@ -133,8 +162,6 @@ make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, F
   m->allowed.assign(nf, 1);
   m->corner_vertex.resize(3 * nf);
   m->corner_opposite.assign(3 * nf, no_index);
-  m->corner_edge.assign(3 * nf, no_index);
-  m->normals.resize(nf);
   for (face_descriptor f : faces(tm)) {
     const std::size_t fi = get(fim, f);
     m->faces[fi] = f;
@@ -142,11 +169,7 @@ make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, F
       m->allowed[fi] = subset[fi] ? 1 : 0;
     halfedge_descriptor h = halfedge(f, tm);
     for (std::size_t k = 0; k < 3; ++k, h = next(h, tm))
-      m->corner_vertex[3 * fi + k] = get(vim, source(h, tm));
-    const Vec3& a = m->coords[m->corner_vertex[3 * fi]];
-    const Vec3& b = m->coords[m->corner_vertex[3 * fi + 1]];
-    const Vec3& c = m->coords[m->corner_vertex[3 * fi + 2]];
-    m->normals[fi] = normalized(cross(b - a, c - a));
+      m->corner_vertex[3 * fi + k] = Index(get(vim, source(h, tm)));
   }
   for (face_descriptor f : faces(tm)) {
     const std::size_t fi = get(fim, f);
@@ -161,20 +184,8 @@ make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, F
       halfedge_descriptor g = halfedge(face(o, tm), tm);
       for (std::size_t j = 0; j < 3; ++j, g = next(g, tm))
         if (g == o)
-          m->corner_opposite[3 * fi + k] = 3 * gi + j;
+          m->corner_opposite[3 * fi + k] = Index(3 * gi + j);
     }
-  }
-  // Edge ids: a corner and its opposite (processed first when smaller) share one.
-  for (std::size_t c = 0; c < 3 * nf; ++c) {
-    const std::size_t o = m->corner_opposite[c];
-    if (o != no_index && o < c) {
-      m->corner_edge[c] = m->corner_edge[o];
-      continue;
-    }
-    m->corner_edge[c] = m->edge_count();
-    const std::size_t a = m->corner_vertex[c], b = m->corner_vertex[Flat_mesh<Point_3, face_descriptor>::next_corner(c)];
-    m->edge_vertex.push_back((std::min)(a, b));
-    m->edge_vertex.push_back((std::max)(a, b));
   }
   return m;
 }
@@ -192,20 +203,16 @@ public:
 
   Sphere_tracer(std::shared_ptr<const Mesh_data> mesh, const GeomTraits& gt) : m_(std::move(mesh)), gt_(gt)
   {
-    const std::size_t nv = m_->coords.size(), nf = m_->faces.size(), ne = m_->edge_count();
-    vertex_.assign(nv, Stamped());
-    edge_stamp_.assign(ne, 0);
-    edge_index_.assign(ne, 0);
-    face_.assign(nf, Stamped());
-    point_stamp_.assign(2 * ne, 0);
-    point_start_.assign(2 * ne, no_index);
-    point_end_.assign(2 * ne, no_index);
+    vertex_.assign(m_->coords.size(), 0);
+    edge_.assign(m_->corner_vertex.size(), 0); // by edge corner
+    face_.assign(m_->faces.size(), 0);
   }
 
   bool chord_angle = false;  // R·θ lengths instead of exact arcs
   bool keep_points = false;  // fill Traced_curve::points
   bool keep_region = false;  // fill Traced_radius::region
   std::size_t faces_visited = 0; // faces reached by the last run (inside the largest ball)
+  std::size_t faces_crossed = 0; // (face, radius) pairs traced by the last run: Σ_i C_i
 
   const Mesh_data& mesh() const { return *m_; }
 
@@ -217,8 +224,8 @@ public:
     set_center(center, radii);
     std::vector<Traced_radius<face_descriptor>> result(n_);
     grow(start, result);
-    for (std::size_t i = 0; i < n_; ++i)
-      trace(crossed_[i], i, result[i].curves);
+    for (Index i = 0; i < n_; ++i)
+      trace(arcs_[i], result[i].curves);
     return result;
   }
 
@@ -235,7 +242,7 @@ public:
   {
     center_ = center;
     c_ = {CGAL::to_double(center.x()), CGAL::to_double(center.y()), CGAL::to_double(center.z())};
-    n_ = radii.size();
+    n_ = Index(radii.size());
     radii_ = radii;
     r2_.clear();
     r2d_.clear();
@@ -244,34 +251,53 @@ public:
       r2_.push_back(fr * fr);
       r2d_.push_back(CGAL::to_double(r2_.back()));
     }
-    ++stamp_;
+    start_center_words();
   }
 
 private:
-  struct Arc
-  {
-    std::size_t from = 0, to = 0; // crossing-point ids (edge id * 2 + rank)
-    Vec3 x{0, 0, 0}, y{0, 0, 0};  // their positions
-    std::size_t f = 0;            // face index
-    bool full_circle = false;
-    bool same_edge = false;  // both ends on one edge (a both-out crossed edge)
-    Vec3 edge_dir{0, 0, 0};  // then: that edge's direction in the face's orientation
-  };
-
-  // A value valid for the center of stamp `stamp` (one cache line for both).
-  struct Stamped
-  {
-    std::uint64_t stamp = 0;
-    std::size_t value = 0;
-  };
-
   struct Crossing
   {
-    std::size_t id;
+    Index id;   // 2 × edge corner + rank
     bool exit;
-    std::size_t corner, edge;
+    Index corner;
+    Index s, t; // the edge's ends, smaller vertex index first (its canonical direction)
     int rank;
   };
+
+  // A face being visited: its corners' vertices, their radius indices and opposite corners.
+  struct Face_corners
+  {
+    Index f;
+    Index vertex[3], index[3], across[3];
+  };
+
+  // The per-center state of a vertex, an edge or a face is one 32-bit word (4 bytes: the
+  // traversal streams through them). The current center owns the n + 1 values from `base_`: a
+  // word below `base_` was written for an earlier center (not met yet), `base_ + v` holds the
+  // value v ∈ [0, n] (a radius index, n for none; for a face, its entry index so far, and n once
+  // it is done). Bases only grow, so no word needs clearing, except all of them when the next
+  // base would overflow (after about 2³² / (n + 1) centers).
+  void start_center_words()
+  {
+    const Index span = n_ + 1;
+    if (next_base_ > no_index - span) {
+      std::fill(vertex_.begin(), vertex_.end(), 0);
+      std::fill(edge_.begin(), edge_.end(), 0);
+      std::fill(face_.begin(), face_.end(), 0);
+      next_base_ = 1;
+    }
+    base_ = next_base_;
+    next_base_ += span;
+  }
+
+  // The radius-index word `w` of the current center: computed by `classify` when not met yet.
+  template <class Classify>
+  Index cached(Index& w, const Classify& classify)
+  {
+    if (w < base_)
+      w = base_ + classify();
+    return w - base_;
+  }
 
   // --- exact classification -------------------------------------------------------------------
 
@@ -280,10 +306,11 @@ private:
   // so |fl(d²) − d²| < 10⁻¹⁵ fl(d²) away from underflow and overflow; R_i² is the kernel's
   // double. A comparison outside that margin is decided; inside it the kernel decides.
   static constexpr bool double_kernel = std::is_same<FT, double>::value;
+  static bool filter_applies(double d2) { return double_kernel && d2 > 1e-280 && d2 < 1e280; }
 
   bool ball_contains(std::size_t v, double d2, std::size_t i) const
   {
-    if (double_kernel && d2 > 1e-280 && d2 < 1e280) {
+    if (filter_applies(d2)) {
       const double margin = 1e-15 * d2;
       if (d2 + margin < r2d_[i])
         return true;
@@ -300,10 +327,10 @@ private:
 
   // Smallest i in [lo, hi) with pred(i), hi if none; pred is monotone (false … false true … true).
   template <class Pred>
-  static std::size_t first_index(std::size_t lo, std::size_t hi, const Pred& pred)
+  static Index first_index(Index lo, Index hi, const Pred& pred)
   {
     while (lo < hi) {
-      const std::size_t mid = lo + (hi - lo) / 2;
+      const Index mid = lo + (hi - lo) / 2;
       if (pred(mid))
         hi = mid;
       else
@@ -313,131 +340,178 @@ private:
   }
 
   // Index of a vertex: the smallest i with v strictly inside ball i, n_ if none.
-  std::size_t vertex_index(std::size_t v)
+  Index vertex_index(Index v)
   {
-    Stamped& slot = vertex_[v];
-    if (slot.stamp == stamp_)
-      return slot.value;
-    slot.stamp = stamp_;
+    return cached(vertex_[v], [&] { return classify_vertex(v); });
+  }
+
+  Index classify_vertex(Index v) const
+  {
     const Vec3 d = m_->coords[v] - c_;
     const double d2 = dot(d, d);
-    auto in = [&](std::size_t i) { return ball_contains(v, d2, i); };
-    // The double guess is right unless d² is within rounding of some R_i²: verify it exactly.
-    const std::size_t g = std::size_t(std::upper_bound(r2d_.begin(), r2d_.end(), d2) - r2d_.begin());
+    // The double guess g (the number of R_i² ≤ d²) is right unless d² is within rounding of
+    // R_g² or R_{g−1}²: the filter's margin certifies it, else the kernel verifies it. The count
+    // has no data-dependent branch (a vertex's index is unpredictable).
+    Index g = 0;
+    for (Index i = 0; i < n_; ++i)
+      g += Index(r2d_[i] <= d2);
+    if (filter_applies(d2)) {
+      const double margin = 1e-15 * d2;
+      if ((g == n_ || d2 + margin < r2d_[g]) && (g == 0 || d2 - margin > r2d_[g - 1]))
+        return g;
+    }
+    auto in = [&](Index i) { return ball_contains(v, d2, i); };
     const bool right = (g == n_ || in(g)) && (g == 0 || !in(g - 1));
-    slot.value = right ? g : first_index(0, n_, in);
-    return slot.value;
+    return right ? g : first_index(0, n_, in);
   }
 
-  // The smaller index of the ends of edge e: an upper bound of its index.
-  std::size_t edge_bound(std::size_t e)
+  // Index of the edge of edge corner `ec` and ends a, b: the smallest i with the closed segment
+  // meeting the open ball i, n_ if none.
+  Index edge_index(Index ec, Index a, Index b)
   {
-    return (std::min)(vertex_index(m_->edge_vertex[2 * e]), vertex_index(m_->edge_vertex[2 * e + 1]));
+    return cached(edge_[ec], [&] { return classify_edge(a, b); });
   }
 
-  // Index of an edge: the smallest i with the closed segment meeting the open ball i, n_ if none.
-  std::size_t edge_index(std::size_t e)
+  Index classify_edge(Index a, Index b)
   {
-    if (edge_stamp_[e] == stamp_)
-      return edge_index_[e];
-    edge_stamp_[e] = stamp_;
-    const std::size_t a = m_->edge_vertex[2 * e], b = m_->edge_vertex[2 * e + 1];
-    std::size_t r = edge_bound(e);
+    // The smaller index of the ends: an upper bound.
+    Index r = (std::min)(vertex_index(a), vertex_index(b));
     // An end inside ball r makes the edge meet ball r. A smaller ball can only be met by the
     // interior, which needs the center to project strictly inside the edge; otherwise the
     // closest point of the edge is an end.
     if (r > 0 && projects_inside(a, b)) {
       const Segment_3 s(m_->points[a], m_->points[b]);
-      auto meets = [&](std::size_t i) { return edge_meets_ball(s, i); };
+      auto meets = [&](Index i) { return edge_meets_ball(s, i); };
       if (meets(r - 1))
         r = first_index(0, r - 1, meets);
     }
-    edge_index_[e] = r;
     return r;
   }
 
-  bool projects_inside(std::size_t a, std::size_t b) const
+  bool projects_inside(Index a, Index b) const
   {
-    const auto angle = gt_.angle_3_object();
-    const Point_3& pa = m_->points[a];
-    const Point_3& pb = m_->points[b];
-    return angle(center_, pa, pb) == CGAL::ACUTE && angle(center_, pb, pa) == CGAL::ACUTE;
+    return angle_is_acute(a, b) && angle_is_acute(b, a);
   }
 
-  // Faces: `value` is the entry index found so far; the stamp with its top bit set means done.
-  bool set_entry(std::size_t fi, std::size_t key)
+  // Whether the angle at vertex a between the center and vertex b is acute: the sign of
+  // (c − a)·(b − a), exactly. With a double kernel, a filter first: each difference has a
+  // relative error ≤ u, each product ≤ 3u, the sum of three ≤ 5u + O(u²) of Σ|products|, so a
+  // computed value beyond 10⁻¹⁵ Σ|products| has the exact sign (products that underflow err by
+  // less than 10⁻³⁰⁰, below the 10⁻²⁸⁰ the filter requires). Otherwise the kernel decides.
+  bool angle_is_acute(Index a, Index b) const
   {
-    Stamped& slot = face_[fi];
-    if (slot.stamp != stamp_ && slot.stamp != stamp_done()) {
-      slot.stamp = stamp_;
-      slot.value = key;
-      return true;
+    if (double_kernel) {
+      const Vec3 u = c_ - m_->coords[a], w = m_->coords[b] - m_->coords[a];
+      const double p0 = u[0] * w[0], p1 = u[1] * w[1], p2 = u[2] * w[2];
+      const double size = std::abs(p0) + std::abs(p1) + std::abs(p2);
+      const double value = p0 + p1 + p2;
+      if (size > 1e-280 && size < 1e280) {
+        const double margin = 1e-15 * size;
+        if (value > margin)
+          return true;
+        if (value < -margin)
+          return false;
+      }
     }
-    if (slot.stamp == stamp_ && key < slot.value) {
-      slot.value = key;
-      return true;
-    }
-    return false;
+    return gt_.angle_3_object()(center_, m_->points[a], m_->points[b]) == CGAL::ACUTE;
   }
-  std::uint64_t stamp_done() const { return stamp_ | (std::uint64_t(1) << 63); }
-  bool face_done(std::size_t fi) const { return face_[fi].stamp == stamp_done(); }
-  void mark_done(std::size_t fi) { face_[fi].stamp = stamp_done(); }
 
-  // Steps 2 and 3: the bottleneck Dijkstra with a bucket queue over the radius indices; each face
-  // popped at its entry index e is crossed by the spheres e … m − 1 (m: its last vertex's index).
+  // Faces: the word holds the entry index found so far (pending), or n when done.
+  bool face_done(Index w) const { return w == base_ + n_; }
+
+  // Lowers the entry index of a face that is not done to `key` (a face first met gets it):
+  // whether it changed.
+  bool lower_entry(Index& w, Index key) const
+  {
+    if (w >= base_ && w <= base_ + key)
+      return false;
+    w = base_ + key;
+    return true;
+  }
+
+  // Steps 2 and 3: the bottleneck Dijkstra with a bucket queue over the radius indices (a face
+  // met again with a smaller key is pushed again, its stale entry skipped; within a bucket the
+  // order is a breadth-first search); each face popped at its entry index k is crossed by the
+  // spheres k … m − 1 (m: its last vertex's index), and its arcs for them are made right away,
+  // while its corners, vertices and coordinates are in cache (step 4 then only chains them).
   void grow(const std::vector<std::size_t>& start, std::vector<Traced_radius<face_descriptor>>& result)
   {
     buckets_.resize(n_);
-    crossed_.resize(n_);
-    for (std::size_t i = 0; i < n_; ++i) {
+    arcs_.resize(n_);
+    for (Index i = 0; i < n_; ++i) {
       buckets_[i].clear();
-      crossed_[i].clear();
+      arcs_[i].clear();
     }
-    faces_visited = 0;
+    faces_visited = faces_crossed = 0;
     for (std::size_t f : start)
-      if (m_->allowed[f] && set_entry(f, 0))
-        buckets_[0].push_back(f);
-    for (std::size_t k = 0; k < n_; ++k) {
-      for (std::size_t j = 0; j < buckets_[k].size(); ++j) {
-        const std::size_t f = buckets_[k][j];
-        if (face_[f].value != k || face_done(f))
+      if (m_->allowed[f] && lower_entry(face_[f], 0))
+        buckets_[0].push_back(Index(f));
+    for (Index k = 0; k < n_; ++k) {
+      std::vector<Index>& bucket = buckets_[k];
+      for (std::size_t j = 0; j < bucket.size(); ++j) {
+        const Index f = bucket[j];
+        Index& w = face_[f];
+        if (w != base_ + k) // done, or pushed again with a smaller key
           continue;
-        mark_done(f);
+        w = base_ + n_;
         ++faces_visited;
-        const std::size_t index[3] = {vertex_index(m_->corner_vertex[3 * f]),
-                                      vertex_index(m_->corner_vertex[3 * f + 1]),
-                                      vertex_index(m_->corner_vertex[3 * f + 2])};
-        const std::size_t m = (std::max)(index[0], (std::max)(index[1], index[2]));
-        for (std::size_t j = 0; j < 3; ++j) {
-          const std::size_t o = m_->corner_opposite[3 * f + j];
-          if (o == no_index || face_done(o / 3))
-            continue;
-          // The key max(k, index of the edge) needs the edge's exact index only when its ends'
-          // smaller index (an upper bound of the edge's) is above k.
-          const std::size_t bound = (std::min)(index[j], index[j == 2 ? 0 : j + 1]);
-          const std::size_t key = bound <= k ? k : (std::max)(k, edge_index(m_->corner_edge[3 * f + j]));
-          if (key >= n_)
-            continue;
-          if (set_entry(o / 3, key))
-            buckets_[key].push_back(o / 3);
-        }
-        for (std::size_t i = k; i < (std::min)(m, n_); ++i)
-          crossed_[i].push_back(f);
-        if (keep_region)
-          for (std::size_t i = k; i < n_; ++i)
-            result[i].region.push_back(m_->faces[f]);
+        visit_face(f, k, result);
       }
     }
   }
 
+  void visit_face(Index f, Index k, std::vector<Traced_radius<face_descriptor>>& result)
+  {
+    // The opposite corners are read first: their loads overlap with the vertices' classification.
+    Face_corners fc;
+    fc.f = f;
+    for (Index j = 0; j < 3; ++j) {
+      fc.across[j] = m_->corner_opposite[3 * f + j];
+      fc.vertex[j] = m_->corner_vertex[3 * f + j];
+    }
+    for (Index j = 0; j < 3; ++j)
+      fc.index[j] = vertex_index(fc.vertex[j]);
+    for (Index j = 0; j < 3; ++j)
+      if (fc.across[j] != no_index)
+        relax(fc, j, k);
+    const Index m = (std::min)(n_, (std::max)(fc.index[0], (std::max)(fc.index[1], fc.index[2])));
+    if (k < m) {
+      const Face_frame frame = face_frame(fc);
+      for (Index i = k; i < m; ++i)
+        add_arcs_of_face(frame, i);
+      faces_crossed += m - k;
+    }
+    if (keep_region)
+      for (Index i = k; i < n_; ++i)
+        result[i].region.push_back(m_->faces[f]);
+  }
+
+  // The face across corner j of face `fc.f`, popped at key k, gets the key max(k, index of the
+  // edge); the edge's exact index is needed only when its ends' smaller index (an upper bound of
+  // the edge's) is above k.
+  void relax(const Face_corners& fc, Index j, Index k)
+  {
+    const Index o = fc.across[j], next = j == 2 ? 0 : j + 1;
+    Index& w = face_[o / 3];
+    if (face_done(w))
+      return;
+    const Index bound = (std::min)(fc.index[j], fc.index[next]);
+    const Index key = bound <= k ? k
+                                 : (std::max)(k, edge_index(Mesh_data::edge_corner(3 * fc.f + j, o), fc.vertex[j],
+                                                            fc.vertex[next]));
+    if (key < n_ && lower_entry(w, key))
+      buckets_[key].push_back(o / 3);
+  }
+
   // --- geometry ---------------------------------------------------------------------------------
 
-  // Position of crossing point of rank k (0 or 1) along the canonical direction of edge e, for
-  // radius i; computed from the canonical direction only, so both faces get the same bits.
-  Vec3 crossing_point(std::size_t e, int k, std::size_t i) const
+  // Position of crossing point of rank k (0 or 1) along the canonical direction of the edge from
+  // vertex index `from` to `to` (from < to), for radius i; computed from the canonical direction
+  // only, so both faces get the same bits.
+  Vec3 crossing_point(Index from, Index to, int k, std::size_t i) const
   {
-    const Vec3& s = m_->coords[m_->edge_vertex[2 * e]];
-    const Vec3& t = m_->coords[m_->edge_vertex[2 * e + 1]];
+    const Vec3& s = m_->coords[from];
+    const Vec3& t = m_->coords[to];
     const Vec3 d = t - s, w = s - c_;
     const double A = dot(d, d), B = 2 * dot(d, w), C = dot(w, w) - radii_[i] * radii_[i];
     const double disc = (std::max)(0., B * B - 4 * A * C);
@@ -469,11 +543,34 @@ private:
     Vec3 n{0, 0, 0};        // face unit normal
   };
 
-  Arc_geometry arc_geometry(const Arc& a, double radius) const
+  struct Arc
+  {
+    Index from = 0, to = 0;      // crossing-point ids (edge id * 2 + rank)
+    Vec3 x{0, 0, 0}, y{0, 0, 0}; // their positions
+    bool full_circle = false;
+    Arc_geometry geometry;       // made with the arc (see grow())
+  };
+
+  // What the arcs of a face share: its corners and its unit normal and first vertex.
+  struct Face_frame
+  {
+    Face_corners corners;
+    Vec3 normal, p0;
+  };
+
+  Face_frame face_frame(const Face_corners& fc) const
+  {
+    const Vec3& a = m_->coords[fc.vertex[0]];
+    return {fc, triangle_normal(a, m_->coords[fc.vertex[1]], m_->coords[fc.vertex[2]]), a};
+  }
+
+  // `edge_dir`: when both ends are on one edge (a both-out crossed edge), that edge's direction
+  // in the face's orientation, else null.
+  Arc_geometry arc_geometry(const Arc& a, const Vec3* edge_dir, const Face_frame& frame, double radius) const
   {
     Arc_geometry g;
-    const Vec3& p0 = m_->coords[m_->corner_vertex[3 * a.f]];
-    g.n = m_->normals[a.f];
+    const Vec3& p0 = frame.p0;
+    g.n = frame.normal;
     const double dist = dot(c_ - p0, g.n);
     g.q = c_ - dist * g.n;
     g.r = std::sqrt((std::max)(0., radius * radius - dist * dist));
@@ -496,8 +593,8 @@ private:
     const double scale = std::abs(a.x[0]) + std::abs(a.x[1]) + std::abs(a.x[2]) + std::abs(g.q[0]) +
                          std::abs(g.q[1]) + std::abs(g.q[2]);
     bool minor_arc;
-    if (a.same_edge)
-      minor_arc = dot(g.n, cross(-1. * a.edge_dir, g.q - a.x)) >= 0;
+    if (edge_dir)
+      minor_arc = dot(g.n, cross(-1. * *edge_dir, g.q - a.x)) >= 0;
     else if (norm(chord) <= 1e-9 * g.r + 1e-13 * scale)
       minor_arc = true;
     else
@@ -522,58 +619,45 @@ private:
 
   // --- tracing ----------------------------------------------------------------------------------
 
-  // The arcs starting / ending at a crossing point of the current radius (no_index if none).
-  void touch_point(std::size_t id)
-  {
-    if (point_stamp_[id] != trace_stamp_) {
-      point_stamp_[id] = trace_stamp_;
-      point_start_[id] = point_end_[id] = no_index;
-    }
-  }
-  std::size_t arc_starting_at(std::size_t id) const
-  {
-    return point_stamp_[id] == trace_stamp_ ? point_start_[id] : no_index;
-  }
-  std::size_t arc_ending_at(std::size_t id) const
-  {
-    return point_stamp_[id] == trace_stamp_ ? point_end_[id] : no_index;
-  }
-
-  // The crossing points around face f for radius i, in the face's order (see step 4).
-  void list_crossings(std::size_t f, std::size_t i)
+  // The crossing points around face `fc.f` for radius i, in the face's order (see step 4).
+  void list_crossings(const Face_corners& fc, Index i)
   {
     around_count_ = 0;
-    for (std::size_t c = 3 * f; c < 3 * f + 3; ++c) {
-      const std::size_t a = m_->corner_vertex[c], b = m_->corner_vertex[Mesh_data::next_corner(c)];
-      const std::size_t e = m_->corner_edge[c];
-      const bool a_in = vertex_index(a) <= i;
-      const bool b_in = vertex_index(b) <= i;
+    for (Index j = 0; j < 3; ++j) {
+      const Index c = 3 * fc.f + j, next = j == 2 ? 0 : j + 1;
+      const Index a = fc.vertex[j], b = fc.vertex[next];
+      const Index ec = Mesh_data::edge_corner(c, fc.across[j]);
+      const bool a_in = fc.index[j] <= i;
+      const bool b_in = fc.index[next] <= i;
       const bool forward = a < b; // the corner runs along the edge's canonical direction
-      const std::size_t slot = 2 * e;
+      const Index s = forward ? a : b, t = forward ? b : a;
+      const Index slot = 2 * ec;
       // Single-crossing edges use rank 0 for the id (slot); their geometry picks the root by
       // which end is inside, encoded in `rank` along the canonical direction.
       if (a_in && !b_in) {
-        around_[around_count_++] = {slot, true, c, e, forward ? 1 : 0};
+        around_[around_count_++] = {slot, true, c, s, t, forward ? 1 : 0};
       } else if (!a_in && b_in) {
-        around_[around_count_++] = {slot, false, c, e, forward ? 0 : 1};
-      } else if (!a_in && !b_in && edge_index(e) <= i) {
+        around_[around_count_++] = {slot, false, c, s, t, forward ? 0 : 1};
+      } else if (!a_in && !b_in && edge_index(ec, a, b) <= i) {
         // entry first, exit second along the corner; ranks along the canonical direction.
-        around_[around_count_++] = {slot + (forward ? 0 : 1), false, c, e, forward ? 0 : 1};
-        around_[around_count_++] = {slot + (forward ? 1 : 0), true, c, e, forward ? 1 : 0};
+        around_[around_count_++] = {slot + (forward ? 0 : 1), false, c, s, t, forward ? 0 : 1};
+        around_[around_count_++] = {slot + (forward ? 1 : 0), true, c, s, t, forward ? 1 : 0};
       }
     }
   }
 
-  void add_arcs_of_face(std::size_t f, std::size_t i)
+  // Appends the arcs of face `frame.corners.f` for radius i, with their geometry, to arcs_[i].
+  void add_arcs_of_face(const Face_frame& frame, Index i)
   {
-    list_crossings(f, i);
+    std::vector<Arc>& arcs = arcs_[i];
+    list_crossings(frame.corners, i);
     if (around_count_ == 0) {
       // Every vertex outside and no edge met: the ball pokes into the face's interior only,
       // which happens for a start face only (the center's own face): one full circle.
       Arc a;
-      a.f = f;
       a.full_circle = true;
-      arcs_.push_back(a);
+      a.geometry = arc_geometry(a, nullptr, frame, radii_[i]);
+      arcs.push_back(a);
       return;
     }
     const std::size_t count = around_count_;
@@ -583,45 +667,94 @@ private:
       const Crossing& x = around_[j];
       const Crossing& y = around_[(j + 1) % count];
       Arc a;
-      a.f = f;
       a.from = x.id;
       a.to = y.id;
-      if (x.corner == y.corner) {
-        a.same_edge = true;
-        a.edge_dir = m_->coords[m_->corner_vertex[Mesh_data::next_corner(x.corner)]] -
-                     m_->coords[m_->corner_vertex[x.corner]];
-      }
-      a.x = crossing_point(x.edge, x.rank, i);
-      a.y = crossing_point(y.edge, y.rank, i);
-      touch_point(a.from);
-      touch_point(a.to);
-      point_start_[a.from] = arcs_.size();
-      point_end_[a.to] = arcs_.size();
-      arcs_.push_back(a);
+      a.x = crossing_point(x.s, x.t, x.rank, i);
+      a.y = crossing_point(y.s, y.t, y.rank, i);
+      Vec3 edge_dir{0, 0, 0};
+      if (x.corner == y.corner)
+        edge_dir = m_->coords[m_->corner_vertex[Mesh_data::next_corner(x.corner)]] -
+                   m_->coords[m_->corner_vertex[x.corner]];
+      a.geometry = arc_geometry(a, x.corner == y.corner ? &edge_dir : nullptr, frame, radii_[i]);
+      arcs.push_back(a);
     }
   }
 
-  void trace(const std::vector<std::size_t>& crossed, std::size_t i, std::vector<Traced_curve>& out)
-  {
-    ++trace_stamp_;
-    arcs_.clear();
-    for (std::size_t f : crossed)
-      add_arcs_of_face(f, i);
+  // --- chaining ---------------------------------------------------------------------------------
 
+  // The arcs of one radius meet at crossing points, each the start of at most one arc and the
+  // end of at most one: a small open-addressing table from point id to those two arcs, sized to
+  // the radius's arcs (at most half full) so that it stays in cache, unlike a table by edge.
+  struct Point_link
+  {
+    Index id = no_index, start = no_index, end = no_index;
+  };
+
+  Point_link& link_slot(Index id)
+  {
+    Index h = Index(id * 2654435769u) >> link_shift_; // Fibonacci hashing
+    while (links_[h].id != id && links_[h].id != no_index)
+      h = (h + 1) & Index(links_.size() - 1);
+    links_[h].id = id;
+    return links_[h];
+  }
+
+  const Point_link* find_link(Index id) const
+  {
+    Index h = Index(id * 2654435769u) >> link_shift_;
+    while (links_[h].id != id) {
+      if (links_[h].id == no_index)
+        return nullptr;
+      h = (h + 1) & Index(links_.size() - 1);
+    }
+    return &links_[h];
+  }
+
+  void link_arcs(const std::vector<Arc>& arcs)
+  {
+    std::size_t capacity = 16;
+    link_shift_ = 28;
+    while (capacity < 4 * arcs.size()) { // 2 points per arc at most: at most half full
+      capacity *= 2;
+      --link_shift_;
+    }
+    links_.assign(capacity, Point_link());
+    for (std::size_t k = 0; k < arcs.size(); ++k)
+      if (!arcs[k].full_circle) {
+        link_slot(arcs[k].from).start = Index(k);
+        link_slot(arcs[k].to).end = Index(k);
+      }
+  }
+
+  // The arcs starting / ending at a crossing point of the current radius (no_index if none).
+  Index arc_starting_at(Index id) const
+  {
+    const Point_link* l = find_link(id);
+    return l ? l->start : no_index;
+  }
+  Index arc_ending_at(Index id) const
+  {
+    const Point_link* l = find_link(id);
+    return l ? l->end : no_index;
+  }
+
+  void trace(const std::vector<Arc>& arcs, std::vector<Traced_curve>& out)
+  {
+    link_arcs(arcs);
     // Chain arcs into curves.
-    used_.assign(arcs_.size(), 0);
-    for (std::size_t s = 0; s < arcs_.size(); ++s) {
+    used_.assign(arcs.size(), 0);
+    for (std::size_t s = 0; s < arcs.size(); ++s) {
       if (used_[s])
         continue;
       chain_.clear();
       bool closed = true;
-      if (arcs_[s].full_circle) {
+      if (arcs[s].full_circle) {
         chain_.push_back(s);
       } else {
         // Walk backwards to the first arc of an open curve (or around a closed one).
         std::size_t first = s;
-        for (std::size_t guard = 0; guard <= arcs_.size(); ++guard) {
-          const std::size_t before = arc_ending_at(arcs_[first].from);
+        for (std::size_t guard = 0; guard <= arcs.size(); ++guard) {
+          const Index before = arc_ending_at(arcs[first].from);
           if (before == no_index) {
             closed = false;
             break;
@@ -631,46 +764,44 @@ private:
           first = before;
         }
         std::size_t cur = first;
-        for (std::size_t guard = 0; guard <= arcs_.size(); ++guard) {
+        for (std::size_t guard = 0; guard <= arcs.size(); ++guard) {
           chain_.push_back(cur);
           used_[cur] = 1;
-          const std::size_t after = arc_starting_at(arcs_[cur].to);
+          const Index after = arc_starting_at(arcs[cur].to);
           if (after == no_index || after == first)
             break;
           cur = after;
         }
       }
       used_[s] = 1;
-      out.push_back(curve_from_arcs(closed, radii_[i]));
+      out.push_back(curve_from_arcs(arcs, closed));
     }
   }
 
-  Traced_curve curve_from_arcs(bool closed, double radius)
+  Traced_curve curve_from_arcs(const std::vector<Arc>& arcs, bool closed) const
   {
     Traced_curve c;
     c.closed = closed;
     c.arcs = chain_.size();
-    geo_.clear();
     double exact_total = 0;
     Vec3 weighted{0, 0, 0}, normal_sum{0, 0, 0};
     for (std::size_t k : chain_) {
-      geo_.push_back(arc_geometry(arcs_[k], radius));
-      const Arc_geometry& g = geo_.back();
+      const Arc_geometry& g = arcs[k].geometry;
       exact_total += g.exact_length;
       c.length += chord_angle ? g.chord_angle_length : g.exact_length;
       weighted = weighted + g.exact_length * g.centroid;
       normal_sum = normal_sum + g.n;
-      if (keep_points && !arcs_[k].full_circle)
-        c.points.push_back(arcs_[k].x);
+      if (keep_points && !arcs[k].full_circle)
+        c.points.push_back(arcs[k].x);
     }
     if (keep_points && !closed && !chain_.empty())
-      c.points.push_back(arcs_[chain_.back()].y);
+      c.points.push_back(arcs[chain_.back()].y);
     if (exact_total > 0) {
       c.centroid = (1 / exact_total) * weighted;
     } else {
       Vec3 sum{0, 0, 0};
       for (std::size_t k : chain_)
-        sum = sum + 0.5 * (arcs_[k].x + arcs_[k].y);
+        sum = sum + 0.5 * (arcs[k].x + arcs[k].y);
       c.centroid = (1. / double(chain_.size())) * sum;
     }
     c.average_normal = normalized(normal_sum);
@@ -678,13 +809,13 @@ private:
     // y contributes ½ ((q − b) × (y − x) + r² φ n). An open curve is closed by its chord.
     Vec3 area{0, 0, 0};
     for (std::size_t j = 0; j < chain_.size(); ++j) {
-      const Arc& a = arcs_[chain_[j]];
-      const Arc_geometry& g = geo_[j];
+      const Arc& a = arcs[chain_[j]];
+      const Arc_geometry& g = a.geometry;
       area = area + 0.5 * (cross(g.q - c.centroid, a.y - a.x) + (g.r * g.r * g.phi) * g.n);
     }
     if (!closed) {
-      const Vec3& end = arcs_[chain_.back()].y;
-      const Vec3& begin = arcs_[chain_.front()].x;
+      const Vec3& end = arcs[chain_.back()].y;
+      const Vec3& begin = arcs[chain_.front()].x;
       area = area + 0.5 * cross(end - c.centroid, begin - end);
     }
     c.plane_normal = normalized(area);
@@ -696,21 +827,20 @@ private:
 
   Point_3 center_;
   Vec3 c_{0, 0, 0};
-  std::size_t n_ = 0;
+  Index n_ = 0;
   std::vector<double> radii_, r2d_;
   std::vector<FT> r2_;
-  // Scratch, valid for the current center (stamp_) or radius (trace_stamp_) only.
-  std::uint64_t stamp_ = 0, trace_stamp_ = 0;
-  std::vector<Stamped> vertex_, face_;
-  std::vector<std::uint64_t> edge_stamp_, point_stamp_;
-  std::vector<std::size_t> edge_index_, point_start_, point_end_;
-  std::vector<std::vector<std::size_t>> buckets_, crossed_;
+  // Scratch, valid for the current center only (the words: from base_ on).
+  Index base_ = 0, next_base_ = 1;
+  std::vector<Index> vertex_, edge_, face_; // per-center words (see start_center_words())
+  std::vector<std::vector<Index>> buckets_;
+  std::vector<std::vector<Arc>> arcs_;      // by radius, in the order of the traversal
+  std::vector<Point_link> links_;           // of the radius being chained
+  int link_shift_ = 28;
   std::array<Crossing, 6> around_; // at most two crossings per edge
   std::size_t around_count_ = 0;
-  std::vector<Arc> arcs_;
   std::vector<char> used_;
   std::vector<std::size_t> chain_;
-  std::vector<Arc_geometry> geo_;
 };
 
 } // namespace bubbles
