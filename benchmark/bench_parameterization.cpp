@@ -11,6 +11,10 @@
 // chosen automatically: direct factorisation below Convex_combination_options::
 // iterative_threshold_... free vertices, multigrid-preconditioned CG / BiCGSTAB above), and the
 // ratio of the largest disk's time per face to the smallest's (flat would be 1).
+// Those rows are measured minutes apart, under whatever load the machine had then; so the
+// scaling is measured again at the end by interleaving the smallest and the largest disk
+// (rounds of 5 runs at 10K faces and 1 at 1M, medians of wall-clock and CPU time over the
+// rounds), which exposes both sizes to the same load.
 
 #include "bench_harness.h"
 
@@ -27,7 +31,10 @@
 
 #include <array>
 #include <cmath>
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -120,6 +127,68 @@ void print_per_face(const std::vector<Per_face>& disks)
   }
 }
 
+// Generated disk lifted onto the saddle z = 0.3 (x^2 - y^2): 6 n^2 faces.
+Mesh saddle_disk(int n)
+{
+  Mesh m;
+  SMA::make_disk(m, n, 1.);
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    m.point(v) = K::Point_3(p.x(), p.y(), 0.3 * (p.x() * p.x() - p.y() * p.y()));
+  }
+  return m;
+}
+
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Ours' microseconds per face, wall-clock and CPU (std::clock: leaves out the time the process
+// waits for a core), of each run of parameterize_disk.
+struct Samples
+{
+  std::vector<double> wall, cpu;
+  void run(Mesh& m, Uv_map uv, const SMA::Convex_combination_options& options)
+  {
+    const auto w0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
+    SMA::parameterize_disk(m, uv, options);
+    const std::clock_t c1 = std::clock();
+    const std::chrono::duration<double, std::micro> w = std::chrono::steady_clock::now() - w0;
+    const double faces = double(m.number_of_faces());
+    wall.push_back(w.count() / faces);
+    cpu.push_back(1e6 * double(c1 - c0) / CLOCKS_PER_SEC / faces);
+  }
+};
+
+// The interleaved scaling table (see the head of this file).
+void print_interleaved_scaling(int small_rings, int large_rings, int rounds)
+{
+  Mesh small = saddle_disk(small_rings), large = saddle_disk(large_rings);
+  Uv_map small_uv = small.add_property_map<Mesh::Vertex_index, K::Point_2>("v:uv").first;
+  Uv_map large_uv = large.add_property_map<Mesh::Vertex_index, K::Point_2>("v:uv").first;
+  std::printf("# interleaved: %d rounds of 5 runs on %zu faces and 1 on %zu faces, medians (us/face)\n",
+              rounds, std::size_t(small.number_of_faces()), std::size_t(large.number_of_faces()));
+  std::printf("# %-11s %19s %19s %19s\n", "weights", "small wall / cpu", "large wall / cpu",
+              "large/small w / c");
+  for (auto weights : {SMA::Weight_type::uniform, SMA::Weight_type::mean_value, SMA::Weight_type::harmonic}) {
+    SMA::Convex_combination_options options;
+    options.weights = weights;
+    Samples s, l;
+    for (int r = 0; r < rounds; ++r) {
+      for (int k = 0; k < 5; ++k)
+        s.run(small, small_uv, options);
+      l.run(large, large_uv, options);
+    }
+    const double sw = median(s.wall), sc = median(s.cpu), lw = median(l.wall), lc = median(l.cpu);
+    std::printf("# %-11s %9.3f / %7.3f %9.3f / %7.3f %9.2f / %7.2f\n", SMA::to_string(weights), sw,
+                sc, lw, lc, lw / sw, lc / sc);
+    std::fflush(stdout);
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -134,19 +203,16 @@ int main(int argc, char** argv)
     SMA::IO::read_surface_mesh(sma_bench::mesh_path(name), m);
     compare(name, m, settings, table);
   }
-  // Generated disks lifted onto the saddle z = 0.3 (x^2 - y^2): 6 n^2 faces, 10K to 1M.
+  // Generated saddle disks, 10K to 1M faces.
   std::vector<int> rings =
       settings.smoke ? std::vector<int>{41} : std::vector<int>{41, 71, 129, 200, 408};
   std::vector<Per_face> disks;
   for (int n : rings) {
-    Mesh m;
-    SMA::make_disk(m, n, 1.);
-    for (auto v : m.vertices()) {
-      const auto& p = m.point(v);
-      m.point(v) = K::Point_3(p.x(), p.y(), 0.3 * (p.x() * p.x() - p.y() * p.y()));
-    }
+    Mesh m = saddle_disk(n);
     disks.push_back(compare("saddle disk n=" + std::to_string(n), m, settings, table));
   }
   print_per_face(disks);
+  if (rings.size() > 1)
+    print_interleaved_scaling(rings.front(), rings.back(), (std::max)(3, settings.repetitions));
   return 0;
 }

@@ -14,6 +14,7 @@
 #include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/internal/solvers/cotangent_dirichlet.h>
 #include <CGAL/Surface_mesh_analysis/internal/solvers/krylov.h>
+#include <CGAL/Surface_mesh_analysis/internal/solvers/row_assembly.h>
 #include <CGAL/Surface_mesh_analysis/patch_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/test_surfaces.h>
 
@@ -150,6 +151,58 @@ BOOST_AUTO_TEST_CASE(amg_cg_and_bicgstab_equal_the_direct_solutions)
         BOOST_TEST((again.array() == iterative.array()).all());
       }
     }
+}
+
+// Row_assembly replaces setFromTriplets in the assemblies: same pattern and same values, bit for
+// bit, with duplicates (summed in the order they came), explicit zeros, entries in scattered row
+// order and rows without off-diagonal entries.
+BOOST_AUTO_TEST_CASE(row_assembly_gives_the_matrix_of_set_from_triplets)
+{
+  const long n = 50;
+  struct Entry
+  {
+    long row;
+    int col;
+    double value;
+  };
+  std::vector<Entry> entries;
+  std::vector<double> diagonal;
+  unsigned state = 12345; // a fixed linear congruential sequence: the same entries every run
+  const auto next = [&state] { return state = state * 1103515245u + 12345u; };
+  for (int k = 0; k < 600; ++k) {
+    const long row = long(next() % 40); // rows 40..49 get no off-diagonal entry
+    const int col = int(next() % n);
+    const double value = k % 17 == 0 ? 0. : (double(next() % 2000) - 1000.) / 7.;
+    if (col != row)
+      entries.push_back({row, col, value});
+  }
+  SOL::Row_assembly assembly{n};
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (const auto& e : entries)
+    assembly.count(e.row);
+  assembly.allocate();
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const auto& e = entries[k];
+    const double d = 1. / double(k + 3); // diagonal terms interleaved with the others
+    assembly.add_to_diagonal(e.row, d);
+    triplets.emplace_back(e.row, e.row, d);
+    assembly.add(e.row, e.col, e.value);
+    triplets.emplace_back(e.row, e.col, e.value);
+  }
+  for (long r = 40; r < n; ++r)
+    triplets.emplace_back(r, r, 0.); // setFromTriplets needs them to store the zero diagonal
+  SOL::Row_matrix assembled;
+  assembly.finish(assembled);
+  SOL::Row_matrix reference(n, n);
+  reference.setFromTriplets(triplets.begin(), triplets.end());
+  reference.makeCompressed();
+  BOOST_TEST_REQUIRE(assembled.nonZeros() == reference.nonZeros());
+  for (long r = 0; r <= n; ++r)
+    BOOST_TEST(assembled.outerIndexPtr()[r] == reference.outerIndexPtr()[r]);
+  for (long p = 0; p < reference.nonZeros(); ++p) {
+    BOOST_TEST(assembled.innerIndexPtr()[p] == reference.innerIndexPtr()[p]);
+    BOOST_TEST(assembled.valuePtr()[p] == reference.valuePtr()[p]); // exactly
+  }
 }
 
 BOOST_AUTO_TEST_CASE(a_solve_that_does_not_converge_falls_back_to_the_direct_solver)

@@ -25,6 +25,7 @@
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/shape_preserving_weights.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/weights.h>
 #include <CGAL/Surface_mesh_analysis/internal/solvers/krylov.h>
+#include <CGAL/Surface_mesh_analysis/internal/solvers/row_assembly.h>
 #include <CGAL/Surface_mesh_analysis/progress.h>
 #include <CGAL/Surface_mesh_analysis/internal/topology_impl.h>
 
@@ -218,15 +219,19 @@ Solve_statistics solve_convex_combination(const TM& tm, VPM vpm, VIM vim,
   if (m == 0)
     return stats;
 
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(7 * m);
+  // Row of free vertex i: w (u_i - u_j), assembled straight into compressed rows: a first pass
+  // counts the off-diagonal entries of every row, the second adds them (see row_assembly.h).
+  solvers::Row_assembly assembly{long(m)};
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(long(m), 2);
+  auto count = [&](std::size_t i, std::size_t j) {
+    if (unknown[j] >= 0)
+      assembly.count(unknown[i]);
+  };
   auto add = [&](std::size_t i, std::size_t j, double w) {
-    // Row of free vertex i: w (u_i - u_j).
     const long r = unknown[i];
-    triplets.emplace_back(r, r, w);
+    assembly.add_to_diagonal(r, w);
     if (unknown[j] >= 0) {
-      triplets.emplace_back(r, unknown[j], -w);
+      assembly.add(r, int(unknown[j]), -w);
     } else {
       rhs(r, 0) += w * uv[j][0];
       rhs(r, 1) += w * uv[j][1];
@@ -234,11 +239,23 @@ Solve_statistics solve_convex_combination(const TM& tm, VPM vpm, VIM vim,
   };
 
   if (stats.symmetric) {
-    for (auto e : edges(tm)) {
-      const auto h = halfedge(e, tm);
-      const std::size_t i = get(vim, source(h, tm)), j = get(vim, target(h, tm));
-      if (fixed[i] && fixed[j])
-        continue;
+    // Both passes visit the edges with a free end, in the same order.
+    const auto for_each_free_edge = [&](auto&& visit) {
+      for (auto e : edges(tm)) {
+        const auto h = halfedge(e, tm);
+        const std::size_t i = get(vim, source(h, tm)), j = get(vim, target(h, tm));
+        if (!(fixed[i] && fixed[j]))
+          visit(h, i, j);
+      }
+    };
+    for_each_free_edge([&](auto, std::size_t i, std::size_t j) {
+      if (!fixed[i])
+        count(i, j);
+      if (!fixed[j])
+        count(j, i);
+    });
+    assembly.allocate();
+    for_each_free_edge([&](auto h, std::size_t i, std::size_t j) {
       const double w = symmetric_weight(h, tm, vpm, opt);
       if (w < 0)
         ++stats.negative_weights;
@@ -246,8 +263,12 @@ Solve_statistics solve_convex_combination(const TM& tm, VPM vpm, VIM vim,
         add(i, j, w);
       if (!fixed[j])
         add(j, i, w);
-    }
+    });
   } else {
+    for (auto v : free_vertices)
+      for (auto h : CGAL::halfedges_around_target(halfedge(v, tm), tm))
+        count(get(vim, v), get(vim, source(h, tm)));
+    assembly.allocate();
     std::vector<vertex_descriptor> nbrs;
     std::vector<double> lambda;
     for (auto v : free_vertices) {
@@ -263,9 +284,8 @@ Solve_statistics solve_convex_combination(const TM& tm, VPM vpm, VIM vim,
     }
   }
 
-  Eigen::SparseMatrix<double> A{long(m), long(m)};
-  A.setFromTriplets(triplets.begin(), triplets.end());
-  A.makeCompressed();
+  solvers::Row_matrix A;
+  assembly.finish(A);
   // Progress: the system is built at 20%, solved at 90% (the certification follows).
   if (stages)
     stages->to(0.2);

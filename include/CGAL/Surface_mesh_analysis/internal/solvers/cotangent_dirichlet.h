@@ -12,6 +12,7 @@
 
 #include <CGAL/Surface_mesh_analysis/internal/reeb/harmonic_field.h>
 #include <CGAL/Surface_mesh_analysis/internal/solvers/krylov.h>
+#include <CGAL/Surface_mesh_analysis/internal/solvers/row_assembly.h>
 
 #include <array>
 #include <cmath>
@@ -44,29 +45,39 @@ inline bool solve_cotangent_dirichlet(const std::vector<std::array<std::size_t, 
       unknown[i] = m++;
   if (m == 0)
     return true;
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(12 * triangles.size());
+  // Assembled straight into compressed rows (row_assembly.h): a first pass over the triangles
+  // counts the off-diagonal entries of every row, the second adds them in the same order.
+  Row_assembly assembly{m};
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 1);
+  const auto for_each_half_edge = [&](auto&& visit) {
+    for (const auto& t : triangles)
+      for (int k = 0; k < 3; ++k)
+        visit(t[k], t[(k + 1) % 3], t[(k + 2) % 3]);
+  };
+  for_each_half_edge([&](std::size_t, std::size_t a, std::size_t b) {
+    if (!fixed[a] && !fixed[b]) {
+      assembly.count(unknown[a]);
+      assembly.count(unknown[b]);
+    }
+  });
+  assembly.allocate();
   // Energy term w (f_i - f_j)^2 / 2 -> row i: w f_i - w f_j.
   const auto add = [&](std::size_t i, std::size_t j, double w) {
     if (fixed[i])
       return;
-    entries.emplace_back(unknown[i], unknown[i], w);
+    assembly.add_to_diagonal(unknown[i], w);
     if (fixed[j])
       rhs(unknown[i], 0) += w * values[j];
     else
-      entries.emplace_back(unknown[i], unknown[j], -w);
+      assembly.add(unknown[i], int(unknown[j]), -w);
   };
-  for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t o = t[k], a = t[(k + 1) % 3], b = t[(k + 2) % 3];
-      const double w = 0.5 * reeb::cotangent_at(points[o].data(), points[a].data(), points[b].data());
-      add(a, b, w);
-      add(b, a, w);
-    }
-  Col_matrix A(m, m);
-  A.setFromTriplets(entries.begin(), entries.end());
-  A.makeCompressed();
+  for_each_half_edge([&](std::size_t o, std::size_t a, std::size_t b) {
+    const double w = 0.5 * reeb::cotangent_at(points[o].data(), points[a].data(), points[b].data());
+    add(a, b, w);
+    add(b, a, w);
+  });
+  Row_matrix A;
+  assembly.finish(A);
   Eigen::MatrixXd x;
   const Solve_outcome out = solve(A, rhs, x, true, std::size_t(m) >= iterative_threshold);
   if (!out.ok)

@@ -150,7 +150,7 @@ struct Columns
 // B - A X (the recurrence drifts from it): those that pass are done; the others get their true
 // residual in R and `restart(c)` is called. Returns false on a non-finite residual.
 template <class Restart>
-bool verify(const Row_matrix& A, const Block& B, const Block& X, Block& R, Columns& cols,
+bool verify(const Csr_view& A, const Block& B, const Block& X, Block& R, Columns& cols,
             double tolerance, Restart&& restart)
 {
   bool claim = false;
@@ -177,11 +177,11 @@ bool verify(const Row_matrix& A, const Block& B, const Block& X, Block& R, Colum
   return true;
 }
 
-// Records the relative residuals of the active columns; false if one is not finite.
-inline bool record(const Block& R, Columns& cols, const std::vector<char>& skip)
+// Records the relative residuals of the active columns from the residual norms; false if one is
+// not finite.
+inline bool record(const Eigen::VectorXd& norms, Columns& cols, const std::vector<char>& skip)
 {
-  const Eigen::VectorXd norms = column_norms(R);
-  for (long c = 0; c < R.cols(); ++c)
+  for (long c = 0; c < norms.size(); ++c)
     if (cols.is_active(c) && !skip[std::size_t(c)]) {
       cols.rel[c] = norms[c] / cols.b_norm[c];
       if (!std::isfinite(cols.rel[c]))
@@ -199,12 +199,72 @@ inline Block_result finish(const Columns& cols, int iterations)
   return out;
 }
 
-// Preconditioned conjugate gradients from X = 0 on every column of B. `report(cols)` after each
-// step. Stops early (not converged) when a column meets a non-positive curvature.
-template <class Preconditioner, class Report>
-Block_result conjugate_gradient(const Row_matrix& A, const Block& B, Block& X,
-                                const Preconditioner& M, const Iterative_settings& s,
-                                Report&& report)
+// Q = A P and the column dots P . Q, in one pass (the products are bound by memory traffic).
+template <int K>
+void multiply_and_dot(const Csr_view& A, const Block& P, Block& Q, Eigen::VectorXd& pq)
+{
+  const long k = K > 0 ? K : P.cols();
+  Q.resize(A.rows, P.cols());
+  double dot[max_block] = {0, 0, 0, 0};
+  const double* p = P.data();
+  double* q = Q.data();
+  row_products(A, P, [&](long i, const double* s) {
+    for (long c = 0; c < k; ++c) {
+      q[i * k + c] = s[c];
+      dot[c] += p[i * k + c] * s[c];
+    }
+  });
+  pq = Eigen::Map<const Eigen::VectorXd>(dot, k);
+}
+
+// X += P alpha, R -= Q alpha (alpha one scalar per column), and the squared column norms of
+// the new R, in one pass.
+template <int K>
+void update_iterate(const Eigen::VectorXd& alpha, const Block& P, const Block& Q, Block& X,
+                    Block& R, Eigen::VectorXd& rr)
+{
+  const long n = P.rows(), k = K > 0 ? K : P.cols();
+  double sum[max_block] = {0, 0, 0, 0}, a[max_block];
+  for (long c = 0; c < k; ++c)
+    a[c] = alpha[c];
+  const double* p = P.data();
+  const double* q = Q.data();
+  double* x = X.data();
+  double* r = R.data();
+  for (long i = 0; i < n * k; i += k)
+    for (long c = 0; c < k; ++c) {
+      x[i + c] += a[c] * p[i + c];
+      r[i + c] -= a[c] * q[i + c];
+      sum[c] += r[i + c] * r[i + c];
+    }
+  rr = Eigen::Map<const Eigen::VectorXd>(sum, k);
+}
+
+// P = Z mask + P beta, in one pass: the new search directions (a converged column's mask and
+// beta are 0, so its direction stops moving X).
+template <int K>
+void update_directions(const Eigen::VectorXd& mask, const Eigen::VectorXd& beta, const Block& Z,
+                       Block& P)
+{
+  const long n = P.rows(), k = K > 0 ? K : P.cols();
+  double m[max_block], b[max_block];
+  for (long c = 0; c < k; ++c) {
+    m[c] = mask[c];
+    b[c] = beta[c];
+  }
+  const double* z = Z.data();
+  double* p = P.data();
+  for (long i = 0; i < n * k; i += k)
+    for (long c = 0; c < k; ++c)
+      p[i + c] = m[c] * z[i + c] + b[c] * p[i + c];
+}
+
+// The steps of conjugate_gradient() whose loops are fused, for a block width fixed at compile
+// time (K > 0) or not (K = 0).
+template <int K, class Preconditioner, class Report>
+Block_result conjugate_gradient_k(const Csr_view& A, const Block& B, Block& X,
+                                  const Preconditioner& M, const Iterative_settings& s,
+                                  Report&& report)
 {
   const long k = B.cols();
   Columns cols(B);
@@ -212,13 +272,12 @@ Block_result conjugate_gradient(const Row_matrix& A, const Block& B, Block& X,
   Block R = B, Z, P, Q;
   M.apply(R, Z);
   P = Z;
-  Eigen::VectorXd rz = column_dots(R, Z), alpha(k), beta(k);
+  Eigen::VectorXd rz = column_dots(R, Z), alpha(k), beta(k), pq, rr;
   std::vector<char> restarted(std::size_t(k), 0);
   int iterations = 0;
   while (cols.any_active() && iterations < s.max_iterations) {
     ++iterations;
-    multiply(A, P, Q);
-    const Eigen::VectorXd pq = column_dots(P, Q);
+    multiply_and_dot<K>(A, P, Q, pq);
     for (long c = 0; c < k; ++c) {
       alpha[c] = 0;
       if (!cols.is_active(c))
@@ -227,10 +286,9 @@ Block_result conjugate_gradient(const Row_matrix& A, const Block& B, Block& X,
         return finish(cols, iterations); // not positive definite here
       alpha[c] = rz[c] / pq[c];
     }
-    X += P * alpha.asDiagonal();
-    R -= Q * alpha.asDiagonal();
+    update_iterate<K>(alpha, P, Q, X, R, rr);
     std::fill(restarted.begin(), restarted.end(), 0);
-    if (!record(R, cols, restarted) ||
+    if (!record(rr.cwiseSqrt(), cols, restarted) ||
         !verify(A, B, X, R, cols, s.tolerance, [&](long c) { restarted[std::size_t(c)] = 1; }))
       return finish(cols, iterations);
     report(cols);
@@ -240,17 +298,31 @@ Block_result conjugate_gradient(const Row_matrix& A, const Block& B, Block& X,
     const Eigen::VectorXd rz_next = column_dots(R, Z);
     for (long c = 0; c < k; ++c)
       beta[c] = cols.is_active(c) && !restarted[std::size_t(c)] ? rz_next[c] / rz[c] : 0;
-    P = Z * cols.mask().asDiagonal() + P * beta.asDiagonal();
+    update_directions<K>(cols.mask(), beta, Z, P);
     rz = rz_next;
   }
   return finish(cols, iterations);
+}
+
+// Preconditioned conjugate gradients from X = 0 on every column of B. `report(cols)` after each
+// step. Stops early (not converged) when a column meets a non-positive curvature.
+template <class Preconditioner, class Report>
+Block_result conjugate_gradient(const Csr_view& A, const Block& B, Block& X,
+                                const Preconditioner& M, const Iterative_settings& s,
+                                Report&& report)
+{
+  if (B.cols() == 1)
+    return conjugate_gradient_k<1>(A, B, X, M, s, report);
+  if (B.cols() == 2)
+    return conjugate_gradient_k<2>(A, B, X, M, s, report);
+  return conjugate_gradient_k<0>(A, B, X, M, s, report);
 }
 
 // Right-preconditioned BiCGSTAB (van der Vorst 1992) from X = 0 on every column of B, a column
 // restarted when its shadow residual becomes orthogonal to its residual or its omega vanishes.
 // Each half step counts as one iteration.
 template <class Preconditioner, class Report>
-Block_result bicgstab(const Row_matrix& A, const Block& B, Block& X, const Preconditioner& M,
+Block_result bicgstab(const Csr_view& A, const Block& B, Block& X, const Preconditioner& M,
                       const Iterative_settings& s, Report&& report)
 {
   const long n = B.rows(), k = B.cols();
@@ -298,7 +370,7 @@ Block_result bicgstab(const Row_matrix& A, const Block& B, Block& X, const Preco
     ++iterations;
     // Half step: a column may already be done; one that fails the true-residual check restarts
     // and skips the second half.
-    if (!record(S, cols, skip) || !verify(A, B, X, R, cols, s.tolerance, restart))
+    if (!record(column_norms(S), cols, skip) || !verify(A, B, X, R, cols, s.tolerance, restart))
       return finish(cols, iterations);
     report(cols);
     if (!cols.any_active())
@@ -322,7 +394,7 @@ Block_result bicgstab(const Row_matrix& A, const Block& B, Block& X, const Preco
       }
     ++iterations;
     const std::vector<char> skipped = skip;
-    if (!record(R, cols, skipped) || !verify(A, B, X, R, cols, s.tolerance, restart))
+    if (!record(column_norms(R), cols, skipped) || !verify(A, B, X, R, cols, s.tolerance, restart))
       return finish(cols, iterations);
     for (long c = 0; c < k; ++c)
       if (cols.is_active(c) && !skip[std::size_t(c)] && !(std::abs(omega[c]) > 0))
@@ -332,59 +404,108 @@ Block_result bicgstab(const Row_matrix& A, const Block& B, Block& X, const Preco
   return finish(cols, iterations);
 }
 
+// The iterative path of solve(): AMG-preconditioned CG (`symmetric`) or BiCGSTAB on the rows
+// `A` of the system. True when every column converged (X then holds the solution); otherwise
+// `why` says what went wrong.
+inline bool solve_iteratively(const Csr_view& A, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
+                              bool symmetric, const Iterative_settings& settings,
+                              Solve_outcome& out, std::string& why)
+{
+  const char* name = symmetric ? "AMG-CG" : "AMG-BiCGSTAB";
+  const Amg_preconditioner M(A, symmetric, settings.amg);
+  if (!M.ok()) {
+    why = std::string(" (no ") + name + " hierarchy: non-positive diagonal)";
+    return false;
+  }
+  X.resize(A.rows, B.cols());
+  for (long first = 0; first < B.cols(); first += max_block) {
+    const long width = (std::min)(max_block, long(B.cols()) - first);
+    const Block Bc = B.middleCols(first, width);
+    Block Xc;
+    auto report = [&](const Columns& cols) {
+      if (!settings.progress)
+        return;
+      double done = double(first);
+      for (long c = 0; c < width; ++c)
+        done += column_fraction(cols.rel[c], settings.tolerance);
+      settings.progress(done / double(B.cols()));
+    };
+    const Block_result r = symmetric ? conjugate_gradient(A, Bc, Xc, M, settings, report)
+                                     : bicgstab(A, Bc, Xc, M, settings, report);
+    out.iterations = (std::max)(out.iterations, r.iterations);
+    out.relative_residual = (std::max)(out.relative_residual, r.relative_residual);
+    if (!r.converged || !Xc.allFinite()) {
+      why = std::string(" (") + name + " did not converge in " +
+            std::to_string(settings.max_iterations) + " iterations)";
+      return false;
+    }
+    X.middleCols(first, width) = Xc;
+  }
+  out.ok = true;
+  out.solver = name;
+  return true;
+}
+
+// The direct solve after an abandoned iteration, saying why.
+inline Solve_outcome fall_back(const Col_matrix& A, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
+                               bool symmetric, const Solve_outcome& iterated, const std::string& why)
+{
+  Solve_outcome direct = direct_solve(A, B, X, symmetric);
+  direct.solver += why;
+  direct.fell_back = true;
+  direct.iterations = iterated.iterations;
+  direct.relative_residual = iterated.relative_residual;
+  return direct;
+}
+
 // Solves A X = B. With `iterative`, by AMG-preconditioned CG (`symmetric`) or BiCGSTAB, falling
 // back to `direct_solve` when the iteration does not converge; otherwise directly. The columns
-// are iterated in blocks of up to max_block, all with the same hierarchy.
+// are iterated in blocks of up to max_block, all with the same hierarchy. `symmetric` means
+// exactly symmetric (bit for bit, as the symmetric systems here are assembled: one weight per
+// edge written in both rows): the iteration then reads A's column-major arrays as its rows.
 inline Solve_outcome solve(const Col_matrix& A, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
                            bool symmetric, bool iterative,
                            const Iterative_settings& settings = Iterative_settings())
 {
   if (!iterative)
     return direct_solve(A, B, X, symmetric);
-  const char* name = symmetric ? "AMG-CG" : "AMG-BiCGSTAB";
-  std::string why;
-  Solve_outcome out;
-  const Amg_preconditioner M(A, symmetric, settings.amg);
-  if (M.ok()) {
-    const Row_matrix Ar(A);
-    X.resize(A.rows(), B.cols());
-    bool converged = true;
-    for (long first = 0; first < B.cols() && converged; first += max_block) {
-      const long width = (std::min)(max_block, long(B.cols()) - first);
-      const Block Bc = B.middleCols(first, width);
-      Block Xc;
-      auto report = [&](const Columns& cols) {
-        if (!settings.progress)
-          return;
-        double done = double(first);
-        for (long c = 0; c < width; ++c)
-          done += column_fraction(cols.rel[c], settings.tolerance);
-        settings.progress(done / double(B.cols()));
-      };
-      const Block_result r = symmetric ? conjugate_gradient(Ar, Bc, Xc, M, settings, report)
-                                       : bicgstab(Ar, Bc, Xc, M, settings, report);
-      out.iterations = (std::max)(out.iterations, r.iterations);
-      out.relative_residual = (std::max)(out.relative_residual, r.relative_residual);
-      converged = r.converged && Xc.allFinite();
-      if (converged)
-        X.middleCols(first, width) = Xc;
-    }
-    if (converged) {
-      out.ok = true;
-      out.solver = name;
-      return out;
-    }
-    why = std::string(" (") + name + " did not converge in " + std::to_string(settings.max_iterations) +
-          " iterations)";
-  } else {
-    why = std::string(" (no ") + name + " hierarchy: non-positive diagonal)";
+  Row_matrix rows_of_A;
+  Col_matrix compressed;
+  if (!symmetric)
+    rows_of_A = A;
+  else if (!A.isCompressed()) {
+    compressed = A;
+    compressed.makeCompressed();
   }
-  Solve_outcome direct = direct_solve(A, B, X, symmetric);
-  direct.solver += why;
-  direct.fell_back = true;
-  direct.iterations = out.iterations;
-  direct.relative_residual = out.relative_residual;
-  return direct;
+  const Csr_view rows = !symmetric        ? view_of(rows_of_A)
+                        : A.isCompressed() ? transposed_view_of(A)
+                                           : transposed_view_of(compressed);
+  Solve_outcome out;
+  std::string why;
+  if (solve_iteratively(rows, B, X, symmetric, settings, out, why))
+    return out;
+  return fall_back(A, B, X, symmetric, out, why);
+}
+
+// The same for a system assembled by rows (compressed): the iteration reads A itself, and only
+// the direct path needs the column-major copy.
+inline Solve_outcome solve(const Row_matrix& A, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
+                           bool symmetric, bool iterative,
+                           const Iterative_settings& settings = Iterative_settings())
+{
+  Solve_outcome out;
+  std::string why;
+  if (iterative && solve_iteratively(view_of(A), B, X, symmetric, settings, out, why))
+    return out;
+  // A symmetric A's rows are its columns: copied as they are, not transposed.
+  const Col_matrix columns =
+      symmetric ? Col_matrix(Eigen::Map<const Col_matrix>(A.rows(), A.cols(), A.nonZeros(),
+                                                          A.outerIndexPtr(), A.innerIndexPtr(),
+                                                          A.valuePtr()))
+                : Col_matrix(A);
+  if (!iterative)
+    return direct_solve(columns, B, X, symmetric);
+  return fall_back(columns, B, X, symmetric, out, why);
 }
 
 } // namespace solvers
