@@ -149,30 +149,17 @@ struct Parameterization_report
 namespace CGAL {
 namespace Surface_mesh_analysis {
 
-/// \name Bijectivity certification
-/// @{
+namespace internal {
+namespace parameterization {
 
-/// Certifies with exact predicates that the piecewise-linear map given by `uv` is a bijection of
-/// `tm` onto its image: no UV triangle is degenerate, all turn the same way, the boundary loops do
-/// not cross or touch themselves or each other, and exactly one loop is an outer loop (see
-/// internal/parameterization/bijectivity.h for the argument). A closed mesh is never bijective.
-///
-/// \tparam VertexUVMap readable property map, vertex -> `Point_2` of a CGAL kernel `K`; the
-///         predicates are those of `K` (exact for `Epick` and `Epeck`)
-/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map` (for the boundary loops)
-/// \pre `tm` is a triangle mesh
-/// \complexity O(n + b log b + c), b boundary edges, c pairs of boundary edges whose bounding
-///         boxes overlap (O(b) for a simple boundary)
-/// \throws Invalid_input from `check_surface_mesh()` when `tm` is not a manifold triangle mesh
-template <class TriangleMesh, class VertexUVMap,
-          class NamedParameters = parameters::Default_named_parameters>
+/// `certify_bijectivity()` of a mesh already checked, whose boundary loops are `loops`.
+template <class TriangleMesh, class VertexUVMap>
 Bijectivity_report<TriangleMesh>
-certify_bijectivity(const TriangleMesh& tm, VertexUVMap uv,
-                    const NamedParameters& np = parameters::default_values())
+certify_checked_mesh(const TriangleMesh& tm, VertexUVMap uv,
+                     const std::vector<Boundary_cycle<TriangleMesh>>& loops)
 {
   using Point_2 = typename boost::property_traits<VertexUVMap>::value_type;
   using K = typename CGAL::Kernel_traits<Point_2>::Kernel;
-  check_surface_mesh(tm, "certify_bijectivity", Surface_requirements(), np);
   Bijectivity_report<TriangleMesh> report;
   for (auto v : vertices(tm))
     if (!internal::parameterization::is_finite_point(get(uv, v))) {
@@ -213,7 +200,6 @@ certify_bijectivity(const TriangleMesh& tm, VertexUVMap uv,
     }
 
   // Boundary loops: simple, pairwise disjoint, one outer loop.
-  const auto loops = boundary_cycles(tm, np);
   struct Seg
   {
     Point_2 a, b;
@@ -280,6 +266,34 @@ certify_bijectivity(const TriangleMesh& tm, VertexUVMap uv,
                      (mirrored ? report.positive_faces : report.negative_faces) == 0 &&
                      !report.boundary_self_intersection && report.outer_loops == 1;
   return report;
+}
+
+} // namespace parameterization
+} // namespace internal
+
+/// \name Bijectivity certification
+/// @{
+
+/// Certifies with exact predicates that the piecewise-linear map given by `uv` is a bijection of
+/// `tm` onto its image: no UV triangle is degenerate, all turn the same way, the boundary loops do
+/// not cross or touch themselves or each other, and exactly one loop is an outer loop (see
+/// internal/parameterization/bijectivity.h for the argument). A closed mesh is never bijective.
+///
+/// \tparam VertexUVMap readable property map, vertex -> `Point_2` of a CGAL kernel `K`; the
+///         predicates are those of `K` (exact for `Epick` and `Epeck`)
+/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map` (for the boundary loops)
+/// \pre `tm` is a triangle mesh
+/// \complexity O(n + b log b + c), b boundary edges, c pairs of boundary edges whose bounding
+///         boxes overlap (O(b) for a simple boundary)
+/// \throws Invalid_input from `check_surface_mesh()` when `tm` is not a manifold triangle mesh
+template <class TriangleMesh, class VertexUVMap,
+          class NamedParameters = parameters::Default_named_parameters>
+Bijectivity_report<TriangleMesh>
+certify_bijectivity(const TriangleMesh& tm, VertexUVMap uv,
+                    const NamedParameters& np = parameters::default_values())
+{
+  check_surface_mesh(tm, "certify_bijectivity", Surface_requirements(), np);
+  return internal::parameterization::certify_checked_mesh(tm, uv, boundary_cycles(tm, np));
 }
 
 /// True when `certify_bijectivity(tm, uv, np).bijective`.
@@ -436,11 +450,10 @@ parameterize_disk(const TriangleMesh& tm, VertexUVMap uv_map,
   requirements.allow_degenerate_faces = options.weights == Weight_type::uniform;
   requirements.require_connected = true;
   internal::Progress_reporter progress(options.progress, P::progress_units, caller);
-  check_surface_mesh(tm, caller, requirements, np);
+  const auto summary = internal::checked_topology_summary(tm, caller, requirements, np);
   if (!(options.inverse_distance_power >= 0) || !std::isfinite(options.inverse_distance_power))
     internal::throw_input_error(Error_kind::bad_parameter, caller,
                                 ": the inverse-distance power must be finite and >= 0");
-  const auto summary = topology_summary(tm, np);
   if (summary.genus != 0 || summary.boundaries.size() != 1)
     P::throw_not_a_disk(caller, summary);
 
@@ -464,7 +477,8 @@ parameterize_disk(const TriangleMesh& tm, VertexUVMap uv_map,
     const auto& p = uv[get(vim, v)];
     put(uv_map, v, Point_2(p[0], p[1]));
   }
-  report.certification = certify_bijectivity(tm, uv_map, np);
+  // the mesh is checked and its loops known: certify without doing either again
+  report.certification = P::certify_checked_mesh(tm, uv_map, summary.boundaries);
   progress.finish();
   return report;
 }

@@ -134,8 +134,7 @@ Topology_summary<TriangleMesh> check_patch(const TriangleMesh& tm, const char* c
   Surface_requirements requirements;
   requirements.allow_degenerate_faces = weights == Weight_type::uniform;
   requirements.require_connected = true;
-  check_surface_mesh(tm, caller, requirements, np);
-  auto summary = topology_summary(tm, np);
+  auto summary = internal::checked_topology_summary(tm, caller, requirements, np);
   if (summary.genus != 0 || summary.boundaries.empty())
     throw_input_error(Error_kind::wrong_topology, caller,
                       " needs genus 0 and at least one boundary; the mesh has genus ", summary.genus,
@@ -234,7 +233,7 @@ Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
     loops.push_back(b.halfedges);
   report.non_convex_inner_boundaries = P::count_non_convex_loops(
       tm, [&](auto v) { return get(uv_map, v); }, loops, outer_index);
-  report.certification = certify_bijectivity(tm, uv_map, np);
+  report.certification = P::certify_checked_mesh(tm, uv_map, summary.boundaries);
   progress.finish();
   return report;
 }

@@ -275,6 +275,43 @@ struct Surface_requirements
   bool require_closed = false;        ///< true: a boundary is rejected
 };
 
+namespace internal {
+
+/// `check_surface_mesh()`, returning the topology summary when it had to compute one (for the
+/// connected or closed requirements), so that a caller that needs it does not compute it again;
+/// otherwise an empty summary.
+template <class TriangleMesh, class NamedParameters>
+Topology_summary<TriangleMesh> checked_topology_summary(const TriangleMesh& tm,
+                                                        const std::string& caller,
+                                                        const Surface_requirements& requirements,
+                                                        const NamedParameters& np)
+{
+  try {
+    check_not_empty(tm);
+    check_triangle_mesh(tm, np);
+    check_finite_coordinates(tm, np);
+    check_manifold(tm, np);
+    if (!requirements.allow_degenerate_faces)
+      check_no_degenerate_faces(tm, np);
+    if (!requirements.require_connected && !requirements.require_closed)
+      return Topology_summary<TriangleMesh>();
+    auto summary = topology_summary(tm, np);
+    if (requirements.require_connected && summary.components.size() != 1)
+      internal::throw_input_error(Error_kind::wrong_topology, "the mesh has ",
+                                  summary.components.size(), " connected components; one is needed");
+    if (requirements.require_closed && !summary.is_closed())
+      internal::throw_input_error(Error_kind::wrong_topology, "the mesh has ",
+                                  summary.boundaries.size(), " boundaries; a closed surface is needed");
+    return summary;
+  } catch (const Invalid_input& e) {
+    if (caller.empty())
+      throw;
+    throw Invalid_input(e.kind(), caller + ": " + e.what());
+  }
+}
+
+} // namespace internal
+
 /// The entry check of the package's capabilities: `pm` is non-empty, a triangle mesh, with finite
 /// coordinates, manifold, without isolated vertices, and meets `requirements`. The message of the
 /// exception starts with `caller` ("dual_mesh: not a triangle mesh: face 12 has 4 vertices").
@@ -286,27 +323,7 @@ void check_surface_mesh(const TriangleMesh& tm, const std::string& caller,
                         const Surface_requirements& requirements = Surface_requirements(),
                         const NamedParameters& np = parameters::default_values())
 {
-  try {
-    check_not_empty(tm);
-    check_triangle_mesh(tm, np);
-    check_finite_coordinates(tm, np);
-    check_manifold(tm, np);
-    if (!requirements.allow_degenerate_faces)
-      check_no_degenerate_faces(tm, np);
-    if (requirements.require_connected || requirements.require_closed) {
-      const auto summary = topology_summary(tm, np);
-      if (requirements.require_connected && summary.components.size() != 1)
-        internal::throw_input_error(Error_kind::wrong_topology, "the mesh has ",
-                                    summary.components.size(), " connected components; one is needed");
-      if (requirements.require_closed && !summary.is_closed())
-        internal::throw_input_error(Error_kind::wrong_topology, "the mesh has ",
-                                    summary.boundaries.size(), " boundaries; a closed surface is needed");
-    }
-  } catch (const Invalid_input& e) {
-    if (caller.empty())
-      throw;
-    throw Invalid_input(e.kind(), caller + ": " + e.what());
-  }
+  internal::checked_topology_summary(tm, caller, requirements, np);
 }
 
 /// Checks a polygon soup before it is made into a mesh, and throws `Invalid_input` at the first
