@@ -164,6 +164,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(known_topology_of_cgal_meshes, Mesh, Mesh_types)
       BOOST_TEST(summary.is_closed() == (known.boundaries == 0));
       BOOST_TEST(summary.is_manifold());
       BOOST_TEST(SMA::internal::is_quickly_seen_manifold(mesh)); // check_manifold's fast path
+      BOOST_TEST(SMA::internal::is_quickly_seen_manifold<true>(mesh)); // and with the triangles
       BOOST_TEST(summary.is_triangle_mesh());
       BOOST_TEST(summary.isolated_vertices == 0u);
       BOOST_TEST(summary.faces == num_faces(mesh));
@@ -318,12 +319,67 @@ BOOST_AUTO_TEST_CASE(fast_manifold_test_agrees_with_the_fans_after_removing_face
     const bool manifold = summary.non_manifold_vertices.empty() && summary.isolated_vertices == 0;
     pinched += !manifold;
     BOOST_TEST(SMA::internal::is_quickly_seen_manifold(mesh) == manifold);
+    BOOST_TEST(SMA::internal::is_quickly_seen_manifold<true>(mesh) == manifold);
     if (manifold)
       BOOST_CHECK_NO_THROW(SMA::check_manifold(mesh));
     else
       BOOST_CHECK_THROW(SMA::check_manifold(mesh), SMA::Invalid_input);
   }
   BOOST_TEST_MESSAGE(pinched << " of 40 removals left a non-manifold vertex");
+}
+
+namespace {
+
+// Merges the face of `h` with the face across it (an edge of the mesh that is not on the
+// border) and returns the merged face.
+Surface_mesh::Face_index join_across(Surface_mesh::Halfedge_index h, Surface_mesh& mesh)
+{
+  BOOST_REQUIRE(!CGAL::is_border_edge(h, mesh));
+  return mesh.face(CGAL::Euler::join_face(h, mesh));
+}
+
+// The first halfedge from the edge of index `start` on whose edge two faces meet.
+Surface_mesh::Halfedge_index interior_halfedge_from(std::size_t start, const Surface_mesh& mesh)
+{
+  for (std::size_t e = start; e < num_edges(mesh); ++e) {
+    const auto h = mesh.halfedge(Surface_mesh::Edge_index(Surface_mesh::size_type(e)));
+    if (!CGAL::is_border_edge(h, mesh))
+      return h;
+  }
+  return Surface_mesh::null_halfedge();
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(fused_walk_also_rejects_every_non_triangle_face)
+{
+  // The entry checks accept a manifold triangle mesh in one walk that also tests the faces'
+  // degrees: a quadrilateral or a pentagon made anywhere in a triangle mesh must be caught,
+  // while border cycles (holes) of any length are not faces and are accepted.
+  Surface_mesh mesh;
+  SMA::IO::read_surface_mesh(sma_test::data_path("mech-holes-shark.off"), mesh);
+  BOOST_REQUIRE(SMA::internal::is_quickly_seen_manifold<true>(mesh)); // four long holes
+  const std::size_t edges_of_mesh = num_edges(mesh);
+  for (std::size_t start : {std::size_t(0), edges_of_mesh / 2, edges_of_mesh - 40}) {
+    BOOST_TEST_CONTEXT("edge " << start)
+    {
+      Surface_mesh copy = mesh;
+      const auto quad = join_across(interior_halfedge_from(start, copy), copy);
+      BOOST_REQUIRE(SMA::internal::face_degree(quad, copy) == 4u);
+      BOOST_TEST(SMA::internal::is_quickly_seen_manifold(copy));        // still manifold
+      BOOST_TEST(!SMA::internal::is_quickly_seen_manifold<true>(copy)); // not all triangles
+      BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(copy, ""), SMA::Invalid_input,
+                            message_contains("not a triangle mesh: face " +
+                                             std::to_string(std::size_t(quad)) + " has 4"));
+      Surface_mesh::Halfedge_index inside;
+      for (auto g : CGAL::halfedges_around_face(copy.halfedge(quad), copy))
+        if (!CGAL::is_border_edge(g, copy))
+          inside = g;
+      const auto pentagon = join_across(inside, copy);
+      BOOST_REQUIRE(SMA::internal::face_degree(pentagon, copy) == 5u);
+      BOOST_TEST(!SMA::internal::is_quickly_seen_manifold<true>(copy));
+    }
+  }
 }
 
 // ------------------------------------------------------------------ entry checks

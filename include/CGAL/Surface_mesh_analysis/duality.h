@@ -282,8 +282,7 @@ void check_connectivity(const TriangleMesh& tm, const NamedParameters& np, const
 {
   try {
     check_not_empty(tm);
-    check_triangle_mesh(tm, np);
-    check_manifold(tm, np);
+    internal::check_manifold_triangle_mesh(tm, np);
   } catch (const Invalid_input& e) {
     throw Invalid_input(e.kind(), std::string(caller) + ": " + e.what());
   }
@@ -515,8 +514,7 @@ reconstruct_from_dual(const PolygonMesh& dual, TriangleMesh& primal,
   }
   try {
     check_not_empty(primal);
-    check_triangle_mesh(primal);
-    check_manifold(primal);
+    internal::check_manifold_triangle_mesh(primal, parameters::default_values());
     const auto summary = topology_summary(primal);
     if (!summary.is_closed())
       internal::throw_input_error(Error_kind::wrong_topology, "the triangles described by the dual "

@@ -277,6 +277,18 @@ struct Surface_requirements
 
 namespace internal {
 
+/// `check_triangle_mesh()` then `check_manifold()`, in one walk around each vertex when the mesh
+/// passes both (`is_quickly_seen_manifold<true>()`); otherwise the two checks in turn, which name
+/// the culprit.
+template <class PolygonMesh, class NamedParameters>
+void check_manifold_triangle_mesh(const PolygonMesh& pm, const NamedParameters& np)
+{
+  if (is_quickly_seen_manifold<true>(pm))
+    return;
+  check_triangle_mesh(pm, np);
+  check_manifold(pm, np);
+}
+
 /// `check_surface_mesh()`, returning the topology summary when it had to compute one (for the
 /// connected or closed requirements), so that a caller that needs it does not compute it again;
 /// otherwise an empty summary.
@@ -288,9 +300,14 @@ Topology_summary<TriangleMesh> checked_topology_summary(const TriangleMesh& tm,
 {
   try {
     check_not_empty(tm);
-    check_triangle_mesh(tm, np);
+    // One walk accepts a manifold triangle mesh; otherwise the checks run in the documented
+    // order, the first to fail naming the culprit.
+    const bool manifold_triangle_mesh = is_quickly_seen_manifold<true>(tm);
+    if (!manifold_triangle_mesh)
+      check_triangle_mesh(tm, np);
     check_finite_coordinates(tm, np);
-    check_manifold(tm, np);
+    if (!manifold_triangle_mesh)
+      check_manifold(tm, np);
     if (!requirements.allow_degenerate_faces)
       check_no_degenerate_faces(tm, np);
     if (!requirements.require_connected && !requirements.require_closed)

@@ -137,7 +137,16 @@ std::size_t number_of_halfedges_in_use(const PolygonMesh& pm)
 /// a second cycle). One walk around each vertex, no work arrays: on a valid mesh, which is the
 /// common case, it costs about a third of `vertex_fans()` with its checks. False does not say
 /// what is wrong: the full checks then find and name the culprit.
-template <class PolygonMesh>
+///
+/// With `also_triangles`, it also accepts only triangle faces (the test of `check_triangle_mesh()`)
+/// in the same walk, which reads each face's halfedges anyway: at each non-border halfedge h with
+/// n = next(h), it asks n != h and next(n) == prev(h). Since next(prev(h)) == h in a halfedge
+/// graph, next(next(h)) == prev(h) says next^3(h) == h: the face cycle has 1 or 3 halfedges, and
+/// n != h excludes 1. The walks cover every halfedge in use, so every face is tested. Where the
+/// walk reads next(n), the next step reads the record of n's opposite, stored next to it in a
+/// `CGAL::Surface_mesh`: at 1M faces this costs about as much as the manifold walk alone, while
+/// `check_triangle_mesh()` followed by `check_manifold()` reads all halfedges twice.
+template <bool also_triangles = false, class PolygonMesh>
 bool is_quickly_seen_manifold(const PolygonMesh& pm)
 {
   std::size_t halfedges_seen = 0;
@@ -148,10 +157,15 @@ bool is_quickly_seen_manifold(const PolygonMesh& pm)
     int borders = 0;
     auto h = first;
     do {
-      if (is_border(h, pm) && (++borders > 1 || is_border(opposite(h, pm), pm)))
+      const auto n = next(h, pm);
+      if (is_border(h, pm)) {
+        if (++borders > 1 || is_border(opposite(h, pm), pm))
+          return false;
+      } else if (also_triangles && (n == h || next(n, pm) != prev(h, pm))) {
         return false;
+      }
       ++halfedges_seen;
-      h = opposite(next(h, pm), pm);
+      h = opposite(n, pm);
     } while (h != first);
   }
   return halfedges_seen == number_of_halfedges_in_use(pm);

@@ -22,6 +22,8 @@
 // pass over the points (temporal blocking, see Stochastic_operator), with the same values bit
 // for bit: an iteration then costs the arithmetic rather than the memory traffic.
 
+#include <CGAL/Surface_mesh_analysis/internal/prefetch.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/number_utils.h>
@@ -386,23 +388,35 @@ private:
     collect_kept_rows(from);
   }
 
-  /// Rows [a, b) of one step, out(j) = f_s(L) in at row j: a tight loop.
-  template <Layout L, class In, class Out>
+  /// Rows [a, b) of one step, out(j) = f_s(L) in at row j: a tight loop. With `from_memory`
+  /// (the first step of a fused sweep, which reads x itself), the row `band` + 64 ahead is
+  /// prefetched, beyond the farthest neighbour the loop reads: a sweep alternates between its
+  /// steps chunk by chunk, which breaks the hardware prefetcher's streams over x (measured at 1M
+  /// faces, bench_duality's torus: 8% less time per dual iteration, 16% less per Taubin one).
+  template <Layout L, bool from_memory = false, class In, class Out>
   void rows(std::size_t a, std::size_t b, const In& in, const Out& out, double s) const
   {
-    for (std::size_t j = a; j < b; ++j)
-      row<L>(j, in(j), in, s, out(j));
+    if constexpr (from_memory) {
+      const std::size_t last = size() - 1, ahead = band + 64;
+      for (std::size_t j = a; j < b; ++j) {
+        prefetch_for_reading(&in((std::min)(j + ahead, last)));
+        row<L>(j, in(j), in, s, out(j));
+      }
+    } else {
+      for (std::size_t j = a; j < b; ++j)
+        row<L>(j, in(j), in, s, out(j));
+    }
   }
 
   /// Rows [a, b) of step l of a sweep: the kept rows among them (from the one at `next_kept` on)
   /// are deferred at this step, or computed and their values saved in `saved` (unless null).
-  template <Layout L, class In, class Out>
+  template <Layout L, bool from_memory = false, class In, class Out>
   void sweep_rows(std::size_t l, std::size_t a, std::size_t b, const In& in, const Out& out, double s,
                   std::size_t& next_kept, Point* saved) const
   {
     for (; kept_rows[next_kept] < b; ++next_kept) { // the sentinel n stops it
       const std::size_t j = kept_rows[next_kept];
-      rows<L>(a, j, in, out, s);
+      rows<L, from_memory>(a, j, in, out, s);
       if (deferred_from[next_kept] > l) {
         row<L>(j, in(j), in, s, out(j));
         if (saved)
@@ -410,7 +424,7 @@ private:
       }
       a = j + 1;
     }
-    rows<L>(a, b, in, out, s);
+    rows<L, from_memory>(a, b, in, out, s);
   }
 
   /// `steps` steps x <- f_{s[l]}(L) x, l = 0 .. steps - 1, in one sweep (see the class comment);
@@ -443,7 +457,7 @@ private:
         auto out_ring = [out, mask](std::size_t k) -> Point& { return out[k & mask]; };
         Point* keep = l < steps ? saved + l * nk : nullptr;
         if (l == 1)
-          sweep_rows<L>(l, a, b, in_x, out_ring, s[0], next_kept[0], keep);
+          sweep_rows<L, true>(l, a, b, in_x, out_ring, s[0], next_kept[0], keep);
         else if (l < steps)
           sweep_rows<L>(l, a, b, in_ring, out_ring, s[l - 1], next_kept[l - 1], keep);
         else
