@@ -209,6 +209,26 @@ void run_entry_check(const std::string& name, const Mesh& mesh, const sma_bench:
   table.row(name, num_faces(mesh), ours.best_ms, peer.best_ms);
 }
 
+/// Times the one walk that accepts a manifold triangle mesh (what check_surface_mesh() runs
+/// first) against check_triangle_mesh() followed by check_manifold(), which read the halfedges
+/// twice. False if the walk rejects the (valid) mesh.
+bool run_fused_entry_check(const std::string& name, const Mesh& mesh, const sma_bench::Settings& settings,
+                           const sma_bench::Table& table)
+{
+  const auto fused = sma_bench::best_of(settings.repetitions, [&] {
+    return SMA::internal::is_quickly_seen_manifold<true>(mesh);
+  });
+  const auto separate = sma_bench::best_of(settings.repetitions, [&] {
+    SMA::check_triangle_mesh(mesh);
+    SMA::check_manifold(mesh);
+    return true;
+  });
+  table.row(name, num_faces(mesh), fused.best_ms, separate.best_ms);
+  if (!fused.result)
+    std::cerr << name << ": the walk rejects a valid manifold triangle mesh\n";
+  return fused.result;
+}
+
 int main(int argc, char** argv)
 {
   const auto settings = sma_bench::parse_arguments(
@@ -231,6 +251,13 @@ int main(int argc, char** argv)
       run_entry_check(file, read_mesh(file), settings, checks);
     if (!settings.smoke)
       run_entry_check("armadillo.off, Loop x2", large, settings, checks);
+
+    const sma_bench::Table fused("triangles and manifold in one walk (check_surface_mesh) vs "
+                                 "check_triangle_mesh + check_manifold; size = faces");
+    for (const auto& file : files)
+      agree = run_fused_entry_check(file, read_mesh(file), settings, fused) && agree;
+    if (!settings.smoke)
+      agree = run_fused_entry_check("armadillo.off, Loop x2", large, settings, fused) && agree;
     return agree ? 0 : 1;
   } catch (const SMA::Invalid_input& e) {
     std::cerr << e.what() << '\n';
