@@ -57,7 +57,7 @@ Mesh saddle_disk(int rings)
 
 // The Dirichlet problem of a mesh with its border vertices fixed at their (x, y): unknowns are
 // the interior vertices, row i is sum_j w_ij (u_i - u_j) = 0 with
-// - symmetric: w_ij = 1 / |x_i - x_j| (an SPD stiffness matrix);
+// - symmetric: w_ij = 1 / |x_i - x_j| (an SPD stiffness matrix), or the cotangent weights;
 // - otherwise: the same weights normalised by row (sum 1), a non-symmetric M-matrix like the
 //   mean-value rows.
 struct Dirichlet_system
@@ -66,7 +66,31 @@ struct Dirichlet_system
   Eigen::MatrixXd B;
 };
 
-Dirichlet_system dirichlet_system(const Mesh& m, bool symmetric)
+// Weight of the edge of halfedge h in the systems below.
+using Edge_weight = double (*)(const Mesh&, Mesh::Halfedge_index);
+
+double inverse_length(const Mesh& m, Mesh::Halfedge_index h)
+{
+  return 1 / std::sqrt(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h))));
+}
+
+// cot of the angle at the third corner of the face of h (0 on the border).
+double opposite_cotangent(const Mesh& m, Mesh::Halfedge_index h)
+{
+  if (m.is_border(h))
+    return 0;
+  const auto& k = m.point(m.target(m.next(h)));
+  const K::Vector_3 a = m.point(m.source(h)) - k, b = m.point(m.target(h)) - k;
+  return a * b / std::sqrt(CGAL::cross_product(a, b).squared_length());
+}
+
+// The cotangent weight, symmetric bit for bit (the same two terms added in either order).
+double cotangent(const Mesh& m, Mesh::Halfedge_index h)
+{
+  return opposite_cotangent(m, h) + opposite_cotangent(m, m.opposite(h));
+}
+
+Dirichlet_system dirichlet_system(const Mesh& m, bool symmetric, Edge_weight weight = inverse_length)
 {
   std::vector<long> unknown(m.number_of_vertices(), -1);
   long count = 0;
@@ -84,7 +108,7 @@ Dirichlet_system dirichlet_system(const Mesh& m, bool symmetric)
     std::vector<std::pair<vertex_descriptor, double>> row;
     for (auto h : CGAL::halfedges_around_target(m.halfedge(v), m)) {
       const vertex_descriptor u = m.source(h);
-      const double w = 1 / std::sqrt(CGAL::squared_distance(m.point(u), m.point(v)));
+      const double w = weight(m, h);
       row.emplace_back(u, w);
       total += w;
     }
@@ -235,6 +259,66 @@ BOOST_AUTO_TEST_CASE(a_solve_that_does_not_converge_falls_back_to_the_direct_sol
   BOOST_TEST(out.fell_back);
   BOOST_TEST(std::abs(X(0, 0) - 2) < 1e-14); // x1 = 1, x0 + x1 = 3
   BOOST_TEST(std::abs(X(1, 0) - 1) < 1e-14);
+}
+
+// A strength threshold that does not suit the cotangent matrix (theta = 0.2 here; theta >= 0.12
+// on million-face disks) makes the Galerkin products fill in: unguarded, the
+// operator complexity reaches 5 to 25 and the setup takes seconds to minutes. The setup stops
+// as soon as the hierarchy would pass the bound of the settings, and the direct solver answers.
+BOOST_AUTO_TEST_CASE(a_hierarchy_heavier_than_the_bound_falls_back_to_the_direct_solver)
+{
+  const Mesh m = saddle_disk(60);
+  for (bool symmetric : {true, false}) {
+    BOOST_TEST_CONTEXT((symmetric ? "symmetric" : "non-symmetric"))
+    {
+      const Dirichlet_system s = dirichlet_system(m, symmetric, cotangent);
+      const SOL::Row_matrix rows = s.A;
+      SOL::Amg_settings bad;
+      bad.strength_threshold = 0.2;
+      SOL::Amg_settings unguarded = bad;
+      unguarded.max_operator_complexity = 1e9;
+      const SOL::Amg_preconditioner heavy(SOL::view_of(rows), symmetric, unguarded);
+      BOOST_TEST_REQUIRE(heavy.ok());
+      BOOST_TEST(heavy.complexity() > bad.max_operator_complexity); // the case the guard is for
+      const SOL::Amg_preconditioner guarded(SOL::view_of(rows), symmetric, bad);
+      BOOST_TEST(!guarded.ok());
+      BOOST_TEST(std::string(SOL::to_string(guarded.failure())) == "operator complexity above the bound");
+      // The default threshold builds a light hierarchy of the same matrix.
+      const SOL::Amg_preconditioner light(SOL::view_of(rows), symmetric);
+      BOOST_TEST(light.ok());
+      BOOST_TEST(light.complexity() < 1.5);
+
+      Eigen::MatrixXd direct, guarded_solution;
+      SOL::direct_solve(s.A, s.B, direct, symmetric);
+      SOL::Iterative_settings settings;
+      settings.amg = bad;
+      const auto out = SOL::solve(s.A, s.B, guarded_solution, symmetric, true, settings);
+      BOOST_TEST(out.ok);
+      BOOST_TEST(out.fell_back);
+      BOOST_TEST(out.solver.find(symmetric ? "SimplicialLDLT" : "SparseLU") == 0);
+      BOOST_TEST(out.solver.find("operator complexity above the bound") != std::string::npos);
+      BOOST_TEST(relative_difference(guarded_solution, direct) < 1e-14);
+    }
+  }
+}
+
+// The V-cycle runs in single precision: a system whose entries are beyond its range (1e300
+// here) gets no hierarchy (the conversion is not attempted), and the direct solver answers.
+BOOST_AUTO_TEST_CASE(a_system_beyond_single_precision_is_solved_directly)
+{
+  const Mesh m = saddle_disk(40);
+  for (bool symmetric : {true, false}) {
+    Dirichlet_system s = dirichlet_system(m, symmetric);
+    s.A *= 1e300;
+    s.B *= 1e300;
+    Eigen::MatrixXd direct, solution;
+    SOL::direct_solve(s.A, s.B, direct, symmetric);
+    const auto out = SOL::solve(s.A, s.B, solution, symmetric, true);
+    BOOST_TEST(out.ok);
+    BOOST_TEST(out.fell_back);
+    BOOST_TEST(out.solver.find("beyond single precision") != std::string::npos);
+    BOOST_TEST(relative_difference(solution, direct) < 1e-14);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(forced_iterative_parameterizations_equal_the_direct_ones)

@@ -20,13 +20,18 @@
 //   so the hierarchy is deterministic;
 // - prolongation: the piecewise-constant tentative P smoothed by one damped Jacobi step,
 //   P = (I - omega D^-1 A) P_tent with omega = 4 / (3 rho), rho bounded by Gershgorin;
-// - Galerkin coarse operator A_c = P^T A P (symmetric when A is).
+// - Galerkin coarse operator A_c = P^T A P (symmetric when A is);
+// - a guard on the operator complexity (Amg_settings::max_operator_complexity): a hierarchy
+//   that would get heavier is abandoned, so that the caller solves directly instead.
 // The coarsest system is factorised directly (SimplicialLDLT when symmetric, else SparseLU).
 // The V-cycle smooths by forward Gauss-Seidel before and backward Gauss-Seidel after the coarse
 // correction, so that for a symmetric A the preconditioner is symmetric positive definite, as
 // conjugate gradients need.
 //
 // The cost of a solve is reading the matrices from memory, so:
+// - the V-cycle reads single-precision copies of the matrices' values and works on
+//   single-precision vectors (see Amg_preconditioner), while the setup and the Krylov iteration
+//   around the cycle stay in double;
 // - the cycle works on blocks of up to `max_block` right-hand sides at once (row-major n x k):
 //   one pass over a matrix serves every column (Eigen's sparse x dense product rereads the
 //   matrix for each column);
@@ -34,7 +39,8 @@
 //   row, and the residual it leaves, b - A x, is exactly -U x (U the strictly upper part: the
 //   lower part and the diagonal are what the sweep zeroed): the sweep and the residual read A once
 //   between them instead of twice;
-// - the finest matrix is not copied: the hierarchy reads the caller's arrays (Csr_view), and
+// - the finest matrix is not copied but for its single-precision values: the hierarchy reads
+//   the caller's index arrays (Csr_view), and
 //   the setup builds its matrices row by row with dense accumulators (no triplets, no sorting of
 //   duplicates, no conversions between storage orders).
 
@@ -45,6 +51,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -56,19 +64,25 @@ namespace solvers {
 using Row_matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 using Col_matrix = Eigen::SparseMatrix<double>;
 // Several vectors side by side, row-major so that a row of the matrix meets all of them at once.
-using Block = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+template <class T>
+using Block_of = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Block = Block_of<double>;
+using Float_block = Block_of<float>; // the work vectors of the V-cycle
 constexpr long max_block = 4;
 
 // A compressed sparse row matrix read through its arrays (column indices increasing in each
 // row), owned elsewhere: a Row_matrix, or the column-major storage of an exactly symmetric
-// matrix, which is also its row-major storage.
-struct Csr_view
+// matrix, which is also its row-major storage; with T = float, the single-precision copy of the
+// values that the V-cycle reads beside the double matrix's index arrays.
+template <class T>
+struct Basic_csr_view
 {
   long rows = 0, cols = 0;
   const int* outer = nullptr;
   const int* inner = nullptr;
-  const double* values = nullptr;
+  const T* values = nullptr;
 };
+using Csr_view = Basic_csr_view<double>;
 
 inline Csr_view view_of(const Row_matrix& A)
 {
@@ -81,18 +95,49 @@ inline Csr_view transposed_view_of(const Col_matrix& A)
   return {A.cols(), A.rows(), A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr()};
 }
 
-// Calls finish(i, s) for every row i with s[c] = (A X)(i, c), c < X.cols() <= max_block, the
-// row restricted to the entries p in [first(i), last(i)).
-template <int K, class First, class Last, class Finish>
-void for_each_partial_row_product(const Csr_view& A, const Block& X, First&& first, Last&& last,
-                                  Finish&& finish)
+// v rounded to single precision; beyond its range, the infinity of v's sign (the plain
+// conversion would be undefined behaviour there), which the finiteness checks of the Krylov
+// iteration then catch.
+inline float single(double v)
 {
+  constexpr double largest = double(std::numeric_limits<float>::max());
+  if (v > largest)
+    return std::numeric_limits<float>::infinity();
+  if (v < -largest)
+    return -std::numeric_limits<float>::infinity();
+  return float(v);
+}
+
+inline float single(float v) { return v; }
+
+// The values of `A` rounded to single precision, and the view that reads them with A's indices.
+inline std::vector<float> single_precision_values(const Csr_view& A)
+{
+  std::vector<float> values(std::size_t(A.outer[A.rows]));
+  for (std::size_t p = 0; p < values.size(); ++p)
+    values[p] = single(A.values[p]);
+  return values;
+}
+
+inline Basic_csr_view<float> with_values(const Csr_view& A, const std::vector<float>& values)
+{
+  return {A.rows, A.cols, A.outer, A.inner, values.data()};
+}
+
+// Calls finish(i, s) for every row i with s[c] = (A X)(i, c), c < X.cols() <= max_block, the
+// row restricted to the entries p in [first(i), last(i)); the sums are in the precision of the
+// product of a matrix entry and a vector entry.
+template <int K, class T, class U, class First, class Last, class Finish>
+void for_each_partial_row_product(const Basic_csr_view<T>& A, const Block_of<U>& X, First&& first,
+                                  Last&& last, Finish&& finish)
+{
+  using Sum = decltype(T() * U());
   const long k = K > 0 ? K : X.cols();
-  const double* x = X.data();
+  const U* x = X.data();
   for (long i = 0; i < A.rows; ++i) {
-    double s[max_block] = {0, 0, 0, 0};
+    Sum s[max_block] = {0, 0, 0, 0};
     for (int p = first(i), end = last(i); p < end; ++p) {
-      const double* xj = x + long(A.inner[p]) * k;
+      const U* xj = x + long(A.inner[p]) * k;
       for (long c = 0; c < k; ++c)
         s[c] += A.values[p] * xj[c];
     }
@@ -101,9 +146,9 @@ void for_each_partial_row_product(const Csr_view& A, const Block& X, First&& fir
 }
 
 // Dispatches on the block width, so that the usual widths 1 and 2 have fixed inner loops.
-template <class First, class Last, class Finish>
-void partial_row_products(const Csr_view& A, const Block& X, First&& first, Last&& last,
-                          Finish&& finish)
+template <class T, class U, class First, class Last, class Finish>
+void partial_row_products(const Basic_csr_view<T>& A, const Block_of<U>& X, First&& first,
+                          Last&& last, Finish&& finish)
 {
   if (X.cols() == 1)
     for_each_partial_row_product<1>(A, X, first, last, finish);
@@ -113,33 +158,35 @@ void partial_row_products(const Csr_view& A, const Block& X, First&& first, Last
     for_each_partial_row_product<0>(A, X, first, last, finish);
 }
 
-template <class Finish>
-void row_products(const Csr_view& A, const Block& X, Finish&& finish)
+template <class T, class U, class Finish>
+void row_products(const Basic_csr_view<T>& A, const Block_of<U>& X, Finish&& finish)
 {
   partial_row_products(
       A, X, [&](long i) { return A.outer[i]; }, [&](long i) { return A.outer[i + 1]; }, finish);
 }
 
 // Y = A X.
-inline void multiply(const Csr_view& A, const Block& X, Block& Y)
+template <class T, class U>
+void multiply(const Basic_csr_view<T>& A, const Block_of<U>& X, Block_of<U>& Y)
 {
   Y.resize(A.rows, X.cols());
   const long k = X.cols();
-  double* y = Y.data();
-  row_products(A, X, [&](long i, const double* s) {
+  U* y = Y.data();
+  row_products(A, X, [&](long i, const auto* s) {
     for (long c = 0; c < k; ++c)
-      y[i * k + c] = s[c];
+      y[i * k + c] = U(s[c]);
   });
 }
 
 // Y += A X.
-inline void multiply_add(const Csr_view& A, const Block& X, Block& Y)
+template <class T, class U>
+void multiply_add(const Basic_csr_view<T>& A, const Block_of<U>& X, Block_of<U>& Y)
 {
   const long k = X.cols();
-  double* y = Y.data();
-  row_products(A, X, [&](long i, const double* s) {
+  U* y = Y.data();
+  row_products(A, X, [&](long i, const auto* s) {
     for (long c = 0; c < k; ++c)
-      y[i * k + c] += s[c];
+      y[i * k + c] += U(s[c]);
   });
 }
 
@@ -162,6 +209,12 @@ struct Amg_settings
   long coarsest_size = 2000;        // factorise directly below this many unknowns
   int max_levels = 30;
   int smoothing_sweeps = 1;         // Gauss-Seidel sweeps before and after the coarse correction
+  // Bound on the operator complexity (nonzeros of all levels over those of the finest). The
+  // meshes' systems give 1.2 (uniform) to 1.4 (cotangent); a strength threshold that does not
+  // suit the matrix (theta >= 0.12 on cotangent matrices) gives 3 to 9, and a setup of minutes
+  // at 1M faces, whose Galerkin products fill in: the setup stops as soon as the hierarchy
+  // would pass the bound, and the caller solves directly.
+  double max_operator_complexity = 2.5;
 };
 
 // Position of the diagonal entry of every row in A's arrays; false if a row has none.
@@ -260,14 +313,18 @@ public:
     matrix_.startVec(row_);
     std::sort(touched_.begin(), touched_.end());
     for (int col : touched_) {
-      if (sum_[std::size_t(col)] != 0)
+      if (sum_[std::size_t(col)] != 0) {
         matrix_.insertBack(row_, col) = sum_[std::size_t(col)];
+        ++entries_;
+      }
       sum_[std::size_t(col)] = 0;
       seen_[std::size_t(col)] = 0;
     }
     touched_.clear();
     ++row_;
   }
+
+  long entries() const { return entries_; }
 
   // Hands the matrix over (Eigen 3.4's SparseMatrix has no move constructor: swapped, not copied).
   void finish(Row_matrix& out)
@@ -281,13 +338,14 @@ private:
   std::vector<double> sum_;
   std::vector<char> seen_;
   std::vector<int> touched_;
-  long row_ = 0;
+  long row_ = 0, entries_ = 0;
 };
 
-// C = L R, row by row.
-inline void sparse_product(const Csr_view& L, const Csr_view& R, Row_matrix& C)
+// C = L R, row by row; false (C unset) as soon as C would have more than `max_nonzeros`
+// entries: a product that fills in is abandoned before it costs its full price.
+inline bool sparse_product(const Csr_view& L, const Csr_view& R, Row_matrix& C, long max_nonzeros)
 {
-  Row_builder out(L.rows, R.cols, 2 * L.outer[L.rows]);
+  Row_builder out(L.rows, R.cols, (std::min)(2L * L.outer[L.rows], (std::max)(max_nonzeros, 0L)));
   for (long i = 0; i < L.rows; ++i) {
     for (int p = L.outer[i]; p < L.outer[i + 1]; ++p) {
       const long k = L.inner[p];
@@ -295,52 +353,56 @@ inline void sparse_product(const Csr_view& L, const Csr_view& R, Row_matrix& C)
         out.add(R.inner[q], L.values[p] * R.values[q]);
     }
     out.end_row();
+    if (out.entries() > max_nonzeros)
+      return false;
   }
   out.finish(C);
+  return true;
 }
 
+// Why a hierarchy could not be built (the caller then solves directly).
+enum class Hierarchy_failure
+{
+  none,
+  non_positive_diagonal,    // no Gauss-Seidel smoother on some level (a diagonal entry not
+                            // positive, or beyond the range of single precision)
+  too_heavy,                // the operator complexity would pass Amg_settings' bound
+  coarse_factorisation      // the coarsest system could not be factorised
+};
+
+inline const char* to_string(Hierarchy_failure f)
+{
+  switch (f) {
+    case Hierarchy_failure::none: return "built";
+    case Hierarchy_failure::non_positive_diagonal:
+      return "non-positive diagonal or one beyond single precision";
+    case Hierarchy_failure::too_heavy: return "operator complexity above the bound";
+    default: return "coarsest system not factorised";
+  }
+}
+
+// The setup runs in double precision; the V-cycle in single precision (its matrices' values and
+// work vectors are floats), except where it meets the caller: the first sweep reads the double
+// right-hand side and the last one writes the double result. Why: the cycle is bound by memory
+// traffic, which floats halve for the values and the vectors, and a preconditioner needs no more
+// than a few digits; the Krylov iteration around it (krylov.h) keeps its vectors, the products
+// with A and the true-residual checks in double, so the accuracy reached is the same. The
+// rounding makes the cycle symmetric only to single precision, which conjugate gradients
+// tolerate: on the 1M-face disks the iteration counts are those of the double cycle (18
+// uniform, 20 harmonic, 22 BiCGSTAB half steps for mean value).
 class Amg_preconditioner
 {
 public:
   // Builds the hierarchy of `A`, whose arrays must outlive the preconditioner; `ok()` tells
-  // whether it is usable (positive finite diagonals on every level and a successful coarse
-  // factorisation).
+  // whether it is usable (positive finite diagonals on every level, an operator complexity
+  // within the bound of the settings and a successful coarse factorisation).
   Amg_preconditioner(const Csr_view& A, bool symmetric, const Amg_settings& settings = {})
       : symmetric_(symmetric), settings_(settings)
   {
-    // Level l's matrix is the caller's (l = 0) or the Galerkin product of level l - 1, held in
-    // `coarser` until the level that owns it is made.
-    levels_.reserve(std::size_t((std::max)(settings.max_levels, 1)));
-    Row_matrix coarser;
-    bool callers = true;
-    const auto rows = [&] { return callers ? A.rows : long(coarser.rows()); };
-    while (rows() > settings.coarsest_size && int(levels_.size()) + 1 < settings.max_levels) {
-      levels_.emplace_back(); // built in place: the level's view points into its own storage
-      Level& level = levels_.back();
-      level.own.swap(coarser);
-      level.A = callers ? A : view_of(level.own);
-      std::vector<double> diag;
-      if (!diagonal(level, diag))
-        return;
-      std::vector<long> agg;
-      const long coarse = aggregate_level(level.A, diag, agg);
-      if (coarse >= level.A.rows || coarse == 0) { // no coarsening: factorise this level
-        coarser.swap(level.own);
-        levels_.pop_back();
-        break;
-      }
-      smoothed_prolongation(level.A, level.inv_diag, agg, coarse, level.P);
-      level.R = level.P.transpose();
-      Row_matrix AP;
-      sparse_product(level.A, view_of(level.P), AP);
-      sparse_product(view_of(level.R), view_of(AP), coarser);
-      callers = false;
-    }
-    if (callers)
-      coarsest_ = Eigen::Map<const Row_matrix>(A.rows, A.cols, A.outer[A.rows], A.outer, A.inner,
-                                               A.values);
-    else
-      coarsest_ = coarser;
+    if (!build_levels(A))
+      return;
+    for (Level& level : levels_)
+      round_to_single_precision(level);
     coarsest_.makeCompressed();
     if (symmetric) {
       ldlt_.compute(coarsest_);
@@ -350,6 +412,7 @@ public:
       lu_.factorize(coarsest_);
       ok_ = lu_.info() == Eigen::Success;
     }
+    failure_ = ok_ ? Hierarchy_failure::none : Hierarchy_failure::coarse_factorisation;
   }
 
   // The levels view their own storage: the preconditioner stays where it was built.
@@ -357,6 +420,7 @@ public:
   Amg_preconditioner& operator=(const Amg_preconditioner&) = delete;
 
   bool ok() const { return ok_; }
+  Hierarchy_failure failure() const { return failure_; }
   std::size_t levels() const { return levels_.size() + 1; }
 
   // Operator complexity: nonzeros of all levels over those of the finest.
@@ -377,7 +441,12 @@ public:
       z = coarse_solve(r);
       return;
     }
-    cycle(0, r, z);
+    const Level& L = levels_[0];
+    presmooth(L, r, L.x, L.r, settings_.smoothing_sweeps);
+    coarse_correction(0, L.x);
+    for (int s = 1; s < settings_.smoothing_sweeps; ++s)
+      gauss_seidel(L, r, L.x, false);
+    last_backward_sweep(L, r, L.x, z);
   }
 
 private:
@@ -386,24 +455,94 @@ private:
     Row_matrix own; // the matrix of this level, unless it is the caller's
     Csr_view A;
     Row_matrix P, R;
-    Eigen::VectorXd inv_diag;
-    std::vector<int> diag_pos; // where each row's diagonal entry is in A's arrays
-    mutable Block x, r, b;     // work blocks of the cycle (x, b unused on the finest level)
+    // Single-precision copies of the values of A, P and R, read with their index arrays.
+    std::vector<float> a_values, p_values, r_values;
+    std::vector<float> inv_diag;
+    std::vector<int> diag_pos;    // where each row's diagonal entry is in A's arrays
+    mutable Float_block x, r, b;  // work blocks of the cycle (b unused on the finest level)
+
+    Basic_csr_view<float> matrix() const { return with_values(A, a_values); }
+    Basic_csr_view<float> prolongation() const { return with_values(view_of(P), p_values); }
+    Basic_csr_view<float> restriction() const { return with_values(view_of(R), r_values); }
   };
 
-  // The diagonal of the level's matrix, its inverse and positions; false unless positive finite.
-  static bool diagonal(Level& L, std::vector<double>& diag)
+  // The levels above the coarsest, and the coarsest matrix; false (with failure_ set) when a
+  // level has no smoother or the hierarchy gets heavier than the bound of the settings.
+  bool build_levels(const Csr_view& A)
+  {
+    // Level l's matrix is the caller's (l = 0) or the Galerkin product of level l - 1, held in
+    // `coarser` until the level that owns it is made.
+    levels_.reserve(std::size_t((std::max)(settings_.max_levels, 1)));
+    const long budget = long(settings_.max_operator_complexity * double(A.outer[A.rows]));
+    long total = A.outer[A.rows]; // nonzeros of the levels made so far
+    Row_matrix coarser;
+    bool callers = true;
+    const auto rows = [&] { return callers ? A.rows : long(coarser.rows()); };
+    while (rows() > settings_.coarsest_size && int(levels_.size()) + 1 < settings_.max_levels) {
+      levels_.emplace_back(); // built in place: the level's view points into its own storage
+      Level& level = levels_.back();
+      level.own.swap(coarser);
+      level.A = callers ? A : view_of(level.own);
+      std::vector<double> diag;
+      Eigen::VectorXd inv_diag;
+      if (!diagonal(level, diag, inv_diag)) {
+        failure_ = Hierarchy_failure::non_positive_diagonal;
+        return false;
+      }
+      std::vector<long> agg;
+      const long coarse = aggregate_level(level.A, diag, agg);
+      if (coarse >= level.A.rows || coarse == 0) { // no coarsening: factorise this level
+        coarser.swap(level.own);
+        levels_.pop_back();
+        break;
+      }
+      smoothed_prolongation(level.A, inv_diag, agg, coarse, level.P);
+      level.R = level.P.transpose();
+      // A P is a temporary of about the size of A when the coarsening suits the matrix; it is
+      // allowed the whole budget before the product is abandoned.
+      Row_matrix AP;
+      if (!sparse_product(level.A, view_of(level.P), AP, budget) ||
+          !sparse_product(view_of(level.R), view_of(AP), coarser, budget - total)) {
+        failure_ = Hierarchy_failure::too_heavy;
+        return false;
+      }
+      total += long(coarser.nonZeros());
+      callers = false;
+    }
+    if (callers)
+      coarsest_ = Eigen::Map<const Row_matrix>(A.rows, A.cols, A.outer[A.rows], A.outer, A.inner,
+                                               A.values);
+    else
+      coarsest_ = coarser;
+    return true;
+  }
+
+  // The single-precision values the cycle reads.
+  static void round_to_single_precision(Level& L)
+  {
+    L.a_values = single_precision_values(L.A);
+    L.p_values = single_precision_values(view_of(L.P));
+    L.r_values = single_precision_values(view_of(L.R));
+  }
+
+  // The diagonal of the level's matrix, its inverse (in double, and in single precision for the
+  // cycle) and positions; false unless positive and finite in both precisions.
+  static bool diagonal(Level& L, std::vector<double>& diag, Eigen::VectorXd& inv_diag)
   {
     if (!find_diagonal(L.A, L.diag_pos))
       return false;
     diag.resize(std::size_t(L.A.rows));
-    L.inv_diag.resize(L.A.rows);
+    inv_diag.resize(L.A.rows);
+    L.inv_diag.resize(std::size_t(L.A.rows));
     for (long i = 0; i < L.A.rows; ++i) {
       const double d = L.A.values[L.diag_pos[std::size_t(i)]];
-      if (!(d > 0) || !std::isfinite(d))
+      const float f = single(1 / d);
+      if (!(d > 0) || !std::isfinite(d) || !std::isfinite(single(d)) || !(f > 0) ||
+          !std::isfinite(f))
         return false;
       diag[std::size_t(i)] = d;
-      L.inv_diag[i] = 1 / d;
+      inv_diag[i] = 1 / d;
+      L.inv_diag[std::size_t(i)] = f;
     }
     return true;
   }
@@ -450,58 +589,64 @@ private:
     P.finish(out);
   }
 
-  Block coarse_solve(const Block& b) const
+  // The coarsest system solved in double, whatever the precision of the block.
+  template <class T>
+  Block_of<T> coarse_solve(const Block_of<T>& b) const
   {
-    const Eigen::MatrixXd rhs = b;
-    return symmetric_ ? Block(Eigen::MatrixXd(ldlt_.solve(rhs))) : Block(Eigen::MatrixXd(lu_.solve(rhs)));
+    const Eigen::MatrixXd rhs = b.template cast<double>();
+    const Eigen::MatrixXd x = symmetric_ ? Eigen::MatrixXd(ldlt_.solve(rhs)) : Eigen::MatrixXd(lu_.solve(rhs));
+    if constexpr (std::is_same_v<T, double>)
+      return x;
+    else
+      return x.unaryExpr([](double v) { return single(v); });
   }
 
   // The first forward Gauss-Seidel sweep on A X = B from X = 0: x_i = (b_i - sum_{j<i} a_ij x_j)
-  // / a_ii reads only the strictly lower part of the rows.
-  template <int K>
-  static void sweep_from_zero(const Level& L, const Block& B, Block& X)
+  // / a_ii reads only the strictly lower part of the rows. B is double on the finest level.
+  template <int K, class T>
+  static void sweep_from_zero(const Level& L, const Block_of<T>& B, Float_block& X)
   {
     const long n = L.A.rows;
     const long k = K > 0 ? K : B.cols();
     X.resize(n, B.cols());
     const int* outer = L.A.outer;
     const int* inner = L.A.inner;
-    const double* val = L.A.values;
-    const double* b = B.data();
-    double* x = X.data();
+    const float* val = L.a_values.data();
+    const T* b = B.data();
+    float* x = X.data();
     for (long i = 0; i < n; ++i) {
-      double s[max_block];
+      float s[max_block];
       for (long c = 0; c < k; ++c)
-        s[c] = b[i * k + c];
+        s[c] = single(b[i * k + c]);
       for (int p = outer[i]; p < L.diag_pos[std::size_t(i)]; ++p) {
-        const double* xj = x + long(inner[p]) * k;
+        const float* xj = x + long(inner[p]) * k;
         for (long c = 0; c < k; ++c)
           s[c] -= val[p] * xj[c];
       }
       for (long c = 0; c < k; ++c)
-        x[i * k + c] = s[c] * L.inv_diag[i];
+        x[i * k + c] = s[c] * L.inv_diag[std::size_t(i)];
     }
   }
 
   // One Gauss-Seidel sweep on A X = B, forward or backward: x_i += (b_i - (A X)_i) / a_ii.
-  template <int K>
-  static void sweep(const Level& L, const Block& B, Block& X, bool forward)
+  template <int K, class T>
+  static void sweep(const Level& L, const Block_of<T>& B, Float_block& X, bool forward)
   {
     const long n = L.A.rows;
     const long k = K > 0 ? K : X.cols();
     const int* outer = L.A.outer;
     const int* inner = L.A.inner;
-    const double* val = L.A.values;
-    const double* inv = L.inv_diag.data();
-    const double* b = B.data();
-    double* x = X.data();
+    const float* val = L.a_values.data();
+    const float* inv = L.inv_diag.data();
+    const T* b = B.data();
+    float* x = X.data();
     for (long step = 0; step < n; ++step) {
       const long i = forward ? step : n - 1 - step;
-      double s[max_block];
+      float s[max_block];
       for (long c = 0; c < k; ++c)
-        s[c] = b[i * k + c];
+        s[c] = single(b[i * k + c]);
       for (int p = outer[i]; p < outer[i + 1]; ++p) {
-        const double* xj = x + long(inner[p]) * k;
+        const float* xj = x + long(inner[p]) * k;
         for (long c = 0; c < k; ++c)
           s[c] -= val[p] * xj[c];
       }
@@ -510,7 +655,44 @@ private:
     }
   }
 
-  static void gauss_seidel_from_zero(const Level& L, const Block& B, Block& X)
+  // The last backward sweep of the finest level, which writes the double result Z instead of
+  // updating X: row i reads the entries j > i from Z (already swept) and j <= i from X, and sums
+  // in double against the double right-hand side B.
+  template <int K>
+  static void last_sweep(const Level& L, const Block& B, const Float_block& X, Block& Z)
+  {
+    const long n = L.A.rows;
+    const long k = K > 0 ? K : X.cols();
+    Z.resize(n, X.cols());
+    const int* outer = L.A.outer;
+    const int* inner = L.A.inner;
+    const float* val = L.a_values.data();
+    const float* inv = L.inv_diag.data();
+    const double* b = B.data();
+    const float* x = X.data();
+    double* z = Z.data();
+    for (long i = n - 1; i >= 0; --i) {
+      double s[max_block];
+      for (long c = 0; c < k; ++c)
+        s[c] = b[i * k + c];
+      const int diag = L.diag_pos[std::size_t(i)];
+      for (int p = outer[i]; p <= diag; ++p) {
+        const float* xj = x + long(inner[p]) * k;
+        for (long c = 0; c < k; ++c)
+          s[c] -= double(val[p]) * xj[c];
+      }
+      for (int p = diag + 1; p < outer[i + 1]; ++p) {
+        const double* zj = z + long(inner[p]) * k;
+        for (long c = 0; c < k; ++c)
+          s[c] -= double(val[p]) * zj[c];
+      }
+      for (long c = 0; c < k; ++c)
+        z[i * k + c] = x[i * k + c] + s[c] * double(inv[i]);
+    }
+  }
+
+  template <class T>
+  static void gauss_seidel_from_zero(const Level& L, const Block_of<T>& B, Float_block& X)
   {
     if (B.cols() == 1)
       sweep_from_zero<1>(L, B, X);
@@ -520,7 +702,8 @@ private:
       sweep_from_zero<0>(L, B, X);
   }
 
-  static void gauss_seidel(const Level& L, const Block& B, Block& X, bool forward)
+  template <class T>
+  static void gauss_seidel(const Level& L, const Block_of<T>& B, Float_block& X, bool forward)
   {
     if (X.cols() == 1)
       sweep<1>(L, B, X, forward);
@@ -530,45 +713,68 @@ private:
       sweep<0>(L, B, X, forward);
   }
 
+  static void last_backward_sweep(const Level& L, const Block& B, const Float_block& X, Block& Z)
+  {
+    if (X.cols() == 1)
+      last_sweep<1>(L, B, X, Z);
+    else if (X.cols() == 2)
+      last_sweep<2>(L, B, X, Z);
+    else
+      last_sweep<0>(L, B, X, Z);
+  }
+
   // Pre-smoothing from X = 0 and the residual R = B - A X it leaves. After the single sweep from
   // zero, b_i - sum_{j<=i} a_ij x_j vanishes (up to rounding) by construction, so the residual
   // is -sum_{j>i} a_ij x_j: only the strictly upper parts of the rows are read.
-  static void presmooth(const Level& L, const Block& B, Block& X, Block& R, int sweeps)
+  template <class T>
+  static void presmooth(const Level& L, const Block_of<T>& B, Float_block& X, Float_block& R,
+                        int sweeps)
   {
     gauss_seidel_from_zero(L, B, X);
     for (int s = 1; s < sweeps; ++s)
       gauss_seidel(L, B, X, true);
-    if (sweeps > 1) {
-      residual(L.A, X, B, R);
-      return;
-    }
     R.resize(L.A.rows, X.cols());
     const long k = X.cols();
-    double* r = R.data();
+    float* r = R.data();
+    if (sweeps > 1) {
+      const T* b = B.data();
+      row_products(L.matrix(), X, [&](long i, const float* s) {
+        for (long c = 0; c < k; ++c)
+          r[i * k + c] = single(b[i * k + c]) - s[c];
+      });
+      return;
+    }
     partial_row_products(
-        L.A, X, [&](long i) { return L.diag_pos[std::size_t(i)] + 1; },
+        L.matrix(), X, [&](long i) { return L.diag_pos[std::size_t(i)] + 1; },
         [&](long i) { return L.A.outer[i + 1]; },
-        [&](long i, const double* s) {
+        [&](long i, const float* s) {
           for (long c = 0; c < k; ++c)
             r[i * k + c] = -s[c];
         });
   }
 
-  // One V-cycle on level l: X = M_l^-1 B.
-  void cycle(std::size_t l, const Block& B, Block& X) const
+  // X += P M_{l+1}^-1 R_l r_l: the coarse correction of level l, whose residual is in L.r.
+  void coarse_correction(std::size_t l, Float_block& X) const
+  {
+    const Level& L = levels_[l];
+    if (l + 1 < levels_.size()) {
+      const Level& C = levels_[l + 1];
+      multiply(L.restriction(), L.r, C.b);
+      cycle(l + 1, C.b, C.x);
+      multiply_add(L.prolongation(), C.x, X);
+    } else {
+      Float_block bc;
+      multiply(L.restriction(), L.r, bc);
+      multiply_add(L.prolongation(), coarse_solve(bc), X);
+    }
+  }
+
+  // One V-cycle on level l > 0: X = M_l^-1 B.
+  void cycle(std::size_t l, const Float_block& B, Float_block& X) const
   {
     const Level& L = levels_[l];
     presmooth(L, B, X, L.r, settings_.smoothing_sweeps);
-    if (l + 1 < levels_.size()) {
-      const Level& C = levels_[l + 1];
-      multiply(view_of(L.R), L.r, C.b);
-      cycle(l + 1, C.b, C.x);
-      multiply_add(view_of(L.P), C.x, X);
-    } else {
-      Block bc;
-      multiply(view_of(L.R), L.r, bc);
-      multiply_add(view_of(L.P), coarse_solve(bc), X);
-    }
+    coarse_correction(l, X);
     for (int s = 0; s < settings_.smoothing_sweeps; ++s)
       gauss_seidel(L, B, X, false);
   }
@@ -580,6 +786,7 @@ private:
   Eigen::SimplicialLDLT<Col_matrix> ldlt_;
   Eigen::SparseLU<Col_matrix, Eigen::COLAMDOrdering<int>> lu_;
   bool ok_ = false;
+  Hierarchy_failure failure_ = Hierarchy_failure::none;
 };
 
 } // namespace solvers

@@ -414,7 +414,7 @@ inline bool solve_iteratively(const Csr_view& A, const Eigen::MatrixXd& B, Eigen
   const char* name = symmetric ? "AMG-CG" : "AMG-BiCGSTAB";
   const Amg_preconditioner M(A, symmetric, settings.amg);
   if (!M.ok()) {
-    why = std::string(" (no ") + name + " hierarchy: non-positive diagonal)";
+    why = std::string(" (no ") + name + " hierarchy: " + to_string(M.failure()) + ")";
     return false;
   }
   X.resize(A.rows, B.cols());
