@@ -331,6 +331,40 @@ BOOST_AUTO_TEST_CASE(exact_counts_against_rational_reference)
   BOOST_CHECK_GT(multi, 10u);
 }
 
+BOOST_AUTO_TEST_CASE(one_pass_equals_one_radius_at_a_time)
+{
+  // All radii of a center are traced in one pass (entry indices by the bucket Dijkstra, vertex
+  // indices guessed by a binary search over the R_i² and certified): lists of 2 to 9 integer radii
+  // (spheres through vertices and tangent to edges among them) must give, radius by radius, the
+  // curve counts, lengths and faces of U of separate one-radius runs.
+  const Mesh tm = integer_pillow(4);
+  const std::vector<std::vector<double>> lists{
+      {1, 2}, {2, 4, 6}, {1, 3, 5, 7}, {2, 3, 5, 7, 8}, {1, 2, 3, 4, 5, 6, 7, 8, 9}};
+  SMA::Sphere_intersection_options options;
+  options.keep_region = true;
+  std::size_t compared = 0;
+  for (vertex_descriptor p : tm.vertices())
+    for (const auto& radii : lists) {
+      const auto together = SMA::sphere_intersections(tm, p, radii, options);
+      BOOST_REQUIRE_EQUAL(together.size(), radii.size());
+      for (std::size_t i = 0; i < radii.size(); ++i) {
+        const auto alone = SMA::sphere_intersections(tm, p, {radii[i]}, options);
+        BOOST_CHECK_EQUAL(together[i].curves.size(), alone[0].curves.size());
+        std::set<face_descriptor> together_region(together[i].region.begin(), together[i].region.end());
+        std::set<face_descriptor> alone_region(alone[0].region.begin(), alone[0].region.end());
+        BOOST_CHECK(together_region == alone_region);
+        double together_length = 0, alone_length = 0;
+        for (const auto& c : together[i].curves)
+          together_length += c.length;
+        for (const auto& c : alone[0].curves)
+          alone_length += c.length;
+        BOOST_CHECK_CLOSE(together_length + 1, alone_length + 1, 1e-9); // summed in another order
+        ++compared;
+      }
+    }
+  BOOST_CHECK_EQUAL(compared, tm.number_of_vertices() * (2 + 3 + 4 + 5 + 9));
+}
+
 BOOST_AUTO_TEST_CASE(exact_kernel_gives_same_counts)
 {
   using EK = CGAL::Exact_predicates_exact_constructions_kernel;

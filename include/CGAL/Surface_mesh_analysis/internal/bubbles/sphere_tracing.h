@@ -54,9 +54,13 @@
 //   curves alike;
 // - the inside test of a vertex, |v − c|² < R_i², is decided exactly: with a double kernel by a
 //   certified floating-point filter (below) and the kernel's predicate when the filter cannot
-//   decide; the radius index of a vertex is guessed from the double distance (a branch-free
-//   count over the few R_i²) and certified by the filter's margin against its two neighbours,
-//   the kernel deciding only when d² is within rounding of one of them;
+//   decide; the radius index of a vertex is guessed from the double distance (a binary search
+//   over the R_i² without data-dependent branches) and certified by the filter's margin against
+//   its two neighbours, the kernel deciding only when d² is within rounding of one of them;
+// - the loops over a face's three corners are unrolled (it removed 13 % of the instructions of
+//   a center, callgrind on armadillo). Tried, measured without gain, and left out: software
+//   prefetch of the faces 8 and 16 places further in the bucket (1–2 % slower), and copying the
+//   arrays' addresses and the base into a local of the loop;
 // - an edge's index is the smaller of its ends' unless the center projects strictly inside the
 //   edge (two exact angle signs, filtered in double like the inside test), the only case where
 //   the segment test is needed.
@@ -74,6 +78,16 @@
 #include <memory>
 #include <type_traits>
 #include <vector>
+
+// The loops over a face's three corners run once per face visited, the hottest code of the
+// traversal; GCC does not unroll them by itself (see the implementation notes above).
+#if defined(__clang__)
+#define CGAL_SMA_UNROLL_3 _Pragma("unroll 3")
+#elif defined(__GNUC__) && __GNUC__ >= 8
+#define CGAL_SMA_UNROLL_3 _Pragma("GCC unroll 3")
+#else
+#define CGAL_SMA_UNROLL_3
+#endif
 
 namespace CGAL {
 namespace Surface_mesh_analysis {
@@ -345,16 +359,29 @@ private:
     return cached(vertex_[v], [&] { return classify_vertex(v); });
   }
 
+  // The number of R_i² (in double, non-decreasing) that are ≤ d2: a binary search whose steps
+  // depend on n only, with no data-dependent branch (a vertex's index is unpredictable).
+  Index radii_at_most(double d2) const
+  {
+    if (n_ == 0)
+      return 0;
+    const double* const r2 = r2d_.data();
+    const double* first = r2; // every R² before `first` is ≤ d2; the count is in [first, first + length]
+    for (Index length = n_; length > 1;) {
+      const Index half = length / 2;
+      first = first[half] <= d2 ? first + half : first;
+      length -= half;
+    }
+    return Index(first - r2) + Index(*first <= d2);
+  }
+
   Index classify_vertex(Index v) const
   {
     const Vec3 d = m_->coords[v] - c_;
     const double d2 = dot(d, d);
     // The double guess g (the number of R_i² ≤ d²) is right unless d² is within rounding of
-    // R_g² or R_{g−1}²: the filter's margin certifies it, else the kernel verifies it. The count
-    // has no data-dependent branch (a vertex's index is unpredictable).
-    Index g = 0;
-    for (Index i = 0; i < n_; ++i)
-      g += Index(r2d_[i] <= d2);
+    // R_g² or R_{g−1}²: the filter's margin certifies it, else the kernel verifies it.
+    const Index g = radii_at_most(d2);
     if (filter_applies(d2)) {
       const double margin = 1e-15 * d2;
       if ((g == n_ || d2 + margin < r2d_[g]) && (g == 0 || d2 - margin > r2d_[g - 1]))
@@ -465,12 +492,15 @@ private:
     // The opposite corners are read first: their loads overlap with the vertices' classification.
     Face_corners fc;
     fc.f = f;
+    CGAL_SMA_UNROLL_3
     for (Index j = 0; j < 3; ++j) {
       fc.across[j] = m_->corner_opposite[3 * f + j];
       fc.vertex[j] = m_->corner_vertex[3 * f + j];
     }
+    CGAL_SMA_UNROLL_3
     for (Index j = 0; j < 3; ++j)
       fc.index[j] = vertex_index(fc.vertex[j]);
+    CGAL_SMA_UNROLL_3
     for (Index j = 0; j < 3; ++j)
       if (fc.across[j] != no_index)
         relax(fc, j, k);
@@ -847,5 +877,7 @@ private:
 } // namespace internal
 } // namespace Surface_mesh_analysis
 } // namespace CGAL
+
+#undef CGAL_SMA_UNROLL_3
 
 #endif // CGAL_SURFACE_MESH_ANALYSIS_INTERNAL_BUBBLES_SPHERE_TRACING_H
