@@ -262,7 +262,7 @@ int main(int argc, char** argv)
       row("call, no validation", t[2]);
       row("call, validated (default)", t[3]);
       std::printf("  former floor (points read, barycenters written) %.1f ns per face; entry checks "
-                  "alone (check_triangle_mesh, check_manifold) %.3f ms; max vertex error %.3g%s\n",
+                  "alone (triangles and manifold in one walk) %.3f ms; max vertex error %.3g%s\n",
                   1e6 * t[5] / double(nf), t[6], SMA::mesh_deviation(m, c).max_vertex_distance,
                   kept == 0 ? " (nothing done)" : "");
       Mesh dual, primal;
