@@ -135,6 +135,18 @@ double relative_difference(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y)
   return (x - y).norm() / y.norm();
 }
 
+// The iterative path gave up, saying `reason`, and the direct solver answered: `solution` equals
+// the direct one.
+void check_direct_fallback(const SOL::Solve_outcome& out, bool symmetric, const std::string& reason,
+                           const Eigen::MatrixXd& solution, const Eigen::MatrixXd& direct)
+{
+  BOOST_TEST(out.ok);
+  BOOST_TEST(out.fell_back);
+  BOOST_TEST(out.solver.find(symmetric ? "SimplicialLDLT" : "SparseLU") == 0);
+  BOOST_TEST(out.solver.find(reason) != std::string::npos);
+  BOOST_TEST(relative_difference(solution, direct) < 1e-14);
+}
+
 double max_uv_difference(const Mesh& m, Uv_map a, Uv_map b)
 {
   double worst = 0;
@@ -239,11 +251,7 @@ BOOST_AUTO_TEST_CASE(a_solve_that_does_not_converge_falls_back_to_the_direct_sol
     SOL::Iterative_settings settings;
     settings.max_iterations = 1;
     const auto out = SOL::solve(s.A, s.B, capped, symmetric, true, settings);
-    BOOST_TEST(out.ok);
-    BOOST_TEST(out.fell_back);
-    BOOST_TEST(out.solver.find(symmetric ? "SimplicialLDLT" : "SparseLU") == 0);
-    BOOST_TEST(out.solver.find("did not converge") != std::string::npos);
-    BOOST_TEST(relative_difference(capped, direct) < 1e-14);
+    check_direct_fallback(out, symmetric, "did not converge", capped, direct);
   }
   // A matrix with a zero diagonal entry has no smoother: no hierarchy, the direct solver answers.
   SOL::Col_matrix A(2, 2);
@@ -293,11 +301,8 @@ BOOST_AUTO_TEST_CASE(a_hierarchy_heavier_than_the_bound_falls_back_to_the_direct
       SOL::Iterative_settings settings;
       settings.amg = bad;
       const auto out = SOL::solve(s.A, s.B, guarded_solution, symmetric, true, settings);
-      BOOST_TEST(out.ok);
-      BOOST_TEST(out.fell_back);
-      BOOST_TEST(out.solver.find(symmetric ? "SimplicialLDLT" : "SparseLU") == 0);
-      BOOST_TEST(out.solver.find("operator complexity above the bound") != std::string::npos);
-      BOOST_TEST(relative_difference(guarded_solution, direct) < 1e-14);
+      check_direct_fallback(out, symmetric, "operator complexity above the bound", guarded_solution,
+                            direct);
     }
   }
 }
@@ -314,10 +319,7 @@ BOOST_AUTO_TEST_CASE(a_system_beyond_single_precision_is_solved_directly)
     Eigen::MatrixXd direct, solution;
     SOL::direct_solve(s.A, s.B, direct, symmetric);
     const auto out = SOL::solve(s.A, s.B, solution, symmetric, true);
-    BOOST_TEST(out.ok);
-    BOOST_TEST(out.fell_back);
-    BOOST_TEST(out.solver.find("beyond single precision") != std::string::npos);
-    BOOST_TEST(relative_difference(solution, direct) < 1e-14);
+    check_direct_fallback(out, symmetric, "beyond single precision", solution, direct);
   }
 }
 
