@@ -601,6 +601,21 @@ private:
       return x.unaryExpr([](double v) { return single(v); });
   }
 
+  // s[c] -= a_ip x(j_p, c) for the entries p in [first, last) of the level's matrix and the k
+  // columns c of the row-major block x, the products in the precision of s (float in the cycle,
+  // double where the last sweep meets the caller's result).
+  template <class S, class T>
+  static void subtract_entries(const Level& L, int first, int last, const T* x, long k, S* s)
+  {
+    const int* inner = L.A.inner;
+    const float* val = L.a_values.data();
+    for (int p = first; p < last; ++p) {
+      const T* xj = x + long(inner[p]) * k;
+      for (long c = 0; c < k; ++c)
+        s[c] -= S(val[p]) * xj[c];
+    }
+  }
+
   // The first forward Gauss-Seidel sweep on A X = B from X = 0: x_i = (b_i - sum_{j<i} a_ij x_j)
   // / a_ii reads only the strictly lower part of the rows. B is double on the finest level.
   template <int K, class T>
@@ -609,20 +624,13 @@ private:
     const long n = L.A.rows;
     const long k = K > 0 ? K : B.cols();
     X.resize(n, B.cols());
-    const int* outer = L.A.outer;
-    const int* inner = L.A.inner;
-    const float* val = L.a_values.data();
     const T* b = B.data();
     float* x = X.data();
     for (long i = 0; i < n; ++i) {
       float s[max_block];
       for (long c = 0; c < k; ++c)
         s[c] = single(b[i * k + c]);
-      for (int p = outer[i]; p < L.diag_pos[std::size_t(i)]; ++p) {
-        const float* xj = x + long(inner[p]) * k;
-        for (long c = 0; c < k; ++c)
-          s[c] -= val[p] * xj[c];
-      }
+      subtract_entries(L, L.A.outer[i], L.diag_pos[std::size_t(i)], x, k, s);
       for (long c = 0; c < k; ++c)
         x[i * k + c] = s[c] * L.inv_diag[std::size_t(i)];
     }
@@ -634,9 +642,6 @@ private:
   {
     const long n = L.A.rows;
     const long k = K > 0 ? K : X.cols();
-    const int* outer = L.A.outer;
-    const int* inner = L.A.inner;
-    const float* val = L.a_values.data();
     const float* inv = L.inv_diag.data();
     const T* b = B.data();
     float* x = X.data();
@@ -645,11 +650,7 @@ private:
       float s[max_block];
       for (long c = 0; c < k; ++c)
         s[c] = single(b[i * k + c]);
-      for (int p = outer[i]; p < outer[i + 1]; ++p) {
-        const float* xj = x + long(inner[p]) * k;
-        for (long c = 0; c < k; ++c)
-          s[c] -= val[p] * xj[c];
-      }
+      subtract_entries(L, L.A.outer[i], L.A.outer[i + 1], x, k, s);
       for (long c = 0; c < k; ++c)
         x[i * k + c] += s[c] * inv[i];
     }
@@ -664,9 +665,6 @@ private:
     const long n = L.A.rows;
     const long k = K > 0 ? K : X.cols();
     Z.resize(n, X.cols());
-    const int* outer = L.A.outer;
-    const int* inner = L.A.inner;
-    const float* val = L.a_values.data();
     const float* inv = L.inv_diag.data();
     const double* b = B.data();
     const float* x = X.data();
@@ -676,16 +674,8 @@ private:
       for (long c = 0; c < k; ++c)
         s[c] = b[i * k + c];
       const int diag = L.diag_pos[std::size_t(i)];
-      for (int p = outer[i]; p <= diag; ++p) {
-        const float* xj = x + long(inner[p]) * k;
-        for (long c = 0; c < k; ++c)
-          s[c] -= double(val[p]) * xj[c];
-      }
-      for (int p = diag + 1; p < outer[i + 1]; ++p) {
-        const double* zj = z + long(inner[p]) * k;
-        for (long c = 0; c < k; ++c)
-          s[c] -= double(val[p]) * zj[c];
-      }
+      subtract_entries(L, L.A.outer[i], diag + 1, x, k, s);
+      subtract_entries(L, diag + 1, L.A.outer[i + 1], z, k, s);
       for (long c = 0; c < k; ++c)
         z[i * k + c] = x[i * k + c] + s[c] * double(inv[i]);
     }
