@@ -396,15 +396,11 @@ private:
   template <Layout L, bool from_memory = false, class In, class Out>
   void rows(std::size_t a, std::size_t b, const In& in, const Out& out, double s) const
   {
-    if constexpr (from_memory) {
-      const std::size_t last = size() - 1, ahead = band + 64;
-      for (std::size_t j = a; j < b; ++j) {
+    const std::size_t last = size() - 1, ahead = band + 64;
+    for (std::size_t j = a; j < b; ++j) {
+      if constexpr (from_memory)
         prefetch_for_reading(&in((std::min)(j + ahead, last)));
-        row<L>(j, in(j), in, s, out(j));
-      }
-    } else {
-      for (std::size_t j = a; j < b; ++j)
-        row<L>(j, in(j), in, s, out(j));
+      row<L>(j, in(j), in, s, out(j));
     }
   }
 
