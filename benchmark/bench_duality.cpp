@@ -121,18 +121,22 @@ struct Thread_cpu_clock
   }
 };
 
-// Median times of `runs` on `Clock` (default: wall clock), run in turn (one of each per
-// repetition), so that a change of the machine's load affects them all.
+// Median times of `runs` on `Clock` (default: wall clock), run in turn (one sample of each per
+// repetition), so that a change of the machine's load affects them all. A sample is `batch`
+// consecutive runs (the time printed is per run): runs of a few tens of microseconds, timed one
+// by one right after another run has taken over the caches, measure mostly the clock and the
+// refill of the caches, for ours and the floor alike.
 template <class Clock = std::chrono::steady_clock, class... Runs>
-std::vector<double> medians_of_interleaved(int repetitions, Runs&&... runs)
+std::vector<double> medians_of_interleaved(int repetitions, int batch, Runs&&... runs)
 {
   std::vector<std::vector<double>> times(sizeof...(Runs));
   for (int k = 0; k < repetitions; ++k) {
     std::size_t i = 0;
     auto time = [&](auto&& run) {
       const auto start = Clock::now();
-      run();
-      times[i++].push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+      for (int r = 0; r < batch; ++r)
+        run();
+      times[i++].push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count() / batch);
     };
     (time(runs), ...);
   }
@@ -162,7 +166,7 @@ int main(int argc, char** argv)
                                  "whole call, median");
     for (const Mesh& m : meshes) {
       Mesh c = m, d = m; // smoothed again and again: the cost does not depend on the positions
-      const auto t = medians_of_interleaved(reps, [&] { SMA::dual_laplacian_smoothing(c, o); },
+      const auto t = medians_of_interleaved(reps, 1, [&] { SMA::dual_laplacian_smoothing(c, o); },
                                             [&] { SMA::taubin_smoothing(d, o); });
       table.row("torus smoothing", m.number_of_faces(), t[0], t[1]);
     }
@@ -178,7 +182,7 @@ int main(int argc, char** argv)
       const auto fim = get(CGAL::face_index, m);
       std::size_t kept = 0; // so that the work cannot be dropped
       const auto t = medians_of_interleaved(
-          reps, [&] { kept += D::Dual_smoother(m, vpm, fim, vim, false, true).vertex_positions().size(); },
+          reps, 1, [&] { kept += D::Dual_smoother(m, vpm, fim, vim, false, true).vertex_positions().size(); },
           [&] { kept += D::Primal_smoother(m, vpm, vim, false, true).points().size(); });
       setup.row("torus smoothing setup", m.number_of_faces(), t[0], t[1]);
       if (kept == 0)
@@ -199,7 +203,7 @@ int main(int argc, char** argv)
       auto filter = [&](const D::Stochastic_operator& W, D::Point_array& x) {
         return [&] { W.filter(o.lambda, o.mu, k, x, tmp); };
       };
-      const auto ms = medians_of_interleaved(reps, filter(dual_fused, b), filter(taubin_fused, p),
+      const auto ms = medians_of_interleaved(reps, 1, filter(dual_fused, b), filter(taubin_fused, p),
                                              filter(dual_plain, b), filter(taubin_plain, p));
       iteration_ms.push_back({ms[0] / k, ms[1] / k});
       plain_ms.push_back({ms[2] / k, ms[3] / k});
@@ -246,12 +250,13 @@ int main(int argc, char** argv)
       auto call = [&](const SMA::Reconstruction_options& opt) {
         return [&, opt] { kept += SMA::reconstruct_geometry_from_barycenters(c, bmap, opt).steps; };
       };
+      const std::size_t nf = m.number_of_faces();
+      const int batch = int((std::max)(std::size_t(1), std::size_t(200000) / nf)); // samples of >= 200K faces
       const auto t = medians_of_interleaved<Thread_cpu_clock>(
-          reps, core(unvalidated), core(SMA::Reconstruction_options()), call(unvalidated),
+          reps, batch, core(unvalidated), core(SMA::Reconstruction_options()), call(unvalidated),
           call(SMA::Reconstruction_options()), [&] { barycenter_to_corners_one_pass(floor_mesh, b); },
           [&] { kept += barycenters_one_pass(m).size(); },
           [&] { D::check_connectivity(c, CGAL::parameters::default_values(), "bench"); });
-      const std::size_t nf = m.number_of_faces();
       const double floor_ms = t[4];
       auto row = [&](const char* name, double ms) {
         table.row(name, nf, ms, floor_ms);
@@ -270,7 +275,7 @@ int main(int argc, char** argv)
       auto from_dual = [&](const SMA::Reconstruction_options& opt) {
         return [&, opt] { kept += SMA::reconstruct_from_dual(dual, primal, opt).report.steps; };
       };
-      const auto d = medians_of_interleaved<Thread_cpu_clock>((std::min)(reps, 3), from_dual(unvalidated),
+      const auto d = medians_of_interleaved<Thread_cpu_clock>((std::min)(reps, 3), 1, from_dual(unvalidated),
                                             from_dual(SMA::Reconstruction_options()),
                                             [&] { barycenter_to_corners_one_pass(floor_mesh, b); });
       table.row("from dual, no validation", nf, d[0], d[2]);
@@ -288,7 +293,7 @@ int main(int argc, char** argv)
       Mesh c = m, d = m;
       double kept = 0;
       const auto t = medians_of_interleaved<Thread_cpu_clock>(
-          settings.smoke ? 1 : 5,
+          settings.smoke ? 1 : 5, 1,
           [&] { kept += double(SMA::reconstruct_geometry_from_barycenters(c, CGAL::make_property_map(b)).steps); },
           [&] { kept += SMA::least_squares_reconstruction(d, CGAL::make_property_map(b)).max_face_residual; });
       table.row("torus reconstruction", m.number_of_faces(), t[0], t[1]);

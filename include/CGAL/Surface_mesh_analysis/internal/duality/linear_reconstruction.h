@@ -246,6 +246,23 @@ Vector alternating_sum_around_corner(const Flat_triangles& flat, const B& b, std
   return sum;
 }
 
+/// What every step of the propagation reads and updates, gathered so that the sweep's hot loop
+/// can work on a copy held in registers (see `linear_reconstruction()`): the positions and their
+/// flags through plain pointers, the counters and the largest residual as values.
+template <class Vector>
+struct Propagation_state
+{
+  Vector* P = nullptr;             // positions, by vertex index
+  std::uint32_t* known = nullptr;  // 1 once the position is known
+  std::size_t steps = 0;           // faces solved
+  std::size_t checked_faces = 0;   // faces reached with three known vertices
+  // with doubles: the largest squared residual and its face, and the first face whose residual
+  // is NaN (which no comparison would catch)
+  double max_squared_residual = 0;
+  std::size_t worst_face = 0, nan_face = 0;
+  bool nan_seen = false;
+};
+
 /// The coefficients (a, c) of a vertex P + a S + c T of the symbolic start (see the top of this
 /// file). They obey the recurrence of (1.3), a_u = -a_p - a_q, which can grow exponentially along
 /// the propagation: overflow is detected and reported instead of wrapping.
@@ -311,6 +328,9 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   // uint32 rather than char flags: a char store may alias any object, so that the compiler would
   // reload the positions and the mesh's arrays after each one in the hot loop
   std::vector<std::uint32_t> known(nv, 0);
+  Propagation_state<Vector> state;
+  state.P = P.data();
+  state.known = known.data();
   Flags visited(nf);
   std::vector<std::uint32_t> queue; // faces of the components grown breadth-first
   Linear_reconstruction_stats stats;
@@ -334,11 +354,8 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   // residual (and a NaN, which no comparison would catch) is kept and judged at the end. The
   // squared residuals are compared, so that no square root is taken per face: sqrt is monotone
   // and correctly rounded, hence sqrt of the largest square is the largest residual, bit for bit.
-  std::size_t worst_face = 0, nan_face = 0;
-  bool nan_seen = false;
-  double max_squared_residual = 0;
-  auto check_residual = [&](const Vector& R, std::size_t face_index) {
-    ++stats.checked_faces;
+  auto check_residual = [&](Propagation_state<Vector>& st, const Vector& R, std::size_t face_index) {
+    ++st.checked_faces;
     if constexpr (exact) {
       if (R != CGAL::NULL_VECTOR) {
         const double r = std::sqrt(CGAL::to_double(R.squared_length()));
@@ -348,13 +365,13 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
       }
     } else {
       const double r2 = CGAL::to_double(R.squared_length());
-      if (!(r2 <= max_squared_residual)) { // larger, or NaN: one predicted branch for both
-        if (r2 > max_squared_residual) {
-          max_squared_residual = r2;
-          worst_face = face_index;
-        } else if (!nan_seen) {
-          nan_seen = true;
-          nan_face = face_index;
+      if (!(r2 <= st.max_squared_residual)) { // larger, or NaN: one predicted branch for both
+        if (r2 > st.max_squared_residual) {
+          st.max_squared_residual = r2;
+          st.worst_face = face_index;
+        } else if (!st.nan_seen) {
+          st.nan_seen = true;
+          st.nan_face = face_index;
         }
       }
     }
@@ -371,18 +388,19 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   };
 
   // (1.3) at face f: its corner u is unknown, p and q (the next corners) are known.
-  auto new_vertex = [&](std::uint32_t f, const Vector& b3, std::uint32_t u, std::uint32_t p,
-                        std::uint32_t q, auto symbolic_tag) {
-    P[u] = b3 - P[p] - P[q];
-    known[u] = 1;
+  auto new_vertex = [&](Propagation_state<Vector>& st, std::uint32_t f, const Vector& b3, std::uint32_t u,
+                        std::uint32_t p, std::uint32_t q, auto symbolic_tag) {
+    st.P[u] = b3 - st.P[p] - st.P[q];
+    st.known[u] = 1;
     if constexpr (decltype(symbolic_tag)::value) {
       sym[u].a = -sum3(sym[p].a, sym[q].a, 0, f);
       sym[u].c = -sum3(sym[p].c, sym[q].c, 0, f);
     }
   };
   // A face whose three corners are known: a consistency check, or an equation of the symbolic start.
-  auto closing_face = [&](std::uint32_t f, const Vector& b3, const std::uint32_t* c, auto symbolic_tag) {
-    const Vector R = b3 - P[c[0]] - P[c[1]] - P[c[2]];
+  auto closing_face = [&](Propagation_state<Vector>& st, std::uint32_t f, const Vector& b3,
+                          const std::uint32_t* c, auto symbolic_tag) {
+    const Vector R = b3 - st.P[c[0]] - st.P[c[1]] - st.P[c[2]];
     if constexpr (decltype(symbolic_tag)::value) {
       const std::int64_t A = sum3(sym[c[0]].a, sym[c[1]].a, sym[c[2]].a, f);
       const std::int64_t C = sum3(sym[c[0]].c, sym[c[1]].c, sym[c[2]].c, f);
@@ -391,28 +409,29 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
         return;
       }
     }
-    check_residual(R, f);
+    check_residual(st, R, f);
   };
   // One step at face f of corners c[0..2] and barycenter bf: (1.3) gives the unknown corner when
   // two are known, or the face is closing when the three are; false (nothing done) when fewer
   // than two are known. One branch per case, rather than a corner index computed from the
   // flags: the sequence of cases follows the mesh and is predicted, so that the loads of the
   // next faces need not wait for the flags written by this one (a measured 15% per face).
-  auto solve = [&](std::uint32_t f, const std::uint32_t* c, const Vector& bf, auto symbolic_tag) {
-    const bool k0 = known[c[0]] != 0, k1 = known[c[1]] != 0, k2 = known[c[2]] != 0;
+  auto solve = [&](Propagation_state<Vector>& st, std::uint32_t f, const std::uint32_t* c, const Vector& bf,
+                   auto symbolic_tag) {
+    const bool k0 = st.known[c[0]] != 0, k1 = st.known[c[1]] != 0, k2 = st.known[c[2]] != 0;
     if (k0 && k1) {
       if (k2)
-        closing_face(f, bf * 3, c, symbolic_tag);
+        closing_face(st, f, bf * 3, c, symbolic_tag);
       else
-        new_vertex(f, bf * 3, c[2], c[0], c[1], symbolic_tag);
+        new_vertex(st, f, bf * 3, c[2], c[0], c[1], symbolic_tag);
     } else if (k1 && k2) {
-      new_vertex(f, bf * 3, c[0], c[1], c[2], symbolic_tag);
+      new_vertex(st, f, bf * 3, c[0], c[1], c[2], symbolic_tag);
     } else if (k2 && k0) {
-      new_vertex(f, bf * 3, c[1], c[2], c[0], symbolic_tag);
+      new_vertex(st, f, bf * 3, c[1], c[2], c[0], symbolic_tag);
     } else {
       return false;
     }
-    ++stats.steps;
+    ++st.steps;
     return true;
   };
 
@@ -425,7 +444,7 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
     queue.push_back(start);
     while (head < queue.size()) {
       const std::uint32_t f = queue[head++];
-      solve(f, flat.faces[f].corner, b(f), symbolic_tag); // reached across an edge: two known vertices
+      solve(state, f, flat.faces[f].corner, b(f), symbolic_tag); // reached across an edge: two known vertices
       for (const std::uint32_t g : flat.faces[f].across)
         if (g != none && !visited[g]) {
           visited.set(g);
@@ -464,14 +483,16 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
           stack.push_back(g);
       }
     };
-    for (auto f : faces(tm)) {
+    // One face of the sweep outside the hot loop: solved, then the faces it makes solvable; or
+    // deferred, when fewer than two of its vertices are known.
+    auto slow_step = [&](face_descriptor f) {
       const std::uint32_t i = std::uint32_t(get(fim, f));
       const auto bf = barycenter(f);
       box.add_unchecked(bf);
-      if (!solve(i, corners(f).data(), bf - CGAL::ORIGIN, std::false_type())) {
+      if (!solve(state, i, corners(f).data(), bf - CGAL::ORIGIN, std::false_type())) {
         deferred.set(i);
         ++pending;
-        continue;
+        return;
       }
       collect_deferred_neighbours(f);
       while (!stack.empty()) {
@@ -483,9 +504,35 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
         deferred.reset(j);
         --pending;
         // across an edge of a solved face: two known vertices
-        solve(j, corners(g).data(), barycenter(g) - CGAL::ORIGIN, std::false_type());
+        solve(state, j, corners(g).data(), barycenter(g) - CGAL::ORIGIN, std::false_type());
         collect_deferred_neighbours(g);
       }
+    };
+    const auto face_range = faces(tm);
+    const auto end = face_range.end();
+    for (auto it = face_range.begin(); it != end;) {
+      // The hot loop, while no passed face waits (on a coherent face order, almost always): it
+      // calls nothing out of line and works on copies of the state and the box, so that the
+      // compiler keeps them and the arrays' addresses in registers (with a call or a store to
+      // the captured state in the loop, it reloaded them at every face: 2.7 -> 2.0 floors at
+      // 10K faces). It stops at the first face it cannot solve, which the slow steps defer.
+      Propagation_state<Vector> st = state;
+      Bounding_box hot_box = box;
+      for (; it != end; ++it) {
+        const auto f = *it;
+        const auto bf = barycenter(f);
+        const auto c = corners(f);
+        if (!solve(st, std::uint32_t(get(fim, f)), c.data(), bf - CGAL::ORIGIN, std::false_type()))
+          break;
+        hot_box.add_unchecked(bf);
+      }
+      state = st;
+      box = hot_box;
+      if (it == end)
+        break;
+      do
+        slow_step(*it++);
+      while (pending != 0 && it != end);
     }
     if (pending != 0) // faces of other components are left
       for (std::uint32_t j = 0; j < nf; ++j)
@@ -495,7 +542,7 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
       for (auto f : faces(tm)) // throws at the first culprit, if any
         Bounding_box().add(barycenter(f), get(fim, f), caller);
     diagonal = box.diagonal();
-    return stats.steps;
+    return state.steps;
   };
 
   // (1.4) on an edge from w to v of odd interior vertices, alpha and beta being the alternating
@@ -534,11 +581,11 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
         break;
     }
   }
-  if (stats.steps < nf)
+  if (state.steps < nf)
     diagonal = read_flat_triangles(tm, barycenter, fim, vim, flat, face_of, caller);
 
   // thesis's start, (1.4), on each component that has an edge of odd interior vertices
-  for (std::uint32_t fi = 0; fi < nf && stats.steps < nf; ++fi) { // stops when all are solved
+  for (std::uint32_t fi = 0; fi < nf && state.steps < nf; ++fi) { // stops when all are solved
     if (visited[fi])
       continue;
     for (int k = 0; k < 3; ++k) {
@@ -559,7 +606,7 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   }
 
   // symbolic start on the components left
-  for (std::uint32_t fi = 0; fi < nf && stats.steps < nf; ++fi) { // stops when all are solved
+  for (std::uint32_t fi = 0; fi < nf && state.steps < nf; ++fi) { // stops when all are solved
     if (visited[fi])
       continue;
     sym.resize(nv);
@@ -614,16 +661,18 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
         }
       }
     for (const Equation& e : equations)
-      check_residual(e.R - S * ft(e.A) - T * ft(e.C), e.face);
+      check_residual(state, e.R - S * ft(e.A) - T * ft(e.C), e.face);
   }
 
+  stats.steps = state.steps;
+  stats.checked_faces = state.checked_faces;
   if constexpr (!exact)
-    stats.max_face_residual = std::sqrt(max_squared_residual);
+    stats.max_face_residual = std::sqrt(state.max_squared_residual);
   if (validate && !exact) {
-    if (nan_seen)
-      fail_residual(nan_face, std::numeric_limits<double>::quiet_NaN());
+    if (state.nan_seen)
+      fail_residual(state.nan_face, std::numeric_limits<double>::quiet_NaN());
     if (!(stats.max_face_residual <= relative_tolerance * diagonal))
-      fail_residual(worst_face, stats.max_face_residual);
+      fail_residual(state.worst_face, stats.max_face_residual);
   }
   for (auto v : vertices(tm)) {
     const std::size_t i = get(vim, v);
