@@ -313,6 +313,43 @@ BOOST_AUTO_TEST_CASE(symbolic_coefficients_overflow_is_reported)
     BOOST_TEST(out.point(v) == Point(0, 0, 0));
 }
 
+BOOST_AUTO_TEST_CASE(tolerance_is_relative_to_the_barycenters_box)
+{
+  // One barycenter of the cow moved: the largest residual r is known from an unvalidated run,
+  // and the tolerance relative to the diagonal of the barycenters' box (computed here) must
+  // accept r just above r / diagonal and reject it just below. The sweep compares first with a
+  // lower bound of the diagonal (the distance between the first and the last face's barycenters)
+  // and computes the box only when that bound is too small: both tolerances below are in that
+  // case, so that the second pass decides.
+  const Mesh cow = read_data_mesh("cow.off");
+  auto b = SMA::face_barycenters(cow);
+  b[b.size() / 3] = b[b.size() / 3] + Vector(1e-6, -2e-6, 1e-6);
+  SMA::Reconstruction_options unvalidated;
+  unvalidated.validate = false;
+  Mesh out = cow;
+  const double r = SMA::reconstruct_geometry_from_barycenters(out, CGAL::make_property_map(b), unvalidated)
+                       .max_face_residual;
+  BOOST_TEST_REQUIRE(r > 0.0);
+  CGAL::Bbox_3 box;
+  for (const Point& p : b)
+    box += p.bbox();
+  const double box_diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                        CGAL::square(box.zmax() - box.zmin()));
+  const double first_to_last = std::sqrt(CGAL::squared_distance(b.front(), b.back()));
+  SMA::Reconstruction_options accepting, rejecting;
+  accepting.relative_tolerance = 1.01 * r / box_diagonal;
+  rejecting.relative_tolerance = 0.99 * r / box_diagonal;
+  BOOST_TEST_REQUIRE(accepting.relative_tolerance * first_to_last < r);
+  out = cow;
+  const auto report = SMA::reconstruct_geometry_from_barycenters(out, CGAL::make_property_map(b), accepting);
+  BOOST_TEST(report.max_face_residual == r);
+  out = cow;
+  check_throws(SMA::Error_kind::bad_parameter, [&] {
+    SMA::reconstruct_geometry_from_barycenters(out, CGAL::make_property_map(b), rejecting);
+  });
+  BOOST_TEST(SMA::mesh_deviation(cow, out).max_vertex_distance == 0.0); // left unchanged
+}
+
 BOOST_AUTO_TEST_CASE(non_finite_barycenters_are_rejected)
 {
   // the sweep only sums the coordinates and looks for the culprit when the sum is not finite:

@@ -156,44 +156,74 @@ public:
   void reset(std::size_t i) { words_[i >> 6] &= ~(std::uint64_t(1) << (i & 63)); }
 };
 
-/// The bounding box of the barycenters (for the relative tolerance), which also rejects a
-/// non-finite barycenter: `add()` throws at once; `add_unchecked()`, for the hot loop, only adds
-/// the coordinates to a running sum, which is infinite or NaN after the loop when one of them
-/// was (or, rarely, when the sum overflowed), so that `may_have_non_finite()` tells whether a
-/// second pass with `add()` must look for the culprit: no branch per coordinate, and a
-/// dependency chain of one addition per face.
+/// The bounding box of the barycenters, to which the tolerance is relative; `add()` throws on a
+/// non-finite barycenter.
 struct Bounding_box
 {
   double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  double coordinate_sum = 0;
-
-  template <class Point>
-  void add_unchecked(const Point& b)
-  {
-    const double x[3] = {CGAL::to_double(b[0]), CGAL::to_double(b[1]), CGAL::to_double(b[2])};
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = (std::min)(lo[k], x[k]);
-      hi[k] = (std::max)(hi[k], x[k]);
-    }
-    coordinate_sum += (x[0] + x[1]) + x[2];
-  }
-  bool may_have_non_finite() const { return !std::isfinite(coordinate_sum); }
 
   template <class Point>
   void add(const Point& b, std::size_t face_index, const char* caller)
   {
-    for (int k = 0; k < 3; ++k)
-      if (!std::isfinite(CGAL::to_double(b[k])))
+    for (int k = 0; k < 3; ++k) {
+      const double x = CGAL::to_double(b[k]);
+      if (!std::isfinite(x))
         throw_input_error(Error_kind::non_finite_coordinates, caller, ": the barycenter of face ",
                           face_index, " has a non-finite coordinate");
-    add_unchecked(b);
+      lo[k] = (std::min)(lo[k], x);
+      hi[k] = (std::max)(hi[k], x);
+    }
   }
-  double diagonal() const
+  double diagonal() const { return diagonal_of(lo, hi); }
+
+  /// The length of the diagonal of the box [lo, hi]. `distance_bound(a, b)` evaluates the same
+  /// expression on the box [min(a, b), max(a, b)], contained in any box holding a and b: as every
+  /// operation is monotone in any rounding mode, it is at most the diagonal of such a box in
+  /// floating point too, not only in exact arithmetic.
+  static double diagonal_of(const double* lo, const double* hi)
   {
     return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                      (hi[2] - lo[2]) * (hi[2] - lo[2]));
   }
+  template <class Point>
+  static double distance_bound(const Point& a, const Point& b)
+  {
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) {
+      const double x = CGAL::to_double(a[k]), y = CGAL::to_double(b[k]);
+      lo[k] = (std::min)(x, y);
+      hi[k] = (std::max)(x, y);
+    }
+    return diagonal_of(lo, hi);
+  }
 };
+
+/// The running sum of the barycenters' coordinates, by which the sweep rejects a non-finite
+/// barycenter without a branch per coordinate: it is infinite or NaN after the sweep when one of
+/// them was (or, rarely, when the sum overflowed), and only then does a second pass look for the
+/// culprit. A dependency chain of one addition per face.
+struct Coordinate_sum
+{
+  double value = 0;
+  template <class Point>
+  void add(const Point& b)
+  {
+    value += (CGAL::to_double(b[0]) + CGAL::to_double(b[1])) + CGAL::to_double(b[2]);
+  }
+  bool may_have_non_finite() const { return !std::isfinite(value); }
+};
+
+/// The diagonal of the bounding box of the barycenters, in one pass over the faces; throws at
+/// the first non-finite barycenter.
+template <class TriangleMesh, class Barycenter, class FaceIndexMap>
+double barycenter_box_diagonal(const TriangleMesh& tm, const Barycenter& barycenter, const FaceIndexMap& fim,
+                               const char* caller)
+{
+  Bounding_box box;
+  for (auto f : faces(tm))
+    box.add(barycenter(f), get(fim, f), caller);
+  return box.diagonal();
+}
 
 /// Reads the connectivity of `tm` into `flat` and the face descriptors by index into `face_of`,
 /// in one pass over the faces, which also checks the barycenters; returns the diagonal of their
@@ -284,9 +314,14 @@ struct Symbolic_coefficients
 /// solvable (it shares an edge with a face just solved) is solved at once, through a stack. A
 /// mesh's face order is usually spatially coherent, so the sweep reads the mesh and the points
 /// almost sequentially, like one pass over the faces; any order is correct, and the stack keeps
-/// every face solved exactly once. The residual check against the tolerance (relative to the
-/// bounding box of the barycenters, known only at the end of the sweep) is decided after the
-/// sweep, before any point is written: it reports the face of largest residual. Faces left (other
+/// every face solved exactly once. The residual check against the tolerance is decided after the
+/// sweep, before any point is written: it reports the face of largest residual. The tolerance is
+/// relative to the diagonal of the barycenters' bounding box, which the sweep does not compute
+/// (its minima and maxima were 15% of the time of a 10K-face sweep): the distance between the
+/// barycenters of the first and the last face swept is a lower bound of it (see
+/// `Bounding_box::distance_bound()`), and the largest residual is compared with the tolerance
+/// relative to that first; only when it exceeds it is the box computed, in a second pass, for
+/// the exact decision. Either way the decision is the one against the box. Faces left (other
 /// components, symbolic starts) are then read into a flat array (`read_flat_triangles`) and grown
 /// breadth-first over it. With exact arithmetic the order does not matter; in doubles it decides
 /// how the rounding errors propagate. The points are written in one pass over the vertices.
@@ -319,7 +354,9 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   Flat_triangles flat; // read only when faces are left after the sweep
   std::vector<face_descriptor> face_of;
   auto b = [&](std::uint32_t f) { return barycenter(face_of[f]) - CGAL::ORIGIN; };
+  // the diagonal of the barycenters' box, or a lower bound of it (see above)
   double diagonal = 0;
+  bool diagonal_is_exact = false;
 
   // Not set to 0 first (the default constructor of a vector of doubles leaves it as it is): only
   // known positions are read, and a vertex in no face (the public calls reject them) gets 0.
@@ -350,7 +387,7 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
                                    "relative_tolerance)",
                       "; for smoothed or rounded barycenters use least_squares_reconstruction");
   };
-  // With doubles the tolerance needs the bounding box, known after the sweep: the largest
+  // With doubles the tolerance needs the diagonal, known after the sweep: the largest
   // residual (and a NaN, which no comparison would catch) is kept and judged at the end. The
   // squared residuals are compared, so that no square root is taken per face: sqrt is monotone
   // and correctly rounded, hence sqrt of the largest square is the largest residual, bit for bit.
@@ -455,7 +492,7 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   };
 
   // The sweep described above, from the known start vertices of the first (1.4) component; it
-  // also checks the barycenters and measures their bounding box. Returns the faces solved.
+  // also checks the barycenters and bounds the diagonal of their box. Returns the faces solved.
   // `deferred` marks the faces passed with fewer than two known vertices and not solved yet,
   // `pending` counts them: while it is 0 (on a mesh whose face order is coherent, almost always),
   // no face has to look at its neighbours. After the sweep, the faces visited are the others.
@@ -463,7 +500,7 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
     Flags deferred(nf);
     std::size_t pending = 0;
     std::vector<face_descriptor> stack;
-    Bounding_box box;
+    Coordinate_sum sum;
     // returned by value, so that the corners stay in registers
     auto corners = [&](face_descriptor f) {
       const auto h0 = halfedge(f, tm), h1 = next(h0, tm);
@@ -488,7 +525,7 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
     auto slow_step = [&](face_descriptor f) {
       const std::uint32_t i = std::uint32_t(get(fim, f));
       const auto bf = barycenter(f);
-      box.add_unchecked(bf);
+      sum.add(bf);
       if (!solve(state, i, corners(f).data(), bf - CGAL::ORIGIN, std::false_type())) {
         deferred.set(i);
         ++pending;
@@ -510,38 +547,40 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
     };
     const auto face_range = faces(tm);
     const auto end = face_range.end();
+    face_descriptor last = *face_range.begin();
     for (auto it = face_range.begin(); it != end;) {
       // The hot loop, while no passed face waits (on a coherent face order, almost always): it
-      // calls nothing out of line and works on copies of the state and the box, so that the
+      // calls nothing out of line and works on copies of the state and the sum, so that the
       // compiler keeps them and the arrays' addresses in registers (with a call or a store to
-      // the captured state in the loop, it reloaded them at every face: 2.7 -> 2.0 floors at
+      // the captured state in the loop, it reloaded them at every face: 2.7 -> 2.2 floors at
       // 10K faces). It stops at the first face it cannot solve, which the slow steps defer.
       Propagation_state<Vector> st = state;
-      Bounding_box hot_box = box;
+      Coordinate_sum hot_sum = sum;
       for (; it != end; ++it) {
         const auto f = *it;
         const auto bf = barycenter(f);
         const auto c = corners(f);
         if (!solve(st, std::uint32_t(get(fim, f)), c.data(), bf - CGAL::ORIGIN, std::false_type()))
           break;
-        hot_box.add_unchecked(bf);
+        hot_sum.add(bf);
+        last = f;
       }
       state = st;
-      box = hot_box;
+      sum = hot_sum;
       if (it == end)
         break;
-      do
+      do {
+        last = *it;
         slow_step(*it++);
-      while (pending != 0 && it != end);
+      } while (pending != 0 && it != end);
     }
     if (pending != 0) // faces of other components are left
       for (std::uint32_t j = 0; j < nf; ++j)
         if (!deferred[j])
           visited.set(j);
-    if (box.may_have_non_finite())
-      for (auto f : faces(tm)) // throws at the first culprit, if any
-        Bounding_box().add(barycenter(f), get(fim, f), caller);
-    diagonal = box.diagonal();
+    if (sum.may_have_non_finite())
+      barycenter_box_diagonal(tm, barycenter, fim, caller); // throws at the first culprit, if any
+    diagonal = Bounding_box::distance_bound(barycenter(*face_range.begin()), barycenter(last));
     return state.steps;
   };
 
@@ -581,8 +620,10 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
         break;
     }
   }
-  if (state.steps < nf)
+  if (state.steps < nf) {
     diagonal = read_flat_triangles(tm, barycenter, fim, vim, flat, face_of, caller);
+    diagonal_is_exact = true;
+  }
 
   // thesis's start, (1.4), on each component that has an edge of odd interior vertices
   for (std::uint32_t fi = 0; fi < nf && state.steps < nf; ++fi) { // stops when all are solved
@@ -671,7 +712,10 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   if (validate && !exact) {
     if (state.nan_seen)
       fail_residual(state.nan_face, std::numeric_limits<double>::quiet_NaN());
-    if (!(stats.max_face_residual <= relative_tolerance * diagonal))
+    auto within_tolerance = [&] { return stats.max_face_residual <= relative_tolerance * diagonal; };
+    if (!within_tolerance() && !diagonal_is_exact)
+      diagonal = barycenter_box_diagonal(tm, barycenter, fim, caller);
+    if (!within_tolerance())
       fail_residual(state.worst_face, stats.max_face_residual);
   }
   for (auto v : vertices(tm)) {
