@@ -180,7 +180,8 @@ BOOST_AUTO_TEST_CASE(amg_cg_and_bicgstab_equal_the_direct_solutions)
         BOOST_TEST(relative_difference(iterative, direct) < 1e-10);
         // The residual the solver claims, recomputed here.
         for (long c = 0; c < 2; ++c)
-          BOOST_TEST((s.B.col(c) - s.A * iterative.col(c)).norm() / s.B.col(c).norm() <= 1e-13);
+          BOOST_TEST((s.B.col(c) - s.A * iterative.col(c)).norm() / s.B.col(c).norm() <=
+                     SOL::Iterative_settings().tolerance);
         // Deterministic: a second solve gives the same bits.
         Eigen::MatrixXd again;
         SOL::solve(s.A, s.B, again, symmetric, true);
@@ -303,6 +304,51 @@ BOOST_AUTO_TEST_CASE(a_hierarchy_heavier_than_the_bound_falls_back_to_the_direct
       const auto out = SOL::solve(s.A, s.B, guarded_solution, symmetric, true, settings);
       check_direct_fallback(out, symmetric, "operator complexity above the bound", guarded_solution,
                             direct);
+    }
+  }
+}
+
+// The prolongation smoother's omega = 4 / (3 rho) takes rho from power iterations: on a
+// symmetric cotangent matrix the estimate is at most the true spectral radius of D^-1 A
+// (computed here by a dense eigensolver), within 15% of it, while the Gershgorin bound is above
+// it; and the hierarchy it gives
+// needs fewer iterations than the bound's, reaching the same solution.
+BOOST_AUTO_TEST_CASE(the_spectral_radius_estimate_is_below_the_bound_and_saves_iterations)
+{
+  {
+    const Dirichlet_system s = dirichlet_system(saddle_disk(12), true, cotangent);
+    const SOL::Row_matrix rows = s.A;
+    const long n = rows.rows();
+    Eigen::VectorXd inv_diag(n);
+    for (long i = 0; i < n; ++i)
+      inv_diag[i] = 1 / rows.coeff(i, i);
+    // D^-1 A is similar to D^-1/2 A D^-1/2, symmetric: its largest eigenvalue is rho.
+    const Eigen::MatrixXd scaled = inv_diag.cwiseSqrt().asDiagonal() * Eigen::MatrixXd(rows) *
+                                   inv_diag.cwiseSqrt().asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(scaled);
+    const double rho = eigen.eigenvalues().cwiseAbs().maxCoeff();
+    const double estimate = SOL::estimated_spectral_radius(SOL::view_of(rows), inv_diag, 10);
+    BOOST_TEST(estimate <= rho * (1 + 1e-12));
+    BOOST_TEST(estimate >= 0.85 * rho);
+    double gershgorin = 0;
+    for (long i = 0; i < n; ++i)
+      gershgorin = (std::max)(gershgorin, rows.row(i).cwiseAbs().sum() * inv_diag[i]);
+    BOOST_TEST(rho < gershgorin); // what the estimate is for
+    BOOST_TEST(SOL::estimated_spectral_radius(SOL::view_of(rows), inv_diag, 0) == 0);
+  }
+  const Mesh m = saddle_disk(100);
+  for (bool symmetric : {true, false}) {
+    BOOST_TEST_CONTEXT((symmetric ? "symmetric" : "non-symmetric"))
+    {
+      const Dirichlet_system s = dirichlet_system(m, symmetric, cotangent);
+      SOL::Iterative_settings bound_only;
+      bound_only.amg.spectral_radius_iterations = 0;
+      Eigen::MatrixXd with_estimate, with_bound;
+      const auto e = SOL::solve(s.A, s.B, with_estimate, symmetric, true);
+      const auto b = SOL::solve(s.A, s.B, with_bound, symmetric, true, bound_only);
+      BOOST_TEST_REQUIRE((e.ok && b.ok && !e.fell_back && !b.fell_back));
+      BOOST_TEST(e.iterations < b.iterations);
+      BOOST_TEST(relative_difference(with_estimate, with_bound) < 1e-10);
     }
   }
 }

@@ -19,7 +19,9 @@
 //   attach the leftovers to a neighbouring aggregate, then group what remains), in index order,
 //   so the hierarchy is deterministic;
 // - prolongation: the piecewise-constant tentative P smoothed by one damped Jacobi step,
-//   P = (I - omega D^-1 A) P_tent with omega = 4 / (3 rho), rho bounded by Gershgorin;
+//   P = (I - omega D^-1 A) P_tent with omega = 4 / (3 rho), rho the spectral radius of D^-1 A
+//   estimated by a few power iterations (as Vanek et al. and PyAMG do) and capped by the
+//   Gershgorin bound;
 // - Galerkin coarse operator A_c = P^T A P (symmetric when A is);
 // - a guard on the operator complexity (Amg_settings::max_operator_complexity): a hierarchy
 //   that would get heavier is abandoned, so that the caller solves directly instead.
@@ -51,6 +53,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -215,7 +218,55 @@ struct Amg_settings
   // at 1M faces, whose Galerkin products fill in: the setup stops as soon as the hierarchy
   // would pass the bound, and the caller solves directly.
   double max_operator_complexity = 2.5;
+  // Power iterations estimating the spectral radius rho of D^-1 A for the prolongation smoother
+  // (omega = 4 / (3 rho)); 0 uses the Gershgorin bound alone. Why: the bound overestimates rho
+  // (2.0 against 1.46 on the uniform matrix of the 1M-face disk, 6.5 against 1.8 on a coarse
+  // level of the cotangent one), which under-smooths the prolongation; with the estimate the
+  // 1M-face disks need 15, 16 and 18 iterations instead of 18, 20 and 22 (uniform, harmonic,
+  // mean value, at the tolerance 1e-13), for 5 products with each level's matrix in the setup
+  // (about half an iteration's price). 5, 7, 10 and 20 iterations give the same counts but
+  // harmonic's (16, 16, 17, 17).
+  int spectral_radius_iterations = 5;
 };
+
+// Deterministic start vector of the power iteration: values spread over [-0.5, 0.5) by a
+// multiplicative hash of the index, so that every eigenvector has a share of it (a smooth start
+// vector has almost none of the high-frequency ones, whose eigenvalue is the one sought).
+inline double power_start_value(long i)
+{
+  const std::uint32_t h = std::uint32_t(i) * 2654435761u;
+  return double(h >> 8) / double(1u << 24) - 0.5;
+}
+
+// Estimate of the spectral radius of D^-1 A by `iterations` power iterations (the norm ratio
+// of the last step, in the Euclidean norm); 0 when it cannot be estimated (no iterations, or a
+// zero or non-finite iterate). D^-1 A is similar to the symmetric D^-1/2 A D^-1/2 when A is
+// symmetric with a positive diagonal, so the ratio tends to rho; in the Euclidean norm it can
+// exceed rho only through the non-normality of D^-1 A (the spread of the diagonal), which the
+// caller's cap by the Gershgorin bound covers, and from a start vector spread over all
+// eigenvectors it is in practice a little below rho (tested against a dense eigensolver).
+inline double estimated_spectral_radius(const Csr_view& A, const Eigen::VectorXd& inv_diag,
+                                        int iterations)
+{
+  const long n = A.rows;
+  Eigen::VectorXd v(n), w(n);
+  for (long i = 0; i < n; ++i)
+    v[i] = power_start_value(i);
+  double v_norm = v.norm(), estimate = 0;
+  for (int t = 0; t < iterations && v_norm > 0 && std::isfinite(v_norm); ++t) {
+    for (long i = 0; i < n; ++i) {
+      double s = 0;
+      for (int p = A.outer[i]; p < A.outer[i + 1]; ++p)
+        s += A.values[p] * v[A.inner[p]];
+      w[i] = s * inv_diag[i];
+    }
+    const double w_norm = w.norm();
+    estimate = w_norm / v_norm;
+    v.swap(w);
+    v_norm = w_norm;
+  }
+  return std::isfinite(estimate) ? estimate : 0;
+}
 
 // Position of the diagonal entry of every row in A's arrays; false if a row has none.
 inline bool find_diagonal(const Csr_view& A, std::vector<int>& position)
@@ -388,8 +439,9 @@ inline const char* to_string(Hierarchy_failure f)
 // than a few digits; the Krylov iteration around it (krylov.h) keeps its vectors, the products
 // with A and the true-residual checks in double, so the accuracy reached is the same. The
 // rounding makes the cycle symmetric only to single precision, which conjugate gradients
-// tolerate: on the 1M-face disks the iteration counts are those of the double cycle (18
-// uniform, 20 harmonic, 22 BiCGSTAB half steps for mean value).
+// tolerate: on the 1M-face disks the iteration counts were those of the double cycle (18
+// uniform, 20 harmonic, 22 BiCGSTAB half steps for mean value, with the Gershgorin omega and a
+// tolerance of 1e-13).
 class Amg_preconditioner
 {
 public:
@@ -496,7 +548,8 @@ private:
         levels_.pop_back();
         break;
       }
-      smoothed_prolongation(level.A, inv_diag, agg, coarse, level.P);
+      smoothed_prolongation(level.A, inv_diag, agg, coarse, settings_.spectral_radius_iterations,
+                            level.P);
       level.R = level.P.transpose();
       // A P is a temporary of about the size of A when the coarsening suits the matrix; it is
       // allowed the whole budget before the product is abandoned.
@@ -565,7 +618,8 @@ private:
   }
 
   static void smoothed_prolongation(const Csr_view& A, const Eigen::VectorXd& inv_diag,
-                                    const std::vector<long>& agg, long coarse, Row_matrix& out)
+                                    const std::vector<long>& agg, long coarse,
+                                    int power_iterations, Row_matrix& out)
   {
     const long n = A.rows;
     double rho = 0; // Gershgorin bound of the spectral radius of D^-1 A
@@ -575,6 +629,11 @@ private:
         sum += std::abs(A.values[p]);
       rho = (std::max)(rho, sum * inv_diag[i]);
     }
+    // The estimate when there is one below the bound (the bound stays an upper limit, so that a
+    // poor estimate of a non-symmetric matrix cannot under-smooth more than the bound alone).
+    const double estimate = estimated_spectral_radius(A, inv_diag, power_iterations);
+    if (estimate > 0 && estimate < rho)
+      rho = estimate;
     const double omega = 4. / (3. * rho);
     // Row i of P = P_tent(i) - omega / a_ii sum_j a_ij P_tent(j): one entry per aggregate met
     // in row i of A, summed in the order of the row (the tentative 1 first).

@@ -28,6 +28,11 @@ namespace solvers {
 // benchmark/bench_reeb, as for the parameterizations' symmetric systems).
 constexpr std::size_t harmonic_iterative_threshold = 25000;
 
+// Relative residual of the iterative harmonic fields: tighter than the parameterizations'
+// default (Iterative_settings::tolerance), as scalar_fields.h documents, because the Reeb graphs
+// compare the field's values at neighbouring vertices exactly.
+constexpr double harmonic_iterative_tolerance = 1e-13;
+
 // `triangles` are vertex index triples, `points` 3 doubles
 // per vertex, `fixed[i]` true for a constrained vertex whose value is `values[i]`; on return
 // `values` holds the field everywhere. Returns false when the system is singular (a free
@@ -79,7 +84,10 @@ inline bool solve_cotangent_dirichlet(const std::vector<std::array<std::size_t, 
   Row_matrix A;
   assembly.finish(A);
   Eigen::MatrixXd x;
-  const Solve_outcome out = solve(A, rhs, x, true, std::size_t(m) >= iterative_threshold);
+  Iterative_settings settings;
+  settings.tolerance = harmonic_iterative_tolerance;
+  const Solve_outcome out =
+      solve(A, rhs, x, true, std::size_t(m) >= iterative_threshold, settings);
   if (!out.ok)
     return false;
   for (std::size_t i = 0; i < n; ++i)

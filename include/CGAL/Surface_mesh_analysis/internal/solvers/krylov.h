@@ -42,10 +42,13 @@ namespace solvers {
 
 struct Iterative_settings
 {
-  // Relative residual to reach. 1e-13 keeps the convex-combination UVs within 1e-11 of the
-  // direct solution on the meshes of the tests and benchmarks (the systems' condition numbers
-  // grow like the number of unknowns; the error is measured there, not assumed).
-  double tolerance = 1e-13;
+  // Relative residual to reach. 1e-12 keeps the convex-combination UVs within 5e-12 of the
+  // direct solution on the 1M-face disks (uniform 4.0e-12, the direct solution's own rounding
+  // there, mean value 4.1e-12, harmonic 9e-13; 1e-11 gives up to 6e-11, 1e-10 1e-9), two
+  // hundred times below the 1e-9 to which the tests and benchmark compare them with CGAL's,
+  // for one iteration fewer than 1e-13. The systems' condition numbers grow like the number of
+  // unknowns: the error is measured (doc/pages/parameterization.md), not assumed.
+  double tolerance = 1e-12;
   int max_iterations = 300; // per right-hand side; a V-cycle application counts as one
   Amg_settings amg;
   // Called with the fraction of the solve done (an estimate from the residual's decrease).
