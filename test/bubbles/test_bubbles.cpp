@@ -336,10 +336,14 @@ BOOST_AUTO_TEST_CASE(one_pass_equals_one_radius_at_a_time)
   // All radii of a center are traced in one pass (entry indices by the bucket Dijkstra, vertex
   // indices guessed by a binary search over the R_i² and certified): lists of 2 to 9 integer radii
   // (spheres through vertices and tangent to edges among them) must give, radius by radius, the
-  // curve counts, lengths and faces of U of separate one-radius runs.
+  // curve counts, lengths and faces of U of separate one-radius runs; and so must a list of 17
+  // radii (1, 1.5, …, 9), which takes the search's path for more than 15 radii.
   const Mesh tm = integer_pillow(4);
+  std::vector<double> seventeen;
+  for (int twice = 2; twice <= 18; ++twice)
+    seventeen.push_back(0.5 * twice);
   const std::vector<std::vector<double>> lists{
-      {1, 2}, {2, 4, 6}, {1, 3, 5, 7}, {2, 3, 5, 7, 8}, {1, 2, 3, 4, 5, 6, 7, 8, 9}};
+      {1, 2}, {2, 4, 6}, {1, 3, 5, 7}, {2, 3, 5, 7, 8}, {1, 2, 3, 4, 5, 6, 7, 8, 9}, seventeen};
   SMA::Sphere_intersection_options options;
   options.keep_region = true;
   std::size_t compared = 0;
@@ -362,7 +366,7 @@ BOOST_AUTO_TEST_CASE(one_pass_equals_one_radius_at_a_time)
         ++compared;
       }
     }
-  BOOST_CHECK_EQUAL(compared, tm.number_of_vertices() * (2 + 3 + 4 + 5 + 9));
+  BOOST_CHECK_EQUAL(compared, tm.number_of_vertices() * (2 + 3 + 4 + 5 + 9 + 17));
 }
 
 BOOST_AUTO_TEST_CASE(exact_kernel_gives_same_counts)
@@ -541,6 +545,11 @@ BOOST_AUTO_TEST_CASE(parallel_equals_sequential)
   }
   BOOST_CHECK_EQUAL(a.faces_visited, b.faces_visited);
   BOOST_CHECK_GT(two, 0u); // the torus tube gives two curves at the larger radii
+  // Parallel_tag derives from Sequential_tag in CGAL: the parallel path must still be taken.
+  BOOST_CHECK(!SMA::internal::bubbles::runs_in_parallel<CGAL::Sequential_tag>());
+#ifdef CGAL_LINKED_WITH_TBB
+  BOOST_CHECK(SMA::internal::bubbles::runs_in_parallel<CGAL::Parallel_tag>());
+#endif
 }
 
 BOOST_AUTO_TEST_CASE(query_language)

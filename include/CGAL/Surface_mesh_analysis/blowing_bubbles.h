@@ -262,6 +262,19 @@ struct Bubble_classification
 namespace internal {
 namespace bubbles {
 
+// Whether classify_vertices() runs the centers of `ConcurrencyTag` in parallel: Parallel_tag with
+// TBB. CGAL's Parallel_tag derives from Sequential_tag, so the test must be for Parallel_tag (a
+// test "not convertible to Sequential_tag" is false for both: it made every call sequential).
+template <class ConcurrencyTag>
+constexpr bool runs_in_parallel()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+#else
+  return false;
+#endif
+}
+
 // classify_vertices() on the vertices `centers` only (the others keep the default measure and
 // count no visited face): the benchmark's deterministic subsets of centers use it too.
 template <class ConcurrencyTag, class TriangleMesh, class NamedParameters>
@@ -301,14 +314,11 @@ classify_centers(const TriangleMesh& tm, const std::vector<double>& radii,
     reporter.advance();
   };
 
-#ifdef CGAL_LINKED_WITH_TBB
-  constexpr bool parallel = !std::is_convertible<ConcurrencyTag, CGAL::Sequential_tag>::value;
-#else
-  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value ||
-                    std::is_convertible<ConcurrencyTag, CGAL::Sequential_tag>::value,
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
                 "classify_vertices: Parallel_tag needs TBB (CGAL_LINKED_WITH_TBB)");
-  constexpr bool parallel = false;
 #endif
+  constexpr bool parallel = runs_in_parallel<ConcurrencyTag>();
   if constexpr (parallel) {
 #ifdef CGAL_LINKED_WITH_TBB
     tbb::enumerable_thread_specific<std::decay_t<decltype(prototype)>> tracers(prototype);

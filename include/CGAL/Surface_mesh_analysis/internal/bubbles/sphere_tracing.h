@@ -44,7 +44,8 @@
 // - a tracer owns mesh-sized scratch arrays allocated once: one 32-bit word per vertex, edge and
 //   face, holding its radius index (or entry index) for the current center, invalidated per
 //   center by a growing base instead of clearing (see `start_center_words()`); no per-center
-//   allocation of mesh-sized containers;
+//   allocation of mesh-sized containers. A vertex's word sits next to a copy of its coordinates
+//   (`Vertex_record`), so that one cache line serves the traversal's two reads of a vertex;
 // - a crossed face's arcs are made when the traversal pops it, with the face's corners, vertex
 //   indices, coordinates and normal at hand (computing them later would read them again from
 //   memory); each radius's arcs are then chained through a small open-addressing table from
@@ -55,17 +56,24 @@
 // - the inside test of a vertex, |v − c|² < R_i², is decided exactly: with a double kernel by a
 //   certified floating-point filter (below) and the kernel's predicate when the filter cannot
 //   decide; the radius index of a vertex is guessed from the double distance (a binary search
-//   over the R_i² without data-dependent branches) and certified by the filter's margin against
-//   its two neighbours, the kernel deciding only when d² is within rounding of one of them;
+//   over the R_i² without data-dependent branches, four fixed steps up to 15 radii) and
+//   certified by the filter's margin against its two neighbours, the kernel deciding only when
+//   d² is within rounding of one of them;
 // - the loops over a face's three corners are unrolled (it removed 13 % of the instructions of
-//   a center, callgrind on armadillo). Tried, measured without gain, and left out: software
-//   prefetch of the faces 8 and 16 places further in the bucket (1–2 % slower), and copying the
-//   arrays' addresses and the base into a local of the loop;
+//   a center, callgrind on armadillo); a face inside the ball of its entry index (most faces)
+//   takes a short path (its neighbours get the same key, no arcs), the crossed faces' path is
+//   kept out of line so that the short one is inlined in the loop;
+// - the traversal waits on memory more than on arithmetic, so the data of the faces about to be
+//   popped are prefetched in two stages (see `prefetch_distance`). Tried, measured without gain,
+//   and left out: copying the arrays' addresses and the base into locals of the loop, or storing
+//   the base wider than a word so that the compiler need not reload it (same instruction count);
+//   a count of the R_i² ≤ d² over all radii instead of the binary search (more instructions);
 // - an edge's index is the smaller of its ends' unless the center projects strictly inside the
 //   edge (two exact angle signs, filtered in double like the inside test), the only case where
 //   the segment test is needed.
 
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Surface_mesh_analysis/internal/prefetch.h>
 #include <CGAL/Surface_mesh_analysis/internal/vector_3_helpers.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -75,6 +83,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -87,6 +96,15 @@
 #define CGAL_SMA_UNROLL_3 _Pragma("GCC unroll 3")
 #else
 #define CGAL_SMA_UNROLL_3
+#endif
+
+// A rare path of a hot loop, kept out of line so that the loop's common path is inlined.
+#if defined(__GNUC__) || defined(__clang__)
+#define CGAL_SMA_NOINLINE __attribute__((noinline))
+#elif defined(_MSC_VER)
+#define CGAL_SMA_NOINLINE __declspec(noinline)
+#else
+#define CGAL_SMA_NOINLINE
 #endif
 
 namespace CGAL {
@@ -217,7 +235,9 @@ public:
 
   Sphere_tracer(std::shared_ptr<const Mesh_data> mesh, const GeomTraits& gt) : m_(std::move(mesh)), gt_(gt)
   {
-    vertex_.assign(m_->coords.size(), 0);
+    vertices_.resize(m_->coords.size());
+    for (std::size_t v = 0; v < vertices_.size(); ++v)
+      vertices_[v] = {m_->coords[v], 0};
     edge_.assign(m_->corner_vertex.size(), 0); // by edge corner
     face_.assign(m_->faces.size(), 0);
   }
@@ -265,6 +285,8 @@ public:
       r2_.push_back(fr * fr);
       r2d_.push_back(CGAL::to_double(r2_.back()));
     }
+    r2_padded_.fill(std::numeric_limits<double>::infinity());
+    std::copy_n(r2d_.begin(), (std::min)(std::size_t(n_), r2_padded_.size()), r2_padded_.begin());
     start_center_words();
   }
 
@@ -295,7 +317,8 @@ private:
   {
     const Index span = n_ + 1;
     if (next_base_ > no_index - span) {
-      std::fill(vertex_.begin(), vertex_.end(), 0);
+      for (Vertex_record& r : vertices_)
+        r.word = 0;
       std::fill(edge_.begin(), edge_.end(), 0);
       std::fill(face_.begin(), face_.end(), 0);
       next_base_ = 1;
@@ -356,15 +379,24 @@ private:
   // Index of a vertex: the smallest i with v strictly inside ball i, n_ if none.
   Index vertex_index(Index v)
   {
-    return cached(vertex_[v], [&] { return classify_vertex(v); });
+    return cached(vertices_[v].word, [&] { return classify_vertex(v); });
   }
 
-  // The number of R_i² (in double, non-decreasing) that are ≤ d2: a binary search whose steps
-  // depend on n only, with no data-dependent branch (a vertex's index is unpredictable).
+  // The number of R_i² (in double, non-decreasing) that are ≤ d2, without data-dependent branches
+  // (a vertex's index is unpredictable). Up to 15 radii, a binary search over `r2_padded_` (the
+  // R_i² then +∞ up to 16 entries) unrolled into four fixed steps; otherwise a loop of the same
+  // search. A d2 that is +∞ or NaN may get a wrong count, which `classify_vertex` then corrects.
   Index radii_at_most(double d2) const
   {
-    if (n_ == 0)
-      return 0;
+    if (n_ < padded_radii) {
+      const double* const r2 = r2_padded_.data();
+      Index g = 0;
+      g += Index(r2[g + 7] <= d2) * 8;
+      g += Index(r2[g + 3] <= d2) * 4;
+      g += Index(r2[g + 1] <= d2) * 2;
+      g += Index(r2[g] <= d2);
+      return (std::min)(g, n_);
+    }
     const double* const r2 = r2d_.data();
     const double* first = r2; // every R² before `first` is ≤ d2; the count is in [first, first + length]
     for (Index length = n_; length > 1;) {
@@ -377,7 +409,7 @@ private:
 
   Index classify_vertex(Index v) const
   {
-    const Vec3 d = m_->coords[v] - c_;
+    const Vec3 d = position(v) - c_;
     const double d2 = dot(d, d);
     // The double guess g (the number of R_i² ≤ d²) is right unless d² is within rounding of
     // R_g² or R_{g−1}²: the filter's margin certifies it, else the kernel verifies it.
@@ -428,7 +460,7 @@ private:
   bool angle_is_acute(Index a, Index b) const
   {
     if (double_kernel) {
-      const Vec3 u = c_ - m_->coords[a], w = m_->coords[b] - m_->coords[a];
+      const Vec3 u = c_ - position(a), w = position(b) - position(a);
       const double p0 = u[0] * w[0], p1 = u[1] * w[1], p2 = u[2] * w[2];
       const double size = std::abs(p0) + std::abs(p1) + std::abs(p2);
       const double value = p0 + p1 + p2;
@@ -476,6 +508,8 @@ private:
     for (Index k = 0; k < n_; ++k) {
       std::vector<Index>& bucket = buckets_[k];
       for (std::size_t j = 0; j < bucket.size(); ++j) {
+        if (j + prefetch_distance < bucket.size())
+          prefetch_vertices(bucket[j + prefetch_distance]);
         const Index f = bucket[j];
         Index& w = face_[f];
         if (w != base_ + k) // done, or pushed again with a smaller key
@@ -485,6 +519,25 @@ private:
         visit_face(f, k, result);
       }
     }
+  }
+
+  // Prefetching, in two stages: a face's corners when it is pushed (it is popped a front's
+  // length later, and they are then in cache), and its vertex records `prefetch_distance` pops
+  // before its own (reading its corners, which the first stage brought in). The traversal waits
+  // on these loads more than on its arithmetic (perf: the samples sit at the loads of corners,
+  // vertex words and face words). A prefetch at pop time alone, tried before, was 1–2 % slower:
+  // reading the corners of a face 8 pops ahead then missed the cache itself.
+  static constexpr std::size_t prefetch_distance = 8;
+  void prefetch_corners(Index f) const
+  {
+    prefetch_for_reading(&m_->corner_opposite[3 * f]);
+    prefetch_for_reading(&m_->corner_vertex[3 * f]);
+  }
+  void prefetch_vertices(Index f) const
+  {
+    CGAL_SMA_UNROLL_3
+    for (Index j = 0; j < 3; ++j)
+      prefetch_for_reading(&vertices_[m_->corner_vertex[3 * f + j]]);
   }
 
   void visit_face(Index f, Index k, std::vector<Traced_radius<face_descriptor>>& result)
@@ -500,20 +553,34 @@ private:
     CGAL_SMA_UNROLL_3
     for (Index j = 0; j < 3; ++j)
       fc.index[j] = vertex_index(fc.vertex[j]);
-    CGAL_SMA_UNROLL_3
-    for (Index j = 0; j < 3; ++j)
-      if (fc.across[j] != no_index)
-        relax(fc, j, k);
     const Index m = (std::min)(n_, (std::max)(fc.index[0], (std::max)(fc.index[1], fc.index[2])));
-    if (k < m) {
-      const Face_frame frame = face_frame(fc);
-      for (Index i = k; i < m; ++i)
-        add_arcs_of_face(frame, i);
-      faces_crossed += m - k;
+    if (m <= k) {
+      // The face is inside ball k (most faces are): so are its edges, and every neighbour gets
+      // the key k, with no bound to compare and no arc to make.
+      CGAL_SMA_UNROLL_3
+      for (Index j = 0; j < 3; ++j)
+        if (fc.across[j] != no_index)
+          enter(fc.across[j] / 3, k);
+    } else {
+      visit_crossed_face(fc, k, m);
     }
     if (keep_region)
       for (Index i = k; i < n_; ++i)
         result[i].region.push_back(m_->faces[f]);
+  }
+
+  // The rest of `visit_face()` for a face popped at key k and crossed by the spheres k … m − 1:
+  // out of line, so that the common path stays small enough to be inlined in the loop.
+  CGAL_SMA_NOINLINE void visit_crossed_face(const Face_corners& fc, Index k, Index m)
+  {
+    CGAL_SMA_UNROLL_3
+    for (Index j = 0; j < 3; ++j)
+      if (fc.across[j] != no_index)
+        relax(fc, j, k);
+    const Face_frame frame = face_frame(fc);
+    for (Index i = k; i < m; ++i)
+      add_arcs_of_face(frame, i);
+    faces_crossed += m - k;
   }
 
   // The face across corner j of face `fc.f`, popped at key k, gets the key max(k, index of the
@@ -529,8 +596,22 @@ private:
     const Index key = bound <= k ? k
                                  : (std::max)(k, edge_index(Mesh_data::edge_corner(3 * fc.f + j, o), fc.vertex[j],
                                                             fc.vertex[next]));
-    if (key < n_ && lower_entry(w, key))
+    if (key < n_ && lower_entry(w, key)) {
       buckets_[key].push_back(o / 3);
+      prefetch_corners(o / 3);
+    }
+  }
+
+  // `relax()` for a neighbour `g` that gets the key k < n: pushed unless done or already at a key
+  // ≤ k (the tests of `face_done()` and `lower_entry()` in one).
+  void enter(Index g, Index k)
+  {
+    Index& w = face_[g];
+    if (w < base_ || (w > base_ + k && w != base_ + n_)) {
+      w = base_ + k;
+      buckets_[k].push_back(g);
+      prefetch_corners(g);
+    }
   }
 
   // --- geometry ---------------------------------------------------------------------------------
@@ -540,8 +621,8 @@ private:
   // only, so both faces get the same bits.
   Vec3 crossing_point(Index from, Index to, int k, std::size_t i) const
   {
-    const Vec3& s = m_->coords[from];
-    const Vec3& t = m_->coords[to];
+    const Vec3& s = position(from);
+    const Vec3& t = position(to);
     const Vec3 d = t - s, w = s - c_;
     const double A = dot(d, d), B = 2 * dot(d, w), C = dot(w, w) - radii_[i] * radii_[i];
     const double disc = (std::max)(0., B * B - 4 * A * C);
@@ -590,8 +671,8 @@ private:
 
   Face_frame face_frame(const Face_corners& fc) const
   {
-    const Vec3& a = m_->coords[fc.vertex[0]];
-    return {fc, triangle_normal(a, m_->coords[fc.vertex[1]], m_->coords[fc.vertex[2]]), a};
+    const Vec3& a = position(fc.vertex[0]);
+    return {fc, triangle_normal(a, position(fc.vertex[1]), position(fc.vertex[2])), a};
   }
 
   // `edge_dir`: when both ends are on one edge (a both-out crossed edge), that edge's direction
@@ -684,10 +765,9 @@ private:
     if (around_count_ == 0) {
       // Every vertex outside and no edge met: the ball pokes into the face's interior only,
       // which happens for a start face only (the center's own face): one full circle.
-      Arc a;
+      Arc& a = arcs.emplace_back();
       a.full_circle = true;
       a.geometry = arc_geometry(a, nullptr, frame, radii_[i]);
-      arcs.push_back(a);
       return;
     }
     const std::size_t count = around_count_;
@@ -696,17 +776,16 @@ private:
         continue;
       const Crossing& x = around_[j];
       const Crossing& y = around_[(j + 1) % count];
-      Arc a;
+      Arc& a = arcs.emplace_back();
       a.from = x.id;
       a.to = y.id;
       a.x = crossing_point(x.s, x.t, x.rank, i);
       a.y = crossing_point(y.s, y.t, y.rank, i);
       Vec3 edge_dir{0, 0, 0};
       if (x.corner == y.corner)
-        edge_dir = m_->coords[m_->corner_vertex[Mesh_data::next_corner(x.corner)]] -
-                   m_->coords[m_->corner_vertex[x.corner]];
+        edge_dir = position(m_->corner_vertex[Mesh_data::next_corner(x.corner)]) -
+                   position(m_->corner_vertex[x.corner]);
       a.geometry = arc_geometry(a, x.corner == y.corner ? &edge_dir : nullptr, frame, radii_[i]);
-      arcs.push_back(a);
     }
   }
 
@@ -860,9 +939,21 @@ private:
   Index n_ = 0;
   std::vector<double> radii_, r2d_;
   std::vector<FT> r2_;
+  static constexpr Index padded_radii = 16;
+  std::array<double, padded_radii> r2_padded_; // see radii_at_most()
   // Scratch, valid for the current center only (the words: from base_ on).
   Index base_ = 0, next_base_ = 1;
-  std::vector<Index> vertex_, edge_, face_; // per-center words (see start_center_words())
+  // A vertex's coordinates (a copy of the flat mesh's) and its per-center word side by side: the
+  // traversal reads both for every vertex it meets, and one cache line then serves both.
+  struct Vertex_record
+  {
+    Vec3 p;
+    Index word;
+  };
+  const Vec3& position(Index v) const { return vertices_[v].p; }
+
+  std::vector<Vertex_record> vertices_;
+  std::vector<Index> edge_, face_; // per-center words (see start_center_words())
   std::vector<std::vector<Index>> buckets_;
   std::vector<std::vector<Arc>> arcs_;      // by radius, in the order of the traversal
   std::vector<Point_link> links_;           // of the radius being chained
@@ -879,5 +970,6 @@ private:
 } // namespace CGAL
 
 #undef CGAL_SMA_UNROLL_3
+#undef CGAL_SMA_NOINLINE
 
 #endif // CGAL_SURFACE_MESH_ANALYSIS_INTERNAL_BUBBLES_SPHERE_TRACING_H
