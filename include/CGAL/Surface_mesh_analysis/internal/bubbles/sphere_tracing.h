@@ -596,22 +596,27 @@ private:
     const Index key = bound <= k ? k
                                  : (std::max)(k, edge_index(Mesh_data::edge_corner(3 * fc.f + j, o), fc.vertex[j],
                                                             fc.vertex[next]));
-    if (key < n_ && lower_entry(w, key)) {
-      buckets_[key].push_back(o / 3);
-      prefetch_corners(o / 3);
-    }
+    if (key < n_ && lower_entry(w, key))
+      push(o / 3, key);
   }
 
   // `relax()` for a neighbour `g` that gets the key k < n: pushed unless done or already at a key
-  // ≤ k (the tests of `face_done()` and `lower_entry()` in one).
+  // ≤ k (the tests of `face_done()` and `lower_entry()` in one: fewer instructions on the
+  // traversal's common path).
   void enter(Index g, Index k)
   {
     Index& w = face_[g];
     if (w < base_ || (w > base_ + k && w != base_ + n_)) {
       w = base_ + k;
-      buckets_[k].push_back(g);
-      prefetch_corners(g);
+      push(g, k);
     }
+  }
+
+  // Face g enters bucket `key`; its corners are fetched for its pop (see `prefetch_corners()`).
+  void push(Index g, Index key)
+  {
+    buckets_[key].push_back(g);
+    prefetch_corners(g);
   }
 
   // --- geometry ---------------------------------------------------------------------------------

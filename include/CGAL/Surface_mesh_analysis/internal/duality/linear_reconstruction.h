@@ -578,9 +578,12 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
       for (std::uint32_t j = 0; j < nf; ++j)
         if (!deferred[j])
           visited.set(j);
-    if (sum.may_have_non_finite())
-      barycenter_box_diagonal(tm, barycenter, fim, caller); // throws at the first culprit, if any
-    diagonal = Bounding_box::distance_bound(barycenter(*face_range.begin()), barycenter(last));
+    if (sum.may_have_non_finite()) { // throws at the first culprit, if any; else the sum overflowed
+      diagonal = barycenter_box_diagonal(tm, barycenter, fim, caller);
+      diagonal_is_exact = true;
+    } else {
+      diagonal = Bounding_box::distance_bound(barycenter(*face_range.begin()), barycenter(last));
+    }
     return state.steps;
   };
 
