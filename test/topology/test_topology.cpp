@@ -169,6 +169,21 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(known_topology_of_cgal_meshes, Mesh, Mesh_types)
       BOOST_TEST(summary.isolated_vertices == 0u);
       BOOST_TEST(summary.faces == num_faces(mesh));
       BOOST_TEST(SMA::genus(mesh) == summary.genus);
+      // The entry checks' summary, which counts the vertices per component from their halfedges
+      // once the mesh is seen manifold, agrees with the walk of the fans.
+      const auto seen = SMA::internal::compute_topology_summary<SMA::Topology_summary<Mesh>>(
+          mesh, CGAL::parameters::default_values(), true);
+      BOOST_TEST(seen.components.size() == summary.components.size());
+      for (std::size_t i = 0; i < seen.components.size() && i < summary.components.size(); ++i) {
+        BOOST_TEST(seen.components[i].vertices == summary.components[i].vertices);
+        BOOST_TEST(seen.components[i].edges == summary.components[i].edges);
+        BOOST_TEST(seen.components[i].faces == summary.components[i].faces);
+        BOOST_TEST(seen.components[i].boundaries == summary.components[i].boundaries);
+        BOOST_TEST(seen.components[i].genus == summary.components[i].genus);
+      }
+      BOOST_TEST(seen.euler_characteristic == summary.euler_characteristic);
+      BOOST_TEST(seen.non_manifold_vertices.empty());
+      BOOST_TEST(seen.isolated_vertices == 0u);
     }
   }
 }

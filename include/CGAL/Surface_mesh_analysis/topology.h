@@ -312,7 +312,7 @@ Topology_summary<TriangleMesh> checked_topology_summary(const TriangleMesh& tm,
       check_no_degenerate_faces(tm, np);
     if (!requirements.require_connected && !requirements.require_closed)
       return Topology_summary<TriangleMesh>();
-    auto summary = topology_summary(tm, np);
+    auto summary = compute_topology_summary<Topology_summary<TriangleMesh>>(tm, np, manifold_triangle_mesh);
     if (requirements.require_connected && summary.components.size() != 1)
       internal::throw_input_error(Error_kind::wrong_topology, "the mesh has ",
                                   summary.components.size(), " connected components; one is needed");

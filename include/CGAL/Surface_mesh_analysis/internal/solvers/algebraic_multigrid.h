@@ -290,16 +290,17 @@ inline long aggregate(const Csr_view& S, const std::vector<double>& diag, double
                       std::vector<long>& agg)
 {
   const long n = S.rows;
-  // Strong neighbours of every row, in CSR form.
-  std::vector<long> start(std::size_t(n) + 1, 0), nbr;
+  // Strong neighbours of every row, in CSR form (int, like the matrix's indices: half the
+  // memory of long, which a large system pays in page faults).
+  std::vector<int> start(std::size_t(n) + 1, 0), nbr;
   nbr.reserve(std::size_t(S.outer[n]));
   for (long i = 0; i < n; ++i) {
     for (int p = S.outer[i]; p < S.outer[i + 1]; ++p) {
-      const long j = S.inner[p];
+      const int j = S.inner[p];
       if (j != i && std::abs(S.values[p]) >= scale_theta * std::sqrt(diag[std::size_t(i)] * diag[std::size_t(j)]))
         nbr.push_back(j);
     }
-    start[std::size_t(i) + 1] = long(nbr.size());
+    start[std::size_t(i) + 1] = int(nbr.size());
   }
   agg.assign(std::size_t(n), -1);
   long count = 0;
@@ -308,12 +309,12 @@ inline long aggregate(const Csr_view& S, const std::vector<double>& diag, double
     if (agg[std::size_t(i)] >= 0)
       continue;
     bool free = true;
-    for (long k = start[std::size_t(i)]; k < start[std::size_t(i) + 1] && free; ++k)
+    for (int k = start[std::size_t(i)]; k < start[std::size_t(i) + 1] && free; ++k)
       free = agg[std::size_t(nbr[std::size_t(k)])] < 0;
     if (!free)
       continue;
     agg[std::size_t(i)] = count;
-    for (long k = start[std::size_t(i)]; k < start[std::size_t(i) + 1]; ++k)
+    for (int k = start[std::size_t(i)]; k < start[std::size_t(i) + 1]; ++k)
       agg[std::size_t(nbr[std::size_t(k)])] = count;
     ++count;
   }
@@ -321,7 +322,7 @@ inline long aggregate(const Csr_view& S, const std::vector<double>& diag, double
   const std::vector<long> first = agg;
   for (long i = 0; i < n; ++i)
     if (agg[std::size_t(i)] < 0)
-      for (long k = start[std::size_t(i)]; k < start[std::size_t(i) + 1]; ++k)
+      for (int k = start[std::size_t(i)]; k < start[std::size_t(i) + 1]; ++k)
         if (first[std::size_t(nbr[std::size_t(k)])] >= 0) {
           agg[std::size_t(i)] = first[std::size_t(nbr[std::size_t(k)])];
           break;
@@ -331,7 +332,7 @@ inline long aggregate(const Csr_view& S, const std::vector<double>& diag, double
     if (agg[std::size_t(i)] >= 0)
       continue;
     agg[std::size_t(i)] = count;
-    for (long k = start[std::size_t(i)]; k < start[std::size_t(i) + 1]; ++k)
+    for (int k = start[std::size_t(i)]; k < start[std::size_t(i) + 1]; ++k)
       if (agg[std::size_t(nbr[std::size_t(k)])] < 0)
         agg[std::size_t(nbr[std::size_t(k)])] = count;
     ++count;
@@ -339,39 +340,55 @@ inline long aggregate(const Csr_view& S, const std::vector<double>& diag, double
   return count;
 }
 
-// Builds a sparse matrix row by row: add() entries in any column order (duplicates summed in
-// the order they come, so the result is deterministic), then end_row(); exact zeros are dropped.
+// Builds a sparse matrix row by row: the entries of a row are added in any column order to the
+// accumulator that start_row() returns (duplicates summed in the order they come, so the result
+// is deterministic), then end_row() sorts its columns and appends the row; exact zeros are
+// dropped. Why an accumulator held by the caller: it is a local object of plain pointers and a
+// count, so that its add() in the caller's loop keeps them in registers; a member array of chars
+// marking the columns seen made the compiler reload every pointer of the loop after each add
+// (a char store may alias anything), which cost about half of the hierarchy's setup.
 class Row_builder
 {
 public:
+  struct Accumulator
+  {
+    double* sum;    // by column: the row's sum, valid where stamp == row
+    int* stamp;     // by column: the last row that added to it
+    int* touched;   // the columns of the row, in the order first added
+    int row;
+    int count;
+
+    void add(int col, double value)
+    {
+      if (stamp[col] != row) {
+        stamp[col] = row;
+        touched[count++] = col;
+        sum[col] = 0;
+      }
+      sum[col] += value;
+    }
+  };
+
   Row_builder(long rows, long cols, long expected_nonzeros)
-      : matrix_(rows, cols), sum_(std::size_t(cols), 0.), seen_(std::size_t(cols), 0)
+      : matrix_(rows, cols), sum_(std::size_t(cols)), stamp_(std::size_t(cols), -1),
+        touched_(std::size_t(cols))
   {
     matrix_.reserve(expected_nonzeros);
   }
 
-  void add(int col, double value)
-  {
-    if (!seen_[std::size_t(col)]) {
-      seen_[std::size_t(col)] = 1;
-      touched_.push_back(col);
-    }
-    sum_[std::size_t(col)] += value;
-  }
+  Accumulator start_row() { return {sum_.data(), stamp_.data(), touched_.data(), int(row_), 0}; }
 
-  void end_row()
+  void end_row(const Accumulator& acc)
   {
     matrix_.startVec(row_);
-    std::sort(touched_.begin(), touched_.end());
-    for (int col : touched_) {
-      if (sum_[std::size_t(col)] != 0) {
-        matrix_.insertBack(row_, col) = sum_[std::size_t(col)];
+    std::sort(acc.touched, acc.touched + acc.count);
+    for (int k = 0; k < acc.count; ++k) {
+      const int col = acc.touched[k];
+      if (acc.sum[col] != 0) {
+        matrix_.insertBack(row_, col) = acc.sum[col];
         ++entries_;
       }
-      sum_[std::size_t(col)] = 0;
-      seen_[std::size_t(col)] = 0;
     }
-    touched_.clear();
     ++row_;
   }
 
@@ -387,8 +404,7 @@ public:
 private:
   Row_matrix matrix_;
   std::vector<double> sum_;
-  std::vector<char> seen_;
-  std::vector<int> touched_;
+  std::vector<int> stamp_, touched_;
   long row_ = 0, entries_ = 0;
 };
 
@@ -398,12 +414,14 @@ inline bool sparse_product(const Csr_view& L, const Csr_view& R, Row_matrix& C, 
 {
   Row_builder out(L.rows, R.cols, (std::min)(2L * L.outer[L.rows], (std::max)(max_nonzeros, 0L)));
   for (long i = 0; i < L.rows; ++i) {
+    auto row = out.start_row();
     for (int p = L.outer[i]; p < L.outer[i + 1]; ++p) {
       const long k = L.inner[p];
+      const double l = L.values[p];
       for (int q = R.outer[k]; q < R.outer[k + 1]; ++q)
-        out.add(R.inner[q], L.values[p] * R.values[q]);
+        row.add(R.inner[q], l * R.values[q]);
     }
-    out.end_row();
+    out.end_row(row);
     if (out.entries() > max_nonzeros)
       return false;
   }
@@ -640,10 +658,11 @@ private:
     Row_builder P(n, coarse, A.outer[n]);
     for (long i = 0; i < n; ++i) {
       const double s = omega * inv_diag[i];
-      P.add(int(agg[std::size_t(i)]), 1.);
+      auto row = P.start_row();
+      row.add(int(agg[std::size_t(i)]), 1.);
       for (int p = A.outer[i]; p < A.outer[i + 1]; ++p)
-        P.add(int(agg[std::size_t(A.inner[p])]), -s * A.values[p]);
-      P.end_row();
+        row.add(int(agg[std::size_t(A.inner[p])]), -s * A.values[p]);
+      P.end_row(row);
     }
     P.finish(out);
   }
