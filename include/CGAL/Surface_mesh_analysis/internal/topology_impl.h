@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -256,9 +257,11 @@ void collect_boundary_cycles(const PolygonMesh& pm, const NamedParameters& np,
 }
 
 /// The summary of `pm`. `seen_manifold` says that `is_quickly_seen_manifold(pm)` holds (the
-/// caller has checked it): every vertex is then one fan with a face, and the vertices are counted
-/// per component from their halfedges directly, without the walk of `vertex_fans()` and its
-/// arrays (at 1M faces, about a third of the summary's time).
+/// caller has checked it): every vertex is then one fan with a face and every edge has a face, so
+/// the vertices are counted per component from their halfedges directly, without the walk of
+/// `vertex_fans()` and its arrays, and on a connected mesh the vertices and edges are simply
+/// counted (the loops reading a face per vertex and per edge were half of the summary's time at
+/// 1M faces).
 template <class Summary, class PolygonMesh, class NamedParameters>
 Summary compute_topology_summary(const PolygonMesh& pm, const NamedParameters& np,
                                  bool seen_manifold = false)
@@ -280,7 +283,12 @@ Summary compute_topology_summary(const PolygonMesh& pm, const NamedParameters& n
       summary.degenerate_faces.push_back(f);
   }
   const auto null_face = boost::graph_traits<PolygonMesh>::null_face();
-  if (seen_manifold) {
+  if (seen_manifold && summary.components.size() == 1) {
+    // every vertex and every edge has a face, hence is in the one component: counted without
+    // reading the faces around them
+    summary.components[0].vertices = std::size_t(std::distance(vertices(pm).begin(), vertices(pm).end()));
+    summary.components[0].edges = std::size_t(std::distance(edges(pm).begin(), edges(pm).end()));
+  } else if (seen_manifold) {
     for (auto v : vertices(pm))
       ++summary.components[face_component[get(fim, some_incident_face(halfedge(v, pm), pm))]].vertices;
   } else {
@@ -295,11 +303,12 @@ Summary compute_topology_summary(const PolygonMesh& pm, const NamedParameters& n
     }
     summary.non_manifold_vertices = non_manifold_vertices(pm, fans);
   }
-  for (auto e : edges(pm)) {
-    auto f = some_incident_face(halfedge(e, pm), pm);
-    if (f != null_face)
-      ++summary.components[face_component[get(fim, f)]].edges;
-  }
+  if (!seen_manifold || summary.components.size() != 1)
+    for (auto e : edges(pm)) {
+      auto f = some_incident_face(halfedge(e, pm), pm);
+      if (f != null_face)
+        ++summary.components[face_component[get(fim, f)]].edges;
+    }
 
   collect_boundary_cycles(pm, np, face_component, summary);
   for (const auto& cycle : summary.boundaries)
