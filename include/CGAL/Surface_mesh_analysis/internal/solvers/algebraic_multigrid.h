@@ -346,7 +346,8 @@ inline long aggregate(const Csr_view& S, const std::vector<double>& diag, double
 // dropped. Why an accumulator held by the caller: it is a local object of plain pointers and a
 // count, so that its add() in the caller's loop keeps them in registers; a member array of chars
 // marking the columns seen made the compiler reload every pointer of the loop after each add
-// (a char store may alias anything), which cost about half of the hierarchy's setup.
+// (a char store may alias anything): without it the setup of the 1M-face cotangent system is 12
+// to 14% cheaper. The stamps need no reset between rows.
 class Row_builder
 {
 public:
