@@ -123,7 +123,9 @@ void print_per_face(const std::vector<Per_face>& disks)
     std::printf("# largest / smallest disk, time per face:");
     for (std::size_t f = 0; f < 3; ++f)
       std::printf(" %.2f", disks.back().us[f] / disks.front().us[f]);
-    std::printf("\n");
+    // the largest disk is run once, right after CGAL's longest runs: the interleaved medians
+    // printed last are the measure of the scaling
+    std::printf(" (one run of the largest: see the interleaved medians below)\n");
   }
 }
 
