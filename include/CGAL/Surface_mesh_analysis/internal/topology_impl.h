@@ -288,27 +288,28 @@ Summary compute_topology_summary(const PolygonMesh& pm, const NamedParameters& n
     // reading the faces around them
     summary.components[0].vertices = std::size_t(std::distance(vertices(pm).begin(), vertices(pm).end()));
     summary.components[0].edges = std::size_t(std::distance(edges(pm).begin(), edges(pm).end()));
-  } else if (seen_manifold) {
-    for (auto v : vertices(pm))
-      ++summary.components[face_component[get(fim, some_incident_face(halfedge(v, pm), pm))]].vertices;
   } else {
-    for (auto v : vertices(pm))
-      if (halfedge(v, pm) == boost::graph_traits<PolygonMesh>::null_halfedge())
-        ++summary.isolated_vertices;
-    const auto fans = vertex_fans(pm);
-    for (auto h : fans.representatives) {
-      auto f = some_incident_face(h, pm);
-      if (f != null_face)
-        ++summary.components[face_component[get(fim, f)]].vertices;
+    if (seen_manifold) {
+      for (auto v : vertices(pm))
+        ++summary.components[face_component[get(fim, some_incident_face(halfedge(v, pm), pm))]].vertices;
+    } else {
+      for (auto v : vertices(pm))
+        if (halfedge(v, pm) == boost::graph_traits<PolygonMesh>::null_halfedge())
+          ++summary.isolated_vertices;
+      const auto fans = vertex_fans(pm);
+      for (auto h : fans.representatives) {
+        auto f = some_incident_face(h, pm);
+        if (f != null_face)
+          ++summary.components[face_component[get(fim, f)]].vertices;
+      }
+      summary.non_manifold_vertices = non_manifold_vertices(pm, fans);
     }
-    summary.non_manifold_vertices = non_manifold_vertices(pm, fans);
-  }
-  if (!seen_manifold || summary.components.size() != 1)
     for (auto e : edges(pm)) {
       auto f = some_incident_face(halfedge(e, pm), pm);
       if (f != null_face)
         ++summary.components[face_component[get(fim, f)]].edges;
     }
+  }
 
   collect_boundary_cycles(pm, np, face_component, summary);
   for (const auto& cycle : summary.boundaries)
