@@ -147,29 +147,95 @@ std::size_t number_of_halfedges_in_use(const PolygonMesh& pm)
 /// walk reads next(n), the next step reads the record of n's opposite, stored next to it in a
 /// `CGAL::Surface_mesh`: at 1M faces this costs about as much as the manifold walk alone, while
 /// `check_triangle_mesh()` followed by `check_manifold()` reads all halfedges twice.
+///
+/// Two walks at a time. Each step of a walk loads the record of the halfedge the previous step
+/// found, so that one walk is a chain of dependent loads that keeps the processor waiting; two
+/// vertices' walks interleaved give it two independent chains (measured: 15-20% less time at 10K
+/// to 1M faces; more lanes were not faster). A walk that does not come back to its first halfedge
+/// (a corrupt `next`) is stopped once more halfedges were seen than the mesh has.
 template <bool also_triangles = false, class PolygonMesh>
 bool is_quickly_seen_manifold(const PolygonMesh& pm)
 {
+  using halfedge_descriptor = typename boost::graph_traits<PolygonMesh>::halfedge_descriptor;
+  const halfedge_descriptor null = boost::graph_traits<PolygonMesh>::null_halfedge();
+  const auto vertex_range = vertices(pm);
+  auto next_vertex = vertex_range.begin();
+  const auto vertices_end = vertex_range.end();
+  const std::size_t halfedges_in_use = number_of_halfedges_in_use(pm);
   std::size_t halfedges_seen = 0;
-  for (auto v : vertices(pm)) {
-    const auto first = halfedge(v, pm);
-    if (first == boost::graph_traits<PolygonMesh>::null_halfedge())
-      return false;
-    int borders = 0;
-    auto h = first;
-    do {
-      const auto n = next(h, pm);
-      if (is_border(h, pm)) {
-        if (++borders > 1 || is_border(opposite(h, pm), pm))
-          return false;
-      } else if (also_triangles && (n == h || next(n, pm) != prev(h, pm))) {
+
+  struct Walk
+  {
+    halfedge_descriptor h, first;
+    int borders;
+  };
+  enum class Started { none_left, no_halfedge, walking };
+  // the walk around the next vertex of `vertices(pm)`
+  auto start = [&](Walk& w) {
+    if (next_vertex == vertices_end)
+      return Started::none_left;
+    const halfedge_descriptor first = halfedge(*next_vertex++, pm);
+    w = Walk{first, first, 0};
+    return first == null ? Started::no_halfedge : Started::walking;
+  };
+  // one halfedge of the walk; false when the mesh is rejected
+  auto step = [&](Walk& w) {
+    const halfedge_descriptor h = w.h, n = next(h, pm);
+    if (is_border(h, pm)) {
+      if (++w.borders > 1 || is_border(opposite(h, pm), pm))
         return false;
+    } else if (also_triangles && (n == h || next(n, pm) != prev(h, pm))) {
+      return false;
+    }
+    ++halfedges_seen;
+    w.h = opposite(n, pm);
+    return true;
+  };
+  // walk `w` alone over the vertices left; `at_end` says that it has come back to its first
+  // halfedge (a walk just started is at its first halfedge too, but has not walked)
+  auto walk_alone = [&](Walk& w, bool at_end) {
+    for (;;) {
+      if (at_end) {
+        const Started s = start(w);
+        if (s != Started::walking)
+          return s == Started::none_left && halfedges_seen == halfedges_in_use;
       }
-      ++halfedges_seen;
-      h = opposite(n, pm);
-    } while (h != first);
+      if (!step(w) || halfedges_seen > halfedges_in_use)
+        return false;
+      at_end = w.h == w.first;
+    }
+  };
+
+  Walk a, b;
+  switch (start(a)) {
+  case Started::no_halfedge: return false;
+  case Started::none_left: return halfedges_in_use == 0; // no vertex
+  case Started::walking: break;
   }
-  return halfedges_seen == number_of_halfedges_in_use(pm);
+  switch (start(b)) {
+  case Started::no_halfedge: return false;
+  case Started::none_left: return walk_alone(a, false);
+  case Started::walking: break;
+  }
+  for (;;) {
+    if (!step(a) || !step(b) || halfedges_seen > halfedges_in_use)
+      return false;
+    const bool a_at_end = a.h == a.first, b_at_end = b.h == b.first;
+    if (a_at_end) {
+      const Started s = start(a);
+      if (s == Started::no_halfedge)
+        return false;
+      if (s == Started::none_left)
+        return walk_alone(b, b_at_end);
+    }
+    if (b_at_end) {
+      const Started s = start(b);
+      if (s == Started::no_halfedge)
+        return false;
+      if (s == Started::none_left)
+        return walk_alone(a, false); // a walks on (or has just started)
+    }
+  }
 }
 
 /// Vertices with more than one fan, in the order of `vertices(pm)`.
