@@ -254,11 +254,14 @@ int main(int argc, char** argv)
       };
       const std::size_t nf = m.number_of_faces();
       const int batch = int((std::max)(std::size_t(1), std::size_t(200000) / nf)); // samples of >= 200K faces
+      Mesh planned = m;
+      const SMA::Linear_reconstruction_plan<Mesh> plan(planned);
       const auto t = medians_of_interleaved<Thread_cpu_clock>(
           reps, batch, core(unvalidated), core(SMA::Reconstruction_options()), call(unvalidated),
           call(SMA::Reconstruction_options()), [&] { barycenter_to_corners_one_pass(floor_mesh, b); },
           [&] { kept += barycenters_one_pass(m).size(); },
-          [&] { D::check_connectivity(c, CGAL::parameters::default_values(), "bench"); });
+          [&] { D::check_connectivity(c, CGAL::parameters::default_values(), "bench"); },
+          [&] { kept += plan(bmap).steps; }, [&] { kept += SMA::Linear_reconstruction_plan<Mesh>(planned).is_planned(); });
       const double floor_ms = t[4];
       auto row = [&](const char* name, double ms) {
         table.row(name, nf, ms, floor_ms);
@@ -268,6 +271,9 @@ int main(int argc, char** argv)
       row("core, validated (default)", t[1]);
       row("call, no validation", t[2]);
       row("call, validated (default)", t[3]);
+      row("planned call, validated", t[7]);
+      std::printf("  making the plan (entry checks, connectivity, steps): %.1f ns per face%s\n",
+                  1e6 * t[8] / double(nf), plan.is_planned() ? "" : " (not planned!)");
       std::printf("  former floor (points read, barycenters written) %.1f ns per face; entry checks "
                   "alone (triangles and manifold in one walk) %.3f ms; max vertex error %.3g%s\n",
                   1e6 * t[5] / double(nf), t[6], SMA::mesh_deviation(m, c).max_vertex_distance,

@@ -467,6 +467,104 @@ BOOST_AUTO_TEST_CASE(start_noise_moves_the_result)
   BOOST_TEST(report.max_face_residual > 0);
 }
 
+// The plan replays the propagation of reconstruct_geometry_from_barycenters (the sweep over the
+// faces for the first component, breadth-first for the others) as precomputed steps: the points
+// must be the one-shot call's bit for bit, on real meshes with one and two components, for
+// several sets of barycenters, with the report's counts and starts; a mesh the plan cannot
+// precompute (symbolic start) goes through the one-shot algorithm and gives its points too.
+BOOST_AUTO_TEST_CASE(plan_gives_the_points_of_the_one_shot_call)
+{
+  for (const std::string name : {"cow.off", "knot2.off", "elephant.off", "mech-holes-shark.off"}) {
+    const Mesh m = read_data_mesh(name);
+    Mesh planned = m;
+    const SMA::Linear_reconstruction_plan<Mesh> plan(planned);
+    BOOST_TEST(plan.is_planned() == (name != "mech-holes-shark.off"), name);
+    auto b = SMA::face_barycenters(m);
+    SMA::Reconstruction_options unvalidated; // the shark's residuals exceed the tolerance
+    unvalidated.validate = name != "mech-holes-shark.off";
+    for (int round = 0; round < 2; ++round) {
+      Mesh one_shot = m;
+      const auto expected = SMA::reconstruct_geometry_from_barycenters(one_shot, CGAL::make_property_map(b),
+                                                                       unvalidated);
+      const auto report = plan(CGAL::make_property_map(b), unvalidated);
+      BOOST_TEST(report.steps == m.number_of_faces(), name);
+      BOOST_TEST(report.checked_faces == expected.checked_faces, name);
+      BOOST_TEST(report.max_face_residual == expected.max_face_residual, name);
+      BOOST_TEST_REQUIRE(report.starts.size() == expected.starts.size(), name);
+      for (std::size_t i = 0; i < report.starts.size(); ++i) {
+        BOOST_TEST(report.starts[i].v == expected.starts[i].v, name);
+        BOOST_TEST(report.starts[i].w == expected.starts[i].w, name);
+        BOOST_TEST(report.starts[i].valence_v == expected.starts[i].valence_v, name);
+        BOOST_TEST(report.starts[i].faces == expected.starts[i].faces, name);
+      }
+      std::size_t different = 0;
+      for (auto v : m.vertices())
+        different += !(planned.point(v) == one_shot.point(v));
+      BOOST_TEST(different == 0u, name << ", round " << round << ": " << different << " points differ");
+      for (Point& p : b) // the next round: the barycenters of the mesh scaled by 2 and moved
+        p = Point(2 * p.x() + 1, 2 * p.y() - 3, 2 * p.z());
+    }
+  }
+  const Mesh symbolic = sphere(2);
+  Mesh planned = symbolic, one_shot = symbolic;
+  const SMA::Linear_reconstruction_plan<Mesh> plan(planned);
+  BOOST_TEST(!plan.is_planned());
+  const auto b = SMA::face_barycenters(symbolic);
+  const auto report = plan(CGAL::make_property_map(b));
+  SMA::reconstruct_geometry_from_barycenters(one_shot, CGAL::make_property_map(b));
+  BOOST_TEST(int(report.starts.at(0).method) == int(SMA::Reconstruction_report::Start_method::symbolic));
+  BOOST_TEST(SMA::mesh_deviation(planned, one_shot).max_vertex_distance == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(plan_rejects_what_the_call_rejects)
+{
+  Mesh empty;
+  check_throws(SMA::Error_kind::empty_mesh, [&] { SMA::Linear_reconstruction_plan<Mesh> plan(empty); });
+  Mesh quad;
+  auto a = quad.add_vertex(Point(0, 0, 0)), b = quad.add_vertex(Point(1, 0, 0)),
+       c = quad.add_vertex(Point(1, 1, 0)), d = quad.add_vertex(Point(0, 1, 0));
+  quad.add_face(a, b, c, d);
+  check_throws(SMA::Error_kind::not_triangle_mesh, [&] { SMA::Linear_reconstruction_plan<Mesh> plan(quad); });
+  Mesh bow_tie; // two triangles sharing one vertex
+  auto v0 = bow_tie.add_vertex(Point(0, 0, 0));
+  bow_tie.add_face(v0, bow_tie.add_vertex(Point(1, 0, 0)), bow_tie.add_vertex(Point(1, 1, 0)));
+  bow_tie.add_face(v0, bow_tie.add_vertex(Point(-1, 0, 0)), bow_tie.add_vertex(Point(-1, -1, 0)));
+  check_throws(SMA::Error_kind::non_manifold_vertex,
+               [&] { SMA::Linear_reconstruction_plan<Mesh> plan(bow_tie); });
+
+  const Mesh cow = read_data_mesh("cow.off");
+  Mesh out = cow;
+  const SMA::Linear_reconstruction_plan<Mesh> plan(out);
+  const auto clean = SMA::face_barycenters(cow);
+  auto moved = clean; // not the barycenters of a mesh: a residual beyond the tolerance
+  moved[100] = moved[100] + Vector(1e-3, 0, 0);
+  for (auto v : out.vertices())
+    out.point(v) = Point(1, 2, 3);
+  check_throws(SMA::Error_kind::bad_parameter, [&] { plan(CGAL::make_property_map(moved)); });
+  std::size_t changed = 0;
+  for (auto v : out.vertices())
+    changed += !(out.point(v) == Point(1, 2, 3));
+  BOOST_TEST(changed == 0u); // left unchanged
+  for (const std::size_t k : {std::size_t(0), clean.size() / 2, clean.size() - 1}) {
+    auto b = clean;
+    b[k] = Point(0, std::numeric_limits<double>::quiet_NaN(), 0);
+    try {
+      plan(CGAL::make_property_map(b));
+      BOOST_FAIL("no Invalid_input thrown");
+    } catch (const SMA::Invalid_input& e) {
+      BOOST_TEST(int(e.kind()) == int(SMA::Error_kind::non_finite_coordinates), e.what());
+      BOOST_TEST(std::string(e.what()).find("face " + std::to_string(k) + " ") != std::string::npos, e.what());
+    }
+  }
+  SMA::Reconstruction_options negative;
+  negative.relative_tolerance = -1;
+  check_throws(SMA::Error_kind::bad_parameter, [&] { plan(CGAL::make_property_map(clean), negative); });
+  BOOST_TEST(plan(CGAL::make_property_map(clean)).max_face_residual <= 1e-9 * diagonal(cow));
+  BOOST_TEST(SMA::mesh_deviation(cow, out).max_vertex_distance <= 1e-9 * diagonal(cow));
+  out.add_vertex(Point(0, 0, 0)); // the connectivity the plan was made for has changed
+  check_throws(SMA::Error_kind::bad_parameter, [&] { plan(CGAL::make_property_map(clean)); });
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(smoothing)

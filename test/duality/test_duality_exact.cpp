@@ -157,3 +157,35 @@ BOOST_AUTO_TEST_CASE(any_face_order_and_several_components_are_exact)
     BOOST_TEST(different == 0u, "seed " << seed << ": " << different << " vertices differ");
   }
 }
+
+// The plan with exact rationals: every point of the cow and of a three-component union (one of
+// them by the symbolic start, through the one-shot algorithm) comes back exactly, for two sets of
+// barycenters with one plan.
+BOOST_AUTO_TEST_CASE(plan_reconstructs_exactly)
+{
+  using EMesh = CGAL::Surface_mesh<Rational::Point_3>;
+  Mesh icosphere, genus;
+  SMA::make_sphere(icosphere, 2, 1.0);
+  SMA::make_genus_surface(genus, 2, 8);
+  for (const Mesh& input : {read_data_mesh("cow.off"), shuffled_union({read_data_mesh("cow.off"), genus}, 3),
+                            shuffled_union({read_data_mesh("cow.off"), icosphere, genus}, 1)}) {
+    const EMesh tm = convert_mesh<Rational>(input);
+    EMesh out = tm;
+    const SMA::Linear_reconstruction_plan<EMesh> plan(out);
+    EMesh scaled = tm;
+    for (auto v : scaled.vertices())
+      scaled.point(v) = CGAL::ORIGIN + (tm.point(v) - CGAL::ORIGIN) * Rational::FT(3, 7);
+    for (const EMesh* expected : std::vector<const EMesh*>{&tm, &scaled}) {
+      const auto b = SMA::face_barycenters(*expected);
+      for (auto v : out.vertices())
+        out.point(v) = CGAL::ORIGIN; // the result must come from the barycenters
+      const auto report = plan(CGAL::make_property_map(b));
+      BOOST_TEST(report.max_face_residual == 0.0);
+      BOOST_TEST(report.steps == tm.number_of_faces());
+      std::size_t different = 0;
+      for (auto v : tm.vertices())
+        different += !(out.point(v) == expected->point(v));
+      BOOST_TEST(different == 0u, different << " vertices differ");
+    }
+  }
+}

@@ -22,6 +22,7 @@
 #include <CGAL/Surface_mesh_analysis/internal/duality/least_squares_reconstruction.h>
 #include <CGAL/Surface_mesh_analysis/internal/duality/linear_reconstruction.h>
 #include <CGAL/Surface_mesh_analysis/internal/duality/one_ring_identities.h>
+#include <CGAL/Surface_mesh_analysis/internal/duality/reconstruction_plan.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -288,23 +289,22 @@ void check_connectivity(const TriangleMesh& tm, const NamedParameters& np, const
   }
 }
 
-template <class GT, class TriangleMesh, class Barycenter, class FaceIndexMap, class VertexIndexMap,
-          class SetPoint>
-Reconstruction_report run_linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
-                                                const FaceIndexMap& fim, const VertexIndexMap& vim,
-                                                const SetPoint& set_point,
-                                                const Reconstruction_options& options,
-                                                const char* caller)
+// Throws on a negative or non-finite tolerance or a non-finite start noise; returns whether the
+// residuals are to be validated (noise turns the validation off).
+inline bool checked_validation(const Reconstruction_options& options, const char* caller)
 {
   if (!std::isfinite(options.relative_tolerance) || options.relative_tolerance < 0 ||
       !std::isfinite(options.start_noise))
     throw_input_error(Error_kind::bad_parameter, caller, ": relative_tolerance must be a finite ",
                       "number ≥ 0 and start_noise finite; got ", options.relative_tolerance, " and ",
                       options.start_noise);
-  const bool validate = options.validate && options.start_noise == 0;
-  const auto stats = linear_reconstruction<GT>(tm, barycenter, fim, vim, set_point,
-                                               options.relative_tolerance, validate,
-                                               options.start_noise, caller);
+  return options.validate && options.start_noise == 0;
+}
+
+// The public report of the propagation's statistics.
+template <class GT>
+Reconstruction_report report_of(const Linear_reconstruction_stats& stats)
+{
   Reconstruction_report report;
   for (const auto& s : stats.starts)
     report.starts.push_back({s.method == Start_method::odd_valence_edge
@@ -316,6 +316,19 @@ Reconstruction_report run_linear_reconstruction(const TriangleMesh& tm, const Ba
   report.max_face_residual = stats.max_face_residual;
   report.exact = is_exact_number_type<typename GT::FT>();
   return report;
+}
+
+template <class GT, class TriangleMesh, class Barycenter, class FaceIndexMap, class VertexIndexMap,
+          class SetPoint>
+Reconstruction_report run_linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
+                                                const FaceIndexMap& fim, const VertexIndexMap& vim,
+                                                const SetPoint& set_point,
+                                                const Reconstruction_options& options,
+                                                const char* caller)
+{
+  const bool validate = checked_validation(options, caller);
+  return report_of<GT>(linear_reconstruction<GT>(tm, barycenter, fim, vim, set_point, options.relative_tolerance,
+                                                 validate, options.start_noise, caller));
 }
 
 } // namespace duality
@@ -364,6 +377,106 @@ reconstruct_geometry_from_barycenters(TriangleMesh& tm, const BarycenterMap& bar
   return internal::duality::run_linear_reconstruction<GT>(tm, barycenter, fim, vim, set_point, options,
                                                           "reconstruct_geometry_from_barycenters");
 }
+
+/// The linear reconstruction of `reconstruct_geometry_from_barycenters()` prepared once for the
+/// connectivity of `tm`, for reconstructing its points from many sets of barycenters (noise
+/// studies, animations, a mesh whose dual is smoothed or edited): the constructor runs the entry
+/// checks and computes, from the connectivity alone, the start edge of every component and the
+/// order of the steps (1.3); each call then only does the arithmetic, in two loops over
+/// precomputed steps, and validates as `reconstruct_geometry_from_barycenters()` does.
+///
+/// The starts are those of `reconstruct_geometry_from_barycenters()` and, with an exact number
+/// type, the points are the same; with doubles, the propagation of the first component follows
+/// the steps breadth-first instead of the order of the faces, so that the two can differ by
+/// rounding. A component without an edge of two interior odd-valence vertices (symbolic start)
+/// is not planned: then every call runs the algorithm of `reconstruct_geometry_from_barycenters()`
+/// (`is_planned()` says which).
+///
+/// The connectivity of `tm` must not change while the object is used (checked: a different number
+/// of vertices or faces throws `bad_parameter`); its points are written by each call.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `MutableFaceGraph`
+/// \tparam NamedParameters as for `reconstruct_geometry_from_barycenters()`
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+class Linear_reconstruction_plan
+{
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using Vector = typename GT::Vector_3;
+  using Vertex_point_map = typename GetVertexPointMap<TriangleMesh, NamedParameters>::type;
+  using Face_index_map = typename GetInitializedFaceIndexMap<TriangleMesh, NamedParameters>::const_type;
+  using Vertex_index_map = typename GetInitializedVertexIndexMap<TriangleMesh, NamedParameters>::const_type;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  static constexpr const char* caller = "Linear_reconstruction_plan";
+
+public:
+  /// Checks `tm` and plans the reconstruction of its points.
+  /// \param np optional `vertex_point_map` (written by the calls), `geom_traits`,
+  ///        `vertex_index_map`, `face_index_map`
+  /// \throws Invalid_input as the entry checks of `reconstruct_geometry_from_barycenters()`: an
+  ///         empty, non-triangle or non-manifold mesh, or one with isolated vertices
+  /// \note O(n_F) time and memory (24 bytes of connectivity and about 16 of steps per face).
+  explicit Linear_reconstruction_plan(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
+    : tm_(tm), np_(np),
+      vpm_(parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                        get_property_map(CGAL::vertex_point, tm))),
+      fim_(CGAL::get_initialized_face_index_map(tm, np)), vim_(CGAL::get_initialized_vertex_index_map(tm, np))
+  {
+    internal::duality::check_connectivity(tm, np, caller);
+    internal::duality::check_indices_fit(tm, caller);
+    internal::duality::Flat_triangles flat;
+    flat.faces.resize(num_faces(tm));
+    face_of_.resize(num_faces(tm));
+    for (auto f : faces(tm))
+      internal::duality::read_flat_face(tm, f, fim_, vim_, flat, face_of_);
+    plan_ = internal::duality::make_reconstruction_plan(flat, num_vertices(tm));
+  }
+
+  /// true when every connected component has an edge of two interior odd-valence vertices, so
+  /// that the calls run the precomputed steps
+  bool is_planned() const { return plan_.complete(); }
+
+  /// Sets the points of the mesh from `barycenters`, as `reconstruct_geometry_from_barycenters()`
+  /// with the same options; the points are left unchanged when it throws.
+  /// \tparam BarycenterMap a readable property map from the faces to the traits' `Point_3`
+  /// \throws Invalid_input as `reconstruct_geometry_from_barycenters()` (a residual beyond the
+  ///         tolerance, a non-finite barycenter, bad options), and `bad_parameter` when the
+  ///         number of vertices or faces of the mesh has changed since the construction
+  /// \note O(n_F) time: a loop over the n_V - 2c steps and one over the n_F - n_V + 2c checks
+  ///       (c components), then one over the vertices to write the points.
+  template <class BarycenterMap>
+  Reconstruction_report operator()(const BarycenterMap& barycenters,
+                                   const Reconstruction_options& options = Reconstruction_options()) const
+  {
+    if (num_faces(tm_) != plan_.faces || num_vertices(tm_) != plan_.vertices)
+      internal::throw_input_error(Error_kind::bad_parameter, caller, ": the mesh has ", num_faces(tm_),
+                                  " faces and ", num_vertices(tm_), " vertices, the plan was made for ",
+                                  plan_.faces, " and ", plan_.vertices, ": its connectivity has changed");
+    using Point = typename boost::property_traits<Vertex_point_map>::value_type;
+    auto barycenter = [&](face_descriptor f) { return get(barycenters, f); };
+    auto set_point = [&](auto v, const Vector& x) { put(vpm_, v, Point(CGAL::ORIGIN + x)); };
+    if (!plan_.complete())
+      return internal::duality::run_linear_reconstruction<GT>(tm_, barycenter, fim_, vim_, set_point, options,
+                                                              caller);
+    const bool validate = internal::duality::checked_validation(options, caller);
+    std::vector<Vector> P;
+    const auto stats = internal::duality::run_reconstruction_plan<GT>(
+        plan_, [&](std::uint32_t f) { return barycenter(face_of_[f]) - CGAL::ORIGIN; }, P,
+        options.relative_tolerance, validate, options.start_noise,
+        [&] { return internal::duality::barycenter_box_diagonal(tm_, barycenter, fim_, caller); }, caller);
+    for (auto v : vertices(tm_))
+      set_point(v, P[get(vim_, v)]);
+    return internal::duality::report_of<GT>(stats);
+  }
+
+private:
+  TriangleMesh& tm_;
+  NamedParameters np_;
+  Vertex_point_map vpm_;
+  Face_index_map fim_;
+  Vertex_index_map vim_;
+  std::vector<face_descriptor> face_of_;
+  internal::duality::Reconstruction_plan plan_;
+};
 
 /// The result of `reconstruct_from_dual()`.
 template <class TriangleMesh, class PolygonMesh>

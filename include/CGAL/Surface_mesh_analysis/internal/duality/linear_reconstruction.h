@@ -141,6 +141,17 @@ struct Flat_triangles
   }
 };
 
+/// Throws unless the vertex and face indices of `tm` fit in the 32 bits of the propagation's
+/// arrays (`Flat_triangles::none` excluded).
+template <class TriangleMesh>
+void check_indices_fit(const TriangleMesh& tm, const char* caller)
+{
+  const std::size_t nv = num_vertices(tm), nf = num_faces(tm);
+  if ((std::max)(nv, nf) >= std::size_t(Flat_triangles::none))
+    throw_input_error(Error_kind::bad_parameter, caller, ": the mesh has ", nf, " faces and ", nv,
+                      " vertices; fewer than 2^32 - 1 of each are supported");
+}
+
 /// One flag per element (vertex or face), packed in 64-bit words. Unlike an array of bytes,
 /// whose char lvalues may alias any object, writing a flag does not force the compiler to reload
 /// the positions and the mesh's arrays in the hot loop of the propagation; and it is 8 times
@@ -225,6 +236,24 @@ double barycenter_box_diagonal(const TriangleMesh& tm, const Barycenter& barycen
   return box.diagonal();
 }
 
+/// Reads face f of `tm` into `flat` and `face_of` (sized for all faces); returns its index.
+template <class TriangleMesh, class FaceIndexMap, class VertexIndexMap>
+std::size_t read_flat_face(const TriangleMesh& tm, typename boost::graph_traits<TriangleMesh>::face_descriptor f,
+                           const FaceIndexMap& fim, const VertexIndexMap& vim, Flat_triangles& flat,
+                           std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>& face_of)
+{
+  const std::size_t i = get(fim, f);
+  face_of[i] = f;
+  auto& face_i = flat.faces[i];
+  auto h = halfedge(f, tm);
+  for (int k = 0; k < 3; ++k, h = next(h, tm)) {
+    face_i.corner[k] = std::uint32_t(get(vim, target(h, tm)));
+    const auto o = opposite(h, tm);
+    face_i.across[k] = is_border(o, tm) ? Flat_triangles::none : std::uint32_t(get(fim, face(o, tm)));
+  }
+  return i;
+}
+
 /// Reads the connectivity of `tm` into `flat` and the face descriptors by index into `face_of`,
 /// in one pass over the faces, which also checks the barycenters; returns the diagonal of their
 /// bounding box. Throws on a non-finite barycenter. The caller has checked that the indices fit
@@ -238,19 +267,24 @@ double read_flat_triangles(const TriangleMesh& tm, const Barycenter& barycenter,
   flat.faces.resize(num_faces(tm));
   face_of.resize(num_faces(tm));
   Bounding_box box;
-  for (auto f : faces(tm)) {
-    const std::size_t i = get(fim, f);
-    face_of[i] = f;
-    auto& face_i = flat.faces[i];
-    auto h = halfedge(f, tm);
-    for (int k = 0; k < 3; ++k, h = next(h, tm)) {
-      face_i.corner[k] = std::uint32_t(get(vim, target(h, tm)));
-      const auto o = opposite(h, tm);
-      face_i.across[k] = is_border(o, tm) ? Flat_triangles::none : std::uint32_t(get(fim, face(o, tm)));
-    }
-    box.add(barycenter(f), i, caller);
-  }
+  for (auto f : faces(tm))
+    box.add(barycenter(f), read_flat_face(tm, f, fim, vim, flat, face_of), caller);
   return box.diagonal();
+}
+
+/// Calls `visit(g)` for the faces g around corner k of face f, f first, then the face across
+/// the edge after corner k, and so on around the (interior) vertex.
+template <class Visit>
+void for_each_face_around_corner(const Flat_triangles& flat, std::uint32_t f, int k, const Visit& visit)
+{
+  const std::uint32_t v = flat.faces[f].corner[k];
+  std::uint32_t g = f;
+  int m = k;
+  do {
+    visit(g);
+    g = flat.faces[g].across[(m + 1) % 3];
+    m = flat.corner_of(g, v);
+  } while (g != f);
 }
 
 /// sum_i (-1)^{i+1} b_i over the faces around corner k of face f, the first being f and the
@@ -260,20 +294,49 @@ template <class Vector, class B>
 Vector alternating_sum_around_corner(const Flat_triangles& flat, const B& b, std::uint32_t f, int k,
                                      std::size_t& valence)
 {
-  const std::uint32_t v = flat.faces[f].corner[k];
   Vector sum = CGAL::NULL_VECTOR;
   bool plus = true;
   valence = 0;
-  std::uint32_t g = f;
-  int m = k;
-  do {
+  for_each_face_around_corner(flat, f, k, [&](std::uint32_t g) {
     sum = plus ? sum + b(g) : sum - b(g);
     plus = !plus;
     ++valence;
-    g = flat.faces[g].across[(m + 1) % 3];
-    m = flat.corner_of(g, v);
-  } while (g != f);
+  });
   return sum;
+}
+
+/// Throws the error of a face residual beyond the tolerance (exact: not 0).
+[[noreturn]] inline void throw_residual_error(const char* caller, std::size_t face_index, double residual,
+                                              bool exact)
+{
+  throw_input_error(Error_kind::bad_parameter, caller, ": the points are not the barycenters of ",
+                    "a triangle mesh with this connectivity: at face ", face_index,
+                    ", |3 b - (x_u + x_v + x_w)| = ", residual, " after reconstruction",
+                    exact ? " (exact arithmetic: it must be 0)" : "", ", i.e. relations (1.1)/(1.2) of ",
+                    "Proposition 3 fail around its vertices",
+                    exact ? "" : ", or the rounding errors of the doubles were amplified along the "
+                                 "propagation (use an exact constructions kernel, or raise "
+                                 "relative_tolerance)",
+                    "; for smoothed or rounded barycenters use least_squares_reconstruction");
+}
+
+/// The validation of a reconstruction with doubles, after the propagation: throws at the first
+/// face whose residual is NaN, or at the face of largest residual when it exceeds
+/// `relative_tolerance` times the diagonal of the barycenters' box. `diagonal` is that diagonal
+/// when `diagonal_is_exact`, else a lower bound of it; `box_diagonal()` computes it exactly,
+/// called only when the bound does not already accept.
+template <class BoxDiagonal>
+void check_largest_residual(double max_residual, std::size_t worst_face, bool nan_seen, std::size_t nan_face,
+                            double diagonal, bool diagonal_is_exact, double relative_tolerance,
+                            const BoxDiagonal& box_diagonal, const char* caller)
+{
+  if (nan_seen)
+    throw_residual_error(caller, nan_face, std::numeric_limits<double>::quiet_NaN(), false);
+  auto within_tolerance = [&] { return max_residual <= relative_tolerance * diagonal; };
+  if (!within_tolerance() && !diagonal_is_exact)
+    diagonal = box_diagonal();
+  if (!within_tolerance())
+    throw_residual_error(caller, worst_face, max_residual, false);
 }
 
 /// What every step of the propagation reads and updates, gathered so that the sweep's hot loop
@@ -346,11 +409,9 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   constexpr std::uint32_t none = Flat_triangles::none;
 
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
-  const std::size_t nv = num_vertices(tm), nf_size = num_faces(tm);
-  if ((std::max)(nv, nf_size) >= std::size_t(none))
-    throw_input_error(Error_kind::bad_parameter, caller, ": the mesh has ", nf_size, " faces and ", nv,
-                      " vertices; fewer than 2^32 - 1 of each are supported");
-  const std::uint32_t nf = std::uint32_t(nf_size);
+  check_indices_fit(tm, caller);
+  const std::size_t nv = num_vertices(tm);
+  const std::uint32_t nf = std::uint32_t(num_faces(tm));
   Flat_triangles flat; // read only when faces are left after the sweep
   std::vector<face_descriptor> face_of;
   auto b = [&](std::uint32_t f) { return barycenter(face_of[f]) - CGAL::ORIGIN; };
@@ -377,15 +438,7 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   std::vector<Equation> equations; // of the symbolic start
 
   auto fail_residual = [&](std::size_t face_index, double residual) {
-    throw_input_error(Error_kind::bad_parameter, caller, ": the points are not the barycenters of ",
-                      "a triangle mesh with this connectivity: at face ", face_index,
-                      ", |3 b - (x_u + x_v + x_w)| = ", residual, " after reconstruction",
-                      exact ? " (exact arithmetic: it must be 0)" : "", ", i.e. relations (1.1)/(1.2) of ",
-                      "Proposition 3 fail around its vertices",
-                      exact ? "" : ", or the rounding errors of the doubles were amplified along the "
-                                   "propagation (use an exact constructions kernel, or raise "
-                                   "relative_tolerance)",
-                      "; for smoothed or rounded barycenters use least_squares_reconstruction");
+    throw_residual_error(caller, face_index, residual, exact);
   };
   // With doubles the tolerance needs the diagonal, known after the sweep: the largest
   // residual (and a NaN, which no comparison would catch) is kept and judged at the end. The
@@ -712,15 +765,10 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   stats.checked_faces = state.checked_faces;
   if constexpr (!exact)
     stats.max_face_residual = std::sqrt(state.max_squared_residual);
-  if (validate && !exact) {
-    if (state.nan_seen)
-      fail_residual(state.nan_face, std::numeric_limits<double>::quiet_NaN());
-    auto within_tolerance = [&] { return stats.max_face_residual <= relative_tolerance * diagonal; };
-    if (!within_tolerance() && !diagonal_is_exact)
-      diagonal = barycenter_box_diagonal(tm, barycenter, fim, caller);
-    if (!within_tolerance())
-      fail_residual(state.worst_face, stats.max_face_residual);
-  }
+  if (validate && !exact)
+    check_largest_residual(stats.max_face_residual, state.worst_face, state.nan_seen, state.nan_face, diagonal,
+                           diagonal_is_exact, relative_tolerance,
+                           [&] { return barycenter_box_diagonal(tm, barycenter, fim, caller); }, caller);
   for (auto v : vertices(tm)) {
     const std::size_t i = get(vim, v);
     set_point(v, known[i] ? P[i] : Vector(CGAL::NULL_VECTOR));
