@@ -23,7 +23,8 @@
 //     propagation over the mesh, writing the points; no entry check) with and without the
 //     validation (the residual check of every face reached with three known vertices, against
 //     the relative tolerance), the public call (entry checks: triangles, manifold) with and
-//     without validation, all interleaved with the floor, medians (each sample a batch of
+//     without validation, the call of a Linear_reconstruction_plan made once before (and, as
+//     information, the making of a plan), all interleaved with the floor, medians (each sample a batch of
 //     consecutive runs of at least 200K faces in all, so that the 10K-face runs are not timed one
 //     by one with cold caches); then reconstruct_from_dual
 //     (which also builds the connectivity of the primal with Euler::add_face and checks (1.1) on

@@ -3,7 +3,8 @@
 //  - Figure 1.7: dual Laplacian smoothing (1.7) against Taubin's lambda|mu smoothing, lambda = 0.6,
 //    mu = -0.5640, k = 10: sorted d_v and d_n between the two results, volume change, timing;
 //  - Figure 1.5: the reconstruction of Section 1.3.2 with noise e = 5e-6 (a) on the two start
-//    vertices, (b) on one dual vertex: sorted, un-normalised d_v and d_n against the exact mesh;
+//    vertices, (b) on one dual vertex: sorted, un-normalised d_v and d_n against the exact mesh
+//    (three reconstructions of one connectivity by one Linear_reconstruction_plan);
 //  - the least-squares reconstruction (1.5) against the linear one: time and error;
 //  - pictures of the cow with Gaussian noise along the normals (sigma = 0.3 x the mean edge
 //    length, fixed seed), then smoothed by the dual Laplacian and by Taubin (thesis defaults).
@@ -151,13 +152,17 @@ int main(int argc, char** argv)
              {"d_n (face normals)", "#00c", sorted(dt.normal_distances)}});
 
   // ------------------------------------------------------------------ Figure 1.5
+  // Three reconstructions of the same connectivity: one plan (entry checks, start edge, order of
+  // the steps, computed once) and three calls, each writing the points of `reconstructed`.
   const auto b = SMA::face_barycenters(cow);
-  Mesh exact = cow;
-  const auto report = SMA::reconstruct_geometry_from_barycenters(exact, CGAL::make_property_map(b));
-  Mesh noisy_start = cow, noisy_dual = cow;
+  Mesh reconstructed = cow;
+  const SMA::Linear_reconstruction_plan<Mesh> plan(reconstructed);
+  const auto report = plan(CGAL::make_property_map(b));
+  const Mesh exact = reconstructed;
   SMA::Reconstruction_options noise;
   noise.start_noise = 5e-6;
-  SMA::reconstruct_geometry_from_barycenters(noisy_start, CGAL::make_property_map(b), noise);
+  plan(CGAL::make_property_map(b), noise);
+  const Mesh noisy_start = reconstructed;
   auto b_noisy = b;
   // a dual vertex the reconstruction uses: a face around the start vertex v (about half of the
   // faces are only checked, and noise on them changes nothing)
@@ -165,7 +170,8 @@ int main(int argc, char** argv)
   b_noisy[std::size_t(noisy_face)] = b_noisy[std::size_t(noisy_face)] + Kernel::Vector_3(5e-6, 5e-6, 5e-6);
   SMA::Reconstruction_options no_check;
   no_check.validate = false;
-  SMA::reconstruct_geometry_from_barycenters(noisy_dual, CGAL::make_property_map(b_noisy), no_check);
+  plan(CGAL::make_property_map(b_noisy), no_check);
+  const Mesh noisy_dual = reconstructed;
   const auto da = SMA::mesh_deviation(exact, noisy_start), db = SMA::mesh_deviation(exact, noisy_dual);
   std::printf("Figure 1.5: reconstruction with noise e = 5e-6 (bbox of the cow ~1.2)\n");
   std::printf("%-30s %12s %12s %12s %12s\n", "", "max d_v", "mean d_v", "max d_n", "mean d_n");
@@ -187,9 +193,13 @@ int main(int argc, char** argv)
   const double t_squares = milliseconds([&] {
     SMA::least_squares_reconstruction(squares, CGAL::make_property_map(b));
   }, 2);
+  const double t_planned = milliseconds([&] { plan(CGAL::make_property_map(b)); });
   const auto el = SMA::mesh_deviation(cow, linear), es = SMA::mesh_deviation(cow, squares);
+  const auto ep = SMA::mesh_deviation(cow, reconstructed);
   std::printf("reconstruction     time ms   max vertex error\n");
   std::printf("linear (1.3)-(1.4) %8.3f   %.3e\n", t_linear, el.max_vertex_distance);
+  std::printf("  same, planned    %8.3f   %.3e   (the plan's call, made once above)\n", t_planned,
+              ep.max_vertex_distance);
   std::printf("least squares (1.5)%8.3f   %.3e   (%.0fx slower)\n", t_squares, es.max_vertex_distance,
               t_squares / t_linear);
   // ------------------------------------------------------------------ pictures: noisy cow, smoothed
