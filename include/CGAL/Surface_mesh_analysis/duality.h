@@ -392,8 +392,9 @@ reconstruct_geometry_from_barycenters(TriangleMesh& tm, const BarycenterMap& bar
 /// is not planned: then every call runs the algorithm of `reconstruct_geometry_from_barycenters()`
 /// (`is_planned()` says which).
 ///
-/// The connectivity of `tm` must not change while the object is used (checked: a different number
-/// of vertices or faces throws `bad_parameter`); its points are written by each call.
+/// The object holds a reference to `tm`, whose connectivity must not change while the object is
+/// used (checked: a different number of vertices or faces throws `bad_parameter`); its points are
+/// written by each call.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `MutableFaceGraph`
 /// \tparam NamedParameters as for `reconstruct_geometry_from_barycenters()`
@@ -416,7 +417,7 @@ public:
   ///         empty, non-triangle or non-manifold mesh, or one with isolated vertices
   /// \note O(n_F) time and memory (24 bytes of connectivity and about 16 of steps per face).
   explicit Linear_reconstruction_plan(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
-    : tm_(tm), np_(np),
+    : tm_(tm),
       vpm_(parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                         get_property_map(CGAL::vertex_point, tm))),
       fim_(CGAL::get_initialized_face_index_map(tm, np)), vim_(CGAL::get_initialized_vertex_index_map(tm, np))
@@ -470,7 +471,6 @@ public:
 
 private:
   TriangleMesh& tm_;
-  NamedParameters np_;
   Vertex_point_map vpm_;
   Face_index_map fim_;
   Vertex_index_map vim_;

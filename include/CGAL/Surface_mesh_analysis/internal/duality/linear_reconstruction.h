@@ -167,6 +167,29 @@ public:
   void reset(std::size_t i) { words_[i >> 6] &= ~(std::uint64_t(1) << (i & 63)); }
 };
 
+/// Visits breadth-first, from face `start`, the faces reachable across edges that are not
+/// `visited`: marks them, appends them to `queue` and calls `visit(f)` for each in the order of
+/// the queue (`start` first). Returns their number.
+template <class Visit>
+std::size_t visit_breadth_first(const Flat_triangles& flat, std::uint32_t start, Flags& visited,
+                                std::vector<std::uint32_t>& queue, const Visit& visit)
+{
+  std::size_t head = queue.size();
+  const std::size_t first = head;
+  visited.set(start);
+  queue.push_back(start);
+  while (head < queue.size()) {
+    const std::uint32_t f = queue[head++];
+    visit(f);
+    for (const std::uint32_t g : flat.faces[f].across)
+      if (g != Flat_triangles::none && !visited[g]) {
+        visited.set(g);
+        queue.push_back(g);
+      }
+  }
+  return queue.size() - first;
+}
+
 /// The bounding box of the barycenters, to which the tolerance is relative; `add()` throws on a
 /// non-finite barycenter.
 struct Bounding_box
@@ -406,7 +429,6 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   using Vector = typename GeomTraits::Vector_3;
   using FT = typename GeomTraits::FT;
   constexpr bool exact = is_exact_number_type<FT>();
-  constexpr std::uint32_t none = Flat_triangles::none;
 
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   check_indices_fit(tm, caller);
@@ -528,20 +550,9 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   // Grows breadth-first from face `start` (whose vertices include the two known start vertices)
   // over the faces reachable across edges, appending them to `queue`; returns their number.
   auto grow_breadth_first = [&](std::uint32_t start, auto symbolic_tag) {
-    std::size_t head = queue.size();
-    const std::size_t first = head;
-    visited.set(start);
-    queue.push_back(start);
-    while (head < queue.size()) {
-      const std::uint32_t f = queue[head++];
+    return visit_breadth_first(flat, start, visited, queue, [&](std::uint32_t f) {
       solve(state, f, flat.faces[f].corner, b(f), symbolic_tag); // reached across an edge: two known vertices
-      for (const std::uint32_t g : flat.faces[f].across)
-        if (g != none && !visited[g]) {
-          visited.set(g);
-          queue.push_back(g);
-        }
-    }
-    return queue.size() - first;
+    });
   };
 
   // The sweep described above, from the known start vertices of the first (1.4) component; it

@@ -173,20 +173,7 @@ inline Reconstruction_plan make_reconstruction_plan(const Flat_triangles& flat, 
     if (k < 0)
       continue;
     add_start(fi, k);
-    std::size_t head = queue.size();
-    const std::size_t first = head;
-    visited.set(fi);
-    queue.push_back(fi);
-    while (head < queue.size()) {
-      const std::uint32_t f = queue[head++];
-      plan_face(f);
-      for (const std::uint32_t h : flat.faces[f].across)
-        if (h != none && !visited[h]) {
-          visited.set(h);
-          queue.push_back(h);
-        }
-    }
-    plan.starts.back().faces = queue.size() - first;
+    plan.starts.back().faces = visit_breadth_first(flat, fi, visited, queue, plan_face);
   }
   return plan;
 }
