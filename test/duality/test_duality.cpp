@@ -565,6 +565,38 @@ BOOST_AUTO_TEST_CASE(plan_rejects_what_the_call_rejects)
   check_throws(SMA::Error_kind::bad_parameter, [&] { plan(CGAL::make_property_map(clean)); });
 }
 
+BOOST_AUTO_TEST_CASE(removed_elements_are_rejected_until_collected)
+{
+  // A Surface_mesh with a removed face keeps its index (a gap): the reconstructions index arrays
+  // by element index, so they must say so instead of reading past them (before the check, the
+  // one-shot call reported 2 n_F steps and the plan ran out of memory)
+  Mesh m = read_data_mesh("cow.off");
+  CGAL::Euler::remove_face(m.halfedge(*std::next(m.faces().begin(), 5)), m);
+  BOOST_TEST_REQUIRE(m.has_garbage());
+  std::vector<Point> b(m.num_faces()); // by index, gap included
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    b[std::size_t(f)] = CGAL::centroid(m.point(m.target(h)), m.point(m.target(m.next(h))), m.point(m.source(h)));
+  }
+  Mesh out = m;
+  check_throws_saying(SMA::Error_kind::bad_parameter, "collect_garbage()", [&] {
+    SMA::reconstruct_geometry_from_barycenters(out, CGAL::make_property_map(b));
+  });
+  check_throws_saying(SMA::Error_kind::bad_parameter, "collect_garbage()",
+                      [&] { SMA::Linear_reconstruction_plan<Mesh> plan(out); });
+  check_throws_saying(SMA::Error_kind::bad_parameter, "collect_garbage()", [&] {
+    SMA::least_squares_reconstruction(out, CGAL::make_property_map(b));
+  });
+  Dual dual;
+  check_throws_saying(SMA::Error_kind::bad_parameter, "collect_garbage()", [&] { SMA::dual_mesh(out, dual); });
+  out.collect_garbage();
+  const auto collected = SMA::face_barycenters(out);
+  Mesh expected = out;
+  const auto report = SMA::reconstruct_geometry_from_barycenters(out, CGAL::make_property_map(collected));
+  BOOST_TEST(report.steps == out.number_of_faces());
+  BOOST_TEST(SMA::mesh_deviation(expected, out).max_vertex_distance <= 1e-9 * diagonal(expected));
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(smoothing)

@@ -292,6 +292,18 @@ BOOST_AUTO_TEST_CASE(disjoint_pieces_are_separate_components)
                         SMA::Invalid_input, has_kind(SMA::Error_kind::wrong_topology));
 }
 
+BOOST_AUTO_TEST_CASE(surface_mesh_with_removed_elements_is_rejected_until_collected)
+{
+  Surface_mesh mesh;
+  SMA::IO::read_surface_mesh(sma_test::data_path("cow.off"), mesh);
+  CGAL::Euler::remove_face(mesh.halfedge(*mesh.faces().begin()), mesh);
+  BOOST_REQUIRE(mesh.has_garbage());
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(mesh, "f"), SMA::Invalid_input,
+                        message_contains("f: the Surface_mesh has removed elements not yet collected"));
+  mesh.collect_garbage();
+  BOOST_CHECK_NO_THROW(SMA::check_surface_mesh(mesh, "f"));
+}
+
 BOOST_AUTO_TEST_CASE(bow_tie_vertex_is_non_manifold)
 {
   // Two triangles sharing only vertex v0: representable in a halfedge mesh, but not manifold.

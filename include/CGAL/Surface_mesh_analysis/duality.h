@@ -284,6 +284,7 @@ void check_connectivity(const TriangleMesh& tm, const NamedParameters& np, const
   try {
     check_not_empty(tm);
     internal::check_manifold_triangle_mesh(tm, np);
+    check_no_removed_elements(tm);
   } catch (const Invalid_input& e) {
     throw Invalid_input(e.kind(), std::string(caller) + ": " + e.what());
   }
@@ -533,6 +534,11 @@ reconstruct_from_dual(const PolygonMesh& dual, TriangleMesh& primal,
 
   if (faces(dual).empty())
     internal::throw_input_error(Error_kind::empty_mesh, caller, ": the dual has no face");
+  try {
+    check_no_removed_elements(dual);
+  } catch (const Invalid_input& e) {
+    throw Invalid_input(e.kind(), std::string(caller) + ": the dual: " + e.what());
+  }
   for (auto h : halfedges(dual))
     if (is_border(h, dual))
       internal::throw_input_error(

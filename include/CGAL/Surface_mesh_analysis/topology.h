@@ -197,6 +197,23 @@ void check_triangle_mesh(const PolygonMesh& pm, const NamedParameters& np = para
   }
 }
 
+/// Throws `Invalid_input` of kind `bad_parameter` when `sm` has removed elements that
+/// `collect_garbage()` has not yet freed: its element indices, which the package's functions use
+/// as indices of arrays of `num_vertices()` or `num_faces()` entries, then have gaps.
+template <class Point>
+void check_no_removed_elements(const CGAL::Surface_mesh<Point>& sm)
+{
+  if (sm.has_garbage())
+    internal::throw_input_error(Error_kind::bad_parameter, "the Surface_mesh has removed elements not yet ",
+                                "collected (its indices have gaps): call collect_garbage() first");
+}
+
+/// Nothing to check for other graphs, whose index maps are initialized from 0 without gaps.
+template <class PolygonMesh>
+void check_no_removed_elements(const PolygonMesh&)
+{
+}
+
 /// Throws `Invalid_input` of kind `empty_mesh` when `pm` has no face.
 template <class PolygonMesh>
 void check_not_empty(const PolygonMesh& pm)
@@ -308,6 +325,7 @@ Topology_summary<TriangleMesh> checked_topology_summary(const TriangleMesh& tm,
     check_finite_coordinates(tm, np);
     if (!manifold_triangle_mesh)
       check_manifold(tm, np);
+    check_no_removed_elements(tm);
     if (!requirements.allow_degenerate_faces)
       check_no_degenerate_faces(tm, np);
     if (!requirements.require_connected && !requirements.require_closed)
@@ -334,7 +352,8 @@ Topology_summary<TriangleMesh> checked_topology_summary(const TriangleMesh& tm,
 /// exception starts with `caller` ("dual_mesh: not a triangle mesh: face 12 has 4 vertices").
 ///
 /// \throws Invalid_input of the kind of the first failed check, in the order: empty, not a
-///         triangle mesh, non-finite, non-manifold, degenerate face, wrong topology.
+///         triangle mesh, non-finite, non-manifold, a `Surface_mesh` with removed elements not
+///         yet collected (`bad_parameter`), degenerate face, wrong topology.
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 void check_surface_mesh(const TriangleMesh& tm, const std::string& caller,
                         const Surface_requirements& requirements = Surface_requirements(),
