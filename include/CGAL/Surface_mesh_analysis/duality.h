@@ -386,11 +386,11 @@ reconstruct_geometry_from_barycenters(TriangleMesh& tm, const BarycenterMap& bar
 /// order of the steps (1.3); each call then only does the arithmetic, in two loops over
 /// precomputed steps, and validates as `reconstruct_geometry_from_barycenters()` does.
 ///
-/// The starts are those of `reconstruct_geometry_from_barycenters()` and, with an exact number
-/// type, the points are the same; with doubles, the propagation of the first component follows
-/// the steps breadth-first instead of the order of the faces, so that the two can differ by
-/// rounding. A component without an edge of two interior odd-valence vertices (symbolic start)
-/// is not planned: then every call runs the algorithm of `reconstruct_geometry_from_barycenters()`
+/// The starts, the order of the steps and their operations are those of
+/// `reconstruct_geometry_from_barycenters()`, so that the points are the same bit for bit, with
+/// doubles as with an exact number type. A component without an edge of two interior
+/// odd-valence vertices (symbolic start, whose two unknowns depend on the barycenters) is not
+/// planned: then every call runs the algorithm of `reconstruct_geometry_from_barycenters()`
 /// (`is_planned()` says which).
 ///
 /// The object holds a reference to `tm`, whose connectivity must not change while the object is
@@ -415,7 +415,8 @@ public:
   /// \param np optional `vertex_point_map` (written by the calls), `geom_traits`,
   ///        `vertex_index_map`, `face_index_map`
   /// \throws Invalid_input as the entry checks of `reconstruct_geometry_from_barycenters()`: an
-  ///         empty, non-triangle or non-manifold mesh, or one with isolated vertices
+  ///         empty, non-triangle or non-manifold mesh, one with isolated vertices, a
+  ///         `Surface_mesh` with removed elements not yet collected
   /// \note O(n_F) time and memory (24 bytes of connectivity and about 16 of steps per face).
   explicit Linear_reconstruction_plan(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
     : tm_(tm),

@@ -8,14 +8,13 @@
 // connectivity is computed once, as a plan: the start edge of every connected component (the
 // same as the one-shot algorithm's: the first face, in index order, with an edge of two interior
 // odd-valence vertices), the faces around its two vertices for the alternating sums of (1.4),
-// and the propagation (1.3) breadth-first from the start face as a list of steps "x_u = 3 b_f -
-// x_p - x_q" and a list of the faces reached with their three vertices known (the consistency
-// checks). What depends on the barycenters is then a loop over the steps and one over the checks:
-// no flags, no branch on which corner is known, no halfedge read. The operations of a step are
-// those of the one-shot breadth-first propagation (same corners, same order of the terms), so
-// that with an exact number type both give the same (unique) solution; with doubles the first
-// component of the one-shot call follows the faces' order instead, and the two results can
-// differ by rounding.
+// and the propagation (1.3) — replayed with flags only, in the one-shot algorithm's order: the
+// sweep over the faces for the first component, breadth-first from the start face for the
+// others — as a list of steps "x_u = 3 b_f - x_p - x_q" and a list of the faces reached with
+// their three vertices known (the consistency checks). What depends on the barycenters is then a
+// loop over the steps and one over the checks: no flags, no branch on which corner is known, no
+// halfedge read. Same steps, same corners, same order of the terms: the points are those of the
+// one-shot algorithm bit for bit.
 //
 // A component without such an edge needs the symbolic start, whose two unknowns are fixed from
 // the barycenters: the plan is then incomplete and the caller runs the one-shot algorithm.
