@@ -128,37 +128,32 @@ inline Reconstruction_plan make_reconstruction_plan(const Flat_triangles& flat, 
     Flags deferred(nf);
     std::size_t pending = 0;
     std::vector<std::uint32_t> stack;
-    auto solve_with_deferred_neighbours = [&](std::uint32_t f) {
-      plan_face(f);
-      stack.push_back(f);
-      while (!stack.empty()) {
-        const std::uint32_t g = stack.back();
-        stack.pop_back();
-        if (g != f && !deferred[g]) // pushed more than once, solved already
-          continue;
-        if (g != f) {
-          deferred.reset(g);
-          --pending;
-          plan_face(g);
-        }
-        if (pending != 0)
-          for (const std::uint32_t h : flat.faces[g].across)
-            if (h != none && deferred[h])
-              stack.push_back(h);
-      }
+    auto push_deferred_neighbours = [&](std::uint32_t g) {
+      if (pending != 0)
+        for (const std::uint32_t h : flat.faces[g].across)
+          if (h != none && deferred[h])
+            stack.push_back(h);
     };
-    std::size_t solved = 0;
     for (std::uint32_t f = 0; f < nf; ++f) {
       if (!solvable(f)) {
         deferred.set(f);
         ++pending;
         continue;
       }
-      const std::size_t before = pending;
-      solve_with_deferred_neighbours(f);
-      solved += 1 + (before - pending);
+      plan_face(f);
+      push_deferred_neighbours(f);
+      while (!stack.empty()) {
+        const std::uint32_t g = stack.back();
+        stack.pop_back();
+        if (!deferred[g]) // pushed more than once, solved already
+          continue;
+        deferred.reset(g);
+        --pending;
+        plan_face(g);
+        push_deferred_neighbours(g);
+      }
     }
-    plan.starts.back().faces = solved;
+    plan.starts.back().faces = nf - pending; // the faces left deferred are those of other components
     for (std::uint32_t f = 0; f < nf; ++f)
       if (!deferred[f])
         visited.set(f);
