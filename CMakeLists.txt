@@ -18,9 +18,12 @@ option(SMA_BUILD_EXAMPLES "Build the examples (run as tests)" ON)
 option(SMA_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(SMA_BUILD_CLI "Build the sma command-line tool" ON)
 option(SMA_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SMA_BUILD_COMPILED_LIBRARY
+  "Build CGAL::Surface_mesh_analysis_compiled (the mesh-independent kernels compiled once) and link our own targets with it"
+  ON)
 
 find_program(SMA_CCACHE ccache)
-if(SMA_CCACHE)
+if(SMA_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${SMA_CCACHE})
 endif()
 
@@ -47,22 +50,49 @@ if(TARGET CGAL::TBB_support)
   target_link_libraries(Surface_mesh_analysis INTERFACE CGAL::TBB_support)
 endif()
 
-include(cmake/install.cmake)
-
 # ---------------------------------------------------------------- our own build settings
 # Warnings are errors for our code; CGAL, Eigen and Boost come in as system includes
 # (imported targets), so their warnings do not stop us.
-add_library(sma_build_settings INTERFACE)
-target_compile_options(sma_build_settings INTERFACE -Wall -Wextra -Werror)
+add_library(sma_compile_flags INTERFACE)
+target_compile_options(sma_compile_flags INTERFACE -Wall -Wextra -Werror)
 if(SMA_SANITIZE)
   # -fno-sanitize=bool: CGAL 5.5's Heat_method_3 (compute_divergence) swaps an uninitialised bool
   # member, which UBSan reports inside CGAL; every other check stays on and fatal.
-  target_compile_options(sma_build_settings INTERFACE
+  target_compile_options(sma_compile_flags INTERFACE
     -fsanitize=address,undefined -fno-sanitize=bool -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
-  target_link_options(sma_build_settings INTERFACE -fsanitize=address,undefined)
+  target_link_options(sma_compile_flags INTERFACE -fsanitize=address,undefined)
 endif()
-target_link_libraries(sma_build_settings INTERFACE CGAL::Surface_mesh_analysis)
+
+# ---------------------------------------------------------------- the compiled companion library
+# Optional: the library stays header-only for a user who links CGAL::Surface_mesh_analysis; one
+# who links CGAL::Surface_mesh_analysis_compiled gets the definitions of internal/compiled/ from
+# it instead of compiling them in every translation unit (doc/pages/developer.md).
+if(SMA_BUILD_COMPILED_LIBRARY)
+  add_library(Surface_mesh_analysis_compiled STATIC
+    src/library/pl_reeb_graph.cpp
+    src/library/read_triangle_soup.cpp
+    src/library/sparse_solvers.cpp
+    src/library/test_surface_soups.cpp
+    src/library/zlib_stream.cpp)
+  add_library(CGAL::Surface_mesh_analysis_compiled ALIAS Surface_mesh_analysis_compiled)
+  set_target_properties(Surface_mesh_analysis_compiled PROPERTIES
+    POSITION_INDEPENDENT_CODE ON EXPORT_NAME Surface_mesh_analysis_compiled)
+  target_link_libraries(Surface_mesh_analysis_compiled PUBLIC Surface_mesh_analysis
+    PRIVATE $<BUILD_INTERFACE:sma_compile_flags>)
+  target_compile_definitions(Surface_mesh_analysis_compiled PUBLIC
+    CGAL_SURFACE_MESH_ANALYSIS_COMPILED_LIBRARY)
+endif()
+
+include(cmake/install.cmake)
+
+add_library(sma_build_settings INTERFACE)
+target_link_libraries(sma_build_settings INTERFACE sma_compile_flags)
+if(SMA_BUILD_COMPILED_LIBRARY)
+  target_link_libraries(sma_build_settings INTERFACE CGAL::Surface_mesh_analysis_compiled)
+else()
+  target_link_libraries(sma_build_settings INTERFACE CGAL::Surface_mesh_analysis)
+endif()
 
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework program_options)
 find_package(nlohmann_json 3 REQUIRED)

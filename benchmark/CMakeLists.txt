@@ -4,8 +4,9 @@
 
 add_library(sma_benchmark_settings INTERFACE)
 target_link_libraries(sma_benchmark_settings INTERFACE sma_build_settings)
-target_include_directories(sma_benchmark_settings INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(sma_benchmark_settings INTERFACE SMA_DATA_DIR="${SMA_DATA_DIR}")
+# The data folder is found at run time (test/common/data_dir.h), not compiled in.
+target_include_directories(sma_benchmark_settings INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/test/common)
 
 # Builds every benchmark, for scripts/bench.
 add_custom_target(sma_benchmarks)

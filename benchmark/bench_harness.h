@@ -6,6 +6,8 @@
 #ifndef SMA_BENCH_HARNESS_H
 #define SMA_BENCH_HARNESS_H
 
+#include "data_dir.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -54,14 +56,8 @@ inline Settings parse_arguments(int argc, char** argv, const std::string& descri
   return settings;
 }
 
-/// The file `name` of CGAL's meshes: in $CGAL_DATA_DIR/meshes (CGAL's convention, as for
-/// CGAL::data_file_path(); CTest sets it), else in the data folder the build was configured with.
-inline std::string mesh_path(const std::string& name)
-{
-  if (const char* dir = std::getenv("CGAL_DATA_DIR"))
-    return std::string(dir) + "/meshes/" + name;
-  return std::string(SMA_DATA_DIR) + "/meshes/" + name;
-}
+/// The file `name` of CGAL's meshes, in the folder of sma_test::data_dir().
+inline std::string mesh_path(const std::string& name) { return sma_test::data_dir() + "/meshes/" + name; }
 
 /// The best time of a computation and what its last run returned (kept, so that the compiler
 /// cannot drop the work, and so that ours and the peer's answers can be compared).

@@ -17,6 +17,7 @@
 #include "bench_harness.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/internal/reeb/pl_reeb_graph.h>
 #include <CGAL/Surface_mesh_analysis/isocontours.h>
 #include <CGAL/Surface_mesh_analysis/reeb_graph.h>
 #include <CGAL/Surface_mesh_analysis/scalar_fields.h>

@@ -3,8 +3,9 @@
 
 add_library(sma_test_settings INTERFACE)
 target_link_libraries(sma_test_settings INTERFACE sma_build_settings Boost::unit_test_framework)
-target_compile_definitions(sma_test_settings INTERFACE BOOST_TEST_DYN_LINK
-  SMA_DATA_DIR="${SMA_DATA_DIR}")
+# No absolute path is compiled in (CGAL_DATA_DIR comes from the environment, see
+# common/data_dir.h), so that ccache recognises the same sources in another clone.
+target_compile_definitions(sma_test_settings INTERFACE BOOST_TEST_DYN_LINK)
 target_include_directories(sma_test_settings INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 if(SMA_SANITIZE)

@@ -92,7 +92,7 @@ int run_dual(const Arguments& args)
                    {"faces", mesh.number_of_faces()},
                    {"euler_characteristic", primal.euler_characteristic}}}};
   if (exact) {
-    if (SMA::IO::internal::lower_case_extension(files.output) != "off")
+    if (SMA::internal::compiled::lower_case_extension(files.output) != "off")
       throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                                "--exact writes rational coordinates, which only OFF can hold: '" +
                                    files.output + "' is not .off");

@@ -58,7 +58,7 @@ CGAL::Gmpq parse_rational(const std::string& token, const std::string& path)
 void read_rational_off(const std::string& path, std::vector<Rational_kernel::Point_3>& points,
                        Polygons& polygons)
 {
-  SMA::IO::internal::check_readable(path);
+  SMA::internal::compiled::check_readable(path);
   std::ifstream in(path);
   std::stringstream text;
   std::string line;
@@ -165,9 +165,8 @@ int run_reconstruct(const Arguments& args)
   } else {
     std::vector<Kernel::Point_3> points;
     Polygons polygons;
-    SMA::IO::internal::check_readable(files.input);
-    SMA::IO::internal::read_soup(files.input, SMA::IO::internal::checked_format(files.input), points,
-                                 polygons);
+    std::string format;
+    SMA::internal::compiled::read_polygon_soup(files.input, format, points, polygons);
     Mesh dual;
     soup_to_mesh(points, polygons, dual, files.input);
     report = report_json(SMA::reconstruct_from_dual(dual, out).report);

@@ -2,5 +2,6 @@
 if(TARGET sma)
   sma_add_test(cli test_cli.cpp)
   target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
-  target_compile_definitions(test_cli PRIVATE SMA_EXECUTABLE="$<TARGET_FILE:sma>")
+  # The tests find sma through the environment: a path compiled in would differ between clones.
+  set_property(TEST cli APPEND PROPERTY ENVIRONMENT "SMA_EXECUTABLE=$<TARGET_FILE:sma>")
 endif()

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace {
@@ -33,10 +34,20 @@ std::string read_file(const std::string& path)
   return text.str();
 }
 
+/// The sma executable under test: $SMA_EXECUTABLE, which CTest sets (no path is compiled in).
+std::string sma_executable()
+{
+  const char* path = std::getenv("SMA_EXECUTABLE");
+  if (!path)
+    throw std::runtime_error("SMA_EXECUTABLE is not set: run this test through ctest, or set it to "
+                             "the path of the sma executable");
+  return path;
+}
+
 /// Runs `sma <arguments>` through the shell, capturing stdout and stderr.
 Run_result run_sma(const std::string& arguments)
 {
-  const std::string command = std::string("'") + SMA_EXECUTABLE + "' " + arguments +
+  const std::string command = "'" + sma_executable() + "' " + arguments +
                               " > cli_stdout.txt 2> cli_stderr.txt < /dev/null";
   const int raw = std::system(command.c_str());
   Run_result result;

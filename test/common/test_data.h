@@ -3,24 +3,22 @@
 #ifndef SMA_TEST_DATA_H
 #define SMA_TEST_DATA_H
 
-#include <cstdlib>
+#include "data_dir.h"
+
 #include <fstream>
 #include <string>
 
 namespace sma_test {
 
-/// Path of a mesh of CGAL's data set, e.g. data_path("cow.off") (or "meshes/cow.off"). CTest sets
-/// CGAL_DATA_DIR to the data folder (CGAL's convention, as for CGAL::data_file_path());
-/// SMA_DATA_DIR (compiled in) is the fallback when a test is run by hand.
+/// Path of a mesh of CGAL's data set, e.g. data_path("cow.off") (or "meshes/cow.off"), in the
+/// folder of data_dir().
 inline std::string data_path(const std::string& relative)
 {
   std::string name = relative;
   const std::string prefix = "meshes/";
   if (name.compare(0, prefix.size(), prefix) == 0)
     name = name.substr(prefix.size());
-  if (const char* dir = std::getenv("CGAL_DATA_DIR"))
-    return std::string(dir) + "/meshes/" + name;
-  return std::string(SMA_DATA_DIR) + "/meshes/" + name;
+  return data_dir() + "/meshes/" + name;
 }
 
 /// Writes `text` to `path` (for small hand-made input files).

@@ -12,6 +12,7 @@
 #include <CGAL/Surface_mesh_analysis/test_surfaces.h>
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <algorithm>

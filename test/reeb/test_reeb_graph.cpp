@@ -16,6 +16,7 @@
 #include <CGAL/Surface_mesh_analysis/reeb_graph.h>
 #include <CGAL/Surface_mesh_analysis/scalar_fields.h>
 #include <CGAL/Surface_mesh_analysis/test_surfaces.h>
+#include <CGAL/Surface_mesh_analysis/internal/reeb/pl_reeb_graph.h>
 #include <CGAL/Surface_mesh_analysis/topological_rings.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 

@@ -4,6 +4,7 @@
 #include "png_decoder.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/png.h>
+#include <CGAL/Surface_mesh_analysis/internal/render/deflate.h>
 
 #include <cstdio>
 #include <fstream>

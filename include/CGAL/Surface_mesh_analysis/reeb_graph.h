@@ -20,7 +20,7 @@
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/reeb/extended_reeb_graph.h>
-#include <CGAL/Surface_mesh_analysis/internal/reeb/pl_reeb_graph.h>
+#include <CGAL/Surface_mesh_analysis/internal/compiled/pl_reeb_graph.h>
 #include <CGAL/Surface_mesh_analysis/isocontours.h>
 #include <CGAL/Surface_mesh_analysis/progress.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
@@ -310,7 +310,7 @@ Reeb_graph<TriangleMesh> pl_reeb_graph(const TriangleMesh& tm, const VertexScala
   std::vector<vertex_descriptor> by_index(n);
   std::vector<double> value(n);
   const internal::reeb::Pl_reeb_input in = internal::reeb::pl_reeb_input(tm, field, vim, by_index, value);
-  const auto out = internal::reeb::compute_pl_reeb_graph(in);
+  const auto out = internal::compiled::compute_pl_reeb_graph(in);
   if (out.anomalies != 0) // never seen; a bug, not bad input: say so rather than answer wrongly
     throw std::logic_error("pl_reeb_graph: internal error: " + std::to_string(out.anomalies) +
                            " arcs without exactly one end below and one above");

@@ -26,7 +26,7 @@
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/reeb/harmonic_field.h>
-#include <CGAL/Surface_mesh_analysis/internal/solvers/cotangent_dirichlet.h>
+#include <CGAL/Surface_mesh_analysis/internal/compiled/sparse_solvers.h>
 #include <CGAL/Surface_mesh_analysis/isocontours.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
@@ -454,7 +454,7 @@ void harmonic_field(const TriangleMesh& tm,
   std::vector<std::array<double, 3>> points(n);
   for (auto v : vertices(tm))
     points[get(vim, v)] = internal::reeb::point_of(tm, v, np);
-  if (!internal::solvers::solve_cotangent_dirichlet(triangles, points, fixed, values))
+  if (!internal::compiled::solve_cotangent_dirichlet(triangles, points, fixed, values))
     internal::throw_input_error(Error_kind::bad_parameter, caller,
                                 ": the Laplace system could not be factored (degenerate geometry)");
   for (auto v : vertices(tm))

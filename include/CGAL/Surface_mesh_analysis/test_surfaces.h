@@ -36,18 +36,10 @@
 /// others is stated.
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
-#include <CGAL/Surface_mesh_analysis/internal/test_surfaces/genus_surface.h>
-#include <CGAL/Surface_mesh_analysis/internal/test_surfaces/icosphere.h>
-#include <CGAL/Surface_mesh_analysis/internal/test_surfaces/sphere_with_holes.h>
-#include <CGAL/Surface_mesh_analysis/internal/test_surfaces/surfaces_of_revolution.h>
-#include <CGAL/Surface_mesh_analysis/internal/test_surfaces/torus_with_holes.h>
-#include <CGAL/Surface_mesh_analysis/internal/test_surfaces/triangle_soup.h>
-#include <CGAL/Surface_mesh_analysis/internal/topology_impl.h>
+#include <CGAL/Surface_mesh_analysis/internal/compiled/test_surface_soups.h>
+#include <CGAL/Surface_mesh_analysis/internal/triangle_soup.h>
 
 #include <CGAL/Named_function_parameters.h>
-
-#include <cmath>
-#include <limits>
 
 namespace CGAL {
 namespace Surface_mesh_analysis {
@@ -77,12 +69,7 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 void make_sphere(TriangleMesh& tm, int resolution = 8, double radius = 1,
                  const NamedParameters& np = parameters::default_values())
 {
-  using namespace internal::test_surfaces;
-  const char* caller = "make_sphere";
-  check_resolution(caller, resolution, 1);
-  check_positive(caller, "radius", radius);
-  check_face_budget(caller, resolution, 20. * resolution * resolution);
-  fill_mesh(icosphere_soup(resolution, radius), tm, np);
+  internal::fill_mesh(internal::compiled::checked_sphere_soup(resolution, radius), tm, np);
 }
 
 /// Fills `tm` with the torus of revolution around the z axis whose tube, of radius `r`, is
@@ -106,13 +93,7 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 void make_torus(TriangleMesh& tm, int resolution = 16, double R = 1, double r = 0.4,
                 const NamedParameters& np = parameters::default_values())
 {
-  using namespace internal::test_surfaces;
-  const char* caller = "make_torus";
-  check_torus_radii(caller, R, r);
-  check_resolution(caller, resolution, 3);
-  check_face_budget(caller, resolution,
-                    faces_covering(4 * pi * pi * R * r, torus_edge(r, resolution) / equilateral_height));
-  fill_mesh(torus_soup(R, r, resolution), tm, np);
+  internal::fill_mesh(internal::compiled::checked_torus_soup(resolution, R, r), tm, np);
 }
 
 /// Fills `tm` with a closed orientable surface of genus `genus` ≥ 1: the boundary of a plate with
@@ -139,15 +120,7 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 void make_genus_surface(TriangleMesh& tm, int genus, int resolution = 16,
                         const NamedParameters& np = parameters::default_values())
 {
-  using namespace internal::test_surfaces;
-  const char* caller = "make_genus_surface";
-  if (genus < 1)
-    internal::throw_input_error(Error_kind::bad_parameter, caller, ": genus must be at least 1 (got ",
-                                genus, "); use make_sphere for genus 0");
-  check_resolution(caller, resolution, 6);
-  const Plate plate{genus};
-  check_face_budget(caller, resolution, faces_covering(plate.surface_area(), plate.edge(resolution)));
-  fill_mesh(genus_surface_soup(plate, resolution), tm, np);
+  internal::fill_mesh(internal::compiled::checked_genus_surface_soup(genus, resolution), tm, np);
 }
 
 /// @}
@@ -172,12 +145,7 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 void make_disk(TriangleMesh& tm, int resolution = 8, double radius = 1,
                const NamedParameters& np = parameters::default_values())
 {
-  using namespace internal::test_surfaces;
-  const char* caller = "make_disk";
-  check_resolution(caller, resolution, 1);
-  check_positive(caller, "radius", radius);
-  check_face_budget(caller, resolution, 6. * resolution * resolution);
-  fill_mesh(cone_soup(1, 0, radius, resolution), tm, np);
+  internal::fill_mesh(internal::compiled::checked_disk_soup(resolution, radius), tm, np);
 }
 
 /// Fills `tm` with the open tube of radius `radius` around the z axis between the planes z = 0
@@ -199,14 +167,7 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 void make_cylinder(TriangleMesh& tm, int resolution = 16, double radius = 1, double height = 2,
                    const NamedParameters& np = parameters::default_values())
 {
-  using namespace internal::test_surfaces;
-  const char* caller = "make_cylinder";
-  check_resolution(caller, resolution, 3);
-  check_positive(caller, "radius", radius);
-  check_positive(caller, "height", height);
-  const double edge = 2 * pi * radius / resolution;
-  check_face_budget(caller, resolution, 2. * resolution * (height / (equilateral_height * edge) + 1));
-  fill_mesh(cylinder_soup(radius, height, resolution), tm, np);
+  internal::fill_mesh(internal::compiled::checked_cylinder_soup(resolution, radius, height), tm, np);
 }
 
 /// Fills `tm` with the sphere of centre the origin and radius `radius` minus k = `holes` round
@@ -237,16 +198,7 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 void make_sphere_with_holes(TriangleMesh& tm, int holes, int resolution = 8, double radius = 1,
                             const NamedParameters& np = parameters::default_values())
 {
-  using namespace internal::test_surfaces;
-  const char* caller = "make_sphere_with_holes";
-  check_hole_count(caller, holes, 500);
-  check_resolution(caller, resolution, 1);
-  check_positive(caller, "radius", radius);
-  check_face_budget(caller, resolution, faces_covering(4 * pi, sphere_edge(resolution)));
-  const Cap_layout layout = cap_layout(holes);
-  check_hole_size(caller, holes, resolution, 2 * pi * std::sin(layout.angular_radius),
-                  sphere_edge(resolution) * resolution);
-  fill_mesh(sphere_with_holes_soup(layout, resolution, radius), tm, np);
+  internal::fill_mesh(internal::compiled::checked_sphere_with_holes_soup(holes, resolution, radius), tm, np);
 }
 
 /// Fills `tm` with the torus of `make_torus(tm, resolution, R, r)` minus k = `holes` round open
@@ -275,16 +227,7 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 void make_torus_with_holes(TriangleMesh& tm, int holes, int resolution = 24, double R = 1,
                            double r = 0.4, const NamedParameters& np = parameters::default_values())
 {
-  using namespace internal::test_surfaces;
-  const char* caller = "make_torus_with_holes";
-  check_hole_count(caller, holes, std::numeric_limits<int>::max());
-  check_torus_radii(caller, R, r);
-  check_resolution(caller, resolution, 3);
-  const double edge = torus_edge(r, resolution);
-  check_face_budget(caller, resolution, faces_covering(4 * pi * pi * R * r, edge));
-  const Torus_cell cell{{R, r}, holes};
-  check_hole_size(caller, holes, resolution, cell.hole_perimeter(), edge * resolution);
-  fill_mesh(torus_with_holes_soup(cell, resolution), tm, np);
+  internal::fill_mesh(internal::compiled::checked_torus_with_holes_soup(holes, resolution, R, r), tm, np);
 }
 
 /// Fills `tm` with the open circular cone of apex (0, 0, L cos α), axis the z axis, half-apex
@@ -317,18 +260,7 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 void make_cone(TriangleMesh& tm, double half_apex_angle, int resolution = 8, double slant_length = 1,
                const NamedParameters& np = parameters::default_values())
 {
-  using namespace internal::test_surfaces;
-  const char* caller = "make_cone";
-  if (!(half_apex_angle > 0 && half_apex_angle < pi / 2))
-    internal::throw_input_error(Error_kind::bad_parameter, caller,
-                                ": half_apex_angle must be in the open interval (0, pi/2) radians (got ",
-                                shown(half_apex_angle), ")");
-  check_resolution(caller, resolution, 2);
-  check_positive(caller, "slant_length", slant_length);
-  check_face_budget(caller, resolution,
-                    6. * resolution * resolution * std::sin(half_apex_angle) + 6. * resolution);
-  fill_mesh(cone_soup(std::sin(half_apex_angle), std::cos(half_apex_angle), slant_length, resolution),
-            tm, np);
+  internal::fill_mesh(internal::compiled::checked_cone_soup(half_apex_angle, resolution, slant_length), tm, np);
 }
 
 /// @}

@@ -32,7 +32,7 @@
 /// `Topological_ring_graph::is_bare_termination()` if that is wanted).
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
-#include <CGAL/Surface_mesh_analysis/internal/reeb/pl_reeb_graph.h>
+#include <CGAL/Surface_mesh_analysis/internal/reeb/pl_reeb_types.h>
 #include <CGAL/Surface_mesh_analysis/internal/reeb/ring_expansion.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 

@@ -1,6 +1,9 @@
-// Uses the installed headers: the genus of a grid torus must be 1, and a quad must be rejected.
+// Uses the installed package: the genus of a tetrahedron must be 0, that of a generated torus 1
+// (its soup comes from the compiled library when the consumer links it), and a quad must be
+// rejected.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_analysis/test_surfaces.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 #include <CGAL/boost/graph/generators.h>
 
@@ -17,6 +20,9 @@ int main()
   CGAL::make_quad(K::Point_3(0, 0, 0), K::Point_3(1, 0, 0), K::Point_3(1, 1, 0),
                   K::Point_3(0, 1, 0), quad);
   const auto summary = SMA::topology_summary(tetrahedron);
+  CGAL::Surface_mesh<K::Point_3> torus;
+  SMA::make_torus(torus, 8);
+  const auto torus_genus = SMA::topology_summary(torus).genus;
   bool rejected = false;
   try {
     SMA::check_triangle_mesh(quad);
@@ -24,6 +30,8 @@ int main()
     rejected = (e.kind() == SMA::Error_kind::not_triangle_mesh);
   }
   std::cout << "consumer: chi = " << summary.euler_characteristic << ", genus = " << summary.genus
-            << ", quad rejected = " << rejected << "\n";
-  return (summary.euler_characteristic == 2 && summary.genus == 0 && rejected) ? 0 : 1;
+            << ", torus genus = " << torus_genus << ", quad rejected = " << rejected << "\n";
+  return (summary.euler_characteristic == 2 && summary.genus == 0 && torus_genus == 1 && rejected)
+             ? 0
+             : 1;
 }

@@ -9,7 +9,7 @@
 /// (8 bits per channel, RGB or RGBA, deflate compression written by the package itself).
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
-#include <CGAL/Surface_mesh_analysis/internal/render/deflate.h>
+#include <CGAL/Surface_mesh_analysis/internal/compiled/zlib_stream.h>
 
 #include <array>
 #include <cerrno>
@@ -269,7 +269,7 @@ inline std::vector<std::uint8_t> encode_png(const Image& image,
   detail::append_chunk(png, "IHDR", header);
 
   const auto scanlines = detail::filtered_scanlines(image, opaque ? 3 : 4, compress);
-  detail::append_chunk(png, "IDAT", detail::zlib_stream(scanlines, compress));
+  detail::append_chunk(png, "IDAT", Surface_mesh_analysis::internal::compiled::zlib_stream(scanlines, compress));
   detail::append_chunk(png, "IEND", {});
   return png;
 }

@@ -7,155 +7,27 @@
 /// \file read_mesh.h
 /// Reading a surface from OFF, OBJ, PLY or STL with every problem reported as `Invalid_input`.
 
-#include <CGAL/Surface_mesh_analysis/IO/internal/off_diagnosis.h>
+#include <CGAL/Surface_mesh_analysis/IO/read_report.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/compiled/read_triangle_soup.h>
+#include <CGAL/Surface_mesh_analysis/internal/triangle_soup.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
-#include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
-#include <CGAL/boost/graph/helpers.h>
-
-#include <algorithm>
-#include <cctype>
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
 #include <string>
-#include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_analysis {
 namespace IO {
 
-/// What `read_surface_mesh()` found and did.
-struct Read_report
-{
-  std::string format;                   ///< the file's extension, lower case: off, obj, ply or stl
-  std::size_t points = 0;               ///< points in the file
-  std::size_t polygons = 0;             ///< polygons in the file
-  std::size_t triangulated_polygons = 0;///< polygons with more than 3 vertices, triangulated
-  std::vector<std::string> notes;       ///< sentences for the user about what was changed
-};
-
-namespace internal {
-
-inline std::string lower_case_extension(const std::string& path)
-{
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-    return std::string();
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
-
-inline void check_readable(const std::string& path)
-{
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored))
-    throw Invalid_input(Error_kind::unreadable_file,
-                        "cannot read '" + path + "': it is a directory, not a mesh file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw Invalid_input(Error_kind::unreadable_file,
-                        "cannot open '" + path + "': " + std::strerror(errno));
-  if (in.peek() == std::ifstream::traits_type::eof())
-    throw Invalid_input(Error_kind::unreadable_file, "cannot read '" + path + "': the file is empty");
-}
-
-inline std::string checked_format(const std::string& path)
-{
-  const std::string ext = lower_case_extension(path);
-  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
-    throw Invalid_input(Error_kind::unreadable_file,
-                        "cannot read '" + path + "': unknown format '" + ext +
-                            "' (known: .off, .obj, .ply, .stl)");
-  return ext;
-}
-
-/// Some of CGAL's readers print to std::cerr even when not verbose; our error is the one the user
-/// should see, so std::cerr is silenced while they run.
-class Silenced_cerr
-{
-public:
-  Silenced_cerr() : saved_(std::cerr.rdbuf(nullptr)) {}
-  ~Silenced_cerr() { std::cerr.rdbuf(saved_); }
-  Silenced_cerr(const Silenced_cerr&) = delete;
-  Silenced_cerr& operator=(const Silenced_cerr&) = delete;
-
-private:
-  std::streambuf* saved_;
-};
-
-/// A binary STL file is an 80-byte header, a 32-bit triangle count n and 50 bytes per triangle;
-/// CGAL's reader accepts a file whose size disagrees (it then reads nothing or part), so the size
-/// is checked here. Returns the reason, or an empty string for an ASCII or consistent file.
-inline std::string binary_stl_size_problem(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  char start[5] = {};
-  in.read(start, 5);
-  if (in && std::string(start, 5) == "solid")
-    return std::string(); // ASCII STL
-  in.clear();
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<unsigned long long>(in.tellg());
-  if (size < 84)
-    return "the file is too short (" + std::to_string(size) +
-           " bytes) for a binary STL and is not ASCII STL";
-  unsigned char count_bytes[4] = {};
-  in.seekg(80);
-  in.read(reinterpret_cast<char*>(count_bytes), 4);
-  const unsigned long long count = count_bytes[0] | (count_bytes[1] << 8) | (count_bytes[2] << 16) |
-                                   (static_cast<unsigned long long>(count_bytes[3]) << 24);
-  if (size != 84 + 50 * count)
-    return "the binary STL announces " + std::to_string(count) + " triangles, which need " +
-           std::to_string(84 + 50 * count) + " bytes, but the file has " + std::to_string(size) +
-           " (truncated or malformed)";
-  return std::string();
-}
-
-template <class Point>
-void read_soup(const std::string& path, const std::string& format, std::vector<Point>& points,
-               std::vector<std::vector<std::size_t>>& polygons)
-{
-  if (format == "stl") {
-    const std::string problem = binary_stl_size_problem(path);
-    if (!problem.empty())
-      throw Invalid_input(Error_kind::unreadable_file, "cannot read '" + path + "' as stl: " + problem);
-  }
-  bool parsed = false;
-  std::string failure = "the file is truncated or malformed";
-  try {
-    Silenced_cerr silence;
-    parsed = CGAL::IO::read_polygon_soup(path, points, polygons);
-  } catch (const std::exception& e) {
-    failure = e.what();
-  }
-  if (parsed)
-    return;
-  Error_kind kind = Error_kind::unreadable_file;
-  if (format == "off") {
-    const Off_problem problem = diagnose_off(path);
-    if (!problem.reason.empty()) {
-      failure = problem.reason;
-      kind = problem.kind;
-    }
-  }
-  throw Invalid_input(kind, "cannot read '" + path + "' as " + format + ": " + failure);
-}
-
-} // namespace internal
-
-/// Reads the surface in `path` into `tm` (cleared first), checks it, and triangulates its
-/// polygons. The file is read as a polygon soup with CGAL's readers (`CGAL::IO::read_polygon_soup`),
-/// checked with `check_polygon_soup()` so that problems a halfedge mesh cannot represent are
-/// named with the indices of the file, made into a mesh, and checked with `check_surface_mesh()`.
+/// Reads the surface in `path` into `tm` (cleared first; a `Surface_mesh` keeps its property
+/// maps), checks it, and triangulates its polygons. The file is read as a polygon soup with
+/// CGAL's readers (`CGAL::IO::read_polygon_soup`), checked with `check_polygon_soup()` so that
+/// problems a halfedge mesh cannot represent are named with the indices of the file, its
+/// polygons triangulated (`CGAL::Polygon_mesh_processing::triangulate_faces()`), made into a
+/// mesh, and checked with `check_surface_mesh()`. Everything before the copy into `tm` is
+/// independent of the mesh type, and compiled once in `CGAL::Surface_mesh_analysis_compiled`
+/// when that library is linked: a translation unit that reads a mesh then does not instantiate
+/// CGAL's readers or `triangulate_faces()` itself.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map
 /// \returns what was read and what was changed (polygons triangulated)
@@ -166,35 +38,10 @@ void read_soup(const std::string& path, const std::string& format, std::vector<P
 template <class TriangleMesh>
 Read_report read_surface_mesh(const std::string& path, TriangleMesh& tm)
 {
-  using Point = typename boost::property_traits<
-      typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
   Read_report report;
-  internal::check_readable(path);
-  report.format = internal::checked_format(path);
-
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  internal::read_soup(path, report.format, points, polygons);
-  report.points = points.size();
-  report.polygons = polygons.size();
-  try {
-    check_polygon_soup(points, polygons);
-  } catch (const Invalid_input& e) {
-    throw Invalid_input(e.kind(), path + ": " + e.what());
-  }
-
-  clear(tm);
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, tm);
-  for (const auto& polygon : polygons)
-    if (polygon.size() > 3)
-      ++report.triangulated_polygons;
-  if (report.triangulated_polygons > 0) {
-    if (!CGAL::Polygon_mesh_processing::triangulate_faces(tm))
-      throw Invalid_input(Error_kind::not_triangle_mesh,
-                          path + ": a polygonal face could not be triangulated");
-    report.notes.push_back("triangulated " + std::to_string(report.triangulated_polygons) +
-                           " polygonal faces into triangles");
-  }
+  namespace SMA_internal = Surface_mesh_analysis::internal;
+  const SMA_internal::Triangle_soup soup = SMA_internal::compiled::read_triangle_soup(path, report);
+  SMA_internal::fill_mesh(soup, tm, parameters::default_values());
   check_surface_mesh(tm, path);
   return report;
 }

@@ -17,8 +17,9 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/number_utils.h>
 
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
+#include <CGAL/Surface_mesh_analysis/internal/compiled/sparse_solvers.h>
+
+#include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <cmath>
@@ -73,24 +74,18 @@ Least_squares_stats least_squares_reconstruction(const TriangleMesh& tm, const B
       B(int(get(fim, f)), k) = x;
     }
   }
-  const Eigen::SparseMatrix<double> NT = N.transpose();
-  const Eigen::SparseMatrix<double> A = NT * N;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
-  Least_squares_stats stats;
-  if (solver.info() == Eigen::Success && A.rows() > 0) {
-    const auto D = solver.vectorD();
-    stats.smallest_pivot = D.cwiseAbs().minCoeff() / (std::max)(D.cwiseAbs().maxCoeff(), 1e-300);
-  }
   // Pivots are relative to the largest; N_FV^T N_FV has entries in [1/9, m/9], so a relative
   // pivot below 1e-12 is a zero pivot up to rounding: the matrix is singular.
-  if (solver.info() != Eigen::Success || !(stats.smallest_pivot > 1e-12))
+  Eigen::MatrixX3d M;
+  const compiled::Normal_equations_outcome solved = compiled::solve_normal_equations(N, B, M, 1e-12);
+  Least_squares_stats stats;
+  stats.smallest_pivot = solved.smallest_pivot;
+  stats.max_face_residual = solved.max_residual;
+  if (!solved.solved)
     throw_input_error(Error_kind::wrong_topology, caller, ": N_FV^T N_FV is singular (relative ",
                       "pivot ", stats.smallest_pivot, "): the barycenters do not determine the ",
                       "vertices (a mesh whose vertices all have even valence is 3-colourable and ",
                       "has a 2-dimensional family of solutions)");
-  const Eigen::MatrixX3d M = solver.solve(Eigen::MatrixX3d(NT * B));
-  const Eigen::MatrixX3d residual = N * M - B;
-  stats.max_face_residual = residual.rows() ? residual.rowwise().norm().maxCoeff() : 0.0;
   for (auto v : vertices(tm)) {
     const int i = int(get(vim, v));
     set_point(v, M(i, 0), M(i, 1), M(i, 2));

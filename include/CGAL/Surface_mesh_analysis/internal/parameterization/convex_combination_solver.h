@@ -24,17 +24,13 @@
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/shape_preserving_weights.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/weights.h>
-#include <CGAL/Surface_mesh_analysis/internal/solvers/krylov.h>
+#include <CGAL/Surface_mesh_analysis/internal/compiled/sparse_solvers.h>
 #include <CGAL/Surface_mesh_analysis/internal/solvers/row_assembly.h>
 #include <CGAL/Surface_mesh_analysis/progress.h>
 #include <CGAL/Surface_mesh_analysis/internal/topology_impl.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
-
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseLU>
 
 #include <array>
 #include <cmath>
@@ -298,7 +294,7 @@ Solve_statistics solve_convex_combination(const TM& tm, VPM vpm, VIM vim,
     settings.progress = [stages](double f) { stages->to(0.2 + 0.7 * f); };
   Eigen::MatrixXd x;
   const solvers::Solve_outcome outcome =
-      solvers::solve(A, rhs, x, stats.symmetric, iterative, settings);
+      compiled::solve_sparse_system(A, rhs, x, stats.symmetric, iterative, settings);
   stats.solver = outcome.solver;
   stats.iterations = std::size_t(outcome.iterations);
   if (stages)

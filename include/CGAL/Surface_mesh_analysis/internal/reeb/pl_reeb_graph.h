@@ -39,6 +39,7 @@
 // first (O(m log k)) and uses it when X <= 8 m, the sweep otherwise: O(m log m) always.
 
 #include <CGAL/Surface_mesh_analysis/internal/reeb/link_cut_tree.h>
+#include <CGAL/Surface_mesh_analysis/internal/reeb/pl_reeb_types.h>
 
 #include <algorithm>
 #include <array>
@@ -50,52 +51,6 @@ namespace CGAL {
 namespace Surface_mesh_analysis {
 namespace internal {
 namespace reeb {
-
-struct Union_find
-{
-  std::vector<std::size_t> parent;
-  explicit Union_find(std::size_t n = 0) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  std::size_t find(std::size_t x)
-  {
-    while (parent[x] != x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  }
-  void unite(std::size_t a, std::size_t b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a != b)
-      parent[(std::max)(a, b)] = (std::min)(a, b);
-  }
-};
-
-/// The PL Reeb graph in indices: `rank[v]` is the SoS order of vertex v (0 … n-1),
-/// `neighbors`/`triangles` the connectivity, `border[v]` whether v is on the border (with its
-/// link as a path). Output: critical vertices (by rank order), and arcs between them.
-struct Pl_reeb_input
-{
-  std::vector<std::size_t> rank;                     // per vertex index
-  std::vector<std::array<std::size_t, 2>> edges;     // vertex indices
-  std::vector<std::array<std::size_t, 3>> triangles; // edge indices, any order
-  std::vector<std::vector<std::size_t>> link;        // per vertex: link vertices in order
-  std::vector<bool> border;                          // per vertex
-};
-
-struct Pl_reeb_output
-{
-  std::vector<std::size_t> critical;              // vertex indices, by increasing rank
-  std::vector<int> link_changes;                  // per critical vertex: lower/upper alternations
-  struct Arc
-  {
-    std::size_t lower = 0, upper = 0;             // indices into `critical`
-    std::vector<std::size_t> vertices;            // regular vertices of the arc
-  };
-  std::vector<Arc> arcs;
-  std::size_t anomalies = 0;                      // arcs without exactly one end each side
-};
 
 /// Number of alternations between lower and upper neighbours around v (cyclic for an interior
 /// vertex, along the path for a border vertex).

@@ -42,7 +42,7 @@
 // O((n + m) log m) amortized, plus O(degree) per edge lookup in the adjacency lists.
 
 #include <CGAL/Surface_mesh_analysis/internal/reeb/link_cut_tree.h>
-#include <CGAL/Surface_mesh_analysis/internal/reeb/pl_reeb_graph.h>
+#include <CGAL/Surface_mesh_analysis/internal/reeb/pl_reeb_types.h>
 
 #include <algorithm>
 #include <array>

@@ -46,6 +46,8 @@
 //   the setup builds its matrices row by row with dense accumulators (no triplets, no sorting of
 //   duplicates, no conversions between storage orders).
 
+#include <CGAL/Surface_mesh_analysis/internal/solvers/solver_types.h>
+
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -64,8 +66,6 @@ namespace Surface_mesh_analysis {
 namespace internal {
 namespace solvers {
 
-using Row_matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
-using Col_matrix = Eigen::SparseMatrix<double>;
 // Several vectors side by side, row-major so that a row of the matrix meets all of them at once.
 template <class T>
 using Block_of = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -205,29 +205,6 @@ inline void residual(const Csr_view& A, const Block& X, const Block& B, Block& Y
       y[i * k + c] = b[i * k + c] - s[c];
   });
 }
-
-struct Amg_settings
-{
-  double strength_threshold = 0.08; // theta above
-  long coarsest_size = 2000;        // factorise directly below this many unknowns
-  int max_levels = 30;
-  int smoothing_sweeps = 1;         // Gauss-Seidel sweeps before and after the coarse correction
-  // Bound on the operator complexity (nonzeros of all levels over those of the finest). The
-  // meshes' systems give 1.2 (uniform) to 1.4 (cotangent); a strength threshold that does not
-  // suit the matrix (theta >= 0.12 on cotangent matrices) gives 3 to 9, and a setup of minutes
-  // at 1M faces, whose Galerkin products fill in: the setup stops as soon as the hierarchy
-  // would pass the bound, and the caller solves directly.
-  double max_operator_complexity = 2.5;
-  // Power iterations estimating the spectral radius rho of D^-1 A for the prolongation smoother
-  // (omega = 4 / (3 rho)); 0 uses the Gershgorin bound alone. Why: the bound overestimates rho
-  // (2.0 against 1.46 on the uniform matrix of the 1M-face disk, 6.5 against 1.8 on a coarse
-  // level of the cotangent one), which under-smooths the prolongation; with the estimate the
-  // 1M-face disks need 15, 16 and 18 iterations instead of 18, 20 and 22 (uniform, harmonic,
-  // mean value, at the tolerance 1e-13), for 5 products with each level's matrix in the setup
-  // (about half an iteration's price). 5, 7, 10 and 20 iterations give the same counts but
-  // harmonic's (16, 16, 17, 17).
-  int spectral_radius_iterations = 5;
-};
 
 // Deterministic start vector of the power iteration: values spread over [-0.5, 0.5) by a
 // multiplicative hash of the index, so that every eigenvector has a share of it (a smooth start

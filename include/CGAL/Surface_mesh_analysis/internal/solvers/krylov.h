@@ -40,32 +40,6 @@ namespace Surface_mesh_analysis {
 namespace internal {
 namespace solvers {
 
-struct Iterative_settings
-{
-  // Relative residual to reach. 1e-12 keeps the convex-combination UVs within 5e-12 of the
-  // direct solution on the 1M-face disks (uniform 4.0e-12, the direct solution's own rounding
-  // there, mean value 4.1e-12, harmonic 9e-13; 1e-11 gives up to 6e-11, 1e-10 1e-9), two
-  // hundred times below the 1e-9 to which the tests and benchmark compare them with CGAL's,
-  // for one iteration fewer than 1e-13. The systems' condition numbers grow like the number of
-  // unknowns: the error is measured (doc/pages/parameterization.md), not assumed.
-  double tolerance = 1e-12;
-  int max_iterations = 300; // per right-hand side; a V-cycle application counts as one
-  Amg_settings amg;
-  // Called with the fraction of the solve done (an estimate from the residual's decrease).
-  std::function<void(double)> progress;
-};
-
-// What one solve did.
-struct Solve_outcome
-{
-  bool ok = false;             // X holds finite values solving the system
-  std::string solver;          // "SimplicialLDLT", "SparseLU", "AMG-CG", "AMG-BiCGSTAB", or a
-                               // direct solver name followed by why the iteration was abandoned
-  int iterations = 0;          // the largest iteration count over the columns (iterative path)
-  double relative_residual = 0;// the largest over the columns (iterative path)
-  bool fell_back = false;      // the iterative path was abandoned for the direct one
-};
-
 // Direct solve: SimplicialLDLT when `symmetric` (falling back to LU if it fails), else SparseLU.
 inline Solve_outcome direct_solve(const Col_matrix& A, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
                                   bool symmetric)

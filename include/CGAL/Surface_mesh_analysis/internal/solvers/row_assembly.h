@@ -12,7 +12,7 @@
 // the diagonal is summed in the order of the calls, as setFromTriplets sums duplicates, and
 // every entry given is kept (explicit zeros too).
 
-#include <CGAL/Surface_mesh_analysis/internal/solvers/algebraic_multigrid.h>
+#include <CGAL/Surface_mesh_analysis/internal/solvers/solver_types.h>
 
 #include <cstddef>
 #include <utility>

@@ -5,18 +5,14 @@
 #define CGAL_SURFACE_MESH_ANALYSIS_INTERNAL_TEST_SURFACES_TRIANGLE_SOUP_H
 
 // Shared plumbing of the test-surface generators: every generator first builds a triangle soup
-// in doubles (its connectivity decided combinatorially, never by merging close points), then
-// copies it into the user's mesh with the point type of the user's vertex point map. The
-// parameter checks every generator runs at entry live here too.
+// in doubles (internal/triangle_soup.h; its connectivity decided combinatorially, never by
+// merging close points), then copies it into the user's mesh with the point type of the user's
+// vertex point map. The parameter checks every generator runs at entry live here too.
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/topology_impl.h>
+#include <CGAL/Surface_mesh_analysis/internal/triangle_soup.h>
 #include <CGAL/Surface_mesh_analysis/internal/vector_3_helpers.h>
-
-#include <CGAL/Named_function_parameters.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/boost/graph/named_params_helper.h>
 
 #include <array>
 #include <cmath>
@@ -34,51 +30,6 @@ constexpr double pi = 3.14159265358979323846;
 
 using Vec2 = std::array<double, 2>;
 CGAL_SMA_USE_VECTOR_3_HELPERS;
-
-/// Points and consistently oriented triangles (indices into `points`).
-struct Triangle_soup
-{
-  std::vector<Vec3> points;
-  std::vector<std::array<std::size_t, 3>> triangles;
-
-  std::size_t add_point(const Vec3& p)
-  {
-    points.push_back(p);
-    return points.size() - 1;
-  }
-  void add_triangle(std::size_t a, std::size_t b, std::size_t c) { triangles.push_back({a, b, c}); }
-};
-
-/// Empties `tm`. `CGAL::clear()` calls `Surface_mesh::clear()`, which also removes the property
-/// maps the user added, among them possibly the vertex point map we are about to write through:
-/// for a mesh that can, we keep the property maps.
-template <class TriangleMesh>
-auto clear_keeping_property_maps(TriangleMesh& tm, int) -> decltype(tm.clear_without_removing_property_maps())
-{
-  tm.clear_without_removing_property_maps();
-}
-
-template <class TriangleMesh>
-void clear_keeping_property_maps(TriangleMesh& tm, long)
-{
-  CGAL::clear(tm);
-}
-
-/// Clears `tm` and fills it with `soup`, converting the points to the value type of the vertex
-/// point map of `np` (default: the mesh's internal one).
-template <class TriangleMesh, class NamedParameters>
-void fill_mesh(const Triangle_soup& soup, TriangleMesh& tm, const NamedParameters& np)
-{
-  using Vertex_point_map = typename GetVertexPointMap<TriangleMesh, NamedParameters>::type;
-  using Point = typename boost::property_traits<Vertex_point_map>::value_type;
-  std::vector<Point> points;
-  points.reserve(soup.points.size());
-  for (const Vec3& p : soup.points)
-    points.emplace_back(p[0], p[1], p[2]);
-  clear_keeping_property_maps(tm, 0);
-  Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.triangles, tm,
-                                                        parameters::default_values(), np);
-}
 
 // ------------------------------------------------------------------ parameter checks
 

@@ -1,0 +1,215 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_ANALYSIS_INTERNAL_COMPILED_READ_TRIANGLE_SOUP_IMPL_H
+#define CGAL_SURFACE_MESH_ANALYSIS_INTERNAL_COMPILED_READ_TRIANGLE_SOUP_IMPL_H
+
+// Definitions of read_triangle_soup.h: inline in header-only use, compiled once by
+// src/library/read_triangle_soup.cpp otherwise.
+
+#include <CGAL/Surface_mesh_analysis/IO/internal/off_diagnosis.h>
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/compiled/read_triangle_soup.h>
+#include <CGAL/Surface_mesh_analysis/topology.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_analysis {
+namespace internal {
+namespace compiled {
+
+CGAL_SMA_COMPILED_FUNCTION std::string lower_case_extension(const std::string& path)
+{
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return std::string();
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+CGAL_SMA_COMPILED_FUNCTION void check_readable(const std::string& path)
+{
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored))
+    throw Invalid_input(Error_kind::unreadable_file,
+                        "cannot read '" + path + "': it is a directory, not a mesh file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw Invalid_input(Error_kind::unreadable_file,
+                        "cannot open '" + path + "': " + std::strerror(errno));
+  if (in.peek() == std::ifstream::traits_type::eof())
+    throw Invalid_input(Error_kind::unreadable_file, "cannot read '" + path + "': the file is empty");
+}
+
+inline std::string checked_format(const std::string& path)
+{
+  const std::string ext = lower_case_extension(path);
+  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
+    throw Invalid_input(Error_kind::unreadable_file,
+                        "cannot read '" + path + "': unknown format '" + ext +
+                            "' (known: .off, .obj, .ply, .stl)");
+  return ext;
+}
+
+/// Some of CGAL's readers print to std::cerr even when not verbose; our error is the one the user
+/// should see, so std::cerr is silenced while they run.
+class Silenced_cerr
+{
+public:
+  Silenced_cerr() : saved_(std::cerr.rdbuf(nullptr)) {}
+  ~Silenced_cerr() { std::cerr.rdbuf(saved_); }
+  Silenced_cerr(const Silenced_cerr&) = delete;
+  Silenced_cerr& operator=(const Silenced_cerr&) = delete;
+
+private:
+  std::streambuf* saved_;
+};
+
+/// A binary STL file is an 80-byte header, a 32-bit triangle count n and 50 bytes per triangle;
+/// CGAL's reader accepts a file whose size disagrees (it then reads nothing or part), so the size
+/// is checked here. Returns the reason, or an empty string for an ASCII or consistent file.
+inline std::string binary_stl_size_problem(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  char start[5] = {};
+  in.read(start, 5);
+  if (in && std::string(start, 5) == "solid")
+    return std::string(); // ASCII STL
+  in.clear();
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<unsigned long long>(in.tellg());
+  if (size < 84)
+    return "the file is too short (" + std::to_string(size) +
+           " bytes) for a binary STL and is not ASCII STL";
+  unsigned char count_bytes[4] = {};
+  in.seekg(80);
+  in.read(reinterpret_cast<char*>(count_bytes), 4);
+  const unsigned long long count = count_bytes[0] | (count_bytes[1] << 8) | (count_bytes[2] << 16) |
+                                   (static_cast<unsigned long long>(count_bytes[3]) << 24);
+  if (size != 84 + 50 * count)
+    return "the binary STL announces " + std::to_string(count) + " triangles, which need " +
+           std::to_string(84 + 50 * count) + " bytes, but the file has " + std::to_string(size) +
+           " (truncated or malformed)";
+  return std::string();
+}
+
+inline void read_soup(const std::string& path, const std::string& format,
+                      std::vector<Epick::Point_3>& points,
+                      std::vector<std::vector<std::size_t>>& polygons)
+{
+  if (format == "stl") {
+    const std::string problem = binary_stl_size_problem(path);
+    if (!problem.empty())
+      throw Invalid_input(Error_kind::unreadable_file, "cannot read '" + path + "' as stl: " + problem);
+  }
+  bool parsed = false;
+  std::string failure = "the file is truncated or malformed";
+  try {
+    Silenced_cerr silence;
+    parsed = CGAL::IO::read_polygon_soup(path, points, polygons);
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  if (parsed)
+    return;
+  Error_kind kind = Error_kind::unreadable_file;
+  if (format == "off") {
+    const IO::internal::Off_problem problem = IO::internal::diagnose_off(path);
+    if (!problem.reason.empty()) {
+      failure = problem.reason;
+      kind = problem.kind;
+    }
+  }
+  throw Invalid_input(kind, "cannot read '" + path + "' as " + format + ": " + failure);
+}
+
+
+// The polygons of a checked soup as triangles: CGAL's triangulate_faces on a Surface_mesh of the
+// soup, whose removed elements are then collected so that the triangles' indices are contiguous.
+inline Triangle_soup triangulated_soup(const std::string& path,
+                                 const std::vector<Epick::Point_3>& points,
+                                 const std::vector<std::vector<std::size_t>>& polygons)
+{
+  Surface_mesh<Epick::Point_3> mesh;
+  Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  if (!Polygon_mesh_processing::triangulate_faces(mesh))
+    throw Invalid_input(Error_kind::not_triangle_mesh,
+                        path + ": a polygonal face could not be triangulated");
+  mesh.collect_garbage();
+  Triangle_soup soup;
+  soup.points.reserve(mesh.number_of_vertices());
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    soup.add_point({p.x(), p.y(), p.z()});
+  }
+  soup.triangles.reserve(mesh.number_of_faces());
+  for (auto f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    soup.add_triangle(mesh.source(h), mesh.target(h), mesh.target(mesh.next(h)));
+  }
+  return soup;
+}
+
+CGAL_SMA_COMPILED_FUNCTION void read_polygon_soup(const std::string& path, std::string& format,
+                                                  std::vector<Epick::Point_3>& points,
+                                                  std::vector<std::vector<std::size_t>>& polygons)
+{
+  check_readable(path);
+  format = checked_format(path);
+  read_soup(path, format, points, polygons);
+}
+
+CGAL_SMA_COMPILED_FUNCTION Triangle_soup read_triangle_soup(const std::string& path,
+                                                          IO::Read_report& report)
+{
+  std::vector<Epick::Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  read_polygon_soup(path, report.format, points, polygons);
+  report.points = points.size();
+  report.polygons = polygons.size();
+  try {
+    check_polygon_soup(points, polygons);
+  } catch (const Invalid_input& e) {
+    throw Invalid_input(e.kind(), path + ": " + e.what());
+  }
+  for (const auto& polygon : polygons)
+    if (polygon.size() > 3)
+      ++report.triangulated_polygons;
+  if (report.triangulated_polygons > 0) {
+    report.notes.push_back("triangulated " + std::to_string(report.triangulated_polygons) +
+                           " polygonal faces into triangles");
+    return triangulated_soup(path, points, polygons);
+  }
+  Triangle_soup soup;
+  soup.points.reserve(points.size());
+  for (const auto& p : points)
+    soup.add_point({p.x(), p.y(), p.z()});
+  soup.triangles.reserve(polygons.size());
+  for (const auto& polygon : polygons)
+    soup.add_triangle(polygon[0], polygon[1], polygon[2]);
+  return soup;
+}
+
+} // namespace compiled
+} // namespace internal
+} // namespace Surface_mesh_analysis
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_ANALYSIS_INTERNAL_COMPILED_READ_TRIANGLE_SOUP_IMPL_H

@@ -1,0 +1,5 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+// The companion library's copy of internal/compiled/pl_reeb_graph.h.
+#include <CGAL/Surface_mesh_analysis/internal/compiled/pl_reeb_graph_impl.h>

@@ -1,0 +1,5 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+// The companion library's copy of internal/compiled/sparse_solvers.h.
+#include <CGAL/Surface_mesh_analysis/internal/compiled/sparse_solvers_impl.h>
