@@ -15,6 +15,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -551,6 +552,32 @@ BOOST_AUTO_TEST_CASE(reader_triangulates_polygons_with_a_note)
   BOOST_TEST(num_faces(mesh) == 4u);
   BOOST_REQUIRE(report.notes.size() == 1u);
   BOOST_TEST(report.notes[0].find("triangulated 2 polygonal faces") != std::string::npos);
+}
+
+// Faces of five or more sides: the triangulated mesh is returned whole (its removed elements
+// collected), with the area and the Euler characteristic of the polygonal one.
+BOOST_AUTO_TEST_CASE(reader_triangulates_pentagons_and_larger_polygons)
+{
+  sma_test::write_text_file("pentagon.off", "OFF\n5 1 0\n0 0 0\n2 0 0\n3 2 0\n1 3 0\n-1 2 0\n"
+                                            "5 0 1 2 3 4\n");
+  Surface_mesh pentagon;
+  const auto report = SMA::IO::read_surface_mesh("pentagon.off", pentagon);
+  BOOST_TEST(report.triangulated_polygons == 1u);
+  BOOST_TEST(num_faces(pentagon) == 3u);
+  BOOST_TEST(!pentagon.has_garbage());
+  // shoelace area of the pentagon: 8
+  BOOST_TEST(CGAL::Polygon_mesh_processing::area(pentagon) == 8.0, boost::test_tools::tolerance(1e-12));
+  const auto summary = SMA::topology_summary(pentagon);
+  BOOST_TEST(summary.euler_characteristic == 1);
+  BOOST_TEST(summary.boundaries.size() == 1u);
+
+  // CGAL's corner_poly.off: a closed polyhedron with polygonal faces, genus 0
+  Surface_mesh corner;
+  const auto corner_report = SMA::IO::read_surface_mesh(sma_test::data_path("corner_poly.off"), corner);
+  BOOST_TEST(corner_report.triangulated_polygons > 0u);
+  BOOST_TEST(!corner.has_garbage());
+  BOOST_TEST(SMA::topology_summary(corner).euler_characteristic == 2);
+  BOOST_TEST(SMA::topology_summary(corner).boundaries.empty());
 }
 
 BOOST_AUTO_TEST_CASE(reader_rejects_broken_files_with_their_reason)

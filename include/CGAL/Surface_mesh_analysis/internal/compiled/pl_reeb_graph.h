@@ -15,7 +15,8 @@ namespace internal {
 namespace compiled {
 
 // `reeb::compute_pl_reeb_graph()`: the exact PL Reeb graph of the ranks and connectivity `in`.
-CGAL_SMA_COMPILED_FUNCTION reeb::Pl_reeb_output compute_pl_reeb_graph(const reeb::Pl_reeb_input& in);
+CGAL_SMA_COMPILED_FUNCTION reeb::Pl_reeb_output
+compute_pl_reeb_graph(const reeb::Pl_reeb_input& in);
 
 } // namespace compiled
 } // namespace internal

@@ -20,10 +20,14 @@ CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_sphere_soup(int resolution, dou
 CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_torus_soup(int resolution, double R, double r);
 CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_genus_surface_soup(int genus, int resolution);
 CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_disk_soup(int resolution, double radius);
-CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_cylinder_soup(int resolution, double radius, double height);
-CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_sphere_with_holes_soup(int holes, int resolution, double radius);
-CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_torus_with_holes_soup(int holes, int resolution, double R, double r);
-CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_cone_soup(double half_apex_angle, int resolution, double slant_length);
+CGAL_SMA_COMPILED_FUNCTION Triangle_soup
+checked_cylinder_soup(int resolution, double radius, double height);
+CGAL_SMA_COMPILED_FUNCTION Triangle_soup
+checked_sphere_with_holes_soup(int holes, int resolution, double radius);
+CGAL_SMA_COMPILED_FUNCTION Triangle_soup
+checked_torus_with_holes_soup(int holes, int resolution, double R, double r);
+CGAL_SMA_COMPILED_FUNCTION Triangle_soup
+checked_cone_soup(double half_apex_angle, int resolution, double slant_length);
 
 } // namespace compiled
 } // namespace internal

@@ -69,7 +69,8 @@ CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_disk_soup(int resolution, doubl
   return cone_soup(1, 0, radius, resolution);
 }
 
-CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_cylinder_soup(int resolution, double radius, double height)
+CGAL_SMA_COMPILED_FUNCTION Triangle_soup
+checked_cylinder_soup(int resolution, double radius, double height)
 {
   using namespace test_surfaces;
   const char* caller = "make_cylinder";
@@ -81,7 +82,8 @@ CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_cylinder_soup(int resolution, d
   return cylinder_soup(radius, height, resolution);
 }
 
-CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_sphere_with_holes_soup(int holes, int resolution, double radius)
+CGAL_SMA_COMPILED_FUNCTION Triangle_soup
+checked_sphere_with_holes_soup(int holes, int resolution, double radius)
 {
   using namespace test_surfaces;
   const char* caller = "make_sphere_with_holes";
@@ -95,7 +97,8 @@ CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_sphere_with_holes_soup(int hole
   return sphere_with_holes_soup(layout, resolution, radius);
 }
 
-CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_torus_with_holes_soup(int holes, int resolution, double R, double r)
+CGAL_SMA_COMPILED_FUNCTION Triangle_soup
+checked_torus_with_holes_soup(int holes, int resolution, double R, double r)
 {
   using namespace test_surfaces;
   const char* caller = "make_torus_with_holes";
@@ -109,7 +112,8 @@ CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_torus_with_holes_soup(int holes
   return torus_with_holes_soup(cell, resolution);
 }
 
-CGAL_SMA_COMPILED_FUNCTION Triangle_soup checked_cone_soup(double half_apex_angle, int resolution, double slant_length)
+CGAL_SMA_COMPILED_FUNCTION Triangle_soup
+checked_cone_soup(double half_apex_angle, int resolution, double slant_length)
 {
   using namespace test_surfaces;
   const char* caller = "make_cone";

@@ -17,8 +17,8 @@ namespace internal {
 namespace compiled {
 
 // A complete zlib stream holding `data`, deflate-compressed or in stored blocks.
-CGAL_SMA_COMPILED_FUNCTION std::vector<std::uint8_t> zlib_stream(const std::vector<std::uint8_t>& data,
-                                                                 bool compress);
+CGAL_SMA_COMPILED_FUNCTION std::vector<std::uint8_t>
+zlib_stream(const std::vector<std::uint8_t>& data, bool compress);
 
 } // namespace compiled
 } // namespace internal

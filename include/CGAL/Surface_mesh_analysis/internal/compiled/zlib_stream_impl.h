@@ -15,8 +15,8 @@ namespace Surface_mesh_analysis {
 namespace internal {
 namespace compiled {
 
-CGAL_SMA_COMPILED_FUNCTION std::vector<std::uint8_t> zlib_stream(const std::vector<std::uint8_t>& data,
-                                                                 bool compress)
+CGAL_SMA_COMPILED_FUNCTION std::vector<std::uint8_t>
+zlib_stream(const std::vector<std::uint8_t>& data, bool compress)
 {
   return render::zlib_stream(data, compress);
 }
