@@ -16,6 +16,8 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
 #include <cctype>
@@ -141,15 +143,62 @@ inline void read_soup(const std::string& path, const std::string& format,
 }
 
 
+// The mesh in which the polygons of a soup are triangulated.
+using Polygon_mesh = Surface_mesh<Epick::Point_3>;
+
+// Splits face f into a fan from the first of its vertices none of whose diagonals is an edge of
+// the mesh already (a diagonal that is would make that edge non-manifold). False when no vertex
+// of f has that property.
+inline bool fan_triangulate(Polygon_mesh& mesh, Polygon_mesh::Face_index f)
+{
+  std::vector<Polygon_mesh::Halfedge_index> around;
+  for (auto h : halfedges_around_face(mesh.halfedge(f), mesh))
+    around.push_back(h);
+  const std::size_t n = around.size();
+  for (std::size_t s = 0; s < n; ++s) {
+    const auto apex = mesh.target(around[s]);
+    bool free_diagonals = true;
+    for (std::size_t k = 2; k + 1 < n && free_diagonals; ++k)
+      free_diagonals = !halfedge(apex, mesh.target(around[(s + k) % n]), mesh).second;
+    if (!free_diagonals)
+      continue;
+    // each split cuts the triangle (apex, v_{s+k-1}, v_{s+k}) off the face of around[s]
+    for (std::size_t k = 2; k + 1 < n; ++k)
+      Euler::split_face(around[s], around[(s + k) % n], mesh);
+    return true;
+  }
+  return false;
+}
+
 // The polygons of a checked soup as triangles: CGAL's triangulate_faces on a Surface_mesh of the
 // soup, whose removed elements are then collected so that the triangles' indices are contiguous.
+// A polygon whose projection on its plane is not simple (a strongly non-planar one, such as the
+// faces of a dual mesh) defeats the 2D constrained Delaunay triangulation; it is then
+// triangulated as a hole is filled (minimal area in 3D), which needs no projection, and when
+// that fails too (the filling would repeat an edge), by a fan.
+inline bool triangulate_polygons(Polygon_mesh& mesh)
+{
+  if (Polygon_mesh_processing::triangulate_faces(mesh) ||
+      Polygon_mesh_processing::triangulate_faces(
+          mesh, parameters::use_2d_constrained_delaunay_triangulation(false)))
+    return true;
+  std::vector<Polygon_mesh::Face_index> polygons;
+  for (auto f : mesh.faces())
+    if (mesh.degree(f) > 3)
+      polygons.push_back(f);
+  for (auto f : polygons)
+    if (!fan_triangulate(mesh, f))
+      return false;
+  return true;
+}
+
 inline Triangle_soup triangulated_soup(const std::string& path,
                                  const std::vector<Epick::Point_3>& points,
                                  const std::vector<std::vector<std::size_t>>& polygons)
 {
-  Surface_mesh<Epick::Point_3> mesh;
+  Polygon_mesh mesh;
   Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-  if (!Polygon_mesh_processing::triangulate_faces(mesh))
+  if (!triangulate_polygons(mesh))
     throw Invalid_input(Error_kind::not_triangle_mesh,
                         path + ": a polygonal face could not be triangulated");
   mesh.collect_garbage();
