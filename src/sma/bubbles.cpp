@@ -3,6 +3,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "output_files.h"
 #include "progress_bar.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
@@ -13,10 +14,12 @@
 #include <CGAL/tags.h>
 
 #include <chrono>
-#include <fstream>
+#include <limits>
 #include <optional>
+#include <ostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sma {
@@ -92,12 +95,17 @@ struct Loaded_mesh
   std::vector<double> radii;
 };
 
-// Parses the arguments of `command` (positional ones named by `positional_names`), then reads
-// the mesh `input` (set by the parsing) and its radii; nothing after --help.
+/// An output option and the variable its path is parsed into.
+using Output_option = std::pair<const char*, const std::string*>;
+
+// Parses the arguments of `command` (positional ones named by `positional_names`), refuses
+// `outputs` that are the input, then reads the mesh `input` (set by the parsing) and its radii;
+// nothing after --help.
 std::optional<Loaded_mesh> load_mesh_and_radii(const std::string& command, const std::string& usage,
                                                const Arguments& args, po::options_description& options,
                                                const std::vector<const char*>& positional_names,
-                                               const std::string& input, const Radii_request& request)
+                                               const std::string& input, const Radii_request& request,
+                                               const std::vector<Output_option>& outputs)
 {
   po::positional_options_description positional;
   for (const char* name : positional_names)
@@ -105,6 +113,8 @@ std::optional<Loaded_mesh> load_mesh_and_radii(const std::string& command, const
   po::variables_map values;
   if (!parse_arguments(command, usage, args, options, positional, values))
     return std::nullopt;
+  for (const auto& output : outputs)
+    refuse_overwriting_inputs({{output.first, *output.second}}, {input});
   Loaded_mesh loaded;
   SMA::IO::read_surface_mesh(input, loaded.mesh);
   loaded.radii = radii_of(loaded.mesh, request);
@@ -119,16 +129,18 @@ SMA::Bubble_classification classify(const Mesh& mesh, const std::vector<double>&
   return SMA::classify_vertices<CGAL::Parallel_if_available_tag>(mesh, radii, options);
 }
 
-void write_ply(const std::string& path, Mesh& mesh, const std::vector<std::array<unsigned char, 3>>& colors)
+// ASCII PLY, coordinates with 17 digits: they read back bit for bit.
+void write_ply(std::ostream& out, Mesh& mesh, const std::vector<std::array<unsigned char, 3>>& colors)
 {
   auto color = mesh.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
   for (auto v : mesh.vertices())
     color[v] = CGAL::IO::Color(colors[std::size_t(v)][0], colors[std::size_t(v)][1], colors[std::size_t(v)][2]);
-  std::ofstream out(path, std::ios::binary);
-  const bool ok = out && CGAL::IO::write_PLY(out, mesh);
+  CGAL::IO::set_mode(out, CGAL::IO::ASCII);
+  const int digits = std::numeric_limits<double>::max_digits10;
+  const bool written = CGAL::IO::write_PLY(out, mesh, CGAL::parameters::stream_precision(digits));
   mesh.remove_property_map(color);
-  if (!ok)
-    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + path + "'");
+  if (!written)
+    out.setstate(std::ios::failbit); // the Output_file's commit() reports it
 }
 
 json legend()
@@ -157,7 +169,8 @@ int run_bubbles(const Arguments& args)
       "out,o", po::value(&output), "PLY file to write, vertices coloured by the labels of Table 2.1")(
       "json", po::value(&report), "JSON report file (default: stdout)");
   add_radii_options(options, request);
-  auto loaded = load_mesh_and_radii("bubbles", bubbles_usage, args, options, {"input"}, input, request);
+  auto loaded = load_mesh_and_radii("bubbles", bubbles_usage, args, options, {"input"}, input, request,
+                                    {{"--out", &output}, {"--json", &report}});
   if (!loaded)
     return success;
   Mesh& mesh = loaded->mesh;
@@ -178,11 +191,12 @@ int run_bubbles(const Arguments& args)
           counts.value(std::string(1, SMA::label_letter(c.at(v, i).label)), 0) + 1;
     scales.push_back({{"radius", radii[i]}, {"labels", counts}});
   }
+  Output_files files;
   if (!output.empty()) {
     std::vector<std::array<unsigned char, 3>> colors(mesh.number_of_vertices());
     for (auto v : mesh.vertices())
       colors[std::size_t(v)] = SMA::label_color(c.at(std::size_t(v), scale).label);
-    write_ply(output, mesh, colors);
+    write_ply(files.add(output), mesh, colors);
   }
   const json out = {{"file", input},
                     {"vertices", c.vertex_count},
@@ -193,14 +207,11 @@ int run_bubbles(const Arguments& args)
                     {"seconds", seconds},
                     {"faces_visited_per_center", double(c.faces_visited) / double(c.vertex_count)},
                     {"out", output}};
-  if (report.empty()) {
+  if (!report.empty())
+    files.add(report) << out.dump(2) << "\n";
+  files.commit();
+  if (report.empty())
     print_json(out);
-  } else {
-    std::ofstream file(report);
-    if (!file)
-      throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + report + "'");
-    file << out.dump(2) << "\n";
-  }
   return success;
 }
 
@@ -213,7 +224,8 @@ int run_query(const Arguments& args)
       "query", po::value(&text)->required(), "query, e.g. \"AND [*,T,(M D)]\" (one entry per radius)")(
       "out,o", po::value(&output), "PLY file to write, matching vertices in red");
   add_radii_options(options, request);
-  auto loaded = load_mesh_and_radii("query", query_usage, args, options, {"input", "query"}, input, request);
+  auto loaded = load_mesh_and_radii("query", query_usage, args, options, {"input", "query"}, input, request,
+                                    {{"--out", &output}});
   if (!loaded)
     return success;
   Mesh& mesh = loaded->mesh;
@@ -225,7 +237,9 @@ int run_query(const Arguments& args)
     std::vector<std::array<unsigned char, 3>> colors(mesh.number_of_vertices(), {200, 200, 200});
     for (std::size_t v : matched)
       colors[v] = {230, 25, 25};
-    write_ply(output, mesh, colors);
+    Output_files files;
+    write_ply(files.add(output), mesh, colors);
+    files.commit();
   }
   print_json({{"file", input}, {"query", text}, {"radii", radii}, {"matched", matched.size()}, {"out", output}});
   return success;

@@ -9,7 +9,11 @@
 
 #include <boost/program_options.hpp>
 
+#include <cerrno>
+#include <cstring>
 #include <functional>
+#include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,6 +32,21 @@ struct Command
   std::string summary;
   std::function<int(const Arguments&)> run;
 };
+
+/// Standard output could not be written (a full disk, a closed pipe); `what()` is the system's
+/// reason. main() reports it as "sma: cannot write to standard output: <reason>", exit status 2.
+struct Stdout_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/// Flushes std::cout and throws `Stdout_error` when it or an earlier write to it failed.
+inline void flush_stdout()
+{
+  std::cout.flush();
+  if (!std::cout)
+    throw Stdout_error(std::strerror(errno != 0 ? errno : EIO));
+}
 
 /// Every sub-command, in the order `sma --help` lists them.
 const std::vector<Command>& commands();

@@ -3,6 +3,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "output_files.h"
 #include "progress_bar.h"
 
 #include <CGAL/Surface_mesh_analysis/isocontours.h>
@@ -32,6 +33,7 @@ int run_contours(const Arguments& args)
                                        "them as JSON.",
                            args, options, "field", request))
     return success;
+  refuse_overwriting_inputs({{"--out", output}}, {input});
   Mesh mesh;
   std::string note;
   auto f = store_field(mesh, read_mesh_and_field(input, request, mesh, note));

@@ -12,7 +12,6 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Simple_cartesian.h>
 
-#include <fstream>
 #include <iostream>
 
 namespace sma {
@@ -24,9 +23,8 @@ using nlohmann::json;
 /// OFF with exact rational coordinates "n/d" (read back by `sma reconstruct --exact`).
 void write_rational_off(const std::string& path, const Rational_mesh& m)
 {
-  std::ofstream out(path);
-  if (!out)
-    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + path + "'");
+  SMA::IO::Output_file file(path);
+  std::ostream& out = file.stream();
   out << "OFF\n" << m.number_of_vertices() << " " << m.number_of_faces() << " 0\n";
   for (auto v : m.vertices()) {
     const auto& p = m.point(v);
@@ -38,8 +36,7 @@ void write_rational_off(const std::string& path, const Rational_mesh& m)
       out << " " << std::size_t(v);
     out << "\n";
   }
-  if (!out)
-    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + path + "'");
+  file.commit();
 }
 
 template <class PolygonMesh>

@@ -4,6 +4,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "output_files.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/IO/render_mesh.h>
@@ -13,8 +14,9 @@
 #include <CGAL/Surface_mesh/IO/PLY.h>
 
 #include <algorithm>
-#include <fstream>
+#include <charconv>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace sma {
@@ -44,6 +46,14 @@ Mesh::Vertex_index vertex_at(const Mesh& mesh, long index)
   return Mesh::Vertex_index(std::uint32_t(index));
 }
 
+// The shortest decimal text that reads back as `x` bit for bit (std::to_string keeps 6 decimals).
+std::string round_trip_text(double x)
+{
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, x).ptr;
+  return std::string(text, end);
+}
+
 } // namespace
 
 void add_field_options(boost::program_options::options_description& options, const std::string& name,
@@ -70,8 +80,8 @@ std::vector<double> compute_field(const Mesh& mesh, const Field_request& request
     SMA::height_field(mesh, parse_vector(request.direction, "direction"), values);
   } else if (kind == "pca-height") {
     const auto d = SMA::pca_height_field(mesh, values, request.weighted);
-    note = "direction " + std::to_string(d.direction[0]) + "," + std::to_string(d.direction[1]) +
-           "," + std::to_string(d.direction[2]);
+    note = "direction " + round_trip_text(d.direction[0]) + "," + round_trip_text(d.direction[1]) + "," +
+           round_trip_text(d.direction[2]);
   } else if (kind == "barycenter") {
     SMA::distance_field(mesh, SMA::vertex_barycenter(mesh), values);
   } else if (kind == "geodesic") {
@@ -112,11 +122,15 @@ void write_colored_ply(const std::string& path, Mesh& mesh, const std::vector<do
     color[v] = CGAL::IO::Color(c.r, c.g, c.b);
     value[v] = f;
   }
-  std::ofstream out(path, std::ios::binary);
-  if (!out || !CGAL::IO::write_PLY(out, mesh))
-    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + path + "'");
+  SMA::IO::Output_file file(path);
+  CGAL::IO::set_mode(file.stream(), CGAL::IO::ASCII);
+  const bool written = CGAL::IO::write_PLY(
+      file.stream(), mesh, CGAL::parameters::stream_precision(std::numeric_limits<double>::max_digits10));
   mesh.remove_property_map(color);
   mesh.remove_property_map(value);
+  if (!written)
+    file.stream().setstate(std::ios::failbit); // commit() reports it, with the system's reason
+  file.commit();
 }
 
 bool parse_field_command(const std::string& command, const std::string& usage, const Arguments& args,
@@ -157,6 +171,7 @@ int run_field(const Arguments& args)
                                     "(thesis Section 3.2.2) and prints its range as JSON.",
                            args, options, "kind", request))
     return success;
+  refuse_overwriting_inputs({{"--out", output}}, {input});
   Mesh mesh;
   std::string note;
   const auto field = read_mesh_and_field(input, request, mesh, note);

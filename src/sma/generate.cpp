@@ -3,10 +3,9 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "mesh_output.h"
 
 #include <CGAL/Surface_mesh_analysis/test_surfaces.h>
-
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <functional>
 #include <map>
@@ -78,14 +77,14 @@ int run_generate(const Arguments& args)
                                    "SURFACE is one of: " + surface_names(),
                        args, options, positional, values))
     return success;
+  mesh_extension(r.output); // an unknown format is refused before the work
   const auto generator = generators().find(r.surface);
   if (generator == generators().end())
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                              "unknown surface '" + r.surface + "' (known: " + surface_names() + ")");
   Mesh mesh;
   generator->second(mesh, r);
-  if (!CGAL::IO::write_polygon_mesh(r.output, mesh, CGAL::parameters::stream_precision(17)))
-    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + r.output + "'");
+  write_mesh(r.output, mesh);
   SMA::IO::Read_report report;
   report.format = "generated";
   print_json(mesh_info_json(r.output, mesh, report));

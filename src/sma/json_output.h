@@ -9,13 +9,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
 #include <iostream>
 #include <string>
 
 namespace sma {
 
-/// Prints `value` indented on stdout.
-inline void print_json(const nlohmann::json& value) { std::cout << value.dump(2) << "\n"; }
+/// Prints `value` indented on stdout, and checks that it was written. nlohmann::json writes
+/// doubles in their shortest form that reads back bit for bit.
+inline void print_json(const nlohmann::json& value)
+{
+  errno = 0; // a failure below then reports this write's reason
+  std::cout << value.dump(2) << "\n";
+  flush_stdout();
+}
 
 /// The report of `sma info` for a mesh read from `path`.
 nlohmann::json mesh_info_json(const std::string& path, const Mesh& mesh,

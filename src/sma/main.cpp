@@ -67,11 +67,22 @@ void print_help()
                "1 internal error.\nMesh files: OFF, OBJ, PLY, STL; polygons are triangulated.\n";
 }
 
+// A report lost on a full disk or a closed pipe is a failure like any other: one line, status 2.
+int report_stdout_error(const sma::Stdout_error& e)
+{
+  std::cerr << "sma: cannot write to standard output: " << e.what() << "\n";
+  return sma::bad_input;
+}
+
 int run_command(const sma::Command& command, const sma::Arguments& args)
 {
   namespace SMA = CGAL::Surface_mesh_analysis;
   try {
-    return command.run(args);
+    const int status = command.run(args);
+    sma::flush_stdout(); // the help text, too, is lost on a full disk
+    return status;
+  } catch (const sma::Stdout_error& e) {
+    return report_stdout_error(e);
   } catch (const SMA::Invalid_input& e) {
     std::cerr << "sma " << command.name << ": " << e.what() << "\n";
     return sma::bad_input;
@@ -96,6 +107,11 @@ int main(int argc, char** argv)
   const std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
     print_help();
+    try {
+      sma::flush_stdout();
+    } catch (const sma::Stdout_error& e) {
+      return report_stdout_error(e);
+    }
     return sma::success;
   }
   for (const auto& command : sma::commands())

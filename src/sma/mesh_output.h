@@ -6,8 +6,11 @@
 #define SMA_MESH_OUTPUT_H
 
 #include "command.h"
+#include "output_files.h"
 
+#include <CGAL/Surface_mesh_analysis/IO/output_file.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/compiled/read_triangle_soup.h>
 
 #include <CGAL/Gmpq.h>
 #include <CGAL/Simple_cartesian.h>
@@ -17,6 +20,9 @@
 
 #include <boost/program_options.hpp>
 
+#include <ios>
+#include <limits>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +33,22 @@ namespace sma {
 using Rational_kernel = CGAL::Simple_cartesian<CGAL::Gmpq>;
 /// A Surface_mesh over `Rational_kernel`.
 using Rational_mesh = CGAL::Surface_mesh<Rational_kernel::Point_3>;
+
+/// The lower-case extension of the mesh file `path` to write.
+/// \throws Invalid_input (`bad_parameter`) when it is not one `write_mesh()` can write
+inline std::string mesh_extension(const std::string& path)
+{
+  namespace SMA = CGAL::Surface_mesh_analysis;
+  const std::string extension = SMA::internal::compiled::lower_case_extension(path);
+  for (const char* known : {"off", "obj", "ply", "stl", "ts"})
+    if (extension == known)
+      return extension;
+  throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                           "cannot write '" + path + "': " +
+                               (extension.empty() ? std::string("no file extension")
+                                                  : "unknown mesh file extension '." + extension + "'") +
+                               " (use .off, .obj, .ply, .stl or .ts)");
+}
 
 /// The files of a command `NAME IN OUT [options]`: what each must be (for the help), and their
 /// names once `parse()` has read them.
@@ -41,7 +63,8 @@ struct In_out_files
   std::string input, output;
 
   /// Adds the positional IN and OUT to `options` (after the command's own options) and parses
-  /// `args`; false when --help was asked (see `parse_arguments()`).
+  /// `args`; false when --help was asked (see `parse_arguments()`). Refuses an OUT that is IN or
+  /// whose format `write_mesh()` does not know.
   bool parse(const std::string& command, const std::string& usage, const Arguments& args,
              boost::program_options::options_description& options)
   {
@@ -51,18 +74,47 @@ struct In_out_files
     po::positional_options_description positional;
     positional.add("input", 1).add("output", 1);
     po::variables_map values;
-    return parse_arguments(command, usage, args, options, positional, values);
+    if (!parse_arguments(command, usage, args, options, positional, values))
+      return false;
+    refuse_overwriting_inputs({{"OUT", output}}, {input});
+    mesh_extension(output); // an unknown format is refused before the work, not after
+    return true;
   }
 };
 
-/// Writes `mesh` to `path` (format from the extension, 17 significant digits: doubles survive
-/// the round trip); an unwritable path is reported as `unreadable_file`, like an unreadable one.
+/// Writes `mesh` to `out` as `extension` (off, obj, ply, stl or ts, the choice of
+/// CGAL::IO::write_polygon_mesh: PLY and STL binary, the others ASCII with 17 significant
+/// digits so that doubles read back bit for bit); `name` is the GOCAD header's name. False when
+/// CGAL's writer failed.
+template <class PolygonMesh>
+bool write_mesh_as(const std::string& extension, std::ostream& out, const std::string& name,
+                   const PolygonMesh& mesh)
+{
+  const auto np = CGAL::parameters::stream_precision(std::numeric_limits<double>::max_digits10);
+  CGAL::IO::set_mode(out, extension == "ply" || extension == "stl" ? CGAL::IO::BINARY : CGAL::IO::ASCII);
+  if (extension == "off")
+    return CGAL::IO::write_OFF(out, mesh, np);
+  if (extension == "obj")
+    return CGAL::IO::write_OBJ(out, mesh, np);
+  if (extension == "ply")
+    return CGAL::IO::write_PLY(out, mesh, np);
+  if (extension == "stl")
+    return CGAL::IO::write_STL(out, mesh, np);
+  return CGAL::IO::write_GOCAD(out, name.c_str(), mesh, np);
+}
+
+/// Writes `mesh` to `path` through an IO::Output_file, in the format of its extension (see
+/// `write_mesh_as()`). An unknown extension is refused before anything is written.
+/// \throws Invalid_input: `bad_parameter` for an unknown extension, `unreadable_file` when the
+///         file cannot be written (the message gives the system's reason)
 template <class PolygonMesh>
 void write_mesh(const std::string& path, const PolygonMesh& mesh)
 {
-  if (!CGAL::IO::write_polygon_mesh(path, mesh, CGAL::parameters::stream_precision(17)))
-    throw CGAL::Surface_mesh_analysis::Invalid_input(
-        CGAL::Surface_mesh_analysis::Error_kind::unreadable_file, "cannot write '" + path + "'");
+  const std::string extension = mesh_extension(path);
+  CGAL::Surface_mesh_analysis::IO::Output_file file(path);
+  if (!write_mesh_as(extension, file.stream(), path, mesh))
+    file.stream().setstate(std::ios::failbit); // commit() then reports it, with the system's reason if any
+  file.commit();
 }
 
 /// Fills `out` (empty) with the vertices of `in` converted by `convert` and its faces, in the

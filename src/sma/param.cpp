@@ -4,6 +4,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "output_files.h"
 #include "progress_bar.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
@@ -15,10 +16,11 @@
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <map>
+#include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sma {
@@ -84,13 +86,10 @@ std::vector<double> face_stretch(const Mesh& mesh, UvMap uv, const SMA::Distorti
   return values;
 }
 
-void write_obj(const std::string& path, const Mesh& positions, const Mesh& faces_mesh,
+/// OBJ: positions and texture coordinates with the stream's 17 digits (bit for bit).
+void write_obj(std::ostream& out, const Mesh& positions, const Mesh& faces_mesh,
                const std::vector<Point_2>& uv, const std::vector<Mesh::Vertex_index>& position_of)
 {
-  std::ofstream out(path);
-  if (!out)
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "cannot write '" + path + "'");
-  out.precision(17);
   out << "# sma param: positions of the refined mesh, one texture coordinate per vertex of the "
          "cut surface\n";
   for (auto v : positions.vertices())
@@ -103,8 +102,6 @@ void write_obj(const std::string& path, const Mesh& positions, const Mesh& faces
       out << " " << std::size_t(position_of[std::size_t(v)]) + 1 << "/" << std::size_t(v) + 1;
     out << "\n";
   }
-  if (!out)
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "writing '" + path + "' failed");
 }
 
 } // namespace
@@ -143,6 +140,7 @@ int run_param(const Arguments& args)
                                 "into a disk\n(thesis Section 4.7). Prints the statistics as JSON.",
                        args, options, positional, values))
     return success;
+  refuse_overwriting_inputs({{"OUT", output}, {"--svg", svg}, {"--json", json_path}}, {input});
 
   SMA::Convex_combination_options map;
   map.weights = parse_choice<SMA::Weight_type>(
@@ -250,19 +248,18 @@ int run_param(const Arguments& args)
   report["vertices"] = disk.number_of_vertices();
   report["faces"] = disk.number_of_faces();
   report["distortion"] = summary_json(distortion);
-  write_obj(output, positions, disk, uv, position_of);
+  Output_files files; // committed together: a failure leaves none of them
+  write_obj(files.add(output), positions, disk, uv, position_of);
   if (!svg.empty()) {
     SMA::IO::Svg_layout_options svg_options;
     svg_options.draw_edges = disk.number_of_faces() < 50000;
     svg_options.title = std::string(SMA::to_string(map.weights)) + ", faces coloured by L2 stretch";
-    SMA::IO::write_svg_layout(svg, disk, uv_pm, face_stretch(disk, uv_pm, distortion), cut, svg_options);
+    SMA::IO::write_svg_layout(files.add(svg), disk, uv_pm, face_stretch(disk, uv_pm, distortion), cut,
+                              svg_options);
   }
-  if (!json_path.empty()) {
-    std::ofstream out(json_path);
-    if (!out)
-      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "cannot write '" + json_path + "'");
-    out << report.dump(2) << "\n";
-  }
+  if (!json_path.empty())
+    files.add(json_path) << report.dump(2) << "\n";
+  files.commit();
   print_json(report);
   return success;
 }

@@ -146,6 +146,7 @@ int run_reconstruct(const Arguments& args)
                                            "algorithm (1.3)-(1.4), in n_F steps. Prints a JSON report.",
                    args, options))
     return success;
+  refuse_overwriting_inputs({{"OUT", files.output}}, {reference});
   Mesh out;
   json report;
   if (exact) {

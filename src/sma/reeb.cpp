@@ -5,6 +5,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "output_files.h"
 #include "progress_bar.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/png.h>
@@ -13,8 +14,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <iomanip>
 #include <limits>
+#include <ostream>
+#include <utility>
 
 namespace sma {
 
@@ -33,12 +36,10 @@ SMA::IO::Rgb kind_color(SMA::Reeb_node_kind kind)
   }
 }
 
-std::ofstream open_output(const std::string& path)
+/// The material library written next to the OBJ `obj_path` (same name, extension .mtl).
+std::string mtl_path(const std::string& obj_path)
 {
-  std::ofstream out(path, std::ios::binary);
-  if (!out)
-    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot write '" + path + "'");
-  return out;
+  return obj_path.substr(0, obj_path.find_last_of('.')) + ".mtl";
 }
 
 nlohmann::json graph_json(const Graph& g)
@@ -68,12 +69,14 @@ nlohmann::json graph_json(const Graph& g)
           {"saddles", g.count(SMA::Reeb_node_kind::saddle)}};
 }
 
-/// OBJ: arcs as polylines (l), nodes as points (p) in one group and material per kind.
-void write_obj(const std::string& path, const Graph& g)
+/// OBJ: arcs as polylines (l), nodes as points (p) in one group and material per kind; the
+/// materials in a .mtl next to it. Output_files write doubles with 17 digits (bit for bit).
+void write_obj(Output_files& files, const std::string& path, const Graph& g)
 {
-  const std::string mtl = path.substr(0, path.find_last_of('.')) + ".mtl";
+  const std::string mtl = mtl_path(path);
+  std::ostream& out = files.add(path); // first: a failure names the file the user asked for
   {
-    std::ofstream m = open_output(mtl);
+    std::ostream& m = files.add(mtl);
     for (auto kind : {SMA::Reeb_node_kind::minimum, SMA::Reeb_node_kind::maximum,
                       SMA::Reeb_node_kind::saddle, SMA::Reeb_node_kind::component}) {
       const auto c = kind_color(kind);
@@ -82,8 +85,6 @@ void write_obj(const std::string& path, const Graph& g)
     }
     m << "newmtl arc\nKd 0.1 0.1 0.1\n";
   }
-  std::ofstream out = open_output(path);
-  out.precision(17);
   out << "# Reeb graph: " << g.nodes.size() << " nodes, " << g.arcs.size() << " arcs\nmtllib "
       << mtl.substr(mtl.find_last_of('/') + 1) << "\n";
   for (const auto& n : g.nodes)
@@ -103,7 +104,7 @@ void write_obj(const std::string& path, const Graph& g)
 }
 
 /// SVG: f upwards, the nodes' spread along their principal horizontal axis.
-void write_svg(const std::string& path, const Graph& g)
+void write_svg(std::ostream& out, const Graph& g)
 {
   std::array<double, 3> mean{{0, 0, 0}};
   for (const auto& n : g.nodes)
@@ -131,7 +132,7 @@ void write_svg(const std::string& path, const Graph& g)
   const double W = 600, H = 600, m = 40;
   const auto X = [&](double x) { return m + (xhi > xlo ? (x - xlo) / (xhi - xlo) : 0.5) * (W - 2 * m); };
   const auto Y = [&](double y) { return H - m - (yhi > ylo ? (y - ylo) / (yhi - ylo) : 0.5) * (H - 2 * m); };
-  std::ofstream out = open_output(path);
+  out.precision(6); // pixel positions are a picture, not data; the values in the titles are data
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
       << "\" viewBox=\"0 0 " << W << " " << H << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   for (const auto& a : g.arcs) {
@@ -147,7 +148,8 @@ void write_svg(const std::string& path, const Graph& g)
     const auto c = kind_color(n.kind);
     out << "<circle cx=\"" << X(n.position[axis]) << "\" cy=\"" << Y(n.value) << "\" r=\"7\" fill=\"rgb("
         << int(c.r) << "," << int(c.g) << "," << int(c.b) << ")\" stroke=\"black\"><title>"
-        << SMA::to_string(n.kind) << " f=" << n.value << "</title></circle>\n";
+        << SMA::to_string(n.kind) << " f=" << std::setprecision(std::numeric_limits<double>::max_digits10)
+        << n.value << std::setprecision(6) << "</title></circle>\n";
   }
   out << "</svg>\n";
 }
@@ -176,6 +178,12 @@ int run_reeb(const Arguments& args)
     return success;
   if (method != "er" && method != "pl")
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--graph '" + method + "' is neither er nor pl");
+  refuse_overwriting_inputs({{"--json", json_path},
+                             {"--out", obj_path},
+                             {"the material library of --out", obj_path.empty() ? "" : mtl_path(obj_path)},
+                             {"--svg", svg_path},
+                             {"--png", png_path}},
+                            {input});
   Mesh mesh;
   std::string note;
   auto f = store_field(mesh, read_mesh_and_field(input, request, mesh, note));
@@ -220,10 +228,11 @@ int run_reeb(const Arguments& args)
   report["note"] = note;
   report["genus"] = topology.genus;
   report["boundaries"] = topology.boundaries.size();
+  Output_files files; // committed together: a failure leaves none of them
   if (!obj_path.empty())
-    write_obj(obj_path, graph);
+    write_obj(files, obj_path, graph);
   if (!svg_path.empty())
-    write_svg(svg_path, graph);
+    write_svg(files.add(svg_path), graph);
   if (!png_path.empty()) {
     SMA::IO::Render_options<Mesh> ro;
     double lo = 1e300, hi = -1e300;
@@ -260,13 +269,15 @@ int run_reeb(const Arguments& args)
                       plain.rgba.begin() + long(i)))
         std::copy(with_graph.rgba.begin() + long(i), with_graph.rgba.begin() + long(i) + 4,
                   picture.rgba.begin() + long(i));
-    SMA::IO::write_png(png_path, picture);
+    const auto png = SMA::IO::encode_png(picture);
+    files.add(png_path).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
   }
+  if (!json_path.empty())
+    files.add(json_path) << report.dump(2) << "\n";
+  files.commit();
   if (json_path.empty())
     print_json(report);
   else {
-    std::ofstream out = open_output(json_path);
-    out << report.dump(2) << "\n";
     print_json({{"cycles", graph.cycle_count()}, {"nodes", graph.nodes.size()}, {"arcs", graph.arcs.size()},
                 {"json", json_path}});
   }

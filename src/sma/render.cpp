@@ -3,6 +3,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "output_files.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/png.h>
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
@@ -60,6 +61,7 @@ int run_render(const Arguments& args)
                                  "of the mesh in FILE (no display needed).",
                        args, options, positional, values))
     return success;
+  refuse_overwriting_inputs({{"--out", request.output}}, {request.input});
 
   Mesh mesh;
   SMA::IO::read_surface_mesh(request.input, mesh);

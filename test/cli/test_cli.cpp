@@ -1,21 +1,32 @@
 // Tests of the sma command line: help, `sma info` on real meshes (JSON checked against known
-// topology), and every class of bad input → one line on stderr and exit status 2.
+// topology), every class of bad input → one line on stderr and exit status 2, and outputs that
+// never lose data (failed writes leave no file, doubles read back bit for bit).
 
 #define BOOST_TEST_MODULE cli
 #include <boost/test/unit_test.hpp>
 
 #include "test_data.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -44,11 +55,14 @@ std::string sma_executable()
   return path;
 }
 
-/// Runs `sma <arguments>` through the shell, capturing stdout and stderr.
-Run_result run_sma(const std::string& arguments)
+/// Runs `sma <arguments>` through the shell, capturing stdout and stderr. `shell_prefix` runs in
+/// the same subshell first (resource limits); `stdout_path` replaces the capture of stdout.
+Run_result run_sma(const std::string& arguments, const std::string& shell_prefix = "",
+                   const std::string& stdout_path = "cli_stdout.txt")
 {
-  const std::string command = "'" + sma_executable() + "' " + arguments +
-                              " > cli_stdout.txt 2> cli_stderr.txt < /dev/null";
+  std::remove("cli_stdout.txt"); // a run that writes no stdout must not read the previous one's
+  const std::string command = "(" + shell_prefix + " exec '" + sma_executable() + "' " + arguments +
+                              ") > '" + stdout_path + "' 2> cli_stderr.txt < /dev/null";
   const int raw = std::system(command.c_str());
   Run_result result;
   result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -65,16 +79,19 @@ std::size_t line_count(const std::string& text)
   return lines;
 }
 
-/// Bad input: exit status 2, nothing on stdout, exactly one line on stderr containing `reason`.
-void check_rejected(const std::string& arguments, const std::string& reason)
+/// Bad input: exit status 2, nothing on stdout, exactly one line on stderr containing `reason`
+/// (and `also`, when not empty). `shell_prefix` as for `run_sma()`.
+void check_rejected(const std::string& arguments, const std::string& reason, const std::string& also = "",
+                    const std::string& shell_prefix = "")
 {
   BOOST_TEST_CONTEXT("sma " << arguments)
   {
-    const Run_result r = run_sma(arguments);
+    const Run_result r = run_sma(arguments, shell_prefix);
     BOOST_TEST(r.status == 2);
     BOOST_TEST(r.out.empty());
     BOOST_TEST(line_count(r.err) == 1u);
     BOOST_TEST(r.err.find(reason) != std::string::npos, "stderr was: " << r.err);
+    BOOST_TEST(r.err.find(also) != std::string::npos, "stderr was: " << r.err);
   }
 }
 
@@ -276,4 +293,488 @@ BOOST_AUTO_TEST_CASE(param_writes_uvs_and_refuses_the_wrong_topology)
   BOOST_TEST(texture_coordinates == 2337u); // one UV per vertex of the disk
   check_rejected("param '" + sma_test::data_path("knot1.off") + "' x.obj", "genus 1 and 0 boundaries");
   check_rejected("param '" + sma_test::data_path("mushroom.off") + "' x.obj --weights bogus", "bogus");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Outputs never lose data (DESIGN.md §5, Outputs): every file written by sma is complete or
+// absent, and its doubles read back bit for bit.
+
+namespace {
+
+namespace fs = std::filesystem;
+using Point = std::array<double, 3>;
+
+/// A polygon mesh as an OFF file holds it, read and written here without sma or CGAL.
+struct Off_mesh
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> faces;
+};
+
+/// Reads an OFF file without comments (CGAL's data set).
+Off_mesh read_off(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string header;
+  std::size_t vertices = 0, faces = 0, edges = 0;
+  BOOST_REQUIRE_MESSAGE(in >> header >> vertices >> faces >> edges && header == "OFF", path);
+  Off_mesh mesh;
+  mesh.points.resize(vertices);
+  for (Point& p : mesh.points)
+    BOOST_REQUIRE(in >> p[0] >> p[1] >> p[2]);
+  mesh.faces.resize(faces);
+  for (auto& face : mesh.faces) {
+    std::size_t degree = 0;
+    BOOST_REQUIRE(in >> degree);
+    face.resize(degree);
+    for (std::size_t& v : face)
+      BOOST_REQUIRE(in >> v);
+  }
+  return mesh;
+}
+
+/// Writes `mesh` as OFF with 17 significant digits (which read back exactly).
+void write_off(const std::string& path, const Off_mesh& mesh)
+{
+  std::ofstream out(path);
+  out.precision(17);
+  out << "OFF\n" << mesh.points.size() << " " << mesh.faces.size() << " 0\n";
+  for (const Point& p : mesh.points)
+    out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for (const auto& face : mesh.faces) {
+    out << face.size();
+    for (std::size_t v : face)
+      out << " " << v;
+    out << "\n";
+  }
+}
+
+/// CGAL's `name` scaled by 1/7, written to `path`: its coordinates use all 53 bits (those of
+/// CGAL's files have 6 digits, which a 6-digit writer would give back unchanged; 1/3 keeps
+/// eight.off's extreme heights ±0.499314 at 6 digits).
+Off_mesh full_precision_copy(const std::string& name, const std::string& path)
+{
+  Off_mesh mesh = read_off(sma_test::data_path(name));
+  for (Point& p : mesh.points)
+    for (double& x : p)
+      x /= 7;
+  write_off(path, mesh);
+  return mesh;
+}
+
+bool same_bits(double a, double b)
+{
+  std::uint64_t x, y;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
+}
+
+/// One element of an ASCII PLY file: its property names and, per row, every number of the line.
+struct Ply_element
+{
+  std::string name;
+  std::size_t count = 0;
+  std::vector<std::string> properties;
+  std::vector<std::vector<double>> rows;
+
+  std::size_t column(const std::string& property) const
+  {
+    const auto it = std::find(properties.begin(), properties.end(), property);
+    BOOST_REQUIRE_MESSAGE(it != properties.end(), "no property " << property << " in " << name);
+    return std::size_t(it - properties.begin());
+  }
+};
+
+/// Reads an ASCII PLY file (its numbers with strtod, correctly rounded).
+std::vector<Ply_element> read_ascii_ply(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string line;
+  BOOST_REQUIRE_MESSAGE(std::getline(in, line) && line == "ply", path << " is not a PLY file");
+  std::vector<Ply_element> elements;
+  bool ascii = false;
+  while (std::getline(in, line) && line != "end_header") {
+    std::istringstream words(line);
+    std::string keyword, type, name;
+    words >> keyword;
+    if (keyword == "format") {
+      words >> type;
+      ascii = type == "ascii";
+    } else if (keyword == "element") {
+      elements.emplace_back();
+      words >> elements.back().name >> elements.back().count;
+    } else if (keyword == "property" && !elements.empty()) {
+      words >> type;
+      if (type == "list")
+        words >> type >> type; // the count's and the items' types
+      words >> name;
+      elements.back().properties.push_back(name);
+    }
+  }
+  BOOST_REQUIRE_MESSAGE(ascii, path << " is not ASCII PLY");
+  for (Ply_element& element : elements)
+    for (std::size_t i = 0; i < element.count; ++i) {
+      BOOST_REQUIRE_MESSAGE(std::getline(in, line), path << " is truncated");
+      std::istringstream numbers(line);
+      std::vector<double> row;
+      for (std::string token; numbers >> token;)
+        row.push_back(std::strtod(token.c_str(), nullptr));
+      element.rows.push_back(row);
+    }
+  return elements;
+}
+
+const Ply_element& ply_element(const std::vector<Ply_element>& elements, const std::string& name)
+{
+  for (const Ply_element& element : elements)
+    if (element.name == name)
+      return element;
+  BOOST_FAIL("no element " << name);
+  return elements.front();
+}
+
+/// The points of the PLY element "vertex".
+std::vector<Point> ply_points(const std::vector<Ply_element>& elements)
+{
+  const Ply_element& vertex = ply_element(elements, "vertex");
+  const std::size_t x = vertex.column("x"), y = vertex.column("y"), z = vertex.column("z");
+  std::vector<Point> points;
+  for (const auto& row : vertex.rows)
+    points.push_back({row.at(x), row.at(y), row.at(z)});
+  return points;
+}
+
+/// The points of the "v" lines of an OBJ file, in order.
+std::vector<Point> obj_points(const std::string& path)
+{
+  std::ifstream in(path);
+  std::vector<Point> points;
+  for (std::string line; std::getline(in, line);)
+    if (line.compare(0, 2, "v ") == 0) {
+      std::istringstream numbers(line.substr(2));
+      std::string x, y, z;
+      numbers >> x >> y >> z;
+      points.push_back({std::strtod(x.c_str(), nullptr), std::strtod(y.c_str(), nullptr),
+                        std::strtod(z.c_str(), nullptr)});
+    }
+  return points;
+}
+
+/// Checks that the first `expected.size()` points of `written` are `expected`, bit for bit.
+void check_same_points(const std::vector<Point>& written, const std::vector<Point>& expected)
+{
+  BOOST_REQUIRE(written.size() >= expected.size());
+  std::size_t different = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    for (std::size_t k = 0; k < 3; ++k)
+      different += !same_bits(written[i][k], expected[i][k]);
+  BOOST_TEST(different == 0u, different << " coordinates of " << 3 * expected.size() << " differ");
+}
+
+/// The number of triangles of a PLY file whose three points are collinear (CGAL's exact predicate
+/// on the doubles read back).
+std::size_t flat_triangles(const std::vector<Ply_element>& ply)
+{
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const std::vector<Point> points = ply_points(ply);
+  std::size_t flat = 0;
+  for (const auto& face : ply_element(ply, "face").rows) {
+    BOOST_REQUIRE(face.size() >= 4u);
+    BOOST_REQUIRE(face[0] == 3);
+    K::Point_3 corner[3];
+    for (std::size_t c = 0; c < 3; ++c) {
+      const Point& p = points.at(std::size_t(face[c + 1]));
+      corner[c] = K::Point_3(p[0], p[1], p[2]);
+    }
+    flat += CGAL::collinear(corner[0], corner[1], corner[2]);
+  }
+  return flat;
+}
+
+/// The names in `directory`, sorted.
+std::vector<std::string> entries_of(const std::string& directory)
+{
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(directory))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// `directory`, created empty.
+void fresh_directory(const std::string& directory)
+{
+  fs::remove_all(directory);
+  fs::create_directory(directory);
+}
+
+/// The inputs of the tests below: eight.off at full precision ("cli_fine.off", genus 2), a
+/// generated disk ("cli_disk.off") and the dual of a generated sphere ("cli_sphere_dual.off").
+struct Output_inputs
+{
+  Off_mesh fine;
+  Output_inputs() : fine(full_precision_copy("eight.off", "cli_fine.off"))
+  {
+    BOOST_REQUIRE(run_sma("generate disk --out cli_disk.off").status == 0);
+    BOOST_REQUIRE(run_sma("generate sphere -n 4 --out cli_sphere.off").status == 0);
+    BOOST_REQUIRE(run_sma("dual cli_sphere.off cli_sphere_dual.off").status == 0);
+  }
+};
+
+// Every command that writes files, with OUT standing for the path of one of its outputs (the
+// others, if any, are not given or go to OUT_DIR, a folder that exists).
+const std::vector<std::string>& writing_commands()
+{
+  static const std::vector<std::string> all = {
+      "field cli_fine.off --out OUT.ply",
+      "contours cli_fine.off --levels 3 --out OUT.ply",
+      "bubbles cli_fine.off --fractions 0.05 --out OUT.ply",
+      "bubbles cli_fine.off --fractions 0.05 --out OUT_DIR/labels.ply --json OUT.json",
+      "query cli_fine.off 'AND [*]' --fractions 0.05 --out OUT.ply",
+      "reeb cli_fine.off --field height --json OUT.json",
+      "reeb cli_fine.off --field height --out OUT.obj",
+      "reeb cli_fine.off --field height --out OUT_DIR/graph.obj --svg OUT.svg",
+      "reeb cli_fine.off --field height --out OUT_DIR/graph.obj --png OUT.png",
+      "param cli_disk.off OUT.obj",
+      "param cli_disk.off OUT_DIR/uv.obj --svg OUT.svg",
+      "param cli_disk.off OUT_DIR/uv.obj --json OUT.json",
+      "render cli_fine.off --out OUT.png",
+      "generate sphere --out OUT.off",
+      "dual cli_fine.off OUT.off",
+      "dual cli_fine.off OUT.off --exact",
+      "smooth cli_fine.off OUT.off",
+      "reconstruct cli_sphere_dual.off OUT.off",
+  };
+  return all;
+}
+
+/// `command` with OUT replaced by `out` and OUT_DIR by `out_dir`.
+std::string with_outputs(std::string command, const std::string& out, const std::string& out_dir)
+{
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    for (std::size_t at = command.find(from); at != std::string::npos; at = command.find(from, at + to.size()))
+      command.replace(at, from.size(), to);
+  };
+  replace("OUT_DIR", out_dir);
+  replace("OUT", out);
+  return command;
+}
+
+/// The extension of the OUT of `command` (".ply" of "OUT.ply").
+std::string out_extension(const std::string& command)
+{
+  const std::size_t at = command.find("OUT.");
+  return command.substr(at + 3, command.find(' ', at) - at - 3);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(a_full_disk_is_exit_2_with_the_reason_and_no_file)
+{
+  const Output_inputs inputs;
+  fresh_directory("cli_full");
+  for (const std::string& command : writing_commands()) {
+    // /dev/full itself for the formats chosen by option, else a link to it with the extension.
+    const std::string extension = out_extension(command);
+    const std::string out = "cli_full/full" + extension;
+    if (!fs::exists(fs::symlink_status(out)))
+      fs::create_symlink("/dev/full", out);
+    const std::string run = with_outputs(command, "cli_full/full", "cli_full");
+    check_rejected(run, "No space left on device", "cannot write 'cli_full/full" + extension + "'");
+    // Nothing left beside the links: neither the other outputs nor a temporary file.
+    BOOST_TEST_CONTEXT(run)
+    {
+      for (const std::string& name : entries_of("cli_full"))
+        BOOST_TEST(fs::is_symlink("cli_full/" + name), name << " was left in cli_full");
+    }
+  }
+  // The device is written to, never replaced.
+  BOOST_TEST(fs::is_character_file("/dev/full"));
+  check_rejected("field cli_fine.off --out /dev/full", "cannot write '/dev/full': No space left on device");
+}
+
+BOOST_AUTO_TEST_CASE(a_report_on_a_full_stdout_is_exit_2_with_the_reason)
+{
+  const Output_inputs inputs;
+  for (const char* command : {"info cli_fine.off", "field cli_fine.off --out cli_report.ply",
+                                    "reeb cli_fine.off --field height --json cli_report.json", "--help",
+                                    "smooth --help"}) {
+    BOOST_TEST_CONTEXT(command)
+    {
+      const Run_result r = run_sma(command, "", "/dev/full");
+      BOOST_TEST(r.status == 2);
+      BOOST_TEST(line_count(r.err) == 1u);
+      BOOST_TEST(r.err == "sma: cannot write to standard output: No space left on device\n");
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_missing_folder_is_exit_2_and_no_file)
+{
+  const Output_inputs inputs;
+  fresh_directory("cli_other");
+  fs::remove_all("cli_no_such_folder");
+  for (const std::string& command : writing_commands()) {
+    const std::string run = with_outputs(command, "cli_no_such_folder/x", "cli_other");
+    check_rejected(run, "No such file or directory",
+                   "cannot write 'cli_no_such_folder/x" + out_extension(command) + "'");
+    BOOST_TEST(!fs::exists("cli_no_such_folder"));
+    BOOST_TEST(entries_of("cli_other").empty(), "sma " << run << " left a file in cli_other");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_write_failing_midway_leaves_no_temporary_file)
+{
+  // A file size limit of 512 bytes (SIGXFSZ ignored: write(2) fails with EFBIG) makes every
+  // output fail after its temporary file was created and partly written.
+  const Output_inputs inputs;
+  const std::string limit = "trap '' XFSZ; ulimit -f 1;";
+  for (const std::string& command : writing_commands()) {
+    fresh_directory("cli_limited");
+    const std::string run = with_outputs(command, "cli_limited/x", "cli_limited");
+    check_rejected(run, "File too large", "cannot write 'cli_limited/", limit);
+    BOOST_TEST(entries_of("cli_limited").empty(), "sma " << run << " left a file in cli_limited");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(an_output_over_an_input_is_refused_and_the_input_kept)
+{
+  const Output_inputs inputs;
+  fs::copy_file("cli_fine.off", "cli_same.off", fs::copy_options::overwrite_existing);
+  fs::remove("cli_same_link.off");
+  fs::create_symlink("cli_same.off", "cli_same_link.off");
+  const std::string original = read_file("cli_same.off");
+  fresh_directory("cli_same_dir");
+  std::vector<std::string> runs;
+  for (const std::string& command : writing_commands())
+    if (command.find("cli_fine.off") != std::string::npos || command.find("cli_disk.off") != std::string::npos) {
+      std::string run = command;
+      for (const std::string& input : {std::string("cli_fine.off"), std::string("cli_disk.off")})
+        if (run.find(input) != std::string::npos)
+          run.replace(run.find(input), input.size(), "cli_same.off");
+      const std::string out = "OUT" + out_extension(command);
+      runs.push_back(with_outputs(run.replace(run.find(out), out.size(), "cli_same.off"), "", "cli_same_dir"));
+    }
+  // The same file under other names, and an input that is not the first argument.
+  runs.push_back("smooth cli_same.off ./cli_same.off");
+  runs.push_back("dual cli_same.off cli_same_link.off");
+  runs.push_back("render cli_same_link.off --out cli_same.off");
+  runs.push_back("reconstruct cli_sphere_dual.off cli_same.off --reference cli_same.off");
+  BOOST_TEST(runs.size() == 20u); // every writing command but generate and reconstruct, and the 4 above
+  for (const std::string& run : runs) {
+    check_rejected(run, "is the input file", "cli_same");
+    BOOST_TEST(read_file("cli_same.off") == original, "sma " << run << " changed its input");
+    BOOST_TEST(entries_of("cli_same_dir").empty(), "sma " << run << " left a file in cli_same_dir");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(field_and_contours_read_back_bit_for_bit)
+{
+  const Output_inputs inputs;
+  const std::vector<Point>& points = inputs.fine.points;
+
+  const Run_result field = run_sma("field cli_fine.off --kind height --out cli_rt_field.ply");
+  BOOST_REQUIRE_MESSAGE(field.status == 0, field.err);
+  const auto field_ply = read_ascii_ply("cli_rt_field.ply");
+  const auto written = ply_points(field_ply);
+  BOOST_TEST(written.size() == points.size()); // the field's mesh is the input's
+  check_same_points(written, points);
+  // The extremes printed in the JSON report are values of the file, bit for bit.
+  const Ply_element& vertex = ply_element(field_ply, "vertex");
+  std::vector<double> values;
+  for (const auto& row : vertex.rows)
+    values.push_back(row.at(vertex.column("field")));
+  const nlohmann::json report = nlohmann::json::parse(field.out);
+  BOOST_TEST(same_bits(*std::min_element(values.begin(), values.end()), report["min"].get<double>()));
+  BOOST_TEST(same_bits(*std::max_element(values.begin(), values.end()), report["max"].get<double>()));
+
+  // Contours at levels of 17 digits: the new vertices carry the levels exactly, the old ones
+  // are the input's, and no reloaded triangle is flat (the symptom of issue 17, item 2).
+  const std::array<std::string, 2> level_text = {"-0.051234567890123456", "0.038765432109876543"};
+  const std::array<double, 2> levels = {std::strtod(level_text[0].c_str(), nullptr),
+                                        std::strtod(level_text[1].c_str(), nullptr)};
+  const Run_result contours = run_sma("contours cli_fine.off --field height --values " + level_text[0] + "," +
+                                      level_text[1] + " --out cli_rt_contours.ply");
+  BOOST_REQUIRE_MESSAGE(contours.status == 0, contours.err);
+  const nlohmann::json printed = nlohmann::json::parse(contours.out);
+  BOOST_REQUIRE(printed["contours"].size() == 2u);
+  for (std::size_t k = 0; k < 2; ++k)
+    BOOST_TEST(same_bits(printed["contours"][k]["value"].get<double>(), levels[k]));
+  const auto ply = read_ascii_ply("cli_rt_contours.ply");
+  const auto refined = ply_points(ply);
+  check_same_points(refined, points);
+  const Ply_element& refined_vertex = ply_element(ply, "vertex");
+  const std::size_t f = refined_vertex.column("field");
+  std::size_t new_vertices = 0, off_level = 0;
+  for (std::size_t i = points.size(); i < refined_vertex.rows.size(); ++i) {
+    ++new_vertices;
+    const double value = refined_vertex.rows[i].at(f);
+    off_level += !same_bits(value, levels[0]) && !same_bits(value, levels[1]);
+  }
+  BOOST_TEST(new_vertices == printed["new_vertices"].get<std::size_t>());
+  BOOST_TEST(new_vertices > 0u);
+  BOOST_TEST(off_level == 0u);
+  BOOST_TEST(flat_triangles(ply) == 0u);
+
+  // The reproduction of issue 17, item 2: with 6 digits, one reloaded triangle is flat.
+  const Run_result holes = run_sma("contours '" + sma_test::data_path("holes.off") +
+                                   "' --field harmonic --levels 32 --out cli_rt_holes.ply");
+  BOOST_REQUIRE_MESSAGE(holes.status == 0, holes.err);
+  BOOST_TEST(flat_triangles(read_ascii_ply("cli_rt_holes.ply")) == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(bubbles_query_param_and_reeb_read_back_bit_for_bit)
+{
+  const Output_inputs inputs;
+  const std::vector<Point>& points = inputs.fine.points;
+
+  const Run_result bubbles =
+      run_sma("bubbles cli_fine.off --fractions 0.05 --out cli_rt_bubbles.ply --json cli_rt_bubbles.json");
+  BOOST_REQUIRE_MESSAGE(bubbles.status == 0, bubbles.err);
+  BOOST_TEST(bubbles.out.empty()); // the report went to the file
+  check_same_points(ply_points(read_ascii_ply("cli_rt_bubbles.ply")), points);
+  BOOST_TEST(nlohmann::json::parse(read_file("cli_rt_bubbles.json"))["vertices"] == points.size());
+
+  const Run_result query = run_sma("query cli_fine.off 'AND [*]' --fractions 0.05 --out cli_rt_query.ply");
+  BOOST_REQUIRE_MESSAGE(query.status == 0, query.err);
+  BOOST_TEST(nlohmann::json::parse(query.out)["matched"] == points.size()); // '*' matches every vertex
+  check_same_points(ply_points(read_ascii_ply("cli_rt_query.ply")), points);
+
+  // A disk's OBJ holds its vertices in the input's order (sma generate writes 17 digits too).
+  const Run_result param = run_sma("param cli_disk.off cli_rt_param.obj --weights uniform");
+  BOOST_REQUIRE_MESSAGE(param.status == 0, param.err);
+  const auto disk = read_off("cli_disk.off").points;
+  const auto uv_points = obj_points("cli_rt_param.obj");
+  BOOST_TEST(uv_points.size() == disk.size());
+  check_same_points(uv_points, disk);
+
+  // The graph's OBJ: first the nodes, then the inner points of each arc, as in the JSON.
+  const Run_result reeb = run_sma(
+      "reeb cli_fine.off --field height --out cli_rt_reeb.obj --json cli_rt_reeb.json --svg cli_rt_reeb.svg");
+  BOOST_REQUIRE_MESSAGE(reeb.status == 0, reeb.err);
+  BOOST_TEST(fs::exists("cli_rt_reeb.mtl"));
+  const nlohmann::json graph = nlohmann::json::parse(read_file("cli_rt_reeb.json"));
+  std::vector<Point> expected;
+  for (const auto& node : graph["nodes"])
+    expected.push_back(node["position"].get<Point>());
+  for (const auto& arc : graph["arcs"]) {
+    const auto polyline = arc["polyline"].get<std::vector<Point>>();
+    for (std::size_t k = 1; k + 1 < polyline.size(); ++k)
+      expected.push_back(polyline[k]);
+  }
+  BOOST_TEST(expected.size() > graph["nodes"].size()); // the arcs have inner points
+  const auto obj = obj_points("cli_rt_reeb.obj");
+  BOOST_TEST(obj.size() == expected.size());
+  check_same_points(obj, expected);
+  // The SVG's pixels are a picture, but the field value in each node's title is data.
+  const std::string svg = read_file("cli_rt_reeb.svg");
+  std::vector<double> titled;
+  for (std::size_t at = svg.find(" f="); at != std::string::npos; at = svg.find(" f=", at + 1))
+    titled.push_back(std::strtod(svg.c_str() + at + 3, nullptr));
+  BOOST_REQUIRE(titled.size() == graph["nodes"].size());
+  std::size_t different = 0;
+  for (std::size_t i = 0; i < titled.size(); ++i)
+    different += !same_bits(titled[i], graph["nodes"][i]["value"].get<double>());
+  BOOST_TEST(different == 0u);
 }

@@ -8,6 +8,7 @@
 /// An RGBA image and an RGB colour in memory, and a dependency-free PNG writer for the image
 /// (8 bits per channel, RGB or RGBA, deflate compression written by the package itself).
 
+#include <CGAL/Surface_mesh_analysis/IO/output_file.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/compiled/zlib_stream.h>
 
@@ -274,27 +275,22 @@ inline std::vector<std::uint8_t> encode_png(const Image& image,
   return png;
 }
 
-/// Writes `image` to the PNG file `path` (see `encode_png()` for the format).
+/// Writes `image` to the PNG file `path` (see `encode_png()` for the format) through an
+/// `Output_file`: a failure leaves no partial file.
 ///
-/// \param path the file to create or overwrite
+/// \param path the file to create or replace
 /// \param image the picture
 /// \param compression as for `encode_png()`
 /// \throws Invalid_input of kind `bad_parameter` when the image is empty or its `rgba` size is
 ///         wrong, of kind `unreadable_file` when the file cannot be created or written (the
-///         message names the path and the system's reason)
+///         message names the path and the system's reason, see `Output_file`)
 inline void write_png(const std::string& path, const Image& image,
                       Png_compression compression = Png_compression::deflate)
 {
   const auto bytes = encode_png(image, compression);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out)
-    throw Invalid_input(Error_kind::unreadable_file,
-                        "write_png: cannot open '" + path + "' for writing: " + std::strerror(errno));
-  out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-  out.close();
-  if (!out)
-    throw Invalid_input(Error_kind::unreadable_file,
-                        "write_png: cannot write '" + path + "': " + std::strerror(errno));
+  Output_file file(path);
+  file.stream().write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  file.commit();
 }
 
 } // namespace IO

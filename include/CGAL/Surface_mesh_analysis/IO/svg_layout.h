@@ -9,6 +9,7 @@
 /// coloured by a per-face value (for example the L2 stretch of distortion.h), the boundary in
 /// black and extra segments (a cut) in red.
 
+#include <CGAL/Surface_mesh_analysis/IO/output_file.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -19,7 +20,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <ostream>
 #include <string>
@@ -119,6 +119,9 @@ void write_svg_layout(std::ostream& out, const TriangleMesh& tm, VertexUVMap uv,
   }
   const double range = vmax > vmin ? vmax - vmin : 1;
 
+  // Sizes and widths as given ("0.4", not the 17 digits of an Output_file's stream); the
+  // coordinates are pixels of the picture, written with two decimals below.
+  const auto caller_precision = out.precision(6);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << options.size << "\" height=\""
       << options.size << "\" viewBox=\"0 0 " << options.size << " " << options.size << "\">\n"
@@ -162,22 +165,22 @@ void write_svg_layout(std::ostream& out, const TriangleMesh& tm, VertexUVMap uv,
     out << "<text x=\"" << options.margin + 4 << "\" y=\"" << options.margin + 16
         << "\" font-family=\"sans-serif\" font-size=\"14\">" << options.title << "</text>\n";
   out << "</svg>\n";
+  out.precision(caller_precision);
 }
 
-/// Writes the layout to the file `path` (see the stream overload).
-/// \throws Invalid_input (`bad_parameter`) when the file cannot be written
+/// Writes the layout to the file `path` (see the stream overload) through an `Output_file`: a
+/// failure leaves no partial file.
+/// \throws Invalid_input (`unreadable_file`) when the file cannot be created or written (the
+///         message names the path and the system's reason)
 template <class TriangleMesh, class VertexUVMap>
 void write_svg_layout(const std::string& path, const TriangleMesh& tm, VertexUVMap uv,
                       const std::vector<double>& face_values = {},
                       const std::vector<Svg_segment>& highlighted = {},
                       const Svg_layout_options& options = Svg_layout_options())
 {
-  std::ofstream out(path);
-  if (!out)
-    throw Invalid_input(Error_kind::bad_parameter, "write_svg_layout: cannot write '" + path + "'");
-  write_svg_layout(out, tm, uv, face_values, highlighted, options);
-  if (!out)
-    throw Invalid_input(Error_kind::bad_parameter, "write_svg_layout: writing '" + path + "' failed");
+  Output_file file(path);
+  write_svg_layout(file.stream(), tm, uv, face_values, highlighted, options);
+  file.commit();
 }
 
 } // namespace IO

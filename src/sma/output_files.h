@@ -1,0 +1,63 @@
+// How the commands write their files (DESIGN.md §5, Outputs): each through an
+// IO::Output_file (temporary file, checked, renamed), all the files of a command committed
+// together, and never over an input.
+
+#ifndef SMA_OUTPUT_FILES_H
+#define SMA_OUTPUT_FILES_H
+
+#include <CGAL/Surface_mesh_analysis/IO/output_file.h>
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+
+#include <list>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace sma {
+
+/// An output as the user gave it: the option ("--out", "OUT") and the path ("" when not given).
+struct Output_path
+{
+  std::string option, path;
+};
+
+/// Refuses (`Invalid_input`, `bad_parameter`) an output that is the same file as one of
+/// `inputs`, before anything is read or written.
+inline void refuse_overwriting_inputs(const std::vector<Output_path>& outputs,
+                                      const std::vector<std::string>& inputs)
+{
+  namespace SMA = CGAL::Surface_mesh_analysis;
+  for (const Output_path& output : outputs)
+    for (const std::string& input : inputs)
+      if (!output.path.empty() && !input.empty() && SMA::IO::same_file(output.path, input))
+        throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                                 output.option + " '" + output.path + "' is the input file '" + input +
+                                     "': writing it would destroy the input, choose another path");
+}
+
+/// The files one command writes, renamed onto their paths together by `commit()` once all of
+/// them are written: a failure in any (an exception before `commit()`) leaves none of them.
+class Output_files
+{
+public:
+  /// A new file that will become `path` at `commit()`; write its contents to the stream.
+  /// \throws Invalid_input when it cannot be created (see IO::Output_file)
+  std::ostream& add(const std::string& path) { return files_.emplace_back(path).stream(); }
+
+  /// Closes and checks every file, then renames them onto their paths: a write that fails
+  /// (a full disk) leaves none of them.
+  void commit()
+  {
+    for (auto& file : files_)
+      file.close();
+    for (auto& file : files_)
+      file.commit();
+  }
+
+private:
+  std::list<CGAL::Surface_mesh_analysis::IO::Output_file> files_; // a list: the files never move
+};
+
+} // namespace sma
+
+#endif // SMA_OUTPUT_FILES_H
