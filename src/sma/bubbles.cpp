@@ -129,18 +129,14 @@ SMA::Bubble_classification classify(const Mesh& mesh, const std::vector<double>&
   return SMA::classify_vertices<CGAL::Parallel_if_available_tag>(mesh, radii, options);
 }
 
-// ASCII PLY, coordinates with 17 digits: they read back bit for bit.
+// ASCII PLY with the labels' colours (write_ascii_ply: doubles read back bit for bit).
 void write_ply(std::ostream& out, Mesh& mesh, const std::vector<std::array<unsigned char, 3>>& colors)
 {
   auto color = mesh.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
   for (auto v : mesh.vertices())
     color[v] = CGAL::IO::Color(colors[std::size_t(v)][0], colors[std::size_t(v)][1], colors[std::size_t(v)][2]);
-  CGAL::IO::set_mode(out, CGAL::IO::ASCII);
-  const int digits = std::numeric_limits<double>::max_digits10;
-  const bool written = CGAL::IO::write_PLY(out, mesh, CGAL::parameters::stream_precision(digits));
+  write_ascii_ply(out, mesh);
   mesh.remove_property_map(color);
-  if (!written)
-    out.setstate(std::ios::failbit); // the Output_file's commit() reports it
 }
 
 json legend()

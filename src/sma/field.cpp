@@ -123,13 +123,9 @@ void write_colored_ply(const std::string& path, Mesh& mesh, const std::vector<do
     value[v] = f;
   }
   SMA::IO::Output_file file(path);
-  CGAL::IO::set_mode(file.stream(), CGAL::IO::ASCII);
-  const bool written = CGAL::IO::write_PLY(
-      file.stream(), mesh, CGAL::parameters::stream_precision(std::numeric_limits<double>::max_digits10));
+  write_ascii_ply(file.stream(), mesh);
   mesh.remove_property_map(color);
   mesh.remove_property_map(value);
-  if (!written)
-    file.stream().setstate(std::ios::failbit); // commit() reports it, with the system's reason
   file.commit();
 }
 

@@ -5,9 +5,14 @@
 #ifndef SMA_OUTPUT_FILES_H
 #define SMA_OUTPUT_FILES_H
 
+#include "command.h"
+
 #include <CGAL/Surface_mesh_analysis/IO/output_file.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 
+#include <CGAL/Surface_mesh/IO/PLY.h>
+
+#include <limits>
 #include <list>
 #include <ostream>
 #include <string>
@@ -33,6 +38,17 @@ inline void refuse_overwriting_inputs(const std::vector<Output_path>& outputs,
         throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                                  output.option + " '" + output.path + "' is the input file '" + input +
                                      "': writing it would destroy the input, choose another path");
+}
+
+/// Writes `mesh` with its vertex properties (colours, values) to `out` as ASCII PLY, with 17
+/// significant digits so that doubles read back bit for bit. A failure of CGAL's writer fails
+/// `out`, which the IO::Output_file's `close()` / `commit()` then reports.
+inline void write_ascii_ply(std::ostream& out, const Mesh& mesh)
+{
+  CGAL::IO::set_mode(out, CGAL::IO::ASCII);
+  const int digits = std::numeric_limits<double>::max_digits10;
+  if (!CGAL::IO::write_PLY(out, mesh, CGAL::parameters::stream_precision(digits)))
+    out.setstate(std::ios::failbit);
 }
 
 /// The files one command writes, renamed onto their paths together by `commit()` once all of
