@@ -1,0 +1,359 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_ANALYSIS_CUT_GRAPH_H
+#define CGAL_SURFACE_MESH_ANALYSIS_CUT_GRAPH_H
+
+/// \file cut_graph.h
+/// Cut graphs (thesis Sections 4.8.2 and 4.9): a set of edges along which a connected orientable
+/// surface of genus g with b boundaries, cut open, becomes one topological disk. Two methods:
+///  - `Cut_method::reeb_meridians` (Section 4.9.1): the g handles are cut along meridians, iso-
+///    contours of a scalar field on the arcs of its Reeb graph, inserted exactly into the mesh
+///    and accepted only when the cut keeps the surface connected and lowers its genus by one;
+///    the 2g + b boundaries of the genus-0 surface are then joined by shortest link paths;
+///  - `Cut_method::shortest_loops`: the greedy shortest system of loops (Erickson and
+///    Whittlesey 2005) by tree-cotree on the surface with every boundary capped, pruned; the
+///    edges are edges of the input, so no vertex is created.
+/// Every result is checked exactly (combinatorially) before it is returned: the surface cut
+/// along the cut graph is one disk. The Reeb method falls back to the loops when it cannot place
+/// g meridians, and says so (`Cut_graph::fallback_reason`).
+
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/cut_graph/components.h>
+#include <CGAL/Surface_mesh_analysis/internal/cut_graph/shortest_loops.h>
+#include <CGAL/Surface_mesh_analysis/internal/parameterization/cut_mesh.h>
+#include <CGAL/Surface_mesh_analysis/topology.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <cmath>
+#include <numeric>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_analysis {
+
+/// How the handles of the surface are cut.
+enum class Cut_method {
+  reeb_meridians, ///< meridians of the Reeb graph's arcs (Section 4.9.1), then link paths
+  shortest_loops  ///< greedy shortest system of loops, tree-cotree (Erickson-Whittlesey 2005)
+};
+
+/// A short stable name of a cut method ("reeb", "loops"), as the CLI spells it.
+inline const char* to_string(Cut_method m)
+{
+  return m == Cut_method::reeb_meridians ? "reeb" : "loops";
+}
+
+/// Options of `compute_cut_graph()` and of the global parameterization.
+struct Cut_graph_options
+{
+  /// The method; the loops are the fallback of the meridians.
+  Cut_method method = Cut_method::shortest_loops;
+  /// `Cut_method::reeb_meridians`: a field per vertex (by vertex index of the input); empty:
+  /// the harmonic field between two far-apart vertices of each component
+  /// (`harmonic_field_between_far_vertices()`).
+  std::vector<double> field;
+  /// `Cut_method::reeb_meridians`: the meridian of an arc is its shortest candidate contour
+  /// (true) or the contour at the middle of its value range (false).
+  bool shortest_meridian = true;
+  /// `Cut_method::shortest_loops`: roots of the shortest-path tree tried (the shortest cut is
+  /// kept), in [1, 64]; on a bordered surface the roots are the boundaries.
+  std::size_t loop_roots = 4;
+};
+
+/// What a curve of a cut graph is.
+enum class Cut_curve_kind {
+  meridian, ///< a closed meridian of a handle (reeb_meridians)
+  branch    ///< a path of the cut graph between two of its branching points or boundaries
+};
+
+/// A cut graph of a mesh, computed by `compute_cut_graph()`.
+///
+/// \tparam Kernel the kernel of the points of `mesh`
+template <class Kernel>
+struct Cut_graph
+{
+  /// The mesh type of `mesh`.
+  using Mesh = CGAL::Surface_mesh<typename Kernel::Point_3>;
+  /// Vertex of `mesh`.
+  using vertex_descriptor = typename Mesh::Vertex_index;
+  /// Edge of `mesh`.
+  using edge_descriptor = typename Mesh::Edge_index;
+  /// Face of `mesh`.
+  using face_descriptor = typename Mesh::Face_index;
+  /// Index meaning "none" in the origin maps.
+  static constexpr std::size_t npos = std::size_t(-1);
+
+  /// One curve of the cut graph.
+  struct Curve
+  {
+    Cut_curve_kind kind = Cut_curve_kind::branch; ///< meridian or branch
+    std::vector<vertex_descriptor> vertices; ///< its vertices in order (closed: first not repeated)
+    std::vector<typename Kernel::Point_3> polyline; ///< their points
+    bool closed = false;                     ///< a closed curve (a meridian, a loop)
+    double length = 0;                       ///< 3D length
+  };
+
+  /// One connected component of the input and its cut.
+  struct Component
+  {
+    std::size_t genus = 0;       ///< genus of the component
+    std::size_t boundaries = 0;  ///< its boundary cycles
+    Cut_method method = Cut_method::shortest_loops; ///< the method that produced its cut
+    std::string fallback_reason; ///< non-empty when the requested method failed: why
+    std::size_t meridians = 0;   ///< meridians cut (reeb_meridians)
+    double length = 0;           ///< 3D length of its cut edges
+  };
+
+  /// The input with the meridians inserted (a copy of the input for `shortest_loops`), not cut;
+  /// its components follow one another, each with its vertices in input order.
+  Mesh mesh;
+  std::vector<std::size_t> vertex_origin; ///< mesh vertex -> input vertex index, `npos` if created
+  std::vector<std::size_t> face_origin;   ///< mesh face -> input face index
+  std::vector<std::size_t> face_component;///< mesh face -> index in `components`
+  std::vector<edge_descriptor> cut_edges; ///< the cut graph: edges of `mesh` (border edges excluded)
+  /// For each cut edge, the faces on its two sides (the two copies of the edge after cutting).
+  std::vector<std::array<face_descriptor, 2>> cut_sides;
+  std::vector<Curve> curves;              ///< meridians and branches, covering `cut_edges` once
+  std::vector<Component> components;     ///< per connected component
+  double length = 0;                      ///< total 3D length of `cut_edges`
+};
+
+namespace internal {
+namespace cut_graph {
+
+template <class Mesh>
+std::vector<double> edge_lengths(const Mesh& m)
+{
+  std::vector<double> length(m.number_of_edges());
+  for (auto e : m.edges())
+    length[std::size_t(e)] = std::sqrt(CGAL::to_double(
+        CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1)))));
+  return length;
+}
+
+/// The surface `m` cut along the edges flagged in `cut` (per edge index).
+template <class K>
+parameterization::Cut_mesh<K> cut_along(const CGAL::Surface_mesh<typename K::Point_3>& m,
+                                        const std::vector<char>& cut)
+{
+  parameterization::Refined_mesh<K> r;
+  r.mesh = m;
+  r.init_properties();
+  for (auto e : r.mesh.edges())
+    r.seam[e] = cut[std::size_t(e)] != 0;
+  return parameterization::cut_refined_mesh(r);
+}
+
+/// True when `m` cut along `cut` is one topological disk (exact: counts and connectivity).
+template <class K>
+bool cuts_into_a_disk(const CGAL::Surface_mesh<typename K::Point_3>& m, const std::vector<char>& cut)
+{
+  const auto d = cut_along<K>(m, cut);
+  const auto summary = topology_summary(d.mesh);
+  return summary.components.size() == 1 && summary.genus == 0 && summary.boundaries.size() == 1 &&
+         summary.is_manifold();
+}
+
+/// Splits the cut edges of one component into curves: maximal paths whose inner vertices have
+/// cut degree 2 and lie on no boundary; a cycle without such a vertex is one closed curve.
+template <class K>
+void add_branches(const CGAL::Surface_mesh<typename K::Point_3>& m, const std::vector<char>& cut,
+                  std::vector<typename Cut_graph<K>::Curve>& curves, std::size_t vertex_offset)
+{
+  using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
+  using Curve = typename Cut_graph<K>::Curve;
+  std::vector<std::size_t> degree(m.number_of_vertices(), 0);
+  for (auto e : m.edges())
+    if (cut[std::size_t(e)])
+      for (int i = 0; i < 2; ++i)
+        ++degree[std::size_t(m.vertex(e, i))];
+  const auto is_node = [&](typename Mesh::Vertex_index v) {
+    return degree[std::size_t(v)] != 2 || m.is_border(v);
+  };
+  std::vector<char> used(m.number_of_edges(), 0);
+  const auto next_cut_halfedge = [&](typename Mesh::Halfedge_index h) {
+    for (auto g : CGAL::halfedges_around_source(m.target(h), m))
+      if (cut[std::size_t(m.edge(g))] && !used[std::size_t(m.edge(g))])
+        return g;
+    return Mesh::null_halfedge();
+  };
+  const auto trace = [&](typename Mesh::Halfedge_index h, bool stop_at_nodes) {
+    Curve c;
+    c.vertices.push_back(m.source(h));
+    while (h != Mesh::null_halfedge()) {
+      used[std::size_t(m.edge(h))] = 1;
+      c.length += std::sqrt(CGAL::to_double(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h)))));
+      if (m.target(h) == c.vertices.front()) {
+        c.closed = true;
+        break;
+      }
+      c.vertices.push_back(m.target(h));
+      if (stop_at_nodes && is_node(m.target(h)))
+        break;
+      h = next_cut_halfedge(h);
+    }
+    for (auto v : c.vertices) {
+      c.polyline.push_back(m.point(v));
+    }
+    for (auto& v : c.vertices)
+      v = typename Mesh::Vertex_index(typename Mesh::size_type(std::size_t(v) + vertex_offset));
+    curves.push_back(std::move(c));
+  };
+  for (auto v : m.vertices())
+    if (is_node(v))
+      for (auto h : CGAL::halfedges_around_source(v, m))
+        if (cut[std::size_t(m.edge(h))] && !used[std::size_t(m.edge(h))])
+          trace(h, true);
+  for (auto e : m.edges())
+    if (cut[std::size_t(e)] && !used[std::size_t(e)])
+      trace(m.halfedge(e), false);
+}
+
+/// The cut of one connected component, on its own mesh.
+template <class K>
+struct Component_cut
+{
+  CGAL::Surface_mesh<typename K::Point_3> mesh; ///< the component, refined by the meridians
+  std::vector<std::size_t> vertex_origin;       ///< mesh vertex -> component vertex, npos if created
+  std::vector<std::size_t> face_origin;         ///< mesh face -> component face
+  std::vector<char> cut;                        ///< per edge of `mesh`
+  std::vector<typename Cut_graph<K>::Curve> meridians; ///< closed meridians, on `mesh`
+  typename Cut_graph<K>::Component record;
+};
+
+/// The shortest-loop cut of a connected mesh, verified.
+template <class K>
+Component_cut<K> loop_cut_component(const CGAL::Surface_mesh<typename K::Point_3>& m,
+                                    const Cut_graph_options& options, std::size_t index)
+{
+  Component_cut<K> c;
+  c.mesh = m;
+  c.vertex_origin.resize(m.number_of_vertices());
+  std::iota(c.vertex_origin.begin(), c.vertex_origin.end(), std::size_t(0));
+  c.face_origin.resize(m.number_of_faces());
+  std::iota(c.face_origin.begin(), c.face_origin.end(), std::size_t(0));
+  const Loop_cut loops = shortest_loop_cut(m, edge_lengths(m), options.loop_roots);
+  c.cut = loops.cut_edge;
+  c.record.method = Cut_method::shortest_loops;
+  c.record.length = loops.length;
+  if (!cuts_into_a_disk<K>(c.mesh, c.cut))
+    throw_input_error(Error_kind::wrong_topology, "compute_cut_graph: the shortest-loop cut of ",
+                      "component ", index, " does not open it into one disk (",
+                      "a non-manifold configuration the entry checks missed)");
+  return c;
+}
+
+/// The cut of one component by the requested method, with its topology recorded.
+template <class K>
+Component_cut<K> cut_component(const CGAL::Surface_mesh<typename K::Point_3>& m,
+                               const Cut_graph_options& options, std::size_t index)
+{
+  const auto summary = topology_summary(m);
+  Component_cut<K> c = loop_cut_component<K>(m, options, index);
+  c.record.genus = std::size_t(summary.genus);
+  c.record.boundaries = summary.boundaries.size();
+  return c;
+}
+
+/// Checks the options of `compute_cut_graph()` against the mesh.
+inline void check_cut_options(const Cut_graph_options& options, std::size_t vertices, const char* caller)
+{
+  if (options.loop_roots < 1 || options.loop_roots > 64)
+    throw_input_error(Error_kind::bad_parameter, caller, ": loop_roots = ", options.loop_roots,
+                      " is not in [1, 64]");
+  if (options.method != Cut_method::reeb_meridians || options.field.empty())
+    return;
+  if (options.field.size() != vertices)
+    throw_input_error(Error_kind::bad_parameter, caller, ": the field has ", options.field.size(),
+                      " values for ", vertices, " vertices");
+  for (std::size_t i = 0; i < vertices; ++i)
+    if (!std::isfinite(options.field[i]))
+      throw_input_error(Error_kind::bad_parameter, caller, ": the field is ", options.field[i],
+                        " at vertex ", i, "; a finite value is needed");
+}
+
+/// Appends the cut of one component to the result.
+template <class K>
+void append_cut(Cut_graph<K>& result, const Component_cut<K>& c, const Component_mesh<typename K::Point_3>& part)
+{
+  using Mesh = typename Cut_graph<K>::Mesh;
+  const std::size_t offset = append_component(result.mesh, c.mesh);
+  for (std::size_t v : c.vertex_origin)
+    result.vertex_origin.push_back(v == npos ? npos : part.vertex_origin[v]);
+  for (std::size_t f : c.face_origin) {
+    result.face_origin.push_back(part.face_origin[f]);
+    result.face_component.push_back(result.components.size());
+  }
+  const auto shifted = [&](typename Mesh::Vertex_index v) {
+    return typename Mesh::Vertex_index(typename Mesh::size_type(std::size_t(v) + offset));
+  };
+  for (auto e : c.mesh.edges())
+    if (c.cut[std::size_t(e)]) {
+      const auto h = c.mesh.halfedge(e);
+      const auto whole = result.mesh.halfedge(shifted(c.mesh.source(h)), shifted(c.mesh.target(h)));
+      result.cut_edges.push_back(result.mesh.edge(whole));
+      result.cut_sides.push_back({result.mesh.face(whole), result.mesh.face(result.mesh.opposite(whole))});
+    }
+  for (auto curve : c.meridians) {
+    for (auto& v : curve.vertices)
+      v = shifted(v);
+    result.curves.push_back(curve);
+  }
+  std::vector<char> branches = c.cut;
+  for (const auto& curve : c.meridians)
+    for (std::size_t i = 0; i < curve.vertices.size(); ++i)
+      branches[std::size_t(c.mesh.edge(c.mesh.halfedge(
+          curve.vertices[i], curve.vertices[(i + 1) % curve.vertices.size()])))] = 0;
+  add_branches<K>(c.mesh, branches, result.curves, offset);
+  result.length += c.record.length;
+  result.components.push_back(c.record);
+}
+
+} // namespace cut_graph
+} // namespace internal
+
+/// \name Cut graphs
+/// @{
+
+/// Computes a cut graph of every connected component of `tm`: cut along `Cut_graph::cut_edges`
+/// (and its own border), each component becomes one topological disk. See the file's
+/// description for the methods.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \param tm an orientable manifold triangle mesh, closed or not, of any genus (not modified)
+/// \param options the method and its parameters
+/// \param np optional `vertex_point_map`, `geom_traits` (its kernel is that of the result),
+///        `vertex_index_map`, `face_index_map`
+/// \complexity `shortest_loops`: O(r n log n) for r = `options.loop_roots` roots
+/// \throws Invalid_input the kinds of `check_surface_mesh()`; `bad_parameter` for options out of
+///         range or a field that is not finite, of the wrong size or constant on a component
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Cut_graph<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
+compute_cut_graph(const TriangleMesh& tm, const Cut_graph_options& options = Cut_graph_options(),
+                  const NamedParameters& np = parameters::default_values())
+{
+  using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  namespace C = internal::cut_graph;
+  const char* caller = "compute_cut_graph";
+  internal::checked_topology_summary(tm, caller, Surface_requirements(), np);
+  C::check_cut_options(options, num_vertices(tm), caller);
+  const auto parts = C::split_components<typename K::Point_3>(
+      tm, internal::vertex_point_map(tm, np), CGAL::get_initialized_vertex_index_map(tm, np),
+      CGAL::get_initialized_face_index_map(tm, np));
+  Cut_graph<K> result;
+  for (std::size_t k = 0; k < parts.size(); ++k)
+    C::append_cut(result, C::cut_component<K>(parts[k].mesh, options, k), parts[k]);
+  return result;
+}
+
+/// @}
+
+} // namespace Surface_mesh_analysis
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_ANALYSIS_CUT_GRAPH_H

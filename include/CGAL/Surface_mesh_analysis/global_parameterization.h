@@ -1,0 +1,282 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_ANALYSIS_GLOBAL_PARAMETERIZATION_H
+#define CGAL_SURFACE_MESH_ANALYSIS_GLOBAL_PARAMETERIZATION_H
+
+/// \file global_parameterization.h
+/// Global parameterization of orientable surfaces of any genus with any number of boundaries,
+/// in one or several connected components (thesis Sections 4.8 and 4.9.2): each component is
+/// cut open into a disk along a cut graph (`cut_graph.h`), the disk is mapped onto a convex
+/// domain by a convex-combination map (`parameterize_disk()`), the charts are scaled to the
+/// area of their surface and packed side by side into [0, 1]^2. UVs are per face corner (a
+/// halfedge -> Point_2 map, the convention of `CGAL::Seam_mesh`): a vertex on the cut has one UV
+/// per side. Every UV triangle is certified by the exact orientation predicate on the final
+/// (packed) coordinates.
+
+#include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/cut_graph.h>
+#include <CGAL/Surface_mesh_analysis/distortion.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_analysis {
+
+/// Options of `parameterize_surface()`.
+struct Global_parameterization_options
+{
+  Cut_graph_options cut;          ///< how each component is cut open
+  /// The map of each disk: weights, convex domain, border spacing, solver.
+  /// `Border_shape::given` is not available here.
+  Convex_combination_options map;
+  /// Empty space left between packed charts, as a fraction of the largest chart's size, in
+  /// [0, 1].
+  double chart_gap = 0.02;
+};
+
+/// The result of `parameterize_surface()`.
+///
+/// \tparam Kernel the kernel of the points of the meshes and of the UVs
+template <class Kernel>
+struct Surface_parameterization
+{
+  /// The mesh type of `cut.mesh`.
+  using Mesh = typename Cut_graph<Kernel>::Mesh;
+  /// Halfedge of `cut.mesh`.
+  using halfedge_descriptor = typename Mesh::Halfedge_index;
+
+  /// One chart: a connected component cut open and mapped.
+  struct Chart
+  {
+    std::size_t faces = 0;              ///< faces of the chart
+    std::size_t border_vertices = 0;    ///< vertices on the boundary of its disk
+    std::array<double, 4> uv_box{{0, 0, 0, 0}}; ///< its UV bounding box: min u, min v, max u, max v
+    Distortion_summary distortion;      ///< distortion of its (packed) map
+    std::string solver;                 ///< the linear solver used
+    bool bijective = false;             ///< exact certification of its packed UVs
+    std::size_t flipped_faces = 0;      ///< UV triangles turning clockwise (exact)
+    std::size_t degenerate_faces = 0;   ///< UV triangles of zero area (exact)
+  };
+
+  /// The cut graph; its `mesh` is the parameterized mesh (the input, with the meridians
+  /// inserted when `Cut_method::reeb_meridians` placed some).
+  Cut_graph<Kernel> cut;
+  /// UV of every face corner: `corner_uv[h]` is the UV of `target(h)` seen from `face(h)`, by
+  /// halfedge index of `cut.mesh`; (0, 0) on border halfedges.
+  std::vector<typename Kernel::Point_2> corner_uv;
+  /// One chart per component, in the order of `cut.components`.
+  std::vector<Chart> charts;
+  /// The union of the cut-open disks, one component per chart, with `disk_uv` per vertex: the
+  /// same map as `corner_uv`, as a mesh with one UV per vertex (what an OBJ writer or a CGAL
+  /// parameterizer of a disk wants).
+  Mesh disks;
+  std::vector<typename Kernel::Point_2> disk_uv;  ///< UV per vertex of `disks`
+  std::vector<std::size_t> disk_to_mesh;         ///< vertex of `disks` -> vertex of `cut.mesh`
+  Distortion_summary distortion;                 ///< of the whole map
+  /// Every chart bijective and the charts' boxes disjoint: the map is injective.
+  bool bijective = false;
+};
+
+namespace internal {
+namespace cut_graph {
+
+template <class K>
+struct Mapped_chart
+{
+  parameterization::Cut_mesh<K> disk;
+  std::vector<typename K::Point_2> uv; ///< per disk vertex
+  typename Surface_parameterization<K>::Chart chart;
+};
+
+/// Cuts one component open and maps its disk with `parameterize_disk()`.
+template <class K>
+Mapped_chart<K> map_component(const Component_cut<K>& c, const Global_parameterization_options& options)
+{
+  Mapped_chart<K> m;
+  m.disk = cut_along<K>(c.mesh, c.cut);
+  m.uv.assign(m.disk.mesh.number_of_vertices(), typename K::Point_2(0, 0));
+  auto uv_map = CGAL::make_property_map(m.uv);
+  const auto report = parameterize_disk(m.disk.mesh, uv_map, options.map);
+  m.chart.faces = m.disk.mesh.number_of_faces();
+  m.chart.border_vertices = report.border_vertices;
+  m.chart.solver = report.solver;
+  return m;
+}
+
+/// Scales every chart to the area of its surface and packs the charts in rows (tallest first),
+/// then scales the whole into [0, 1]^2. Scale factors are powers of two, so that only the
+/// translations round.
+template <class K>
+void pack_charts(std::vector<Mapped_chart<K>>& charts, double gap)
+{
+  struct Box { double x0, y0, x1, y1; };
+  std::vector<Box> boxes;
+  for (auto& m : charts) {
+    double area_uv = 0, area_3d = 0;
+    for (auto f : m.disk.mesh.faces()) {
+      const auto h = m.disk.mesh.halfedge(f);
+      const auto a = m.disk.mesh.source(h), b = m.disk.mesh.target(h), c = m.disk.mesh.target(m.disk.mesh.next(h));
+      area_uv += std::abs(CGAL::to_double(CGAL::area(m.uv[std::size_t(a)], m.uv[std::size_t(b)], m.uv[std::size_t(c)])));
+      area_3d += std::sqrt(CGAL::to_double(CGAL::squared_area(m.disk.mesh.point(a), m.disk.mesh.point(b), m.disk.mesh.point(c))));
+    }
+    const double s = area_uv > 0 && area_3d > 0 ? std::exp2(std::round(0.5 * std::log2(area_3d / area_uv))) : 1.;
+    Box box{HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (auto& p : m.uv) {
+      p = typename K::Point_2(p.x() * s, p.y() * s);
+      box = {(std::min)(box.x0, CGAL::to_double(p.x())), (std::min)(box.y0, CGAL::to_double(p.y())),
+             (std::max)(box.x1, CGAL::to_double(p.x())), (std::max)(box.y1, CGAL::to_double(p.y()))};
+    }
+    boxes.push_back(box);
+  }
+  // Rows of charts, tallest first, rows about as wide as the square root of the total area.
+  std::vector<std::size_t> order(charts.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return boxes[a].y1 - boxes[a].y0 > boxes[b].y1 - boxes[b].y0;
+  });
+  double total = 0, largest = 0;
+  for (const Box& b : boxes) {
+    total += (b.x1 - b.x0) * (b.y1 - b.y0);
+    largest = (std::max)({largest, b.x1 - b.x0, b.y1 - b.y0});
+  }
+  const double spacing = gap * largest, row_width = (std::max)(std::sqrt(total), largest);
+  std::vector<std::array<double, 2>> offset(charts.size());
+  double x = 0, y = 0, row_height = 0, width = 0;
+  for (std::size_t k : order) {
+    const double w = boxes[k].x1 - boxes[k].x0, h = boxes[k].y1 - boxes[k].y0;
+    if (x > 0 && x + w > row_width) {
+      x = 0;
+      y += row_height + spacing;
+      row_height = 0;
+    }
+    offset[k] = {x - boxes[k].x0, y - boxes[k].y0};
+    x += w + spacing;
+    width = (std::max)(width, x - spacing);
+    row_height = (std::max)(row_height, h);
+  }
+  const double extent = (std::max)(width, y + row_height);
+  const double s = extent > 0 ? std::exp2(-std::ceil(std::log2(extent))) : 1.;
+  for (std::size_t k = 0; k < charts.size(); ++k)
+    for (auto& p : charts[k].uv)
+      p = typename K::Point_2((CGAL::to_double(p.x()) + offset[k][0]) * s,
+                              (CGAL::to_double(p.y()) + offset[k][1]) * s);
+}
+
+/// Certifies and measures a packed chart.
+template <class K>
+void certify_chart(Mapped_chart<K>& m)
+{
+  auto uv_map = CGAL::make_property_map(m.uv);
+  const auto certification = certify_bijectivity(m.disk.mesh, uv_map);
+  m.chart.bijective = certification.bijective;
+  m.chart.flipped_faces = certification.negative_faces;
+  m.chart.degenerate_faces = certification.degenerate_faces;
+  m.chart.distortion = distortion_summary(m.disk.mesh, uv_map);
+  m.chart.uv_box = {HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const auto& p : m.uv)
+    m.chart.uv_box = {(std::min)(m.chart.uv_box[0], CGAL::to_double(p.x())),
+                      (std::min)(m.chart.uv_box[1], CGAL::to_double(p.y())),
+                      (std::max)(m.chart.uv_box[2], CGAL::to_double(p.x())),
+                      (std::max)(m.chart.uv_box[3], CGAL::to_double(p.y()))};
+}
+
+inline bool boxes_disjoint(const std::array<double, 4>& a, const std::array<double, 4>& b)
+{
+  return a[2] < b[0] || b[2] < a[0] || a[3] < b[1] || b[3] < a[1];
+}
+
+} // namespace cut_graph
+} // namespace internal
+
+/// \name Global parameterization
+/// @{
+
+/// Parameterizes every connected component of `tm`, of any genus and with any number of
+/// boundaries: cut into a disk (`compute_cut_graph()` with `options.cut`), convex-combination
+/// map of the disk (`parameterize_disk()` with `options.map`), charts packed into [0, 1]^2.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \param tm an orientable manifold triangle mesh (not modified); no zero-area face unless
+///        `options.map.weights` is `Weight_type::uniform`
+/// \param options cut, map and packing options
+/// \param np optional `vertex_point_map`, `geom_traits` (its kernel is that of the result),
+///        `vertex_index_map`, `face_index_map`
+/// \returns the cut graph, the UV of every corner, the charts and their certification
+/// \complexity the cut graph, then one sparse solve per component (see `parameterize_disk()`)
+/// \throws Invalid_input the kinds of `compute_cut_graph()` and `parameterize_disk()`;
+///         `bad_parameter` for `Border_shape::given` or `chart_gap` outside [0, 1]
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Surface_parameterization<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
+parameterize_surface(const TriangleMesh& tm,
+                     const Global_parameterization_options& options = Global_parameterization_options(),
+                     const NamedParameters& np = parameters::default_values())
+{
+  using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using Vertex = typename Surface_parameterization<K>::Mesh::Vertex_index;
+  using Size = typename Surface_parameterization<K>::Mesh::size_type;
+  namespace C = internal::cut_graph;
+  const char* caller = "parameterize_surface";
+  if (options.map.border == Border_shape::given)
+    internal::throw_input_error(Error_kind::bad_parameter, caller,
+                                ": Border_shape::given is not available for a global parameterization");
+  if (!(options.chart_gap >= 0 && options.chart_gap <= 1))
+    internal::throw_input_error(Error_kind::bad_parameter, caller, ": chart_gap = ",
+                                options.chart_gap, " is not in [0, 1]");
+  Surface_requirements requirements;
+  requirements.allow_degenerate_faces = options.map.weights == Weight_type::uniform;
+  internal::checked_topology_summary(tm, caller, requirements, np);
+  C::check_cut_options(options.cut, num_vertices(tm), caller);
+  const auto parts = C::split_components<typename K::Point_3>(
+      tm, internal::vertex_point_map(tm, np), CGAL::get_initialized_vertex_index_map(tm, np),
+      CGAL::get_initialized_face_index_map(tm, np));
+
+  Surface_parameterization<K> result;
+  std::vector<C::Component_cut<K>> cuts;
+  std::vector<C::Mapped_chart<K>> charts;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    cuts.push_back(C::cut_component<K>(parts[k].mesh, options.cut, k));
+    C::append_cut(result.cut, cuts.back(), parts[k]);
+    charts.push_back(C::map_component(cuts.back(), options));
+  }
+  C::pack_charts(charts, options.chart_gap);
+
+  auto& mesh = result.cut.mesh;
+  result.corner_uv.assign(mesh.number_of_halfedges(), typename K::Point_2(0, 0));
+  std::size_t vertex_offset = 0;
+  result.bijective = true;
+  for (std::size_t k = 0; k < charts.size(); ++k) {
+    auto& m = charts[k];
+    C::certify_chart(m);
+    const auto& cm = cuts[k].mesh;
+    const auto shifted = [&](Vertex v) { return Vertex(Size(std::size_t(v) + vertex_offset)); };
+    for (auto h : cm.halfedges())
+      if (!cm.is_border(h))
+        result.corner_uv[std::size_t(mesh.halfedge(shifted(cm.source(h)), shifted(cm.target(h))))] =
+            m.uv[std::size_t(m.disk.corner_vertex[std::size_t(h)])];
+    C::append_component(result.disks, m.disk.mesh);
+    for (std::size_t i = 0; i < m.uv.size(); ++i) {
+      result.disk_uv.push_back(m.uv[i]);
+      result.disk_to_mesh.push_back(std::size_t(m.disk.to_refined[i]) + vertex_offset);
+    }
+    vertex_offset += cm.number_of_vertices();
+    result.bijective = result.bijective && m.chart.bijective;
+    for (std::size_t j = 0; j < k; ++j)
+      result.bijective = result.bijective && C::boxes_disjoint(charts[j].chart.uv_box, m.chart.uv_box);
+    result.charts.push_back(m.chart);
+  }
+  result.distortion = distortion_summary(result.disks, CGAL::make_property_map(result.disk_uv));
+  return result;
+}
+
+/// @}
+
+} // namespace Surface_mesh_analysis
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_ANALYSIS_GLOBAL_PARAMETERIZATION_H
