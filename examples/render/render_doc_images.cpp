@@ -4,6 +4,8 @@
 //   knot2.png             knot2.off, two linked tori, one colour per connected component
 //   bunny-height.png      bunny00.off, a scalar field (height) through the viridis colour map
 //   elephant-wireframe.png elephant.off, flat shading with the wireframe overlaid
+//   mushroom-checkerboard.png mushroom.off, a disk, parameterized onto the unit circle
+//                         (shape-preserving weights) and textured with a checkerboard
 //
 // Usage: example_render_doc_images MESH_DIR [OUTPUT_DIR]
 // Regenerate the committed pictures with
@@ -15,6 +17,7 @@
 #include <CGAL/Surface_mesh_analysis/IO/png.h>
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/IO/render_mesh.h>
+#include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -25,6 +28,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -97,6 +101,28 @@ bool show_wireframe(const Mesh& mesh, Options& options)
   return has_genus(mesh, 3, 0);
 }
 
+bool show_checkerboard(const Mesh& mesh, Options& options)
+{
+  if (!has_genus(mesh, 0, 1))
+    return false;
+  // parameterize_disk writes one UV per vertex; the texture reads one per corner (halfedge), as
+  // a Seam_mesh stores them. The maps live as long as the texture that reads them.
+  auto vertex_uv = std::make_shared<std::vector<Kernel::Point_2>>(num_vertices(mesh));
+  auto corner_uv = std::make_shared<std::vector<Kernel::Point_2>>(num_halfedges(mesh));
+  const auto report = SMA::parameterize_disk(mesh, CGAL::make_property_map(*vertex_uv));
+  for (auto h : halfedges(mesh))
+    if (!is_border(h, mesh))
+      (*corner_uv)[std::size_t(h)] = (*vertex_uv)[std::size_t(target(h, mesh))];
+  const auto checkerboard = SMA::IO::checkerboard_texture(mesh, CGAL::make_property_map(*corner_uv), 20);
+  options.surface_texture = [checkerboard, corner_uv](Mesh::Face_index f, const std::array<double, 3>& b) {
+    return checkerboard(f, b);
+  };
+  options.polylines = SMA::IO::boundary_polylines(mesh, 3.0);
+  if (!report.certification.bijective)
+    std::cerr << "the parameterization of the mushroom is not bijective\n";
+  return report.certification.bijective;
+}
+
 bool is_blank(const SMA::IO::Image& image, SMA::IO::Rgb background)
 {
   for (int y = 0; y < image.height; ++y)
@@ -147,6 +173,7 @@ int main(int argc, char** argv)
       {"knot2.off", "knot2.png", 10, 20, y_up, color_components},
       {"bunny00.off", "bunny-height.png", 20, 10, y_up, color_by_height},
       {"elephant.off", "elephant-wireframe.png", 30, 10, y_up, show_wireframe},
+      {"mushroom.off", "mushroom-checkerboard.png", 210, 25, y_up, show_checkerboard},
   };
   bool all_good = true;
   try {

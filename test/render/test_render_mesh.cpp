@@ -136,6 +136,146 @@ void check_mesh_error(const Mesh& mesh, SMA::Error_kind kind)
   }
 }
 
+/// Two triangles: the square [0, 1]² of the plane z = slope_x · x + slope_y · y; face (a, b, c)
+/// below the diagonal x = y, face (a, c, d) above it.
+Mesh unit_square(double slope_x = 0, double slope_y = 0)
+{
+  Mesh square;
+  std::vector<Mesh::Vertex_index> v;
+  for (auto xy : {std::array<double, 2>{{0, 0}}, {{1, 0}}, {{1, 1}}, {{0, 1}}})
+    v.push_back(square.add_vertex(Point(xy[0], xy[1], slope_x * xy[0] + slope_y * xy[1])));
+  square.add_face(v[0], v[1], v[2]);
+  square.add_face(v[0], v[2], v[3]);
+  return square;
+}
+
+/// Per-corner UVs: each corner gets the (x, y) of its vertex, plus `offset_above_diagonal` in
+/// the face above the diagonal, so that the two faces disagree along their shared edge (a seam).
+template <class UV>
+auto corner_uvs_from_positions(Mesh& mesh, double offset_above_diagonal = 0)
+{
+  auto uv = mesh.add_property_map<Mesh::Halfedge_index, UV>("h:uv").first;
+  for (auto f : faces(mesh)) {
+    double x_minus_y = 0;
+    for (auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh))
+      x_minus_y += mesh.point(target(h, mesh)).x() - mesh.point(target(h, mesh)).y();
+    const double offset = x_minus_y < 0 ? offset_above_diagonal : 0;
+    for (auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh)) {
+      const Point& p = mesh.point(target(h, mesh));
+      uv[h] = UV{p.x() + offset, p.y()};
+    }
+  }
+  return uv;
+}
+
+/// The checkerboard's definition, written out: dark where ⌊u·n⌋ + ⌊v·n⌋ is even.
+Rgb expected_checker(double u, double v, double n, Rgb dark, Rgb light)
+{
+  return (long(std::floor(u * n)) + long(std::floor(v * n))) % 2 == 0 ? dark : light;
+}
+
+/// Front view of the unit square with unshaded colours (ambient 1): with margin 0.1 the square
+/// fills [40, 360]² of the 400 × 400 picture, so the point (x, y) is at pixel (40 + 320 x, 360 − 320 y).
+Options square_front_view()
+{
+  Options options = square_view();
+  options.ambient = 1;
+  return options;
+}
+
+Rgb rgb_at_point(const Image& image, double x, double y)
+{
+  return rgb_at(image, int(40 + 320 * x), int(360 - 320 * y));
+}
+
+/// Where the documented camera at azimuth 0, elevation 0, up +y (the viewer on +z, +x to the
+/// right) shows a point in perspective: from the centre c of the scene's bounding box, the eye is
+/// at distance R / sin(fov / 2) toward +z (R half the box diagonal: the bounding sphere is seen
+/// under the field of view); the projected scene is scaled and centred to fill the picture minus
+/// the margin. Written from the documentation of `Camera`, not from the renderer.
+class Documented_perspective
+{
+public:
+  Documented_perspective(const std::vector<Point>& scene, const Options& options)
+    : width_(options.width), height_(options.height)
+  {
+    CGAL::Bbox_3 box;
+    for (const Point& p : scene)
+      box += p.bbox();
+    const double radius = 0.5 * std::sqrt(CGAL::square(box.xmax() - box.xmin()) +
+                                          CGAL::square(box.ymax() - box.ymin()) +
+                                          CGAL::square(box.zmax() - box.zmin()));
+    eye_ = Point(0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()),
+                 0.5 * (box.zmin() + box.zmax()) +
+                     radius / std::sin(0.5 * options.camera.field_of_view_degrees * pi / 180));
+    double u_min = 1e300, u_max = -1e300, v_min = 1e300, v_max = -1e300;
+    for (const Point& p : scene) {
+      const auto q = on_image_plane(p);
+      u_min = (std::min)(u_min, q[0]);
+      u_max = (std::max)(u_max, q[0]);
+      v_min = (std::min)(v_min, q[1]);
+      v_max = (std::max)(v_max, q[1]);
+    }
+    const double usable = 1 - 2 * options.camera.margin;
+    scale_ = (std::min)(usable * width_ / (u_max - u_min), usable * height_ / (v_max - v_min));
+    u_center_ = 0.5 * (u_min + u_max);
+    v_center_ = 0.5 * (v_min + v_max);
+  }
+
+  /// The pixel (column, row) that shows `p`.
+  std::array<int, 2> pixel(const Point& p) const
+  {
+    const auto q = on_image_plane(p);
+    return {{int(std::floor(0.5 * width_ + scale_ * (q[0] - u_center_))),
+             int(std::floor(0.5 * height_ - scale_ * (q[1] - v_center_)))}};
+  }
+
+private:
+  std::array<double, 2> on_image_plane(const Point& p) const
+  {
+    const double distance = eye_.z() - p.z();
+    return {{(p.x() - eye_.x()) / distance, (p.y() - eye_.y()) / distance}};
+  }
+
+  double width_, height_;
+  Point eye_;
+  double scale_ = 1, u_center_ = 0, v_center_ = 0;
+};
+
+std::vector<Point> mesh_points(const Mesh& mesh)
+{
+  std::vector<Point> points;
+  for (auto v : vertices(mesh))
+    points.push_back(mesh.point(v));
+  return points;
+}
+
+/// A texture showing the barycentric coordinates it is given as red, green and blue.
+Options::Surface_texture barycentric_colors()
+{
+  return [](Mesh::Face_index, const std::array<double, 3>& b) {
+    const auto channel = [](double t) { return std::uint8_t(std::lround(255 * t)); };
+    return Rgb{channel(b[0]), channel(b[1]), channel(b[2])};
+  };
+}
+
+/// The barycentric coordinates of (x, y) in the triangle (p0, p1, p2) of the plane z = 0.
+std::array<double, 3> barycentrics_2(const std::array<Point, 3>& p, double x, double y)
+{
+  const auto area = [](double ax, double ay, double bx, double by, double cx, double cy) {
+    return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+  };
+  const double total = area(p[0].x(), p[0].y(), p[1].x(), p[1].y(), p[2].x(), p[2].y());
+  return {{area(x, y, p[1].x(), p[1].y(), p[2].x(), p[2].y()) / total,
+           area(p[0].x(), p[0].y(), x, y, p[2].x(), p[2].y()) / total,
+           area(p[0].x(), p[0].y(), p[1].x(), p[1].y(), x, y) / total}};
+}
+
+int channel_difference(Rgb a, Rgb b)
+{
+  return (std::max)({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(sphere_covers_a_disk_in_both_projections)
@@ -453,4 +593,199 @@ BOOST_AUTO_TEST_CASE(bad_meshes_are_rejected)
   Mesh infinite = unit_sphere(0);
   infinite.point(*vertices(infinite).begin()) = Point(std::numeric_limits<double>::infinity(), 0, 0);
   check_mesh_error(infinite, SMA::Error_kind::non_finite_coordinates);
+}
+
+BOOST_AUTO_TEST_CASE(checkerboard_shows_the_uv_squares)
+{
+  // UVs = positions, 2 squares per unit: the four quadrants of the square alternate, dark at the
+  // UV origin (lower left) and at the upper right.
+  Mesh square = unit_square();
+  const auto uv = corner_uvs_from_positions<std::array<double, 2>>(square);
+  const Rgb dark = {20, 40, 60}, light = {200, 220, 240};
+  Options options = square_front_view();
+  options.surface_texture = SMA::IO::checkerboard_texture(square, uv, 2, dark, light);
+  const Image image = SMA::IO::render_mesh(square, options);
+  BOOST_TEST((rgb_at_point(image, 0.25, 0.25) == dark));
+  BOOST_TEST((rgb_at_point(image, 0.75, 0.25) == light));
+  BOOST_TEST((rgb_at_point(image, 0.25, 0.75) == light));
+  BOOST_TEST((rgb_at_point(image, 0.75, 0.75) == dark));
+  // A 10 × 10 grid of points, at least 16 pixels from the lines between squares.
+  int wrong = 0;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) {
+      const double x = 0.05 + 0.1 * i, y = 0.05 + 0.1 * j;
+      wrong += rgb_at_point(image, x, y) != expected_checker(x, y, 2, dark, light);
+    }
+  BOOST_TEST(wrong == 0);
+  // Finer squares: 8 per unit, sampled at the centre of each square.
+  options.surface_texture = SMA::IO::checkerboard_texture(square, uv, 8, dark, light);
+  const Image fine = SMA::IO::render_mesh(square, options);
+  wrong = 0;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      wrong += rgb_at_point(fine, (i + 0.5) / 8, (j + 0.5) / 8) != ((i + j) % 2 == 0 ? dark : light);
+  BOOST_TEST(wrong == 0);
+}
+
+BOOST_AUTO_TEST_CASE(checkerboard_follows_per_corner_uvs_across_a_seam)
+{
+  // The face above the diagonal has its UVs shifted by half a unit (one square at 2 squares per
+  // unit): the shared corners have different UVs in the two faces, and each face shows its own
+  // checkerboard, flipped from one side of the diagonal to the other.
+  Mesh square = unit_square();
+  const auto uv = corner_uvs_from_positions<Kernel::Point_2>(square, 0.5);
+  const Rgb dark = {0, 0, 0}, light = {255, 255, 255};
+  Options options = square_front_view();
+  options.surface_texture = SMA::IO::checkerboard_texture(square, uv, 2, dark, light);
+  const Image image = SMA::IO::render_mesh(square, options);
+  // In the lower-left quadrant, the two sides of the diagonal differ.
+  BOOST_TEST((rgb_at_point(image, 0.35, 0.1) == dark));
+  BOOST_TEST((rgb_at_point(image, 0.1, 0.35) == light));
+  // A 10 × 10 grid of points, at least 6 pixels from the diagonal and 10 from the square lines.
+  int wrong = 0;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) {
+      const double x = 0.05 + 0.1 * i, y = 0.03 + 0.1 * j;
+      const double u = x + (y > x ? 0.5 : 0);
+      wrong += rgb_at_point(image, x, y) != expected_checker(u, y, 2, dark, light);
+    }
+  BOOST_TEST(wrong == 0);
+}
+
+BOOST_AUTO_TEST_CASE(non_finite_uvs_give_a_grey_face)
+{
+  Mesh square = unit_square();
+  auto uv = corner_uvs_from_positions<std::array<double, 2>>(square);
+  const Rgb dark = {0, 0, 100}, light = {0, 200, 0}, grey = {128, 128, 128};
+  Options options = square_front_view();
+  options.surface_texture = SMA::IO::checkerboard_texture(square, uv, 2, dark, light);
+  const auto upper_face = *std::next(faces(square).begin());
+  const auto corner = halfedge(upper_face, square);
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    uv[corner] = {{0.5, bad}};
+    const Image image = SMA::IO::render_mesh(square, options);
+    BOOST_TEST((rgb_at_point(image, 0.2, 0.6) == grey));
+    BOOST_TEST((rgb_at_point(image, 0.4, 0.9) == grey));
+    // The other face keeps its checkerboard.
+    BOOST_TEST((rgb_at_point(image, 0.6, 0.2) == light));
+    BOOST_TEST((rgb_at_point(image, 0.9, 0.8) == dark));
+  }
+  // Huge finite UVs overflow once scaled: grey where they do, squares elsewhere, never another
+  // colour (and no undefined behaviour, which the sanitizer build checks). One sample per pixel,
+  // so that no pixel averages squares.
+  uv[corner] = {{1e308, -1e308}};
+  options.supersampling = 1;
+  options.surface_texture = SMA::IO::checkerboard_texture(square, uv, 1e10, dark, light);
+  const Image image = SMA::IO::render_mesh(square, options);
+  std::size_t other = 0;
+  for (int y = 50; y < 350; ++y)
+    for (int x = 50; x < 350; ++x) {
+      const Rgb c = rgb_at(image, x, y);
+      other += c != grey && c != dark && c != light;
+    }
+  BOOST_TEST(other == 0u);
+  BOOST_TEST(count_pixels(image, grey) > 0u);
+  BOOST_TEST(count_pixels(image, dark) + count_pixels(image, light) > 0u);
+}
+
+BOOST_AUTO_TEST_CASE(texture_barycentric_coordinates_follow_the_documented_corners)
+{
+  // b[k] is the weight of target(h_k), h0 = halfedge(f), h1 = next(h0), h2 = next(h1). A texture
+  // painting b as (red, green, blue) shows the barycentric coordinates computed here directly.
+  Mesh square = unit_square();
+  Options options = square_front_view();
+  options.surface_texture = barycentric_colors();
+  const Image image = SMA::IO::render_mesh(square, options);
+  int worst = 0;
+  for (auto f : faces(square)) {
+    const auto h0 = halfedge(f, square), h1 = next(h0, square), h2 = next(h1, square);
+    const std::array<Point, 3> corner = {square.point(target(h0, square)), square.point(target(h1, square)),
+                                         square.point(target(h2, square))};
+    // Points near each corner and at the centroid; pixel centres, where the samples average to.
+    for (const auto& w : {std::array<double, 3>{{0.8, 0.1, 0.1}}, {{0.1, 0.8, 0.1}}, {{0.1, 0.1, 0.8}},
+                          {{1 / 3.0, 1 / 3.0, 1 / 3.0}}}) {
+      const double x = w[0] * corner[0].x() + w[1] * corner[1].x() + w[2] * corner[2].x();
+      const double y = w[0] * corner[0].y() + w[1] * corner[1].y() + w[2] * corner[2].y();
+      const int px = int(40 + 320 * x), py = int(360 - 320 * y);
+      const auto b = barycentrics_2(corner, (px + 0.5 - 40) / 320, (360 - (py + 0.5)) / 320);
+      const Rgb expected = {std::uint8_t(std::lround(255 * b[0])), std::uint8_t(std::lround(255 * b[1])),
+                            std::uint8_t(std::lround(255 * b[2]))};
+      worst = (std::max)(worst, channel_difference(rgb_at(image, px, py), expected));
+    }
+  }
+  BOOST_TEST(worst <= 1);
+}
+
+BOOST_AUTO_TEST_CASE(perspective_texturing_is_perspective_correct)
+{
+  // A square slanted away from the viewer (z = −0.6 x − 1.2 y) in a wide perspective: the far
+  // side looks much shorter than the near one, and screen-space (affine) interpolation would be
+  // visibly wrong.
+  Mesh square = unit_square(-0.6, -1.2);
+  Options options = square_front_view();
+  options.camera.projection = SMA::IO::Projection::perspective;
+  options.camera.field_of_view_degrees = 90;
+  const Documented_perspective camera(mesh_points(square), options);
+
+  // The centroid of each face in 3D is where its barycentric coordinates are (1/3, 1/3, 1/3).
+  options.surface_texture = barycentric_colors();
+  Image image = SMA::IO::render_mesh(square, options);
+  for (auto f : faces(square)) {
+    CGAL::Vector_3<Kernel> sum(0, 0, 0);
+    for (auto h : CGAL::halfedges_around_face(halfedge(f, square), square))
+      sum = sum + (square.point(target(h, square)) - CGAL::ORIGIN);
+    const auto pixel = camera.pixel(CGAL::ORIGIN + sum / 3);
+    BOOST_TEST(channel_difference(rgb_at(image, pixel[0], pixel[1]), Rgb{85, 85, 85}) <= 3);
+  }
+
+  // The checker lines stay straight: points of the square along lines of constant u (near both
+  // sides of every column of squares) and of constant v show the colour of their square.
+  Mesh::Property_map<Mesh::Halfedge_index, std::array<double, 2>> uv =
+      corner_uvs_from_positions<std::array<double, 2>>(square);
+  const Rgb dark = {0, 0, 0}, light = {255, 255, 255};
+  options.surface_texture = SMA::IO::checkerboard_texture(square, uv, 4, dark, light);
+  image = SMA::IO::render_mesh(square, options);
+  int wrong = 0, checked = 0;
+  for (int column = 0; column < 4; ++column)
+    for (double u : {column / 4.0 + 0.02, column / 4.0 + 0.125, column / 4.0 + 0.23})
+      for (int k = 0; k < 40; ++k) {
+        const double v = 0.0125 + 0.025 * k;
+        if (std::abs(v * 4 - std::lround(v * 4)) < 0.08)
+          continue; // too close to a line of constant v
+        const auto pixel = camera.pixel(Point(u, v, -0.6 * u - 1.2 * v));
+        ++checked;
+        wrong += rgb_at(image, pixel[0], pixel[1]) != expected_checker(u, v, 4, dark, light);
+      }
+  BOOST_TEST(checked > 300);
+  BOOST_TEST(wrong == 0);
+}
+
+BOOST_AUTO_TEST_CASE(bad_texture_options_are_rejected)
+{
+  const auto texture = [](Mesh::Face_index, const std::array<double, 3>&) { return Rgb(); };
+  check_bad_parameter([&](Options& o) {
+    o.surface_texture = texture;
+    o.face_color = [](Mesh::Face_index) { return Rgb(); };
+  }, "face_color and surface_texture are both set");
+  check_bad_parameter([&](Options& o) {
+    o.surface_texture = texture;
+    o.vertex_color = [](Mesh::Vertex_index) { return Rgb(); };
+  }, "vertex_color and surface_texture are both set");
+  check_bad_parameter([&](Options& o) {
+    o.surface_texture = texture;
+    o.face_color = [](Mesh::Face_index) { return Rgb(); };
+    o.vertex_color = [](Mesh::Vertex_index) { return Rgb(); };
+  }, "face_color, vertex_color and surface_texture are all set");
+
+  Mesh square = unit_square();
+  const auto uv = corner_uvs_from_positions<Kernel::Point_2>(square);
+  for (double squares : {0.0, -2.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    try {
+      SMA::IO::checkerboard_texture(square, uv, squares);
+      BOOST_ERROR("no exception for squares_per_unit " << squares);
+    } catch (const SMA::Invalid_input& e) {
+      BOOST_TEST(SMA::to_string(e.kind()) == "bad_parameter");
+      BOOST_TEST(std::string(e.what()).find("squares_per_unit") != std::string::npos, e.what());
+    }
+  }
 }

@@ -6,8 +6,9 @@
 
 /// \file render_mesh.h
 /// Pictures of meshes without a GUI: a small software rasterizer (z-buffer, Lambert and ambient
-/// shading, per-face or per-vertex colours, wireframe, highlighted polylines, 2×2 anti-aliasing)
-/// and colour maps for scalar fields and labels. The result is an `Image`, written with
+/// shading, per-face or per-vertex colours or a texture through per-corner UVs, wireframe,
+/// highlighted polylines, 2×2 anti-aliasing), colour maps for scalar fields and labels, and a
+/// checkerboard texture to judge a UV map. The result is an `Image`, written with
 /// `write_png()`.
 
 #include <CGAL/Surface_mesh_analysis/IO/png.h>
@@ -154,13 +155,26 @@ struct Render_options
   /// Face normals or interpolated vertex normals.
   Shading shading = Shading::smooth;
 
-  /// Colour of the surface when neither `face_color` nor `vertex_color` is set.
+  /// The colour of a point of a face: `texture(f, b)` is the colour of the point of face `f`
+  /// whose barycentric coordinates are `b` (see `surface_texture`).
+  using Surface_texture = std::function<Rgb(face_descriptor, const std::array<double, 3>&)>;
+
+  /// Colour of the surface when none of `face_color`, `vertex_color` and `surface_texture` is set.
   Rgb surface_color = {200, 200, 205};
   /// Optional: the colour of each face (labels, segments); flat over the face.
   std::function<Rgb(face_descriptor)> face_color;
-  /// Optional: the colour of each vertex (scalar fields), interpolated across faces. Set at most
-  /// one of `face_color` and `vertex_color`.
+  /// Optional: the colour of each vertex (scalar fields), interpolated across faces.
   std::function<Rgb(vertex_descriptor)> vertex_color;
+  /// Optional: a texture, evaluated at every sample of the picture (so anti-aliased like the
+  /// rest), then shaded like the other colours. The barycentric coordinates `b` of a point of face
+  /// `f` refer to the corners at the targets of h0 = `halfedge(f)`, h1 = `next(h0)` and
+  /// h2 = `next(h1)`: the point is b[0]·target(h0) + b[1]·target(h1) + b[2]·target(h2), with
+  /// b[k] ≥ 0 and b[0] + b[1] + b[2] = 1 (up to rounding). A per-corner UV map in the manner of
+  /// `CGAL::Seam_mesh` (halfedge h → UV of the corner (face(h), target(h))) thus gives the UV of
+  /// the point as b[0]·uv[h0] + b[1]·uv[h1] + b[2]·uv[h2]; `checkerboard_texture()` does so.
+  /// Perspective views interpolate `b` perspective-correctly. Set at most one of `face_color`,
+  /// `vertex_color` and `surface_texture`.
+  Surface_texture surface_texture;
 
   /// Direction toward the light in the camera's frame: x to the right of the picture, y up,
   /// z toward the viewer. A finite non-zero vector; the default lights from the upper left.
@@ -254,6 +268,27 @@ inline void check_polyline(const IO::Highlighted_polyline& polyline, std::size_t
   }
 }
 
+/// Throws `bad_parameter` when more than one of the per-face, per-vertex and texture colour
+/// sources is set: which one should win is not for the renderer to guess.
+template <class TriangleMesh>
+void check_one_color_source(const IO::Render_options<TriangleMesh>& options)
+{
+  std::vector<std::string> set;
+  if (options.face_color)
+    set.push_back("face_color");
+  if (options.vertex_color)
+    set.push_back("vertex_color");
+  if (options.surface_texture)
+    set.push_back("surface_texture");
+  if (set.size() < 2)
+    return;
+  std::string names = set[0];
+  for (std::size_t k = 1; k < set.size(); ++k)
+    names += (k + 1 == set.size() ? " and " : ", ") + set[k];
+  throw_bad_render_option(names + (set.size() == 2 ? " are both set" : " are all set") +
+                          "; set at most one of face_color, vertex_color and surface_texture");
+}
+
 template <class TriangleMesh>
 void check_render_options(const IO::Render_options<TriangleMesh>& options)
 {
@@ -274,8 +309,7 @@ void check_render_options(const IO::Render_options<TriangleMesh>& options)
   if (std::isnan(options.polyline_depth_tolerance) || options.polyline_depth_tolerance < 0)
     throw_bad_render_option("polyline_depth_tolerance is " + describe(options.polyline_depth_tolerance) +
                             "; it must be >= 0");
-  if (options.face_color && options.vertex_color)
-    throw_bad_render_option("both face_color and vertex_color are set; set at most one");
+  check_one_color_source(options);
   for (std::size_t i = 0; i < options.polylines.size(); ++i)
     check_polyline(options.polylines[i], i);
 }
@@ -350,6 +384,14 @@ std::vector<Vec3> scene_points(const TriangleMesh& tm, const Geometry& geometry,
   return points;
 }
 
+/// `Fragment::weights` follow `triangle_vertices()` (source(h), target(h), target(next(h))); the
+/// texture convention starts at target(h) (`Render_options::surface_texture`), as per-corner UVs
+/// stored on halfedges do.
+inline std::array<double, 3> texture_barycentrics(const std::array<double, 3>& weights)
+{
+  return {weights[1], weights[2], weights[0]};
+}
+
 /// Draws every face of `tm` into `buffer` with Lambert + ambient shading.
 template <class TriangleMesh, class Geometry>
 void draw_faces(const TriangleMesh& tm, const Geometry& geometry,
@@ -390,7 +432,9 @@ void draw_faces(const TriangleMesh& tm, const Geometry& geometry,
           n = blended;
       }
       const double diffuse = (std::max)(0.0, facing * dot(n, light));
-      const IO::Rgb base = options.vertex_color ? interpolated(corner_colors, fragment.weights) : corner_colors[0];
+      const IO::Rgb base = options.surface_texture ? options.surface_texture(f, texture_barycentrics(fragment.weights))
+                           : options.vertex_color  ? interpolated(corner_colors, fragment.weights)
+                                                   : corner_colors[0];
       return scaled(base, options.ambient + (1 - options.ambient) * diffuse);
     };
     rasterize_triangle(buffer, {screen[i[0]], screen[i[1]], screen[i[2]]}, shade);
@@ -418,8 +462,9 @@ namespace IO {
 
 /// Renders `tm` into an image: the camera of `options.camera` fitted to the scene, a z-buffer,
 /// Lambert + ambient shading with face or smooth vertex normals, optional per-face or per-vertex
-/// colours, wireframe and highlighted polylines, and `options.supersampling`² samples per pixel
-/// averaged for anti-aliasing. The mesh is not modified.
+/// colours or a texture (`Render_options::surface_texture`), wireframe and highlighted
+/// polylines, and `options.supersampling`² samples per pixel averaged for anti-aliasing. The mesh
+/// is not modified.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
 /// \tparam NamedParameters a sequence of named parameters
@@ -432,7 +477,8 @@ namespace IO {
 ///
 /// \complexity O(n + p) for n faces covering p samples, plus the samples the polylines cover
 /// \throws Invalid_input of kind `bad_parameter` when an option is out of its documented range
-///         (the message names the option and its value), of kind `empty_mesh` when `tm` has no
+///         (the message names the option and its value) or when more than one of `face_color`,
+///         `vertex_color` and `surface_texture` is set, of kind `empty_mesh` when `tm` has no
 ///         face, of kind `not_triangle_mesh` when a face is not a triangle, of kind
 ///         `non_finite_coordinates` when a point is NaN or infinite
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
@@ -469,6 +515,61 @@ Image render_mesh(const TriangleMesh& tm,
                          view, buffer);
   return buffer.resolve(options.transparent_background);
 }
+
+/// \name Textures
+/// @{
+
+/// A checkerboard drawn through the per-corner UVs `corner_uv`, for
+/// `Render_options::surface_texture`: the way to judge a UV map by eye. Squares of equal size
+/// in UV show stretch where they look unequal on the surface, shear where they stop looking
+/// square, flipped or folded faces where the pattern breaks, and seams where it jumps.
+///
+/// The square [i, i + 1) × [j, j + 1) / `squares_per_unit` of the UV plane is `dark` when i + j
+/// is even, `light` otherwise (so the one at the UV origin is dark). The UV of the point of face
+/// f with barycentric coordinates b is b[0]·uv[h0] + b[1]·uv[h1] + b[2]·uv[h2] with
+/// h0 = `halfedge(f)`, h1 = `next(h0)`, h2 = `next(h1)`: `corner_uv[h]` is the UV of the corner
+/// (face(h), target(h)), as `CGAL::Seam_mesh` stores UVs, so a vertex on a seam can have one UV
+/// per face around it. A face with a NaN or infinite corner UV is drawn mid grey (128, 128, 128,
+/// before shading). For a map vertex → UV (as `parameterize_disk()` writes), fill the corner map
+/// with `corner_uv[h] = vertex_uv[target(h, tm)]` for every halfedge h of a face.
+///
+/// \tparam TriangleMesh a model of `HalfedgeGraph` and `FaceGraph`
+/// \tparam HalfedgeUVMap a readable property map, halfedge → `Point_2` of a CGAL kernel or
+///         `std::array<double, 2>` (anything whose `[0]` and `[1]` convert by `CGAL::to_double()`)
+/// \param tm the mesh; the returned function keeps a reference to it
+/// \param corner_uv the UV of each corner, read for the halfedges of faces only; the returned
+///        function keeps a copy of the map (as cheap as the map's own copies: the values it refers
+///        to must outlive the function)
+/// \param squares_per_unit squares per unit of u and of v, finite and > 0 (the default, 16, gives
+///        16 × 16 squares over the unit square that CGAL's parameterizations map onto)
+/// \param dark the colour of the squares with i + j even
+/// \param light the colour of the others
+/// \returns a texture for `Render_options::surface_texture`, costing three UV reads per sample
+/// \throws Invalid_input of kind `bad_parameter` when `squares_per_unit` is not finite and > 0
+template <class TriangleMesh, class HalfedgeUVMap>
+typename Render_options<TriangleMesh>::Surface_texture
+checkerboard_texture(const TriangleMesh& tm, HalfedgeUVMap corner_uv, double squares_per_unit = 16,
+                     Rgb dark = {70, 75, 90}, Rgb light = {235, 235, 235})
+{
+  if (!(squares_per_unit > 0) || !std::isfinite(squares_per_unit))
+    throw Invalid_input(Error_kind::bad_parameter,
+                        "checkerboard_texture: squares_per_unit is " +
+                            Surface_mesh_analysis::internal::render::describe(squares_per_unit) +
+                            "; it must be finite and > 0");
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  const TriangleMesh* mesh = &tm;
+  return [mesh, corner_uv, squares_per_unit, dark, light](face_descriptor f, const std::array<double, 3>& b) {
+    const auto uv_of = [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) {
+      const auto& p = get(corner_uv, h);
+      return std::array<double, 2>{{CGAL::to_double(p[0]), CGAL::to_double(p[1])}};
+    };
+    const auto h0 = halfedge(f, *mesh), h1 = next(h0, *mesh), h2 = next(h1, *mesh);
+    return Surface_mesh_analysis::internal::render::checker_color_in_triangle(
+        {{uv_of(h0), uv_of(h1), uv_of(h2)}}, b, squares_per_unit, dark, light);
+  };
+}
+
+/// @}
 
 /// The polyline through the halfedges `halfedges` of `tm` (for example the `halfedges` of a
 /// `Boundary_cycle`, or a cut): the source of each halfedge, then the target of the last one unless

@@ -59,6 +59,37 @@ inline IO::Rgb interpolated(const std::array<IO::Rgb, 3>& c, const std::array<do
           to_channel(w[0] * c[0].b + w[1] * c[1].b + w[2] * c[2].b)};
 }
 
+/// What a texture shows where it has nothing sensible to show (non-finite UVs): mid grey.
+inline IO::Rgb undefined_texture_color() { return {128, 128, 128}; }
+
+/// The checkerboard of `squares_per_unit` squares per unit at (u, v): the square
+/// [i, i + 1) × [j, j + 1) / squares_per_unit is `dark` when i + j is even, `light` otherwise;
+/// `undefined_texture_color()` where u or v times `squares_per_unit` is not finite.
+inline IO::Rgb checker_color(double u, double v, double squares_per_unit, IO::Rgb dark, IO::Rgb light)
+{
+  const double i = std::floor(u * squares_per_unit), j = std::floor(v * squares_per_unit);
+  if (!std::isfinite(i) || !std::isfinite(j))
+    return undefined_texture_color();
+  // Parities in doubles, not through a conversion to an integer, which overflows (UB) for huge
+  // UVs: t − 2⌊t/2⌋ is exact for every integral double t (and cheaper than fmod).
+  const auto parity = [](double t) { return t - 2 * std::floor(0.5 * t); };
+  return parity(i) == parity(j) ? dark : light;
+}
+
+/// The checkerboard at the point of barycentric coordinates `b` in the triangle whose corners have
+/// the UVs `uv`. A corner with a non-finite UV makes the whole face `undefined_texture_color()`:
+/// interpolating it would give NaN, or an arbitrary square, over part of the face only.
+inline IO::Rgb checker_color_in_triangle(const std::array<std::array<double, 2>, 3>& uv,
+                                         const std::array<double, 3>& b, double squares_per_unit, IO::Rgb dark,
+                                         IO::Rgb light)
+{
+  for (const auto& corner : uv)
+    if (!std::isfinite(corner[0]) || !std::isfinite(corner[1]))
+      return undefined_texture_color();
+  return checker_color(b[0] * uv[0][0] + b[1] * uv[1][0] + b[2] * uv[2][0],
+                       b[0] * uv[0][1] + b[1] * uv[1][1] + b[2] * uv[2][1], squares_per_unit, dark, light);
+}
+
 } // namespace render
 } // namespace internal
 } // namespace Surface_mesh_analysis
