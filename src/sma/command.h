@@ -67,6 +67,7 @@ int run_dual(const Arguments& args);
 int run_reconstruct(const Arguments& args);
 int run_smooth(const Arguments& args);
 int run_param(const Arguments& args);
+int run_cut(const Arguments& args);
 int run_field(const Arguments& args);
 int run_contours(const Arguments& args);
 int run_reeb(const Arguments& args);

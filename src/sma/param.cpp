@@ -1,17 +1,21 @@
-// sma param IN OUT.obj: convex-combination parameterization of a disk, or of a genus-0 patch
-// with several boundaries cut open into a disk; OBJ with texture coordinates, SVG layout and
-// JSON distortion statistics.
+// sma param IN OUT.obj: convex-combination parameterization of any orientable surface: a disk
+// directly, a genus-0 patch with several boundaries cut open by link paths (Section 4.7), any
+// other surface (closed, any genus, several components) cut open along a cut graph and packed
+// (Sections 4.8-4.9); OBJ with per-corner texture coordinates, SVG layout, JSON statistics.
 
 #include "command.h"
 #include "json_output.h"
 #include "output_files.h"
 #include "progress_bar.h"
 
+#include <CGAL/Surface_mesh_analysis/IO/png.h>
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/IO/render_mesh.h>
 #include <CGAL/Surface_mesh_analysis/IO/svg_layout.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/distortion.h>
+#include <CGAL/Surface_mesh_analysis/global_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/patch_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
@@ -104,6 +108,67 @@ void write_obj(std::ostream& out, const Mesh& positions, const Mesh& faces_mesh,
   }
 }
 
+/// The cut in the layout: the disk's border edges that are seams of the uncut mesh.
+std::vector<SMA::IO::Svg_segment> seam_segments(const Mesh& positions, const Mesh& disk,
+                                                const std::vector<Point_2>& uv,
+                                                const std::vector<Mesh::Vertex_index>& position_of,
+                                                const std::vector<char>& seam)
+{
+  std::vector<SMA::IO::Svg_segment> cut;
+  for (auto h : disk.halfedges())
+    if (disk.is_border(h)) {
+      const auto a = position_of[std::size_t(disk.source(h))], b = position_of[std::size_t(disk.target(h))];
+      const auto hr = positions.halfedge(a, b);
+      if (hr != Mesh::null_halfedge() && seam[std::size_t(positions.edge(hr))]) {
+        const auto& pa = uv[std::size_t(disk.source(h))];
+        const auto& pb = uv[std::size_t(disk.target(h))];
+        cut.push_back({{{pa.x(), pa.y()}, {pb.x(), pb.y()}}});
+      }
+    }
+  return cut;
+}
+
+/// The charts of a global parameterization: topology, cut, certification, distortion.
+json charts_json(const SMA::Surface_parameterization<Kernel>& r)
+{
+  json charts = json::array();
+  for (std::size_t k = 0; k < r.charts.size(); ++k) {
+    const auto& c = r.charts[k];
+    const auto& component = r.cut.components[k];
+    charts.push_back({{"genus", component.genus},
+                      {"boundaries", component.boundaries},
+                      {"cut", SMA::to_string(component.method)},
+                      {"cut_length", component.length},
+                      {"faces", c.faces},
+                      {"border_vertices", c.border_vertices},
+                      {"solver", c.solver},
+                      {"bijective", c.bijective},
+                      {"uv_box", c.uv_box},
+                      {"schema", c.schema.word()},
+                      {"schema_sides", c.schema.sides.size()},
+                      {"canonical_schema_sides", c.canonical_sides},
+                      {"normalized_stretch_L2", c.distortion.normalized_stretch_L2}});
+  }
+  return charts;
+}
+
+/// The mesh textured with a checkerboard through its corner UVs, the cut drawn over it.
+SMA::IO::Image checkerboard_picture(const SMA::Surface_parameterization<Kernel>& r)
+{
+  SMA::IO::Render_options<Mesh> options;
+  options.width = 800;
+  options.height = 600;
+  options.surface_texture = SMA::IO::checkerboard_texture(r.cut.mesh, CGAL::make_property_map(r.corner_uv), 24);
+  for (const auto& curve : r.cut.curves) {
+    SMA::IO::Highlighted_polyline line;
+    for (const auto& p : curve.polyline)
+      line.points.push_back({{p.x(), p.y(), p.z()}});
+    line.closed = curve.closed;
+    options.polylines.push_back(line);
+  }
+  return SMA::IO::render_mesh(r.cut.mesh, options);
+}
+
 } // namespace
 
 int run_param(const Arguments& args)
@@ -111,7 +176,7 @@ int run_param(const Arguments& args)
   namespace po = boost::program_options;
   po::options_description options("options");
   std::string input, output, weights = "shape-preserving", border = "circle", spacing = "arc-length",
-                             svg, json_path, link = "bifurcations", solver = "automatic";
+                             svg, json_path, png, link = "bifurcations", solver = "automatic", cut_method;
   double power = 1, alpha = 1, beta = 1, lambda = 1;
   long source = -1;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
@@ -130,17 +195,29 @@ int run_param(const Arguments& args)
       "solver", po::value(&solver),
       "automatic | direct | iterative: sparse factorisation or multigrid-preconditioned "
       "CG/BiCGSTAB (default automatic: iterative for large meshes)")(
+      "cut", po::value(&cut_method),
+      "loops: cut every surface that is not a disk along a cut graph of greedy shortest loops "
+      "(the default for closed surfaces, genus >= 1 and several components; a genus-0 patch is "
+      "cut by --link unless --cut is given)")(
       "svg", po::value(&svg), "write the UV layout, faces coloured by L2 stretch, cut in red")(
-      "json", po::value(&json_path), "write the distortion statistics as JSON");
+      "json", po::value(&json_path), "write the distortion statistics as JSON")(
+      "png", po::value(&png),
+      "surfaces cut along a cut graph: write a picture of the mesh textured with a checkerboard "
+      "through its UVs, the cut drawn");
   po::positional_options_description positional;
   positional.add("input", 1).add("output", 1);
   po::variables_map values;
-  if (!parse_arguments("param", "IN OUT.obj [options]\n\nParameterizes a genus-0 mesh: a disk onto "
-                                "a convex border; a patch with several boundaries is first cut "
-                                "into a disk\n(thesis Section 4.7). Prints the statistics as JSON.",
+  if (!parse_arguments("param", "IN OUT.obj [options]\n\nParameterizes an orientable mesh: a disk "
+                                "onto a convex border; a genus-0 patch with several boundaries is "
+                                "first cut\ninto a disk by link paths (thesis Section 4.7); any "
+                                "other surface (closed, of any genus, with any\nnumber of "
+                                "boundaries and components) is cut along a cut graph into one disk "
+                                "per component,\nand the charts are packed into the unit square "
+                                "(Sections 4.8-4.9). Prints the statistics as JSON.",
                        args, options, positional, values))
     return success;
-  refuse_overwriting_inputs({{"OUT", output}, {"--svg", svg}, {"--json", json_path}}, {input});
+  refuse_overwriting_inputs({{"OUT", output}, {"--svg", svg}, {"--json", json_path}, {"--png", png}},
+                            {input});
 
   SMA::Convex_combination_options map;
   map.weights = parse_choice<SMA::Weight_type>(
@@ -183,7 +260,34 @@ int run_param(const Arguments& args)
   std::vector<SMA::IO::Svg_segment> cut;
   SMA::Distortion_summary distortion;
   bool bijective = false;
-  if (topology.genus == 0 && topology.boundaries.size() == 1 && topology.components.size() == 1) {
+  SMA::IO::Image picture;
+  const bool patch = topology.genus == 0 && topology.components.size() == 1 &&
+                     !topology.boundaries.empty() && cut_method.empty();
+  if (patch && !png.empty())
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--png: pictures are drawn for surfaces cut along a cut graph; add --cut loops");
+  if (!patch) {
+    SMA::Global_parameterization_options global;
+    global.map = map;
+    global.cut.method = parse_choice<SMA::Cut_method>("cut", cut_method.empty() ? "loops" : cut_method,
+                                                      {{"loops", SMA::Cut_method::shortest_loops}});
+    const auto r = SMA::parameterize_surface(mesh, global);
+    bijective = r.bijective;
+    positions = r.cut.mesh;
+    disk = r.disks;
+    uv = r.disk_uv;
+    for (std::size_t i : r.disk_to_mesh)
+      position_of.push_back(Mesh::Vertex_index(Mesh::size_type(i)));
+    std::vector<char> seam(positions.number_of_edges(), 0);
+    for (auto e : r.cut.cut_edges)
+      seam[std::size_t(e)] = 1;
+    cut = seam_segments(positions, disk, uv, position_of, seam);
+    report["cut"] = SMA::to_string(global.cut.method);
+    report["cut_length"] = r.cut.length;
+    report["charts"] = charts_json(r);
+    if (!png.empty())
+      picture = checkerboard_picture(r);
+  } else if (topology.boundaries.size() == 1) {
     auto uv_map = mesh.add_property_map<Mesh::Vertex_index, Point_2>("v:uv").first;
     map.progress = sma::progress_bar("param");
     const auto r = SMA::parameterize_disk(mesh, uv_map, map);
@@ -215,20 +319,10 @@ int run_param(const Arguments& args)
     disk = r.disk;
     uv = r.uv;
     position_of = r.disk_to_refined;
-    // The cut in the layout: the disk's border edges that are seams of the refined mesh.
-    auto seam = positions.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+    std::vector<char> seam(positions.number_of_edges(), 0);
     for (auto e : r.seam_edges)
-      seam[e] = true;
-    for (auto h : disk.halfedges())
-      if (disk.is_border(h)) {
-        const auto a = position_of[std::size_t(disk.source(h))], b = position_of[std::size_t(disk.target(h))];
-        const auto hr = positions.halfedge(a, b);
-        if (hr != Mesh::null_halfedge() && seam[positions.edge(hr)]) {
-          const auto& pa = uv[std::size_t(disk.source(h))];
-          const auto& pb = uv[std::size_t(disk.target(h))];
-          cut.push_back({{{pa.x(), pa.y()}, {pb.x(), pb.y()}}});
-        }
-      }
+      seam[std::size_t(e)] = 1;
+    cut = seam_segments(positions, disk, uv, position_of, seam);
     json steps = json::array();
     for (const auto& s : r.steps)
       steps.push_back({{"boundaries", s.boundaries},
@@ -259,6 +353,10 @@ int run_param(const Arguments& args)
   }
   if (!json_path.empty())
     files.add(json_path) << report.dump(2) << "\n";
+  if (!png.empty()) {
+    const auto bytes = SMA::IO::encode_png(picture);
+    files.add(png).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  }
   files.commit();
   print_json(report);
   return success;

@@ -281,7 +281,7 @@ BOOST_AUTO_TEST_CASE(smooth_reports_and_rejects_bad_parameters)
   check_rejected("smooth '" + cow + "' x.off --method bogus", "bogus");
 }
 
-BOOST_AUTO_TEST_CASE(param_writes_uvs_and_refuses_the_wrong_topology)
+BOOST_AUTO_TEST_CASE(param_writes_uvs_of_disks_and_of_surfaces_of_any_genus)
 {
   const Run_result r = run_sma("param '" + sma_test::data_path("mushroom.off") +
                                "' cli_mushroom.obj --weights uniform --json cli_mushroom.json");
@@ -291,7 +291,11 @@ BOOST_AUTO_TEST_CASE(param_writes_uvs_and_refuses_the_wrong_topology)
   for (std::size_t at = obj.find("\nvt "); at != std::string::npos; at = obj.find("\nvt ", at + 1))
     ++texture_coordinates;
   BOOST_TEST(texture_coordinates == 2337u); // one UV per vertex of the disk
-  check_rejected("param '" + sma_test::data_path("knot1.off") + "' x.obj", "genus 1 and 0 boundaries");
+  const Run_result knot = run_sma("param '" + sma_test::data_path("knot1.off") + "' cli_knot.obj");
+  BOOST_REQUIRE_MESSAGE(knot.status == 0, knot.err);
+  BOOST_TEST(knot.out.find("\"genus\": 1") != std::string::npos);
+  BOOST_TEST(knot.out.find("\"bijective\": true") != std::string::npos);
+  check_rejected("param '" + sma_test::data_path("knot1.off") + "' x.obj --cut bogus", "bogus");
   check_rejected("param '" + sma_test::data_path("mushroom.off") + "' x.obj --weights bogus", "bogus");
 }
 

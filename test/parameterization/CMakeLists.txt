@@ -1,5 +1,7 @@
 sma_add_test(parameterization test_disk_parameterization.cpp test_patch_parameterization.cpp)
 sma_add_test(sparse_solvers test_sparse_solvers.cpp)
+sma_add_test(cut_graph test_cut_graph.cpp)
+sma_add_test(polygonal_schema test_polygonal_schema.cpp)
 
 # The command line: a disk, a patch with four boundaries, and a torus that must be refused.
 if(TARGET sma)
@@ -13,9 +15,15 @@ if(TARGET sma)
             --link no-bifurcations --svg param_shark.svg
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(param_cli_patch PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "\"links\": 3")
-  add_test(NAME param_cli_wrong_topology
-    COMMAND sma param "${SMA_DATA_DIR}/meshes/knot1.off" param_knot.obj
+  # Any orientable surface: a genus-2 mesh and a closed genus-0 mesh are cut open along a cut graph.
+  add_test(NAME param_cli_genus_2
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight.obj --svg param_eight.svg
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(param_cli_wrong_topology PROPERTIES LABELS unit
-    PASS_REGULAR_EXPRESSION "wrong_topology|genus 1 and 0 boundaries: use global_parameterization")
+  set_tests_properties(param_cli_genus_2 PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "\"cut\": \"loops\",[^}]*\"genus\": 2")
+  add_test(NAME param_cli_closed_genus_0
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/cow.off" param_cow.obj --cut loops
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_closed_genus_0 PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "\"bijective\": true,[^{]*\"boundaries\": 0")
 endif()

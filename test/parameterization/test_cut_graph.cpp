@@ -12,9 +12,18 @@
 #include <CGAL/Surface_mesh_analysis/test_surfaces.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+#include <CGAL/boost/graph/Seam_mesh.h>
+
+#include <algorithm>
+#include <random>
 
 #include <map>
+#include <numeric>
+#include <set>
 #include <string>
 
 namespace SMA = CGAL::Surface_mesh_analysis;
@@ -58,6 +67,99 @@ void check_disks(const SMA::Cut_graph<K>& cut, std::size_t components)
   BOOST_TEST(cut.components.size() == components);
 }
 
+/// Independent checks of a global parameterization: every corner UV triangle of the uncut mesh
+/// turns anticlockwise (exact orientation), and on the disks every border edge is either an
+/// original border edge (seen once) or a cut edge seen twice, in opposite directions, with the
+/// same 3D end points.
+void check_parameterization(const SMA::Surface_parameterization<K>& p)
+{
+  const Mesh& m = p.cut.mesh;
+  std::size_t not_positive = 0;
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    if (CGAL::orientation(p.corner_uv[std::size_t(m.prev(h))], p.corner_uv[std::size_t(h)],
+                          p.corner_uv[std::size_t(m.next(h))]) != CGAL::LEFT_TURN)
+      ++not_positive;
+  }
+  BOOST_TEST(not_positive == 0u);
+  std::vector<char> is_cut(m.number_of_edges(), 0);
+  for (auto e : p.cut.cut_edges)
+    is_cut[std::size_t(e)] = 1;
+  std::map<std::size_t, int> seen; // signed count per mesh edge: +1 one direction, -1 the other
+  std::map<std::size_t, int> copies;
+  for (auto h : p.disks.halfedges())
+    if (p.disks.is_border(h)) {
+      const auto a = Mesh::Vertex_index(Mesh::size_type(p.disk_to_mesh[std::size_t(p.disks.source(h))]));
+      const auto b = Mesh::Vertex_index(Mesh::size_type(p.disk_to_mesh[std::size_t(p.disks.target(h))]));
+      BOOST_TEST(p.disks.point(p.disks.source(h)) == m.point(a));
+      const auto hm = m.halfedge(a, b);
+      BOOST_REQUIRE(hm != Mesh::null_halfedge());
+      const std::size_t e = std::size_t(m.edge(hm));
+      seen[e] += std::size_t(hm) % 2 == 0 ? 1 : -1; // the two halfedges of edge e are 2e and 2e + 1
+      ++copies[e];
+    }
+  for (const auto& [e, count] : copies) {
+    if (is_cut[e]) {
+      BOOST_TEST(count == 2);
+      BOOST_TEST(seen[e] == 0);
+    } else {
+      BOOST_TEST(count == 1);
+      BOOST_TEST(m.is_border(Mesh::Edge_index(Mesh::size_type(e))));
+    }
+  }
+  std::size_t cut_copies = 0;
+  for (const auto& [e, count] : copies)
+    cut_copies += is_cut[e] ? 1 : 0;
+  BOOST_TEST(cut_copies == p.cut.cut_edges.size());
+  // no zero-length edge, no zero-area face created
+  BOOST_TEST(SMA::topology_summary(p.cut.mesh).degenerate_faces.size() == 0u);
+  BOOST_TEST(p.bijective);
+  BOOST_TEST(p.distortion.flipped_faces == 0u);
+  // The schema of each chart glues back into its component (Section 4.9.2), and its canonical
+  // form has the (4.31) size.
+  for (std::size_t k = 0; k < p.charts.size(); ++k) {
+    const auto& c = p.cut.components[k];
+    const auto& schema = p.charts[k].schema;
+    BOOST_TEST(schema.genus == c.genus);
+    BOOST_TEST(schema.boundaries == c.boundaries);
+    const std::size_t expected = c.genus == 0 && c.boundaries == 0 ? 2
+                                 : c.genus == 0 && c.boundaries == 1 ? 1
+                                                                       : 4 * c.genus + 3 * c.boundaries;
+    BOOST_TEST(p.charts[k].canonical_sides == expected);
+  }
+}
+
+/// `m` with its vertices in a shuffled order (same faces).
+Mesh shuffled(const Mesh& m, unsigned seed)
+{
+  std::vector<std::size_t> order(m.number_of_vertices());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::shuffle(order.begin(), order.end(), std::mt19937(seed));
+  Mesh out;
+  std::vector<Mesh::Vertex_index> to(order.size());
+  for (std::size_t i : order)
+    to[i] = out.add_vertex(m.point(Mesh::Vertex_index(Mesh::size_type(i))));
+  for (auto f : m.faces()) {
+    std::vector<Mesh::Vertex_index> vs;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+      vs.push_back(to[std::size_t(v)]);
+    out.add_face(vs);
+  }
+  return out;
+}
+
+/// `m` rotated about a skew axis and scaled by `scale`.
+Mesh rotated_and_scaled(Mesh m, double scale)
+{
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    m.point(v) = K::Point_3(scale * (c * p.x() - s * p.z()), scale * (0.6 * p.y() + 0.8 * (s * p.x() + c * p.z())),
+                            scale * (-0.8 * p.y() + 0.6 * (s * p.x() + c * p.z())));
+  }
+  return m;
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(loops_cut_generated_genus_surfaces_into_disks)
@@ -69,9 +171,96 @@ BOOST_AUTO_TEST_CASE(loops_cut_generated_genus_surfaces_into_disks)
     BOOST_TEST(cut.components.at(0).genus == std::size_t(g));
     check_disks(cut, 1);
     const auto param = SMA::parameterize_surface(m);
-    BOOST_TEST(param.bijective);
-    BOOST_TEST(param.charts.at(0).flipped_faces == 0u);
+    check_parameterization(param);
+    // A cut graph of a closed genus-g surface has at least 2g edges and at least one cycle per
+    // generator: E_cut - V_cut + 1 = 2g (its first Betti number).
+    std::set<std::size_t> cut_vertices;
+    for (auto e : cut.cut_edges)
+      for (int i = 0; i < 2; ++i)
+        cut_vertices.insert(std::size_t(cut.mesh.vertex(e, i)));
+    BOOST_TEST(long(cut.cut_edges.size()) - long(cut_vertices.size()) + 1 == 2 * g);
   }
+}
+
+BOOST_AUTO_TEST_CASE(bordered_and_genus_0_surfaces)
+{
+  for (int holes = 1; holes <= 4; ++holes) {
+    Mesh torus, sphere;
+    SMA::make_torus_with_holes(torus, holes);
+    SMA::make_sphere_with_holes(sphere, holes, 6);
+    for (const Mesh* m : {&torus, &sphere}) {
+      const auto p = SMA::parameterize_surface(*m);
+      check_disks(p.cut, 1);
+      check_parameterization(p);
+      BOOST_TEST(p.cut.components[0].boundaries == std::size_t(holes));
+    }
+  }
+  Mesh sphere, disk;
+  SMA::make_sphere(sphere, 6);
+  SMA::make_disk(disk, 6);
+  const auto closed = SMA::parameterize_surface(sphere);
+  check_parameterization(closed);
+  BOOST_TEST(closed.cut.cut_edges.size() >= 2u); // a closed sphere is opened by a path
+  const auto open = SMA::parameterize_surface(disk);
+  check_parameterization(open);
+  BOOST_TEST(open.cut.cut_edges.empty()); // a disk needs no cut
+}
+
+BOOST_AUTO_TEST_CASE(invariant_under_rotation_scaling_and_vertex_order)
+{
+  const Mesh eight = read("eight.off");
+  const auto reference = SMA::parameterize_surface(eight);
+  const auto box = CGAL::Polygon_mesh_processing::bbox(eight);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  for (double scale : {1.0, 1e6, 1e-6}) {
+    const auto p = SMA::parameterize_surface(rotated_and_scaled(eight, scale));
+    check_parameterization(p);
+    BOOST_TEST(p.cut.components[0].genus == 2u);
+    // the same combinatorial cut up to rounding of the edge lengths: lengths scale
+    BOOST_TEST(p.cut.length / scale == reference.cut.length, boost::test_tools::tolerance(0.05));
+  }
+  const auto p = SMA::parameterize_surface(shuffled(eight, 7));
+  check_parameterization(p);
+  BOOST_TEST(p.cut.length / diagonal < 4.03 * 0.8); // libigl's cut_to_disk: 4.03 diagonals
+}
+
+BOOST_AUTO_TEST_CASE(cgal_lscm_runs_on_our_seams)
+{
+  Mesh eight = read("eight.off");
+  const auto cut = SMA::compute_cut_graph(eight);
+  Mesh m = cut.mesh;
+  using SEM = Mesh::Property_map<Mesh::Edge_index, bool>;
+  using SVM = Mesh::Property_map<Mesh::Vertex_index, bool>;
+  SEM sem = m.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+  SVM svm = m.add_property_map<Mesh::Vertex_index, bool>("v:seam", false).first;
+  using Seam_mesh = CGAL::Seam_mesh<Mesh, SEM, SVM>;
+  Seam_mesh seam_mesh(m, sem, svm);
+  for (auto e : cut.cut_edges)
+    seam_mesh.add_seam(m.source(m.halfedge(e)), m.target(m.halfedge(e)));
+  auto uvs = m.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  boost::graph_traits<Seam_mesh>::halfedge_descriptor bhd;
+  std::size_t border_halfedges = 0;
+  for (auto h : halfedges(seam_mesh))
+    if (is_border(h, seam_mesh)) {
+      bhd = h;
+      ++border_halfedges;
+    }
+  BOOST_TEST(border_halfedges == 2 * cut.cut_edges.size()); // one border: both sides of the cut
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  const auto status = SMP::parameterize(seam_mesh, SMP::LSCM_parameterizer_3<Seam_mesh>(), bhd, uvs);
+  BOOST_TEST(status == SMP::OK);
+  std::size_t flipped = 0;
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    if (CGAL::orientation(uvs[m.prev(h)], uvs[h], uvs[m.next(h)]) != CGAL::LEFT_TURN)
+      ++flipped;
+  }
+  // LSCM may mirror the layout; count the faces against the majority orientation.
+  const std::size_t against = (std::min)(flipped, m.number_of_faces() - flipped);
+  BOOST_TEST_MESSAGE("LSCM on our seams of eight.off: " << against << " of " << m.number_of_faces()
+                                                         << " faces against the majority");
+  BOOST_TEST(against * 10 < m.number_of_faces()); // LSCM is not guaranteed bijective
 }
 
 BOOST_AUTO_TEST_CASE(loops_cut_cgal_meshes)
@@ -83,7 +272,7 @@ BOOST_AUTO_TEST_CASE(loops_cut_cgal_meshes)
       const auto summary = SMA::topology_summary(m);
       const auto param = SMA::parameterize_surface(m);
       check_disks(param.cut, summary.components.size());
-      BOOST_TEST(param.bijective);
+      check_parameterization(param);
       BOOST_TEST_MESSAGE(name << " cut length " << param.cut.length << " L2 " << param.distortion.normalized_stretch_L2);
     }
   }

@@ -317,8 +317,8 @@ template <class Summary>
 {
   const long genus = s.genus;
   const std::size_t b = s.boundaries.size();
-  const char* use = genus > 0        ? "use global_parameterization (global_parameterization.h)"
-                    : b == 0         ? "a closed sphere must be cut first: use global_parameterization"
+  const char* use = genus > 0        ? "use parameterize_surface (global_parameterization.h)"
+                    : b == 0         ? "a closed sphere must be cut first: use parameterize_surface"
                                        " (global_parameterization.h)"
                                      : "use parameterize_patch (patch_parameterization.h)";
   throw_input_error(Error_kind::wrong_topology, caller,

@@ -17,6 +17,7 @@
 #include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/cut_graph.h>
 #include <CGAL/Surface_mesh_analysis/distortion.h>
+#include <CGAL/Surface_mesh_analysis/polygonal_schema.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -62,6 +63,10 @@ struct Surface_parameterization
     bool bijective = false;             ///< exact certification of its packed UVs
     std::size_t flipped_faces = 0;      ///< UV triangles turning clockwise (exact)
     std::size_t degenerate_faces = 0;   ///< UV triangles of zero area (exact)
+    /// The polygonal schema of the cut: the disk's boundary as sides and their identifications
+    /// (Section 4.9.2); its glued topology is that of the component.
+    Polygonal_schema schema;
+    std::size_t canonical_sides = 0;    ///< sides of the canonical schema (4.31) of the component
   };
 
   /// The cut graph; its `mesh` is the parameterized mesh (the input, with the meridians
@@ -104,9 +109,36 @@ Mapped_chart<K> map_component(const Component_cut<K>& c, const Global_parameteri
   auto uv_map = CGAL::make_property_map(m.uv);
   const auto report = parameterize_disk(m.disk.mesh, uv_map, options.map);
   m.chart.faces = m.disk.mesh.number_of_faces();
+  m.chart.schema = chart_schema(c, m);
+  m.chart.canonical_sides = canonical_schema(m.chart.schema).sides.size();
   m.chart.border_vertices = report.border_vertices;
   m.chart.solver = report.solver;
   return m;
+}
+
+/// The schema of a chart: the disk's boundary cycle, each edge glued to the other copy of its
+/// cut edge, or a border edge of the component.
+template <class K>
+Polygonal_schema chart_schema(const Component_cut<K>& c, const Mapped_chart<K>& m)
+{
+  const auto boundaries = topology_summary(m.disk.mesh).boundaries;
+  const auto& cycle = boundaries.front().halfedges;
+  std::vector<std::size_t> twin(cycle.size(), Polygonal_schema::npos);
+  std::vector<std::size_t> first_copy(c.mesh.number_of_edges(), npos);
+  for (std::size_t i = 0; i < cycle.size(); ++i) {
+    const auto a = m.disk.to_refined[std::size_t(m.disk.mesh.source(cycle[i]))];
+    const auto b = m.disk.to_refined[std::size_t(m.disk.mesh.target(cycle[i]))];
+    const std::size_t e = std::size_t(c.mesh.edge(c.mesh.halfedge(a, b)));
+    if (!c.cut[e])
+      continue;
+    if (first_copy[e] == npos) {
+      first_copy[e] = i;
+    } else {
+      twin[i] = first_copy[e];
+      twin[first_copy[e]] = i;
+    }
+  }
+  return polygonal_schema(twin);
 }
 
 /// Scales every chart to the area of its surface and packs the charts in rows (tallest first),

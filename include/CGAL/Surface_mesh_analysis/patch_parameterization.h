@@ -138,7 +138,7 @@ Topology_summary<TriangleMesh> check_patch(const TriangleMesh& tm, const char* c
   if (summary.genus != 0 || summary.boundaries.empty())
     throw_input_error(Error_kind::wrong_topology, caller,
                       " needs genus 0 and at least one boundary; the mesh has genus ", summary.genus,
-                      " and ", summary.boundaries.size(), " boundaries: use global_parameterization",
+                      " and ", summary.boundaries.size(), " boundaries: use parameterize_surface",
                       " (global_parameterization.h)");
   return summary;
 }

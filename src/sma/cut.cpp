@@ -1,0 +1,139 @@
+// sma cut IN: a cut graph of the surface (thesis Sections 4.8-4.9) — the edges along which every
+// connected component, cut open, becomes one disk; OBJ with the cut as polylines, JSON, and a
+// picture of the cut on the surface.
+
+#include "command.h"
+#include "json_output.h"
+#include "output_files.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/png.h>
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/IO/render_mesh.h>
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/cut_graph.h>
+
+#include <ostream>
+#include <string>
+
+namespace sma {
+namespace {
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+using nlohmann::json;
+using Cut = SMA::Cut_graph<Kernel>;
+
+/// OBJ: the mesh, then each curve of the cut as an `l` polyline (17 digits: bit for bit).
+void write_cut_obj(std::ostream& out, const Cut& cut)
+{
+  out << "# sma cut: the mesh, then the curves of its cut graph as polylines\n";
+  for (auto v : cut.mesh.vertices())
+    out << "v " << cut.mesh.point(v) << "\n";
+  for (auto f : cut.mesh.faces()) {
+    out << "f";
+    for (auto v : CGAL::vertices_around_face(cut.mesh.halfedge(f), cut.mesh))
+      out << " " << std::size_t(v) + 1;
+    out << "\n";
+  }
+  for (const auto& curve : cut.curves) {
+    out << "l";
+    for (auto v : curve.vertices)
+      out << " " << std::size_t(v) + 1;
+    if (curve.closed)
+      out << " " << std::size_t(curve.vertices.front()) + 1;
+    out << "\n";
+  }
+}
+
+json cut_json(const Cut& cut)
+{
+  json components = json::array();
+  for (const auto& c : cut.components)
+    components.push_back({{"genus", c.genus},
+                          {"boundaries", c.boundaries},
+                          {"method", SMA::to_string(c.method)},
+                          {"fallback_reason", c.fallback_reason},
+                          {"meridians", c.meridians},
+                          {"length", c.length}});
+  json curves = json::array();
+  for (const auto& c : cut.curves)
+    curves.push_back({{"kind", c.kind == SMA::Cut_curve_kind::meridian ? "meridian" : "branch"},
+                      {"vertices", c.vertices.size()},
+                      {"closed", c.closed},
+                      {"length", c.length}});
+  return {{"cut_edges", cut.cut_edges.size()},
+          {"length", cut.length},
+          {"vertices", cut.mesh.number_of_vertices()},
+          {"faces", cut.mesh.number_of_faces()},
+          {"components", components},
+          {"curves", curves}};
+}
+
+SMA::IO::Image cut_picture(const Cut& cut)
+{
+  SMA::IO::Render_options<Mesh> options;
+  options.width = 800;
+  options.height = 600;
+  for (std::size_t i = 0; i < cut.curves.size(); ++i) {
+    SMA::IO::Highlighted_polyline line;
+    for (const auto& p : cut.curves[i].polyline)
+      line.points.push_back({{p.x(), p.y(), p.z()}});
+    line.closed = cut.curves[i].closed;
+    line.color = SMA::IO::categorical_color(i + 2);
+    options.polylines.push_back(line);
+  }
+  return SMA::IO::render_mesh(cut.mesh, options);
+}
+
+} // namespace
+
+int run_cut(const Arguments& args)
+{
+  namespace po = boost::program_options;
+  po::options_description options("options");
+  std::string input, method = "loops", obj_path, json_path, png_path;
+  std::size_t roots = 4;
+  options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
+      "method", po::value(&method), "loops: greedy shortest system of loops (default loops)")(
+      "roots", po::value(&roots), "loops: roots of the shortest-path tree tried, 1 to 64 (default 4)")(
+      "out", po::value(&obj_path), "write the mesh and the cut curves (OBJ, `l` polylines)")(
+      "json", po::value(&json_path), "write the report as JSON")(
+      "png", po::value(&png_path), "write a picture of the cut on the surface");
+  po::positional_options_description positional;
+  positional.add("input", 1);
+  po::variables_map values;
+  if (!parse_arguments("cut", "IN [--out cut.obj] [--json cut.json] [--png cut.png] [options]\n\n"
+                              "Computes a cut graph of the surface in IN: the edges along which "
+                              "each connected component,\ncut open, becomes one disk (thesis "
+                              "Sections 4.8-4.9). Prints the report as JSON.",
+                       args, options, positional, values))
+    return success;
+  refuse_overwriting_inputs({{"--out", obj_path}, {"--json", json_path}, {"--png", png_path}}, {input});
+  SMA::Cut_graph_options cut_options;
+  if (method != "loops")
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--method " + method + ": expected loops");
+  if (roots < 1 || roots > 64)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--roots " + std::to_string(roots) + ": expected 1 to 64");
+  cut_options.loop_roots = roots;
+
+  Mesh mesh;
+  SMA::IO::read_surface_mesh(input, mesh);
+  const Cut cut = SMA::compute_cut_graph(mesh, cut_options);
+  json report = cut_json(cut);
+  report["input"] = input;
+  Output_files files;
+  if (!obj_path.empty())
+    write_cut_obj(files.add(obj_path), cut);
+  if (!json_path.empty())
+    files.add(json_path) << report.dump(2) << "\n";
+  if (!png_path.empty()) {
+    const auto png = SMA::IO::encode_png(cut_picture(cut));
+    files.add(png_path).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+  }
+  files.commit();
+  print_json(report);
+  return success;
+}
+
+} // namespace sma
