@@ -90,28 +90,36 @@ int run_cut(const Arguments& args)
 {
   namespace po = boost::program_options;
   po::options_description options("options");
-  std::string input, method = "loops", obj_path, json_path, png_path;
+  std::string input, method = "loops", meridian = "shortest", obj_path, json_path, png_path;
   std::size_t roots = 4;
+  Field_request field;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
-      "method", po::value(&method), "loops: greedy shortest system of loops (default loops)")(
-      "roots", po::value(&roots), "loops: roots of the shortest-path tree tried, 1 to 64 (default 4)")(
+      "cut", po::value(&method),
+      "loops: greedy shortest system of loops; reeb: meridians of the Reeb graph of --field "
+      "(Section 4.9.1), then links (default loops)")(
+      "meridian", po::value(&meridian),
+      "reeb: shortest (the shortest candidate contour of each arc) | middle (the middle of its "
+      "range) (default shortest)")(
+      "roots", po::value(&roots), "roots of the shortest-path tree tried, 1 to 64 (default 4)")(
       "out", po::value(&obj_path), "write the mesh and the cut curves (OBJ, `l` polylines)")(
       "json", po::value(&json_path), "write the report as JSON")(
       "png", po::value(&png_path), "write a picture of the cut on the surface");
-  po::positional_options_description positional;
-  positional.add("input", 1);
-  po::variables_map values;
-  if (!parse_arguments("cut", "IN [--out cut.obj] [--json cut.json] [--png cut.png] [options]\n\n"
-                              "Computes a cut graph of the surface in IN: the edges along which "
-                              "each connected component,\ncut open, becomes one disk (thesis "
-                              "Sections 4.8-4.9). Prints the report as JSON.",
-                       args, options, positional, values))
+  if (!parse_field_command("cut", "IN [--cut loops|reeb] [--out cut.obj] [--json cut.json] "
+                                  "[--png cut.png] [options]\n\nComputes a cut graph of the surface "
+                                  "in IN: the edges along which each connected component,\ncut open, "
+                                  "becomes one disk (thesis Sections 4.8-4.9). Prints the report as JSON.",
+                           args, options, "field", field))
     return success;
   refuse_overwriting_inputs({{"--out", obj_path}, {"--json", json_path}, {"--png", png_path}}, {input});
   SMA::Cut_graph_options cut_options;
-  if (method != "loops")
+  if (method != "loops" && method != "reeb")
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                             "--method " + method + ": expected loops");
+                             "--cut " + method + ": expected loops or reeb");
+  if (meridian != "shortest" && meridian != "middle")
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--meridian " + meridian + ": expected shortest or middle");
+  cut_options.method = method == "reeb" ? SMA::Cut_method::reeb_meridians : SMA::Cut_method::shortest_loops;
+  cut_options.shortest_meridian = meridian == "shortest";
   if (roots < 1 || roots > 64)
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                              "--roots " + std::to_string(roots) + ": expected 1 to 64");
@@ -119,9 +127,16 @@ int run_cut(const Arguments& args)
 
   Mesh mesh;
   SMA::IO::read_surface_mesh(input, mesh);
+  std::string note;
+  // The default harmonic field is chosen per component by the library.
+  if (cut_options.method == SMA::Cut_method::reeb_meridians && field.kind != "harmonic")
+    cut_options.field = compute_field(mesh, field, note);
   const Cut cut = SMA::compute_cut_graph(mesh, cut_options);
   json report = cut_json(cut);
   report["input"] = input;
+  report["method"] = method;
+  if (!note.empty())
+    report["field"] = note;
   Output_files files;
   if (!obj_path.empty())
     write_cut_obj(files.add(obj_path), cut);

@@ -136,6 +136,8 @@ json charts_json(const SMA::Surface_parameterization<Kernel>& r)
     const auto& c = r.charts[k];
     const auto& component = r.cut.components[k];
     charts.push_back({{"genus", component.genus},
+                      {"meridians", component.meridians},
+                      {"fallback_reason", component.fallback_reason},
                       {"boundaries", component.boundaries},
                       {"cut", SMA::to_string(component.method)},
                       {"cut_length", component.length},
@@ -176,7 +178,7 @@ int run_param(const Arguments& args)
   namespace po = boost::program_options;
   po::options_description options("options");
   std::string input, output, weights = "shape-preserving", border = "circle", spacing = "arc-length",
-                             svg, json_path, png, link = "bifurcations", solver = "automatic", cut_method;
+                             svg, json_path, png, link = "bifurcations", solver = "automatic", cut_method, meridian = "shortest";
   double power = 1, alpha = 1, beta = 1, lambda = 1;
   long source = -1;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
@@ -196,9 +198,10 @@ int run_param(const Arguments& args)
       "automatic | direct | iterative: sparse factorisation or multigrid-preconditioned "
       "CG/BiCGSTAB (default automatic: iterative for large meshes)")(
       "cut", po::value(&cut_method),
-      "loops: cut every surface that is not a disk along a cut graph of greedy shortest loops "
-      "(the default for closed surfaces, genus >= 1 and several components; a genus-0 patch is "
-      "cut by --link unless --cut is given)")(
+      "loops | reeb: how a surface that is not a genus-0 patch is cut into disks: greedy shortest "
+      "loops, or meridians of the Reeb graph of the harmonic field then links (Section 4.9.1); "
+      "default loops. A genus-0 patch is cut by --link unless --cut is given")(
+      "meridian", po::value(&meridian), "--cut reeb: shortest | middle meridian of each arc (default shortest)")(
       "svg", po::value(&svg), "write the UV layout, faces coloured by L2 stretch, cut in red")(
       "json", po::value(&json_path), "write the distortion statistics as JSON")(
       "png", po::value(&png),
@@ -270,7 +273,10 @@ int run_param(const Arguments& args)
     SMA::Global_parameterization_options global;
     global.map = map;
     global.cut.method = parse_choice<SMA::Cut_method>("cut", cut_method.empty() ? "loops" : cut_method,
-                                                      {{"loops", SMA::Cut_method::shortest_loops}});
+                                                      {{"loops", SMA::Cut_method::shortest_loops},
+                                                       {"reeb", SMA::Cut_method::reeb_meridians}});
+    global.cut.shortest_meridian =
+        parse_choice<bool>("meridian", meridian, {{"shortest", true}, {"middle", false}});
     const auto r = SMA::parameterize_surface(mesh, global);
     bijective = r.bijective;
     positions = r.cut.mesh;

@@ -1,6 +1,7 @@
 sma_add_test(parameterization test_disk_parameterization.cpp test_patch_parameterization.cpp)
 sma_add_test(sparse_solvers test_sparse_solvers.cpp)
 sma_add_test(cut_graph test_cut_graph.cpp)
+sma_add_test(reeb_meridians test_reeb_meridians.cpp)
 sma_add_test(polygonal_schema test_polygonal_schema.cpp)
 
 # The command line: a disk, a patch with four boundaries, and a torus that must be refused.

@@ -277,3 +277,81 @@ BOOST_AUTO_TEST_CASE(loops_cut_cgal_meshes)
     }
   }
 }
+
+BOOST_AUTO_TEST_CASE(reeb_meridian_cuts_open_every_surface)
+{
+  SMA::Global_parameterization_options options;
+  options.cut.method = SMA::Cut_method::reeb_meridians;
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  for (int g = 1; g <= 4; ++g) {
+    Mesh m;
+    SMA::make_genus_surface(m, g, 12);
+    meshes.push_back({"genus " + std::to_string(g), m});
+  }
+  Mesh holed;
+  SMA::make_torus_with_holes(holed, 3);
+  meshes.push_back({"torus with 3 holes", holed});
+  for (std::string name : {"eight.off", "knot1.off", "femur.off", "elephant.off", "cow.off",
+                           "mech-holes-shark.off", "knot2.off"})
+    meshes.push_back({name, read(name)});
+  for (const auto& [name, m] : meshes) {
+    BOOST_TEST_CONTEXT(name)
+    {
+      const auto p = SMA::parameterize_surface(m, options);
+      check_disks(p.cut, SMA::topology_summary(m).components.size());
+      check_parameterization(p);
+      for (const auto& c : p.cut.components) {
+        BOOST_TEST((c.method == SMA::Cut_method::reeb_meridians));
+        BOOST_TEST(c.fallback_reason.empty());
+        BOOST_TEST(c.meridians == c.genus);
+      }
+      std::size_t meridians = 0;
+      for (const auto& curve : p.cut.curves)
+        if (curve.kind == SMA::Cut_curve_kind::meridian) {
+          ++meridians;
+          BOOST_TEST(curve.closed);
+        }
+      std::size_t genus = 0;
+      for (const auto& c : p.cut.components)
+        genus += c.genus;
+      BOOST_TEST(meridians == genus);
+      BOOST_TEST_MESSAGE(name << ": Reeb cut length " << p.cut.length << ", L2 "
+                              << p.distortion.normalized_stretch_L2);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(reeb_cut_fields_ties_and_bad_fields)
+{
+  Mesh eight = read("eight.off");
+  SMA::Cut_graph_options options;
+  options.method = SMA::Cut_method::reeb_meridians;
+  // A height field quantized to 8 values: ties at many vertices. A valid cut either way: the
+  // meridians, or the loops with the reason.
+  for (auto v : eight.vertices())
+    options.field.push_back(std::floor(8 * eight.point(v).z()) / 8);
+  const auto tied = SMA::compute_cut_graph(eight, options);
+  check_disks(tied, 1);
+  BOOST_TEST((tied.components[0].method == SMA::Cut_method::reeb_meridians ||
+              !tied.components[0].fallback_reason.empty()));
+  const auto kind_of = [&](const SMA::Cut_graph_options& o) {
+    try {
+      SMA::compute_cut_graph(eight, o);
+    } catch (const SMA::Invalid_input& e) {
+      return e.kind();
+    }
+    return SMA::Error_kind::empty_mesh; // not thrown: a kind that cannot be expected here
+  };
+  SMA::Cut_graph_options constant = options;
+  std::fill(constant.field.begin(), constant.field.end(), 1.5);
+  BOOST_TEST((kind_of(constant) == SMA::Error_kind::bad_parameter));
+  SMA::Cut_graph_options not_finite = options;
+  not_finite.field[3] = std::nan("");
+  BOOST_TEST((kind_of(not_finite) == SMA::Error_kind::bad_parameter));
+  SMA::Cut_graph_options short_field = options;
+  short_field.field.pop_back();
+  BOOST_TEST((kind_of(short_field) == SMA::Error_kind::bad_parameter));
+  SMA::Cut_graph_options roots;
+  roots.loop_roots = 0;
+  BOOST_TEST((kind_of(roots) == SMA::Error_kind::bad_parameter));
+}

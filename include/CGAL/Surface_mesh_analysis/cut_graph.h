@@ -20,13 +20,16 @@
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/cut_graph/components.h>
+#include <CGAL/Surface_mesh_analysis/internal/cut_graph/reeb_meridians.h>
 #include <CGAL/Surface_mesh_analysis/internal/cut_graph/shortest_loops.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/cut_mesh.h>
+#include <CGAL/Surface_mesh_analysis/scalar_fields.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <cstddef>
@@ -149,11 +152,10 @@ parameterization::Cut_mesh<K> cut_along(const CGAL::Surface_mesh<typename K::Poi
   return parameterization::cut_refined_mesh(r);
 }
 
-/// True when `m` cut along `cut` is one topological disk (exact: counts and connectivity).
+/// True when the cut surface `d` is one topological disk (exact: counts and connectivity).
 template <class K>
-bool cuts_into_a_disk(const CGAL::Surface_mesh<typename K::Point_3>& m, const std::vector<char>& cut)
+bool is_one_disk(const parameterization::Cut_mesh<K>& d)
 {
-  const auto d = cut_along<K>(m, cut);
   const auto summary = topology_summary(d.mesh);
   return summary.components.size() == 1 && summary.genus == 0 && summary.boundaries.size() == 1 &&
          summary.is_manifold();
@@ -222,6 +224,7 @@ struct Component_cut
   std::vector<std::size_t> vertex_origin;       ///< mesh vertex -> component vertex, npos if created
   std::vector<std::size_t> face_origin;         ///< mesh face -> component face
   std::vector<char> cut;                        ///< per edge of `mesh`
+  parameterization::Cut_mesh<K> disk;           ///< `mesh` cut along `cut`: one disk
   std::vector<typename Cut_graph<K>::Curve> meridians; ///< closed meridians, on `mesh`
   typename Cut_graph<K>::Component record;
 };
@@ -241,21 +244,150 @@ Component_cut<K> loop_cut_component(const CGAL::Surface_mesh<typename K::Point_3
   c.cut = loops.cut_edge;
   c.record.method = Cut_method::shortest_loops;
   c.record.length = loops.length;
-  if (!cuts_into_a_disk<K>(c.mesh, c.cut))
+  c.disk = cut_along<K>(c.mesh, c.cut);
+  if (!is_one_disk(c.disk))
     throw_input_error(Error_kind::wrong_topology, "compute_cut_graph: the shortest-loop cut of ",
                       "component ", index, " does not open it into one disk (",
                       "a non-manifold configuration the entry checks missed)");
   return c;
 }
 
-/// The cut of one component by the requested method, with its topology recorded.
+/// The field of the Reeb method on one component: the user's values, or the harmonic field
+/// between two far-apart vertices.
 template <class K>
-Component_cut<K> cut_component(const CGAL::Surface_mesh<typename K::Point_3>& m,
+std::vector<double> component_field(const Component_mesh<typename K::Point_3>& part,
+                                    const Cut_graph_options& options)
+{
+  std::vector<double> field(part.mesh.number_of_vertices(), 0.);
+  if (!options.field.empty()) {
+    for (std::size_t v = 0; v < field.size(); ++v)
+      field[v] = options.field[part.vertex_origin[v]];
+    return field;
+  }
+  harmonic_field_between_far_vertices(part.mesh, CGAL::make_property_map(field));
+  return field;
+}
+
+/// The vertex of `m` where `field` is smallest (or largest), the smallest index among ties.
+inline std::size_t extreme_vertex(const std::vector<double>& field, bool largest)
+{
+  std::size_t best = 0;
+  for (std::size_t v = 1; v < field.size(); ++v)
+    if (largest ? field[v] > field[best] : field[v] < field[best])
+      best = v;
+  return best;
+}
+
+/// The cut of `m` (genus 0 after the meridians) joining its boundaries: the pruned shortest-path
+/// tree of the capped surface; on a closed sphere, the shortest path between the field's poles.
+template <class K>
+std::vector<char> link_cut(const CGAL::Surface_mesh<typename K::Point_3>& m, const std::vector<double>& field,
+                           const Cut_graph_options& options)
+{
+  if (!topology_summary(m).is_closed())
+    return shortest_loop_cut(m, edge_lengths(m), options.loop_roots).cut_edge;
+  const Capped_graph g = capped_graph(m, edge_lengths(m));
+  const Shortest_path_tree t = shortest_path_tree(g, extreme_vertex(field, false));
+  std::vector<char> cut(m.number_of_edges(), 0);
+  for (std::size_t e : tree_path(g, t, extreme_vertex(field, true)))
+    cut[e] = 1;
+  return cut;
+}
+
+/// The Reeb-meridian cut of one component (Section 4.9.1), or an empty `mesh` and the reason
+/// when it cannot be placed.
+template <class K>
+Component_cut<K> meridian_cut_component(const Component_mesh<typename K::Point_3>& part,
+                                        const Cut_graph_options& options, std::size_t genus,
+                                        std::string& failure)
+{
+  using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
+  Component_cut<K> c;
+  const std::vector<double> field = component_field<K>(part, options);
+  if (std::all_of(field.begin(), field.end(), [&](double x) { return x == field.front(); }))
+    throw_input_error(Error_kind::bad_parameter, "compute_cut_graph: the field is constant (",
+                      field.front(), ") on a connected component; the Reeb meridians need a field "
+                      "that varies");
+  Meridian_cuts<K> cuts;
+  if (genus > 0) {
+    cuts = cut_handles_along_meridians<K>(part.mesh, field,
+                                          options.shortest_meridian ? Meridian_level::shortest_contour
+                                                                    : Meridian_level::middle_node,
+                                          genus);
+  } else {
+    cuts.mesh = part.mesh;
+    cuts.field = field;
+    cuts.vertex_origin.resize(field.size());
+    std::iota(cuts.vertex_origin.begin(), cuts.vertex_origin.end(), std::size_t(0));
+    cuts.face_origin.resize(part.mesh.number_of_faces());
+    std::iota(cuts.face_origin.begin(), cuts.face_origin.end(), std::size_t(0));
+  }
+  if (cuts.meridians.size() < genus) {
+    failure = "the Reeb graph gave " + std::to_string(cuts.meridians.size()) + " of the " +
+              std::to_string(genus) + " meridians";
+    return c;
+  }
+  const Mesh& r = cuts.mesh;
+  std::vector<char> meridian_edges(r.number_of_edges(), 0);
+  for (const auto& meridian : cuts.meridians) {
+    typename Cut_graph<K>::Curve curve;
+    curve.kind = Cut_curve_kind::meridian;
+    curve.closed = true;
+    curve.length = meridian.length;
+    for (auto h : meridian.halfedges) {
+      meridian_edges[std::size_t(r.edge(h))] = 1;
+      curve.vertices.push_back(r.source(h));
+      curve.polyline.push_back(r.point(r.source(h)));
+    }
+    c.meridians.push_back(std::move(curve));
+  }
+  // Join the 2g + b boundaries of the genus-0 surface, then bring the links back onto r.
+  const auto opened = cut_along<K>(r, meridian_edges);
+  std::vector<double> opened_field(opened.mesh.number_of_vertices());
+  for (std::size_t v = 0; v < opened_field.size(); ++v)
+    opened_field[v] = cuts.field[std::size_t(opened.to_refined[v])];
+  const std::vector<char> links = link_cut<K>(opened.mesh, opened_field, options);
+  c.cut = meridian_edges;
+  for (auto e : opened.mesh.edges())
+    if (links[std::size_t(e)]) {
+      const auto h = opened.mesh.halfedge(e);
+      c.cut[std::size_t(r.edge(r.halfedge(opened.to_refined[std::size_t(opened.mesh.source(h))],
+                                          opened.to_refined[std::size_t(opened.mesh.target(h))])))] = 1;
+    }
+  c.disk = cut_along<K>(r, c.cut);
+  if (!is_one_disk(c.disk)) {
+    failure = "the meridians and links did not open the component into one disk";
+    return Component_cut<K>();
+  }
+  c.mesh = std::move(cuts.mesh);
+  c.vertex_origin = std::move(cuts.vertex_origin);
+  c.face_origin = std::move(cuts.face_origin);
+  c.record.method = Cut_method::reeb_meridians;
+  c.record.meridians = cuts.meridians.size();
+  const std::vector<double> length = edge_lengths(c.mesh);
+  for (std::size_t e = 0; e < c.cut.size(); ++e)
+    if (c.cut[e])
+      c.record.length += length[e];
+  return c;
+}
+
+/// The cut of one component by the requested method, with its topology recorded; the Reeb
+/// method falls back to the loops, with the reason.
+template <class K>
+Component_cut<K> cut_component(const Component_mesh<typename K::Point_3>& part,
                                const Cut_graph_options& options, std::size_t index)
 {
-  const auto summary = topology_summary(m);
-  Component_cut<K> c = loop_cut_component<K>(m, options, index);
-  c.record.genus = std::size_t(summary.genus);
+  const auto summary = topology_summary(part.mesh);
+  const std::size_t genus = std::size_t(summary.genus);
+  Component_cut<K> c;
+  std::string failure;
+  if (options.method == Cut_method::reeb_meridians)
+    c = meridian_cut_component<K>(part, options, genus, failure);
+  if (c.mesh.is_empty()) {
+    c = loop_cut_component<K>(part.mesh, options, index);
+    c.record.fallback_reason = failure;
+  }
+  c.record.genus = genus;
   c.record.boundaries = summary.boundaries.size();
   return c;
 }
@@ -282,7 +414,8 @@ template <class K>
 void append_cut(Cut_graph<K>& result, const Component_cut<K>& c, const Component_mesh<typename K::Point_3>& part)
 {
   using Mesh = typename Cut_graph<K>::Mesh;
-  const std::size_t offset = append_component(result.mesh, c.mesh);
+  const std::size_t offset = result.mesh.number_of_vertices();
+  result.mesh.join(c.mesh);
   for (std::size_t v : c.vertex_origin)
     result.vertex_origin.push_back(v == npos ? npos : part.vertex_origin[v]);
   for (std::size_t f : c.face_origin) {
@@ -347,7 +480,7 @@ compute_cut_graph(const TriangleMesh& tm, const Cut_graph_options& options = Cut
       CGAL::get_initialized_face_index_map(tm, np));
   Cut_graph<K> result;
   for (std::size_t k = 0; k < parts.size(); ++k)
-    C::append_cut(result, C::cut_component<K>(parts[k].mesh, options, k), parts[k]);
+    C::append_cut(result, C::cut_component<K>(parts[k], options, k), parts[k]);
   return result;
 }
 

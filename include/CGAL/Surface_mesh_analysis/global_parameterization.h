@@ -99,12 +99,12 @@ struct Mapped_chart
   typename Surface_parameterization<K>::Chart chart;
 };
 
-/// Cuts one component open and maps its disk with `parameterize_disk()`.
+/// Maps the disk of one component with `parameterize_disk()` (the disk moves into the chart).
 template <class K>
-Mapped_chart<K> map_component(const Component_cut<K>& c, const Global_parameterization_options& options)
+Mapped_chart<K> map_component(Component_cut<K>& c, const Global_parameterization_options& options)
 {
   Mapped_chart<K> m;
-  m.disk = cut_along<K>(c.mesh, c.cut);
+  m.disk = std::move(c.disk);
   m.uv.assign(m.disk.mesh.number_of_vertices(), typename K::Point_2(0, 0));
   auto uv_map = CGAL::make_property_map(m.uv);
   const auto report = parameterize_disk(m.disk.mesh, uv_map, options.map);
@@ -272,7 +272,7 @@ parameterize_surface(const TriangleMesh& tm,
   std::vector<C::Component_cut<K>> cuts;
   std::vector<C::Mapped_chart<K>> charts;
   for (std::size_t k = 0; k < parts.size(); ++k) {
-    cuts.push_back(C::cut_component<K>(parts[k].mesh, options.cut, k));
+    cuts.push_back(C::cut_component<K>(parts[k], options.cut, k));
     C::append_cut(result.cut, cuts.back(), parts[k]);
     charts.push_back(C::map_component(cuts.back(), options));
   }
@@ -291,7 +291,7 @@ parameterize_surface(const TriangleMesh& tm,
       if (!cm.is_border(h))
         result.corner_uv[std::size_t(mesh.halfedge(shifted(cm.source(h)), shifted(cm.target(h))))] =
             m.uv[std::size_t(m.disk.corner_vertex[std::size_t(h)])];
-    C::append_component(result.disks, m.disk.mesh);
+    result.disks.join(m.disk.mesh);
     for (std::size_t i = 0; i < m.uv.size(); ++i) {
       result.disk_uv.push_back(m.uv[i]);
       result.disk_to_mesh.push_back(std::size_t(m.disk.to_refined[i]) + vertex_offset);

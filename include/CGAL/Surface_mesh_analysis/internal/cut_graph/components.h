@@ -6,8 +6,7 @@
 
 // The cut graph and the global parameterization work on each connected component on its own
 // (thesis Section 4.8: M is connected); these helpers copy a user mesh of any BGL type into one
-// Surface_mesh per component, remembering where every vertex and face came from, and append the
-// processed components back into one mesh.
+// Surface_mesh per component, remembering where every vertex and face came from.
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -87,23 +86,6 @@ std::vector<Component_mesh<Point>> split_components(const TriangleMesh& tm, VPM 
     part.face_origin.push_back(f);
   }
   return parts;
-}
-
-/// Appends `part` to `whole` (vertices, then faces) and returns the offset of its vertices.
-template <class Point>
-std::size_t append_component(CGAL::Surface_mesh<Point>& whole, const CGAL::Surface_mesh<Point>& part)
-{
-  const std::size_t offset = whole.number_of_vertices();
-  for (auto v : part.vertices())
-    whole.add_vertex(part.point(v));
-  for (auto f : part.faces()) {
-    std::vector<typename CGAL::Surface_mesh<Point>::Vertex_index> corners;
-    for (auto v : CGAL::vertices_around_face(part.halfedge(f), part))
-      corners.push_back(typename CGAL::Surface_mesh<Point>::Vertex_index(
-          typename CGAL::Surface_mesh<Point>::size_type(offset + std::size_t(v))));
-    whole.add_face(corners);
-  }
-  return offset;
 }
 
 } // namespace cut_graph

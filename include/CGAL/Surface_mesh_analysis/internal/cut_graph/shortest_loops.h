@@ -40,6 +40,24 @@ struct Capped_graph
   std::vector<std::array<std::size_t, 2>> edge_faces; ///< the two faces of every edge
   std::vector<double> edge_length;                    ///< 0 on virtual edges
   std::size_t vertices = 0, faces = 0;
+  std::vector<std::size_t> first_incident;            ///< CSR: edges at v are incident[first[v] .. first[v+1])
+  std::vector<std::size_t> incident;
+
+  /// Fills the vertex -> incident edges table.
+  void index_incidences()
+  {
+    first_incident.assign(vertices + 1, 0);
+    for (const auto& ends : edge_ends)
+      for (std::size_t v : ends)
+        ++first_incident[v + 1];
+    for (std::size_t v = 0; v < vertices; ++v)
+      first_incident[v + 1] += first_incident[v];
+    incident.resize(2 * edge_ends.size());
+    std::vector<std::size_t> fill(first_incident.begin(), first_incident.end() - 1);
+    for (std::size_t e = 0; e < edge_ends.size(); ++e)
+      for (std::size_t v : edge_ends[e])
+        incident[fill[v]++] = e;
+  }
 
   bool is_virtual_vertex(std::size_t v) const { return v >= real_vertices; }
 };
@@ -91,6 +109,7 @@ Capped_graph capped_graph(const Mesh& m, const std::vector<double>& edge_length)
     };
     g.edge_faces[std::size_t(e)] = {face_of(h), face_of(o)};
   }
+  g.index_incidences();
   return g;
 }
 
@@ -103,11 +122,6 @@ struct Shortest_path_tree
 
 inline Shortest_path_tree shortest_path_tree(const Capped_graph& g, std::size_t root)
 {
-  std::vector<std::vector<std::size_t>> incident(g.vertices);
-  for (std::size_t e = 0; e < g.edge_ends.size(); ++e) {
-    incident[g.edge_ends[e][0]].push_back(e);
-    incident[g.edge_ends[e][1]].push_back(e);
-  }
   Shortest_path_tree t;
   t.distance.assign(g.vertices, std::numeric_limits<double>::infinity());
   t.parent_edge.assign(g.vertices, npos);
@@ -120,7 +134,8 @@ inline Shortest_path_tree shortest_path_tree(const Capped_graph& g, std::size_t 
     queue.pop();
     if (d > t.distance[v])
       continue;
-    for (std::size_t e : incident[v]) {
+    for (std::size_t i = g.first_incident[v]; i < g.first_incident[v + 1]; ++i) {
+      const std::size_t e = g.incident[i];
       const std::size_t w = g.edge_ends[e][0] == v ? g.edge_ends[e][1] : g.edge_ends[e][0];
       const double dw = d + g.edge_length[e];
       // Strict improvement only: zero-length virtual edges must not close a parent cycle.
@@ -174,13 +189,10 @@ inline std::vector<char> pruned_cut(const Capped_graph& g, const Shortest_path_t
   for (std::size_t e : closing)
     in_cut[e] = 1;
   std::vector<std::size_t> degree(g.vertices, 0);
-  std::vector<std::vector<std::size_t>> incident(g.vertices);
   for (std::size_t e = 0; e < in_cut.size(); ++e)
     if (in_cut[e])
-      for (std::size_t v : g.edge_ends[e]) {
+      for (std::size_t v : g.edge_ends[e])
         ++degree[v];
-        incident[v].push_back(e);
-      }
   std::vector<std::size_t> leaves;
   for (std::size_t v = 0; v < g.vertices; ++v)
     if (degree[v] == 1 && !g.is_virtual_vertex(v))
@@ -190,8 +202,8 @@ inline std::vector<char> pruned_cut(const Capped_graph& g, const Shortest_path_t
     leaves.pop_back();
     if (degree[v] != 1)
       continue;
-    for (std::size_t e : incident[v])
-      if (in_cut[e]) {
+    for (std::size_t i = g.first_incident[v]; i < g.first_incident[v + 1]; ++i)
+      if (const std::size_t e = g.incident[i]; in_cut[e]) {
         in_cut[e] = 0;
         --degree[v];
         const std::size_t w = g.edge_ends[e][0] == v ? g.edge_ends[e][1] : g.edge_ends[e][0];
@@ -234,11 +246,11 @@ struct Loop_cut
   double length = 0;            ///< sum of the real cut edges' lengths
 };
 
-/// The greedy-loop cut graph of a connected mesh rooted at `root` (a vertex of the capped
-/// graph). A closed genus-0 surface gets the tree path from the root to its farthest vertex.
-inline Loop_cut loop_cut_from_root(const Capped_graph& g, std::size_t root)
+/// The greedy-loop cut graph of a connected mesh from the shortest-path tree `t` of `root` (a
+/// vertex of the capped graph). A closed genus-0 surface gets the tree path from the root to its
+/// farthest vertex.
+inline Loop_cut loop_cut_from_root(const Capped_graph& g, std::size_t root, const Shortest_path_tree& t)
 {
-  const Shortest_path_tree t = shortest_path_tree(g, root);
   const std::vector<std::size_t> closing = loop_closing_edges(g, t);
   std::vector<char> in_cut = pruned_cut(g, t, closing);
   const bool closed = g.vertices == g.real_vertices;
@@ -257,41 +269,36 @@ inline Loop_cut loop_cut_from_root(const Capped_graph& g, std::size_t root)
   return cut;
 }
 
-/// Roots worth trying: every boundary's virtual vertex (up to `max_roots`), or on a closed
-/// surface real vertices spread by farthest-point sampling from vertex 0, the first of them the
-/// farthest from vertex 0 (an end of a long path: the pole of a closed genus-0 cut).
-inline std::vector<std::size_t> candidate_roots(const Capped_graph& g, std::size_t max_roots)
-{
-  std::vector<std::size_t> roots;
-  if (g.vertices > g.real_vertices) {
-    for (std::size_t v = g.real_vertices; v < g.vertices && roots.size() < max_roots; ++v)
-      roots.push_back(v);
-    return roots;
-  }
-  std::vector<double> nearest(g.vertices, std::numeric_limits<double>::infinity());
-  std::size_t next = farthest_real_vertex(g, shortest_path_tree(g, 0));
-  while (roots.size() < max_roots) {
-    roots.push_back(next);
-    const Shortest_path_tree t = shortest_path_tree(g, next);
-    for (std::size_t v = 0; v < g.vertices; ++v)
-      nearest[v] = (std::min)(nearest[v], t.distance[v]);
-    next = std::size_t(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
-    if (!(nearest[next] > 0))
-      break;
-  }
-  return roots;
-}
-
-/// The shortest of the greedy-loop cut graphs from the candidate roots.
+/// The shortest of the greedy-loop cut graphs from up to `max_roots` roots: every boundary's
+/// virtual vertex, or on a closed surface real vertices spread by farthest-point sampling, the
+/// first the farthest from vertex 0 (an end of a long path: the pole of a closed genus-0 cut).
+/// Each sampling tree is the tree of the next root's cut, so a root costs one tree.
 template <class Mesh>
 Loop_cut shortest_loop_cut(const Mesh& m, const std::vector<double>& edge_length, std::size_t max_roots)
 {
   const Capped_graph g = capped_graph(m, edge_length);
   Loop_cut best;
-  for (std::size_t root : candidate_roots(g, (std::max)(std::size_t(1), max_roots))) {
-    Loop_cut cut = loop_cut_from_root(g, root);
+  const auto keep_shorter = [&](std::size_t root, const Shortest_path_tree& t) {
+    Loop_cut cut = loop_cut_from_root(g, root, t);
     if (best.root == npos || cut.length < best.length)
       best = std::move(cut);
+  };
+  max_roots = (std::max)(std::size_t(1), max_roots);
+  if (g.vertices > g.real_vertices) {
+    for (std::size_t v = g.real_vertices; v < g.vertices && v - g.real_vertices < max_roots; ++v)
+      keep_shorter(v, shortest_path_tree(g, v));
+    return best;
+  }
+  std::vector<double> nearest(g.vertices, std::numeric_limits<double>::infinity());
+  std::size_t root = farthest_real_vertex(g, shortest_path_tree(g, 0));
+  for (std::size_t k = 0; k < max_roots; ++k) {
+    const Shortest_path_tree t = shortest_path_tree(g, root);
+    keep_shorter(root, t);
+    for (std::size_t v = 0; v < g.vertices; ++v)
+      nearest[v] = (std::min)(nearest[v], t.distance[v]);
+    root = std::size_t(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+    if (!(nearest[root] > 0))
+      break;
   }
   return best;
 }
