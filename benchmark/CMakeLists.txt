@@ -23,6 +23,7 @@ endfunction()
 sma_add_benchmark(topology bench_topology.cpp)
 sma_add_benchmark(duality bench_duality.cpp)
 sma_add_benchmark(parameterization bench_parameterization.cpp)
+sma_add_benchmark(cut_graph bench_cut_graph.cpp)
 
 sma_add_benchmark(reeb bench_reeb.cpp)
 

@@ -1,0 +1,100 @@
+// Cut graphs and the global parameterization (issue: cut graphs and global parameterization).
+// 1. Cut length / bounding-box diagonal of our cut graphs on CGAL's meshes, against the lengths
+//    libigl's combinatorial `cut_to_disk` gives on the same meshes (libigl is not in Debian;
+//    its numbers were measured on this machine and are quoted, not rerun: column libigl_ref).
+// 2. Time of the cut graph against the disk solve that follows it, and time per face of the
+//    whole parameterize_surface, on generated genus-3 surfaces from 10K to 1M faces.
+
+#include "bench_harness.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/global_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/test_surfaces.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace SMA = CGAL::Surface_mesh_analysis;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+
+namespace {
+
+double diagonal(const Mesh& m)
+{
+  const auto b = CGAL::Polygon_mesh_processing::bbox(m);
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                   CGAL::square(b.zmax() - b.zmin()));
+}
+
+struct Length_case
+{
+  const char* mesh;
+  double libigl; ///< libigl cut_to_disk length / diagonal, measured on this machine
+};
+
+void print_cut_lengths(const sma_bench::Settings& settings)
+{
+  std::printf("\ncut length / bounding-box diagonal (ratio = ours / libigl cut_to_disk)\n");
+  std::printf("%-16s %8s %10s %10s %10s %8s\n", "mesh", "faces", "loops_r1", "loops_r4", "libigl_ref", "ratio");
+  const std::vector<Length_case> cases = {
+      {"eight.off", 4.03}, {"knot1.off", 4.22}, {"elephant.off", 2.90}, {"femur.off", 1.72}};
+  for (const auto& c : cases) {
+    if (settings.smoke && std::string(c.mesh) != "eight.off")
+      continue;
+    Mesh m;
+    SMA::IO::read_surface_mesh(sma_bench::mesh_path(c.mesh), m);
+    SMA::Cut_graph_options one_root;
+    one_root.loop_roots = 1;
+    const double d = diagonal(m);
+    const double r1 = SMA::compute_cut_graph(m, one_root).length / d;
+    const double r4 = SMA::compute_cut_graph(m).length / d;
+    std::printf("%-16s %8zu %10.3f %10.3f %10.3f %8.3f\n", c.mesh, std::size_t(m.number_of_faces()), r1, r4,
+                c.libigl, r4 / c.libigl);
+  }
+}
+
+void print_scaling(const sma_bench::Settings& settings, const sma_bench::Table& table)
+{
+  const std::vector<int> resolutions = settings.smoke ? std::vector<int>{16} : std::vector<int>{30, 95, 300};
+  std::printf("\n");
+  std::vector<std::pair<std::size_t, double>> per_face;
+  for (int n : resolutions) {
+    Mesh m;
+    SMA::make_genus_surface(m, 3, n);
+    const auto cut = sma_bench::best_of(settings.repetitions, [&] { return SMA::compute_cut_graph(m).length; });
+    const auto whole = sma_bench::best_of(settings.repetitions, [&] { return SMA::parameterize_surface(m).bijective; });
+    // peer: what follows the cut (the disk map, packing, certification) = whole - cut
+    table.row("genus-3 n=" + std::to_string(n) + " cut vs rest", m.number_of_faces(), cut.best_ms,
+              whole.best_ms - cut.best_ms);
+    per_face.push_back({m.number_of_faces(), whole.best_ms});
+    if (!whole.result)
+      std::printf("  (not certified bijective)\n");
+  }
+  std::printf("\nparameterize_surface time per face (microseconds), genus-3 surfaces\n");
+  for (const auto& [faces, ms] : per_face)
+    std::printf("%10zu faces %10.3f us/face\n", faces, 1000.0 * ms / double(faces));
+  if (per_face.size() > 1) {
+    const double first = per_face.front().second / double(per_face.front().first);
+    const double last = per_face.back().second / double(per_face.back().first);
+    std::printf("largest / smallest time per face: %.3f (target: within 2)\n", last / first);
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const auto settings = sma_bench::parse_arguments(
+      argc, argv, "Cut graphs: cut length against libigl's cut_to_disk, time against the disk solve");
+  sma_bench::Table table("bench_cut_graph: cut graph (ours) vs the map that follows it (peer)");
+  print_scaling(settings, table);
+  print_cut_lengths(settings);
+  return 0;
+}
