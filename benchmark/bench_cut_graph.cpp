@@ -15,6 +15,7 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -42,7 +43,8 @@ struct Length_case
 void print_cut_lengths(const sma_bench::Settings& settings)
 {
   std::printf("\ncut length / bounding-box diagonal (ratio = ours / libigl cut_to_disk)\n");
-  std::printf("%-16s %8s %10s %10s %10s %8s\n", "mesh", "faces", "loops_r1", "loops_r4", "libigl_ref", "ratio");
+  std::printf("%-16s %8s %9s %9s %9s %10s %8s %9s %9s\n", "mesh", "faces", "loops_r1", "loops_r4", "reeb",
+              "libigl_ref", "best/ref", "L2_loops", "L2_reeb");
   const std::vector<Length_case> cases = {
       {"eight.off", 4.03}, {"knot1.off", 4.22}, {"elephant.off", 2.90}, {"femur.off", 1.72}};
   for (const auto& c : cases) {
@@ -54,9 +56,14 @@ void print_cut_lengths(const sma_bench::Settings& settings)
     one_root.loop_roots = 1;
     const double d = diagonal(m);
     const double r1 = SMA::compute_cut_graph(m, one_root).length / d;
-    const double r4 = SMA::compute_cut_graph(m).length / d;
-    std::printf("%-16s %8zu %10.3f %10.3f %10.3f %8.3f\n", c.mesh, std::size_t(m.number_of_faces()), r1, r4,
-                c.libigl, r4 / c.libigl);
+    const auto loops = SMA::parameterize_surface(m);
+    SMA::Global_parameterization_options reeb_options;
+    reeb_options.cut.method = SMA::Cut_method::reeb_meridians;
+    const auto reeb = SMA::parameterize_surface(m, reeb_options);
+    const double r4 = loops.cut.length / d, rr = reeb.cut.length / d;
+    std::printf("%-16s %8zu %9.3f %9.3f %9.3f %10.3f %8.3f %9.3g %9.3g\n", c.mesh,
+                std::size_t(m.number_of_faces()), r1, r4, rr, c.libigl, (std::min)(r4, rr) / c.libigl,
+                loops.distortion.normalized_stretch_L2, reeb.distortion.normalized_stretch_L2);
   }
 }
 
