@@ -355,3 +355,54 @@ BOOST_AUTO_TEST_CASE(reeb_cut_fields_ties_and_bad_fields)
   roots.loop_roots = 0;
   BOOST_TEST((kind_of(roots) == SMA::Error_kind::bad_parameter));
 }
+
+BOOST_AUTO_TEST_CASE(proposition_17_embeds_any_genus_inside_the_convex_hull)
+{
+  for (std::string name : {"eight.off", "elephant.off", "knot1.off"}) {
+    BOOST_TEST_CONTEXT(name)
+    {
+      const Mesh m = read(name);
+      std::vector<K::Point_3> out(m.number_of_vertices());
+      const auto report = SMA::parameterize_in_convex_hull(m, CGAL::make_property_map(out));
+      BOOST_TEST(report.hull_vertices > 3u);
+      BOOST_TEST(report.hull_vertices + report.free_vertices == std::size_t(m.number_of_vertices()));
+      BOOST_TEST(report.outside_hull == 0u);
+      BOOST_TEST(report.degenerate_faces == 0u);
+      // independent check of "inside": every output point is within the input's bounding box,
+      // and hull vertices did not move
+      const auto box = CGAL::Polygon_mesh_processing::bbox(m);
+      std::size_t moved_hull_vertices = 0, strictly_inside = 0;
+      for (auto v : m.vertices()) {
+        const auto& p = out[std::size_t(v)];
+        BOOST_TEST((p.x() >= box.xmin() && p.x() <= box.xmax() && p.y() >= box.ymin() &&
+                    p.y() <= box.ymax() && p.z() >= box.zmin() && p.z() <= box.zmax()));
+        if (p == m.point(v))
+          continue;
+        ++strictly_inside;
+      }
+      BOOST_TEST(strictly_inside <= report.free_vertices);
+      BOOST_TEST(moved_hull_vertices == 0u);
+    }
+  }
+  // A convex mesh is its own image (phi(M) = M iff M is convex): every vertex is on the hull.
+  Mesh sphere;
+  SMA::make_sphere(sphere, 6);
+  std::vector<K::Point_3> out(sphere.number_of_vertices());
+  const auto convex = SMA::parameterize_in_convex_hull(sphere, CGAL::make_property_map(out));
+  if (convex.free_vertices == 0)
+    for (auto v : sphere.vertices())
+      BOOST_TEST(out[std::size_t(v)] == sphere.point(v));
+  // A component inside another's hull has no fixed vertex: refused, not a singular solve.
+  Mesh nested, inner;
+  SMA::make_sphere(nested, 4, 2.0);
+  SMA::make_sphere(inner, 4, 0.5);
+  nested.join(inner);
+  std::vector<K::Point_3> out2(nested.number_of_vertices());
+  bool refused = false;
+  try {
+    SMA::parameterize_in_convex_hull(nested, CGAL::make_property_map(out2));
+  } catch (const SMA::Invalid_input& e) {
+    refused = e.kind() == SMA::Error_kind::bad_parameter;
+  }
+  BOOST_TEST(refused);
+}

@@ -20,6 +20,7 @@
 #include <CGAL/Surface_mesh_analysis/polygonal_schema.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/convex_hull_3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -304,6 +305,132 @@ parameterize_surface(const TriangleMesh& tm,
   }
   result.distortion = distortion_summary(result.disks, CGAL::make_property_map(result.disk_uv));
   return result;
+}
+
+
+/// What `parameterize_in_convex_hull()` did. Every count is an exact predicate on the output.
+struct Convex_hull_embedding_report
+{
+  std::size_t hull_vertices = 0;      ///< mesh vertices that are vertices of the convex hull (fixed)
+  std::size_t free_vertices = 0;      ///< vertices placed by the convex-combination map
+  std::size_t hull_faces = 0;         ///< triangles of the convex hull
+  std::size_t outside_hull = 0;       ///< output points strictly outside the hull (Prop. 17: 0)
+  std::size_t degenerate_faces = 0;   ///< output triangles with collinear corners
+};
+
+namespace internal {
+namespace parameterization {
+
+/// Output points strictly outside the convex hull `hull` (outward oriented): for some facet,
+/// orientation(facet, q) is positive.
+template <class Point, class Hull>
+std::size_t count_outside(const std::vector<Point>& points, const Hull& hull)
+{
+  std::size_t outside = 0;
+  for (const Point& q : points)
+    for (auto f : hull.faces()) {
+      const auto h = hull.halfedge(f);
+      if (CGAL::orientation(hull.point(hull.source(h)), hull.point(hull.target(h)),
+                            hull.point(hull.target(hull.next(h))), q) == CGAL::POSITIVE) {
+        ++outside;
+        break;
+      }
+    }
+  return outside;
+}
+
+} // namespace parameterization
+} // namespace internal
+
+/// Proposition 17, the 3D parameterization (Section 4.8.1, Figures 4.16–4.18): a surface of
+/// any genus is embedded onto a domain inside its convex hull by a convex-combination map
+/// whose fixed "border" is the set of mesh vertices that are vertices of the hull: each of them
+/// keeps its position, every other vertex becomes the combination of its neighbours with the
+/// weights of `options.weights`. With positive weights, every output point lies in the hull
+/// (the proof of Prop. 17); the mesh is its own image exactly when it is convex.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexPointMap writable vertex property map whose value type is the kernel's `Point_3`
+/// \param tm a manifold triangle mesh, any genus, boundaries allowed, every component with at
+///        least one hull vertex (not modified); no zero-area face unless uniform weights
+/// \param output receives the embedded position of every vertex
+/// \param options the weights (`border`, `spacing`, `polygon` are not used)
+/// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`
+/// \returns the counts, with the exact checks of the output: points outside the hull,
+///          degenerate triangles
+/// \complexity the convex hull (O(n log n)), two sparse solves, and O(n h) for the inside test
+///             over the h hull facets
+/// \throws Invalid_input the kinds of `check_surface_mesh()`; `bad_parameter` when a component
+///         has no hull vertex (nothing fixes it), and the kinds of the solve of
+///         `parameterize_disk()`
+template <class TriangleMesh, class VertexPointMap,
+          class NamedParameters = parameters::Default_named_parameters>
+Convex_hull_embedding_report
+parameterize_in_convex_hull(const TriangleMesh& tm, VertexPointMap output,
+                            const Convex_combination_options& options = Convex_combination_options(),
+                            const NamedParameters& np = parameters::default_values())
+{
+  using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using Point = typename K::Point_3;
+  namespace P = internal::parameterization;
+  const char* caller = "parameterize_in_convex_hull";
+  Surface_requirements requirements;
+  requirements.allow_degenerate_faces = options.weights == Weight_type::uniform;
+  internal::checked_topology_summary(tm, caller, requirements, np);
+  auto vpm = internal::vertex_point_map(tm, np);
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const std::size_t n = num_vertices(tm);
+  std::vector<Point> points(n);
+  for (auto v : vertices(tm))
+    points[get(vim, v)] = Point(get(vpm, v));
+  CGAL::Surface_mesh<Point> hull;
+  CGAL::convex_hull_3(points.begin(), points.end(), hull);
+  std::vector<char> fixed(n, 0);
+  {
+    std::vector<Point> corners(hull.points().begin(), hull.points().end());
+    std::sort(corners.begin(), corners.end());
+    for (std::size_t i = 0; i < n; ++i)
+      fixed[i] = std::binary_search(corners.begin(), corners.end(), points[i]) ? 1 : 0;
+  }
+  Convex_hull_embedding_report report;
+  report.hull_faces = hull.number_of_faces();
+  for (char f : fixed)
+    report.hull_vertices += f ? 1 : 0;
+  report.free_vertices = n - report.hull_vertices;
+  {
+    auto fim = CGAL::get_initialized_face_index_map(tm, np);
+    std::vector<std::size_t> component(num_faces(tm));
+    std::vector<char> anchored(internal::label_face_components(tm, fim, component), 0);
+    for (auto f : faces(tm))
+      for (auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+        anchored[component[get(fim, f)]] |= fixed[get(vim, v)];
+    for (std::size_t k = 0; k < anchored.size(); ++k)
+      if (!anchored[k])
+        internal::throw_input_error(Error_kind::bad_parameter, caller, ": connected component ", k,
+                                    " has no vertex on the convex hull of the mesh, so nothing fixes it");
+  }
+  // the solves: (x, y), then (z, 0)
+  std::vector<P::Uv> xy(n, P::Uv{0., 0.}), z0(n, P::Uv{0., 0.});
+  for (std::size_t i = 0; i < n; ++i) {
+    xy[i] = P::Uv{CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y())};
+    z0[i] = P::Uv{CGAL::to_double(points[i].z()), 0.};
+  }
+  P::solve_convex_combination(tm, vpm, vim, fixed, xy, options, caller);
+  P::solve_convex_combination(tm, vpm, vim, fixed, z0, options, caller);
+  std::vector<Point> embedded(n);
+  for (auto v : vertices(tm)) {
+    const std::size_t i = get(vim, v);
+    embedded[i] = fixed[i] ? points[i] : Point(xy[i][0], xy[i][1], z0[i][0]);
+    put(output, v, embedded[i]);
+  }
+  report.outside_hull = P::count_outside(embedded, hull);
+  for (auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    if (CGAL::collinear(embedded[get(vim, source(h, tm))], embedded[get(vim, target(h, tm))],
+                        embedded[get(vim, target(next(h, tm), tm))]))
+      ++report.degenerate_faces;
+  }
+  return report;
 }
 
 /// @}
