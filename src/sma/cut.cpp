@@ -90,7 +90,8 @@ int run_cut(const Arguments& args)
 {
   namespace po = boost::program_options;
   po::options_description options("options");
-  std::string input, method = "loops", meridian = "shortest", obj_path, json_path, png_path;
+  std::string input, method = "loops", meridian = "shortest", link = "bifurcations", obj_path, json_path,
+      png_path;
   std::size_t roots = 4;
   Field_request field;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
@@ -100,6 +101,9 @@ int run_cut(const Arguments& args)
       "meridian", po::value(&meridian),
       "reeb: shortest (the shortest candidate contour of each arc) | middle (the middle of its "
       "range) (default shortest)")(
+      "link", po::value(&link),
+      "reeb: how the boundaries left by the meridians are joined: bifurcations (a shortest-path "
+      "tree) | no-bifurcations | source (default bifurcations)")(
       "roots", po::value(&roots), "roots of the shortest-path tree tried, 1 to 64 (default 4)")(
       "out", po::value(&obj_path), "write the mesh and the cut curves (OBJ, `l` polylines)")(
       "json", po::value(&json_path), "write the report as JSON")(
@@ -120,6 +124,12 @@ int run_cut(const Arguments& args)
                              "--meridian " + meridian + ": expected shortest or middle");
   cut_options.method = method == "reeb" ? SMA::Cut_method::reeb_meridians : SMA::Cut_method::shortest_loops;
   cut_options.shortest_meridian = meridian == "shortest";
+  if (link != "bifurcations" && link != "no-bifurcations" && link != "source")
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--link " + link + ": expected bifurcations, no-bifurcations or source");
+  cut_options.link = link == "no-bifurcations" ? SMA::Boundary_link::no_bifurcations
+                     : link == "source"        ? SMA::Boundary_link::source_point
+                                               : SMA::Boundary_link::tree;
   if (roots < 1 || roots > 64)
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                              "--roots " + std::to_string(roots) + ": expected 1 to 64");

@@ -192,7 +192,8 @@ int run_param(const Arguments& args)
       "beta", po::value(&beta), "beta of the conformal weights (area energy, default 1)")(
       "link", po::value(&link),
       "several boundaries: bifurcations | no-bifurcations | source | dijkstra (default "
-      "bifurcations)")("source", po::value(&source), "source vertex index of --link source")(
+      "bifurcations); with --cut reeb, how the boundaries left by the meridians are joined "
+      "(bifurcations: a shortest-path tree)")("source", po::value(&source), "source vertex index of --link source")(
       "lambda", po::value(&lambda), "lambda of --link dijkstra, in [0, 1] (default 1: length only)")(
       "solver", po::value(&solver),
       "automatic | direct | iterative: sparse factorisation or multigrid-preconditioned "
@@ -277,6 +278,13 @@ int run_param(const Arguments& args)
                                                        {"reeb", SMA::Cut_method::reeb_meridians}});
     global.cut.shortest_meridian =
         parse_choice<bool>("meridian", meridian, {{"shortest", true}, {"middle", false}});
+    if (link_choice == dij)
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                               "--link dijkstra joins the boundaries of genus-0 patches only; with --cut use "
+                               "bifurcations, no-bifurcations or source");
+    global.cut.link = link_choice == nobif ? SMA::Boundary_link::no_bifurcations
+                      : link_choice == src ? SMA::Boundary_link::source_point
+                                           : SMA::Boundary_link::tree;
     const auto r = SMA::parameterize_surface(mesh, global);
     bijective = r.bijective;
     positions = r.cut.mesh;

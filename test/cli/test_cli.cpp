@@ -296,6 +296,10 @@ BOOST_AUTO_TEST_CASE(param_writes_uvs_of_disks_and_of_surfaces_of_any_genus)
   BOOST_TEST(knot.out.find("\"genus\": 1") != std::string::npos);
   BOOST_TEST(knot.out.find("\"bijective\": true") != std::string::npos);
   check_rejected("param '" + sma_test::data_path("knot1.off") + "' x.obj --cut bogus", "bogus");
+  check_rejected("param '" + sma_test::data_path("knot1.off") + "' x.obj --link dijkstra", "--link dijkstra");
+  check_rejected("cut '" + sma_test::data_path("knot1.off") + "' --cut bogus", "bogus");
+  check_rejected("cut '" + sma_test::data_path("knot1.off") + "' --roots 0", "--roots 0");
+  check_rejected("cut '" + sma_test::data_path("knot1.off") + "' --cut reeb --link bogus", "bogus");
   check_rejected("param '" + sma_test::data_path("mushroom.off") + "' x.obj --weights bogus", "bogus");
 }
 
@@ -543,6 +547,11 @@ const std::vector<std::string>& writing_commands()
       "param cli_disk.off OUT.obj",
       "param cli_disk.off OUT_DIR/uv.obj --svg OUT.svg",
       "param cli_disk.off OUT_DIR/uv.obj --json OUT.json",
+      "param cli_fine.off OUT.obj",
+      "param cli_fine.off OUT_DIR/uv.obj --png OUT.png",
+      "cut cli_fine.off --out OUT.obj",
+      "cut cli_fine.off --out OUT_DIR/cut.obj --json OUT.json",
+      "cut cli_fine.off --cut reeb --png OUT.png",
       "render cli_fine.off --out OUT.png",
       "generate sphere --out OUT.off",
       "dual cli_fine.off OUT.off",
@@ -665,7 +674,7 @@ BOOST_AUTO_TEST_CASE(an_output_over_an_input_is_refused_and_the_input_kept)
   runs.push_back("dual cli_same.off cli_same_link.off");
   runs.push_back("render cli_same_link.off --out cli_same.off");
   runs.push_back("reconstruct cli_sphere_dual.off cli_same.off --reference cli_same.off");
-  BOOST_TEST(runs.size() == 20u); // every writing command but generate and reconstruct, and the 4 above
+  BOOST_TEST(runs.size() == 25u); // every writing command but generate and reconstruct, and the 4 above
   for (const std::string& run : runs) {
     check_rejected(run, "is the input file", "cli_same");
     BOOST_TEST(read_file("cli_same.off") == original, "sma " << run << " changed its input");

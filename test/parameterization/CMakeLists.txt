@@ -27,4 +27,10 @@ if(TARGET sma)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(param_cli_closed_genus_0 PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "\"bijective\": true,[^{]*\"boundaries\": 0")
+  add_test(NAME cut_cli_reeb
+    COMMAND sma cut "${SMA_DATA_DIR}/meshes/eight.off" --cut reeb --link no-bifurcations
+            --out cut_eight.obj --png cut_eight.png --json cut_eight.json
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cut_cli_reeb PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "\"meridians\": 2,[^}]*\"method\": \"reeb\"")
 endif()

@@ -406,3 +406,44 @@ BOOST_AUTO_TEST_CASE(proposition_17_embeds_any_genus_inside_the_convex_hull)
   }
   BOOST_TEST(refused);
 }
+
+BOOST_AUTO_TEST_CASE(link_modes_give_the_schemas_of_section_4_9_2)
+{
+  // A genus-0 surface with b boundaries joined without bifurcations: the b - 1 links are chained,
+  // each link and border arc one side: 4b - 4 sides (Section 4.9.2). From one source point on a
+  // boundary: 3b - 2 sides (the thesis writes 3b; its own word has 3b - 2 when the source lies on
+  // a boundary). On surfaces of genus >= 1 the two copies of a meridian are split at different
+  // points and the count grows; every mode must still give one disk and a schema that glues back.
+  Mesh holes5;
+  SMA::make_sphere_with_holes(holes5, 5, 8);
+  Mesh holed;
+  SMA::make_torus_with_holes(holed, 2);
+  const std::vector<std::pair<std::string, Mesh>> meshes = {
+      {"mech-holes-shark.off", read("mech-holes-shark.off")}, {"sphere with 5 holes", holes5},
+      {"eight.off", read("eight.off")}, {"torus with 2 holes", holed}};
+  for (const auto& [name, m] : meshes) {
+    for (auto link : {SMA::Boundary_link::no_bifurcations, SMA::Boundary_link::source_point}) {
+      BOOST_TEST_CONTEXT(name << (link == SMA::Boundary_link::source_point ? ", source point" : ", no bifurcations"))
+      {
+        SMA::Global_parameterization_options options;
+        options.cut.method = SMA::Cut_method::reeb_meridians;
+        options.cut.link = link;
+        const auto p = SMA::parameterize_surface(m, options);
+        check_disks(p.cut, 1);
+        check_parameterization(p);
+        const auto& c = p.cut.components[0];
+        const std::size_t b = c.boundaries, sides = p.charts[0].schema.sides.size();
+        BOOST_TEST_MESSAGE(p.charts[0].schema.word() << " " << c.fallback_reason);
+        if (link == SMA::Boundary_link::no_bifurcations) {
+          BOOST_TEST(c.fallback_reason.empty());
+          if (c.genus == 0)
+            BOOST_TEST(sides == 4 * b - 4);
+          else
+            BOOST_TEST(sides >= 4 * (2 * c.genus + b) - 4);
+        } else if (c.fallback_reason.empty() && c.genus == 0) {
+          BOOST_TEST(sides == 3 * b - 2);
+        }
+      }
+    }
+  }
+}

@@ -31,7 +31,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <queue>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -51,6 +53,14 @@ inline const char* to_string(Cut_method m)
   return m == Cut_method::reeb_meridians ? "reeb" : "loops";
 }
 
+/// How the boundaries of the genus-0 surface left by the meridians are joined into one
+/// (Section 4.7, "Joining boundary components", and the schemas of Section 4.9.2).
+enum class Boundary_link {
+  tree,            ///< the pruned shortest-path tree of the capped surface: links may branch anywhere
+  no_bifurcations, ///< shortest paths, one at a time, each from a boundary already joined (never from a link) to the nearest other boundary
+  source_point     ///< shortest paths, one at a time, all from one vertex of the longest boundary
+};
+
 /// Options of `compute_cut_graph()` and of the global parameterization.
 struct Cut_graph_options
 {
@@ -63,6 +73,9 @@ struct Cut_graph_options
   /// `Cut_method::reeb_meridians`: the meridian of an arc is its shortest candidate contour
   /// (true) or the contour at the middle of its value range (false).
   bool shortest_meridian = true;
+  /// `Cut_method::reeb_meridians`: how the 2g + b boundaries are joined. (The loops join them
+  /// by their own tree.)
+  Boundary_link link = Boundary_link::tree;
   /// `Cut_method::shortest_loops`: roots of the shortest-path tree tried (the shortest cut is
   /// kept), in [1, 64]; on a bordered surface the roots are the boundaries.
   std::size_t loop_roots = 4;
@@ -294,6 +307,85 @@ std::vector<char> link_cut(const CGAL::Surface_mesh<typename K::Point_3>& m, con
   return cut;
 }
 
+/// Links joining the k boundaries of the genus-0 surface `m` one at a time by shortest paths
+/// (`Boundary_link::no_bifurcations` or `source_point`): each path runs through vertices on no
+/// boundary and no earlier link, from the allowed sources to the nearest vertex of a boundary not
+/// yet joined. Empty when some boundary cannot be reached that way.
+template <class K>
+std::vector<char> chained_links(const CGAL::Surface_mesh<typename K::Point_3>& m, Boundary_link mode)
+{
+  using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
+  using Vertex = typename Mesh::Vertex_index;
+  const auto boundaries = topology_summary(m).boundaries;
+  std::vector<char> cut(m.number_of_edges(), 0);
+  if (boundaries.size() < 2)
+    return cut;
+  const std::vector<double> length = edge_lengths(m);
+  std::vector<std::size_t> boundary_of(m.number_of_vertices(), npos);
+  std::size_t outer = 0;
+  for (std::size_t b = 0; b < boundaries.size(); ++b) {
+    for (auto h : boundaries[b].halfedges)
+      boundary_of[std::size_t(m.source(h))] = b;
+    if (boundaries[b].length > boundaries[outer].length)
+      outer = b;
+  }
+  std::vector<char> joined(boundaries.size(), 0), on_link(m.number_of_vertices(), 0);
+  joined[outer] = 1;
+  const Vertex source = m.source(boundaries[outer].halfedges.front());
+  for (std::size_t step = 1; step < boundaries.size(); ++step) {
+    // Dijkstra from the sources; only free vertices are passed through.
+    std::vector<double> distance(m.number_of_vertices(), std::numeric_limits<double>::infinity());
+    std::vector<typename Mesh::Halfedge_index> reached_by(m.number_of_vertices(), Mesh::null_halfedge());
+    using Entry = std::pair<double, std::size_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    for (auto v : m.vertices()) {
+      const std::size_t b = boundary_of[std::size_t(v)];
+      const bool is_source = mode == Boundary_link::source_point ? v == source
+                                                                 : b != npos && joined[b] && !on_link[std::size_t(v)];
+      if (is_source) {
+        distance[std::size_t(v)] = 0;
+        queue.push({0., std::size_t(v)});
+      }
+    }
+    Vertex target = Mesh::null_vertex();
+    while (!queue.empty()) {
+      const auto [d, i] = queue.top();
+      queue.pop();
+      const Vertex v{typename Mesh::size_type(i)};
+      if (d > distance[i])
+        continue;
+      const std::size_t b = boundary_of[i];
+      if (b != npos && !joined[b]) {
+        target = v;
+        break;
+      }
+      const bool starts_here = reached_by[i] == Mesh::null_halfedge();
+      if (!starts_here && (b != npos || on_link[i]))
+        continue; // a joined boundary or a link: not passed through
+      for (auto h : CGAL::halfedges_around_source(v, m)) {
+        const std::size_t w = std::size_t(m.target(h));
+        const double dw = d + length[std::size_t(m.edge(h))];
+        if (dw < distance[w] && !(starts_here && boundary_of[w] == b && b != npos && joined[b])) {
+          distance[w] = dw;
+          reached_by[w] = h;
+          queue.push({dw, w});
+        }
+      }
+    }
+    if (target == Mesh::null_vertex())
+      return {};
+    joined[boundary_of[std::size_t(target)]] = 1;
+    for (Vertex v = target; reached_by[std::size_t(v)] != Mesh::null_halfedge();) {
+      const auto h = reached_by[std::size_t(v)];
+      cut[std::size_t(m.edge(h))] = 1;
+      on_link[std::size_t(v)] = 1;
+      v = m.source(h);
+      on_link[std::size_t(v)] = v != source || mode != Boundary_link::source_point;
+    }
+  }
+  return cut;
+}
+
 /// The Reeb-meridian cut of one component (Section 4.9.1), or an empty `mesh` and the reason
 /// when it cannot be placed.
 template <class K>
@@ -346,7 +438,14 @@ Component_cut<K> meridian_cut_component(const Component_mesh<typename K::Point_3
   std::vector<double> opened_field(opened.mesh.number_of_vertices());
   for (std::size_t v = 0; v < opened_field.size(); ++v)
     opened_field[v] = cuts.field[std::size_t(opened.to_refined[v])];
-  const std::vector<char> links = link_cut<K>(opened.mesh, opened_field, options);
+  std::vector<char> links;
+  if (options.link != Boundary_link::tree) {
+    links = chained_links<K>(opened.mesh, options.link);
+    if (links.empty())
+      failure = "the links could not join every boundary without crossing; joined by a tree";
+  }
+  if (links.empty())
+    links = link_cut<K>(opened.mesh, opened_field, options);
   c.cut = meridian_edges;
   for (auto e : opened.mesh.edges())
     if (links[std::size_t(e)]) {
@@ -383,10 +482,9 @@ Component_cut<K> cut_component(const Component_mesh<typename K::Point_3>& part,
   std::string failure;
   if (options.method == Cut_method::reeb_meridians)
     c = meridian_cut_component<K>(part, options, genus, failure);
-  if (c.mesh.is_empty()) {
+  if (c.mesh.is_empty())
     c = loop_cut_component<K>(part.mesh, options, index);
-    c.record.fallback_reason = failure;
-  }
+  c.record.fallback_reason = failure;
   c.record.genus = genus;
   c.record.boundaries = summary.boundaries.size();
   return c;
