@@ -273,6 +273,7 @@ int run_param(const Arguments& args)
   if (!patch) {
     SMA::Global_parameterization_options global;
     global.map = map;
+    global.map.progress = sma::progress_bar("param"); // the solve of each chart in turn
     global.cut.method = parse_choice<SMA::Cut_method>("cut", cut_method.empty() ? "loops" : cut_method,
                                                       {{"loops", SMA::Cut_method::shortest_loops},
                                                        {"reeb", SMA::Cut_method::reeb_meridians}});

@@ -164,7 +164,7 @@ Mesh rotated_and_scaled(Mesh m, double scale)
 
 BOOST_AUTO_TEST_CASE(loops_cut_generated_genus_surfaces_into_disks)
 {
-  for (int g = 1; g <= 4; ++g) {
+  for (int g = 1; g <= 6; ++g) {
     Mesh m;
     SMA::make_genus_surface(m, g, 12);
     const auto cut = SMA::compute_cut_graph(m);
@@ -265,7 +265,8 @@ BOOST_AUTO_TEST_CASE(cgal_lscm_runs_on_our_seams)
 
 BOOST_AUTO_TEST_CASE(loops_cut_cgal_meshes)
 {
-  for (std::string name : {"eight.off", "knot1.off", "cow.off", "mech-holes-shark.off", "knot2.off", "elephant.off"}) {
+  for (std::string name : {"eight.off", "knot1.off", "cow.off", "mech-holes-shark.off", "knot2.off", "elephant.off",
+                           "femur.off", "double-torus-3-holes.off", "elephant-with-holes.off"}) {
     BOOST_TEST_CONTEXT(name)
     {
       const Mesh m = read(name);
@@ -292,7 +293,7 @@ BOOST_AUTO_TEST_CASE(reeb_meridian_cuts_open_every_surface)
   SMA::make_torus_with_holes(holed, 3);
   meshes.push_back({"torus with 3 holes", holed});
   for (std::string name : {"eight.off", "knot1.off", "femur.off", "elephant.off", "cow.off",
-                           "mech-holes-shark.off", "knot2.off"})
+                           "mech-holes-shark.off", "knot2.off", "double-torus-3-holes.off"})
     meshes.push_back({name, read(name)});
   for (const auto& [name, m] : meshes) {
     BOOST_TEST_CONTEXT(name)

@@ -34,7 +34,8 @@ namespace Surface_mesh_analysis {
 struct Global_parameterization_options
 {
   Cut_graph_options cut;          ///< how each component is cut open
-  /// The map of each disk: weights, convex domain, border spacing, solver.
+  /// The map of each disk: weights, convex domain, border spacing, solver; `map.progress` is
+  /// called by the solve of each chart in turn (returning false cancels: `Operation_cancelled`).
   /// `Border_shape::given` is not available here.
   Convex_combination_options map;
   /// Empty space left between packed charts, as a fraction of the largest chart's size, in
