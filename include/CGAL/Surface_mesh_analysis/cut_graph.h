@@ -157,12 +157,9 @@ template <class K>
 parameterization::Cut_mesh<K> cut_along(const CGAL::Surface_mesh<typename K::Point_3>& m,
                                         const std::vector<char>& cut)
 {
-  parameterization::Refined_mesh<K> r;
-  r.mesh = m;
-  r.init_properties();
-  for (auto e : r.mesh.edges())
-    r.seam[e] = cut[std::size_t(e)] != 0;
-  return parameterization::cut_refined_mesh(r);
+  return parameterization::cut_mesh_along<K>(m, [&](typename CGAL::Surface_mesh<typename K::Point_3>::Edge_index e) {
+    return m.is_border(e) || cut[std::size_t(e)] != 0;
+  });
 }
 
 /// True when the cut surface `d` is one topological disk (exact: counts and connectivity).

@@ -61,14 +61,14 @@ struct Cut_mesh
   std::vector<typename Mesh::Vertex_index> corner_vertex; ///< R halfedge -> D vertex (its corner)
 };
 
-/// Builds D: one vertex per fan of corners of each R vertex, fans separated by cut edges.
-template <class K>
-Cut_mesh<K> cut_refined_mesh(const Refined_mesh<K>& r)
+/// Builds the cut surface of `R`: one vertex per fan of corners of each vertex, fans separated
+/// by the edges where `is_cut(edge)` holds (the border edges must be among them).
+template <class K, class IsCut>
+Cut_mesh<K> cut_mesh_along(const typename Refined_mesh<K>::Mesh& R, const IsCut& is_cut)
 {
   using Mesh = typename Refined_mesh<K>::Mesh;
   using halfedge_descriptor = typename Mesh::Halfedge_index;
   using vertex_descriptor = typename Mesh::Vertex_index;
-  const Mesh& R = r.mesh;
   Cut_mesh<K> d;
   d.corner_vertex.assign(R.number_of_halfedges(), Mesh::null_vertex());
   for (vertex_descriptor v : R.vertices()) {
@@ -80,7 +80,7 @@ Cut_mesh<K> cut_refined_mesh(const Refined_mesh<K>& r)
       if (R.is_border(h))
         continue;
       any = h;
-      if (r.is_cut(R.edge(h)))
+      if (is_cut(R.edge(h)))
         starts.push_back(h);
     }
     if (any == Mesh::null_halfedge())
@@ -94,7 +94,7 @@ Cut_mesh<K> cut_refined_mesh(const Refined_mesh<K>& r)
       while (true) {
         d.corner_vertex[std::size_t(h)] = dv;
         const halfedge_descriptor n = R.next(h);
-        if (r.is_cut(R.edge(n)))
+        if (is_cut(R.edge(n)))
           break;
         h = R.opposite(n);
         if (h == s)
@@ -108,6 +108,13 @@ Cut_mesh<K> cut_refined_mesh(const Refined_mesh<K>& r)
                     d.corner_vertex[std::size_t(h2)]);
   }
   return d;
+}
+
+/// Builds D: one vertex per fan of corners of each R vertex, fans separated by cut edges.
+template <class K>
+Cut_mesh<K> cut_refined_mesh(const Refined_mesh<K>& r)
+{
+  return cut_mesh_along<K>(r.mesh, [&r](typename Refined_mesh<K>::edge_descriptor e) { return r.is_cut(e); });
 }
 
 /// The R halfedge of a non-border D halfedge (same face, same target).
