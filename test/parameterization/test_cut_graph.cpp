@@ -448,3 +448,36 @@ BOOST_AUTO_TEST_CASE(link_modes_give_the_schemas_of_section_4_9_2)
     }
   }
 }
+
+BOOST_AUTO_TEST_CASE(uvs_and_seams_written_onto_the_users_mesh_for_seam_mesh)
+{
+  Mesh eight = read("eight.off");
+  auto uv = eight.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  auto sem = eight.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+  auto svm = eight.add_property_map<Mesh::Vertex_index, bool>("v:seam", false).first;
+  const auto p = SMA::parameterize_surface(eight, uv, sem, svm);
+  BOOST_TEST(p.bijective);
+  std::size_t seams = 0, not_positive = 0;
+  for (auto e : eight.edges())
+    seams += sem[e] ? 1 : 0;
+  BOOST_TEST(seams == p.cut.cut_edges.size());
+  for (auto f : eight.faces()) {
+    const auto h = eight.halfedge(f);
+    if (CGAL::orientation(uv[eight.prev(h)], uv[h], uv[eight.next(h)]) != CGAL::LEFT_TURN)
+      ++not_positive;
+  }
+  BOOST_TEST(not_positive == 0u);
+  // The Seam_mesh over these maps is the cut-open disk: as many vertices as our disks.
+  CGAL::Seam_mesh<Mesh, decltype(sem), decltype(svm)> seam_mesh(eight, sem, svm);
+  seam_mesh.set_seam_edges_number(seams);
+  BOOST_TEST(num_vertices(seam_mesh) == std::size_t(p.disks.number_of_vertices()));
+  SMA::Global_parameterization_options reeb;
+  reeb.cut.method = SMA::Cut_method::reeb_meridians;
+  bool refused = false;
+  try {
+    SMA::parameterize_surface(eight, uv, sem, svm, reeb);
+  } catch (const SMA::Invalid_input& e) {
+    refused = e.kind() == SMA::Error_kind::bad_parameter;
+  }
+  BOOST_TEST(refused);
+}

@@ -309,6 +309,56 @@ parameterize_surface(const TriangleMesh& tm,
 }
 
 
+/// `parameterize_surface()` written onto the user's own mesh, in the maps `CGAL::Seam_mesh`
+/// takes: the UV of every face corner of `tm` in `uv_map` (`uv_map[h]` is the UV of
+/// `target(h)` seen from `face(h)`), the cut edges in `seam_edges`, their vertices in
+/// `seam_vertices`. Only the cuts that create no vertex can be written onto `tm`:
+/// `options.cut.method` must be `Cut_method::shortest_loops`.
+///
+/// \tparam HalfedgeUVMap writable halfedge property map of `tm`, value type the kernel's `Point_2`
+/// \tparam SeamEdgeMap writable edge property map of `tm`, value type `bool` (set to true on the cut)
+/// \tparam SeamVertexMap writable vertex property map of `tm`, value type `bool`
+/// \returns the result of `parameterize_surface(tm, options, np)`, whose mesh has the vertices of
+///          `tm` (see `Cut_graph::vertex_origin`)
+/// \throws Invalid_input as `parameterize_surface()`; `bad_parameter` for the Reeb method
+template <class TriangleMesh, class HalfedgeUVMap, class SeamEdgeMap, class SeamVertexMap,
+          class NamedParameters = parameters::Default_named_parameters>
+Surface_parameterization<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
+parameterize_surface(const TriangleMesh& tm, HalfedgeUVMap uv_map, SeamEdgeMap seam_edges,
+                     SeamVertexMap seam_vertices,
+                     const Global_parameterization_options& options = Global_parameterization_options(),
+                     const NamedParameters& np = parameters::default_values())
+{
+  using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using Mesh = typename Surface_parameterization<K>::Mesh;
+  if (options.cut.method != Cut_method::shortest_loops)
+    internal::throw_input_error(Error_kind::bad_parameter, "parameterize_surface: the Reeb meridians "
+                                "insert vertices, so their UVs cannot be written onto the input mesh; "
+                                "use parameterize_surface(tm, options) and its cut.mesh");
+  auto result = parameterize_surface(tm, options, np);
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const Mesh& m = result.cut.mesh;
+  std::vector<typename Mesh::Vertex_index> in_result(num_vertices(tm), Mesh::null_vertex());
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> in_input(m.number_of_vertices());
+  for (auto v : m.vertices())
+    in_result[result.cut.vertex_origin[std::size_t(v)]] = v;
+  for (auto v : vertices(tm))
+    if (in_result[get(vim, v)] != Mesh::null_vertex())
+      in_input[std::size_t(in_result[get(vim, v)])] = v;
+  for (auto f : faces(tm))
+    for (auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
+      const auto mh = m.halfedge(in_result[get(vim, source(h, tm))], in_result[get(vim, target(h, tm))]);
+      put(uv_map, h, result.corner_uv[std::size_t(mh)]);
+    }
+  for (auto e : result.cut.cut_edges) {
+    const auto a = in_input[std::size_t(m.vertex(e, 0))], b = in_input[std::size_t(m.vertex(e, 1))];
+    put(seam_edges, edge(halfedge(a, b, tm).first, tm), true);
+    put(seam_vertices, a, true);
+    put(seam_vertices, b, true);
+  }
+  return result;
+}
+
 /// What `parameterize_in_convex_hull()` did. Every count is an exact predicate on the output.
 struct Convex_hull_embedding_report
 {
