@@ -2,7 +2,9 @@
 // as a coloured PLY and a JSON report; sma query FILE "AND [...]": the matching vertices in red.
 
 #include "command.h"
+#include "input_mesh.h"
 #include "json_output.h"
+#include "option_values.h"
 #include "output_files.h"
 #include "progress_bar.h"
 
@@ -39,29 +41,10 @@ struct Radii_request
 void add_radii_options(po::options_description& options, Radii_request& r)
 {
   options.add_options()("radii", po::value(&r.radii), "explicit radii, comma separated, increasing")(
-      "auto", po::value(&r.automatic),
-      "N radii from the shortest edge to half the bounding-box diagonal (the thesis's default)")(
+      "auto", bounded_integer(&r.automatic, 2, max_scales, "auto"),
+      "N radii from the shortest edge to half the bounding-box diagonal (the thesis's default), 2 to 256")(
       "fractions", po::value(&r.fractions), "radii as fractions of the bounding-box diagonal, comma separated")(
       "chord-angle", po::bool_switch(&r.chord_angle), "measure arcs by the thesis's R*theta (default: exact arcs)");
-}
-
-std::vector<double> parse_list(const std::string& text, const std::string& option)
-{
-  std::vector<double> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      std::size_t used = 0;
-      out.push_back(std::stod(item, &used));
-      if (used != item.size())
-        throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                               "--" + option + ": '" + item + "' is not a number");
-    }
-  }
-  return out;
 }
 
 std::vector<double> radii_of(const Mesh& mesh, const Radii_request& r)
@@ -71,13 +54,13 @@ std::vector<double> radii_of(const Mesh& mesh, const Radii_request& r)
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                              "give exactly one of --radii, --auto N, --fractions");
   if (!r.radii.empty()) {
-    const auto radii = parse_list(r.radii, "radii");
+    const auto radii = parse_number_list(r.radii, "radii", 0, max_scales);
     SMA::internal::bubbles::check_radii(radii, "--radii");
     return radii;
   }
   if (r.automatic != 0)
     return SMA::automatic_radii(mesh, r.automatic);
-  return SMA::diagonal_fraction_radii(mesh, parse_list(r.fractions, "fractions"));
+  return SMA::diagonal_fraction_radii(mesh, parse_number_list(r.fractions, "fractions", 0, max_scales));
 }
 
 const char* const bubbles_usage =
@@ -85,9 +68,13 @@ const char* const bubbles_usage =
     "[--json report.json]\n\nLabels every vertex at every radius by blowing bubbles (thesis "
     "Chapter 2, Table 2.1).";
 const char* const query_usage =
-    "FILE QUERY (--radii ... | --auto N | --fractions ...) [--out matched.ply]\n\nVertices whose "
-    "labels match QUERY (thesis Section 2.5): AND / OR over a vector of per-scale labels, '*' any, "
-    "'(T M)' T or M.";
+    "FILE QUERY (--radii ... | --auto N | --fractions ...) [--out matched.ply]\n\n"
+    "Vertices whose labels match QUERY (thesis Section 2.5, Table 2.1). A vector has one entry per "
+    "radius, each '*' (no constraint), a label T P M D B L W J F S H or '.' (none), or labels in "
+    "parentheses, any of which matches: \"AND [*,T,(M D)]\" needs every constrained radius to "
+    "match, \"OR [T,*,M]\" one of them (so \"OR [T,*,*]\" equals \"AND [T,*,*]\"); a vector of '*' "
+    "only matches every vertex. Vectors combine with AND and OR (AND first) and parentheses, e.g. "
+    "\"(AND [T,*,M]) OR (AND [*,D,D])\"; case and blanks are free.";
 
 struct Loaded_mesh
 {
@@ -95,8 +82,13 @@ struct Loaded_mesh
   std::vector<double> radii;
 };
 
-/// An output option and the variable its path is parsed into.
-using Output_option = std::pair<const char*, const std::string*>;
+/// An output option, the variable its path is parsed into, and the extension of its format.
+struct Output_option
+{
+  const char* option;
+  const std::string* path;
+  const char* extension;
+};
 
 // Parses the arguments of `command` (positional ones named by `positional_names`), refuses
 // `outputs` that are the input, then reads the mesh `input` (set by the parsing) and its radii;
@@ -114,9 +106,9 @@ std::optional<Loaded_mesh> load_mesh_and_radii(const std::string& command, const
   if (!parse_arguments(command, usage, args, options, positional, values))
     return std::nullopt;
   for (const auto& output : outputs)
-    refuse_overwriting_inputs({{output.first, *output.second}}, {input});
+    check_outputs({{output.option, *output.path, output.extension}}, {input});
   Loaded_mesh loaded;
-  SMA::IO::read_surface_mesh(input, loaded.mesh);
+  read_input_mesh(input, loaded.mesh);
   loaded.radii = radii_of(loaded.mesh, request);
   return loaded;
 }
@@ -158,20 +150,20 @@ int run_bubbles(const Arguments& args)
 {
   po::options_description options("options");
   std::string input, output, report;
-  std::size_t scale = 0;
+  int scale = 0;
   Radii_request request;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
-      "scale", po::value(&scale), "index of the scale to colour (0-based, default 0)")(
+      "scale", bounded_integer(&scale, 0, max_scales - 1, "scale"), "index of the scale to colour (0-based, default 0)")(
       "out,o", po::value(&output), "PLY file to write, vertices coloured by the labels of Table 2.1")(
       "json", po::value(&report), "JSON report file (default: stdout)");
   add_radii_options(options, request);
   auto loaded = load_mesh_and_radii("bubbles", bubbles_usage, args, options, {"input"}, input, request,
-                                    {{"--out", &output}, {"--json", &report}});
+                                    {{"--out", &output, "ply"}, {"--json", &report, ""}});
   if (!loaded)
     return success;
   Mesh& mesh = loaded->mesh;
   const std::vector<double>& radii = loaded->radii;
-  if (scale >= radii.size())
+  if (std::size_t(scale) >= radii.size())
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                              "--scale " + std::to_string(scale) + " is out of range (" +
                                  std::to_string(radii.size()) + " radii)");
@@ -217,11 +209,12 @@ int run_query(const Arguments& args)
   std::string input, text, output;
   Radii_request request;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
-      "query", po::value(&text)->required(), "query, e.g. \"AND [*,T,(M D)]\" (one entry per radius)")(
+      "query", po::value(&text)->required(),
+      "query, e.g. \"AND [*,T,(M D)]\" or \"(OR [T,*,*]) AND (AND [*,L,L])\" (one entry per radius)")(
       "out,o", po::value(&output), "PLY file to write, matching vertices in red");
   add_radii_options(options, request);
   auto loaded = load_mesh_and_radii("query", query_usage, args, options, {"input", "query"}, input, request,
-                                    {{"--out", &output}});
+                                    {{"--out", &output, "ply"}});
   if (!loaded)
     return success;
   Mesh& mesh = loaded->mesh;

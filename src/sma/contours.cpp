@@ -3,6 +3,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "option_values.h"
 #include "output_files.h"
 #include "progress_bar.h"
 
@@ -21,33 +22,27 @@ int run_contours(const Arguments& args)
   namespace po = boost::program_options;
   po::options_description options("options");
   std::string input, output, explicit_levels;
+  bool values_given = false; // --values '' is an empty list, refused, not the absence of --values
   int count = 16;
   Field_request request;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")
       ("out,o", po::value(&output), "PLY file to write: the refined mesh with the field's colours")
-      ("levels", po::value(&count)->default_value(16),
-       "number of levels, uniformly spaced strictly between vertex values")
-      ("values", po::value(&explicit_levels), "explicit levels a,b,c (instead of --levels)");
+      ("levels", bounded_integer(&count, 1, max_levels, "levels")->default_value(16),
+       "number of levels, uniformly spaced strictly between vertex values, 1 to 10000")
+      ("values", po::value(&explicit_levels)->notifier([&](const std::string&) { values_given = true; }),
+       "explicit levels a,b,c (instead of --levels)");
   if (!parse_field_command("contours", "FILE --field KIND --levels N [--out refined.ply]\n\nInserts "
                                        "iso-contours of the field as edges of the mesh and prints "
                                        "them as JSON.",
                            args, options, "field", request))
     return success;
-  refuse_overwriting_inputs({{"--out", output}}, {input});
+  check_outputs({{"--out", output, "ply"}}, {input});
   Mesh mesh;
   std::string note;
   auto f = store_field(mesh, read_mesh_and_field(input, request, mesh, note));
   std::vector<double> levels;
-  if (!explicit_levels.empty()) {
-    std::string copy = explicit_levels;
-    std::replace(copy.begin(), copy.end(), ',', ' ');
-    std::istringstream in(copy);
-    double x;
-    while (in >> x)
-      levels.push_back(x);
-    if (!in.eof())
-      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                               "--values '" + explicit_levels + "' is not a list of numbers");
+  if (values_given) {
+    levels = parse_number_list(explicit_levels, "values", 0, max_levels);
   } else {
     levels = SMA::levels_between_vertex_values(mesh, f, count);
   }

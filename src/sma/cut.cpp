@@ -3,6 +3,7 @@
 // picture of the cut on the surface.
 
 #include "command.h"
+#include "input_mesh.h"
 #include "json_output.h"
 #include "output_files.h"
 
@@ -114,7 +115,7 @@ int run_cut(const Arguments& args)
                                   "becomes one disk (thesis Sections 4.8-4.9). Prints the report as JSON.",
                            args, options, "field", field))
     return success;
-  refuse_overwriting_inputs({{"--out", obj_path}, {"--json", json_path}, {"--png", png_path}}, {input});
+  check_outputs({{"--out", obj_path, "obj"}, {"--json", json_path, ""}, {"--png", png_path, "png"}}, {input});
   SMA::Cut_graph_options cut_options;
   if (method != "loops" && method != "reeb")
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
@@ -136,7 +137,7 @@ int run_cut(const Arguments& args)
   cut_options.loop_roots = roots;
 
   Mesh mesh;
-  SMA::IO::read_surface_mesh(input, mesh);
+  read_input_mesh(input, mesh);
   std::string note;
   // The default harmonic field is chosen per component by the library.
   if (cut_options.method == SMA::Cut_method::reeb_meridians && field.kind != "harmonic")

@@ -1,6 +1,7 @@
 // sma dual IN OUT [--exact]: the barycentric dual of a triangle mesh (Section 1.2 of the thesis).
 
 #include "command.h"
+#include "input_mesh.h"
 #include "json_output.h"
 #include "mesh_output.h"
 
@@ -63,6 +64,7 @@ int run_dual(const Arguments& args)
   namespace po = boost::program_options;
   po::options_description options("options");
   In_out_files files{"triangle mesh (OFF, OBJ, PLY, STL)", "dual polygon mesh to write (OFF, OBJ, PLY)"};
+  files.polygon_output = true;
   bool exact = false;
   options.add_options()(
       "exact", po::bool_switch(&exact),
@@ -75,7 +77,7 @@ int run_dual(const Arguments& args)
                    args, options))
     return success;
   Mesh mesh;
-  SMA::IO::read_surface_mesh(files.input, mesh);
+  read_input_mesh(files.input, mesh);
   const auto primal = SMA::topology_summary(mesh);
   std::size_t border_vertices = 0;
   for (auto v : mesh.vertices())

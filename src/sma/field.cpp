@@ -3,7 +3,9 @@
 // and their computation shared with `sma contours` and `sma reeb`.
 
 #include "command.h"
+#include "input_mesh.h"
 #include "json_output.h"
+#include "option_values.h"
 #include "output_files.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
@@ -27,14 +29,8 @@ namespace {
 
 std::array<double, 3> parse_vector(const std::string& text, const char* what)
 {
-  std::array<double, 3> v{{0, 0, 0}};
-  std::string copy = text;
-  std::replace(copy.begin(), copy.end(), ',', ' ');
-  std::istringstream in(copy);
-  if (!(in >> v[0] >> v[1] >> v[2]))
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                             std::string("--") + what + " '" + text + "' is not three numbers x,y,z");
-  return v;
+  const std::vector<double> v = parse_number_list(text, what, 3);
+  return {{v[0], v[1], v[2]}};
 }
 
 Mesh::Vertex_index vertex_at(const Mesh& mesh, long index)
@@ -68,8 +64,8 @@ void add_field_options(boost::program_options::options_description& options, con
       ("source", po::value(&request.source)->default_value(0),
        "geodesic, rings: index of the source vertex")
       ("method", po::value(&request.method)->default_value("heat"), "geodesic: heat | exact")
-      ("samples", po::value(&request.samples)->default_value(32),
-       "integral-geodesic: number of base samples");
+      ("samples", bounded_integer(&request.samples, 1, 4096, "samples")->default_value(32),
+       "integral-geodesic: number of base samples, 1 to 4096");
 }
 
 std::vector<double> compute_field(const Mesh& mesh, const Field_request& request, std::string& note)
@@ -143,7 +139,7 @@ bool parse_field_command(const std::string& command, const std::string& usage, c
 std::vector<double> read_mesh_and_field(const std::string& input, const Field_request& request, Mesh& mesh,
                                         std::string& note)
 {
-  SMA::IO::read_surface_mesh(input, mesh);
+  read_input_mesh(input, mesh);
   return compute_field(mesh, request, note);
 }
 
@@ -167,7 +163,7 @@ int run_field(const Arguments& args)
                                     "(thesis Section 3.2.2) and prints its range as JSON.",
                            args, options, "kind", request))
     return success;
-  refuse_overwriting_inputs({{"--out", output}}, {input});
+  check_outputs({{"--out", output, "ply"}}, {input});
   Mesh mesh;
   std::string note;
   const auto field = read_mesh_and_field(input, request, mesh, note);

@@ -4,6 +4,7 @@
 #include "command.h"
 #include "json_output.h"
 #include "mesh_output.h"
+#include "option_values.h"
 
 #include <CGAL/Surface_mesh_analysis/test_surfaces.h>
 
@@ -63,10 +64,11 @@ int run_generate(const Arguments& args)
   options.add_options()
       ("surface", po::value(&r.surface)->required(), ("one of: " + surface_names()).c_str())
       ("out,o", po::value(&r.output)->required(), "mesh file to write (.off, .obj, .ply, .stl)")
-      ("resolution,n", po::value(&r.resolution)->default_value(0),
-       "subdivisions (0: the surface's default; larger is finer)")
-      ("genus,g", po::value(&r.genus)->default_value(r.genus), "genus, for 'genus' (>= 1)")
-      ("holes,k", po::value(&r.holes)->default_value(r.holes), "number of holes, for 'sphere-holes' and 'torus-holes'")
+      ("resolution,n", bounded_integer(&r.resolution, 0, 100000, "resolution")->default_value(0),
+       "subdivisions (0: the surface's default; larger is finer; at most 10 million faces)")
+      ("genus,g", bounded_integer(&r.genus, 1, 1000, "genus")->default_value(r.genus), "genus, for 'genus', 1 to 1000")
+      ("holes,k", bounded_integer(&r.holes, 0, 100000, "holes")->default_value(r.holes),
+       "number of holes, for 'sphere-holes' and 'torus-holes'")
       ("angle", po::value(&r.half_apex_degrees)->default_value(r.half_apex_degrees),
        "half apex angle of the cone in degrees, in (0, 90)");
   po::positional_options_description positional;

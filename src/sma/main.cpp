@@ -57,15 +57,15 @@ bool parse_arguments(const std::string& command, const std::string& usage, const
 
 namespace {
 
-void print_help()
+void print_help(std::ostream& out)
 {
-  std::cout << "sma — analysis and parameterization of triangulated surfaces\n\n"
+  out << "sma — analysis and parameterization of triangulated surfaces\n\n"
                "usage: sma <command> [options]   (sma <command> --help for its options)\n\n"
                "commands:\n";
   for (const auto& c : sma::commands())
-    std::cout << "  " << c.name << std::string(c.name.size() < 12 ? 12 - c.name.size() : 1, ' ')
+    out << "  " << c.name << std::string(c.name.size() < 12 ? 12 - c.name.size() : 1, ' ')
               << c.summary << "\n";
-  std::cout << "\nExit status: 0 success, 2 bad input or usage (one line on stderr says why), "
+  out << "\nExit status: 0 success, 2 bad input or usage (one line on stderr says why), "
                "1 internal error.\nMesh files: OFF, OBJ, PLY, STL; polygons are triangulated.\n";
 }
 
@@ -86,7 +86,7 @@ int run_command(const sma::Command& command, const sma::Arguments& args)
   } catch (const sma::Stdout_error& e) {
     return report_stdout_error(e);
   } catch (const SMA::Invalid_input& e) {
-    std::cerr << "sma " << command.name << ": " << e.what() << "\n";
+    std::cerr << "sma " << command.name << ": " << e.reason() << "\n"; // without C++ API advice
     return sma::bad_input;
   } catch (const boost::program_options::error& e) {
     std::cerr << "sma " << command.name << ": " << e.what() << " (see sma " << command.name
@@ -103,12 +103,12 @@ int run_command(const sma::Command& command, const sma::Arguments& args)
 int main(int argc, char** argv)
 {
   if (argc < 2) {
-    print_help();
+    std::cerr << "sma: no command given (see sma --help)\n";
     return sma::bad_input;
   }
   const std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
-    print_help();
+    print_help(std::cout);
     try {
       sma::flush_stdout();
     } catch (const sma::Stdout_error& e) {

@@ -16,6 +16,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <boost/program_options.hpp>
@@ -50,6 +51,24 @@ inline std::string mesh_extension(const std::string& path)
                                " (use .off, .obj, .ply, .stl or .ts)");
 }
 
+/// Whether the mesh format of `extension` holds only triangles (STL, GOCAD TS).
+inline bool holds_only_triangles(const std::string& extension)
+{
+  return extension == "stl" || extension == "ts";
+}
+
+/// Refuses (`Invalid_input`, `bad_parameter`) to write a mesh with polygons to `path` when its
+/// format holds only triangles: splitting the polygons would change the mesh the user asked for.
+inline void refuse_polygons_in_triangle_format(const std::string& path)
+{
+  namespace SMA = CGAL::Surface_mesh_analysis;
+  const std::string extension = mesh_extension(path);
+  if (holds_only_triangles(extension))
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "cannot write '" + path + "': ." + extension +
+                                 " holds only triangles and this mesh has polygonal faces (use .off, .obj or .ply)");
+}
+
 /// The files of a command `NAME IN OUT [options]`: what each must be (for the help), and their
 /// names once `parse()` has read them.
 struct In_out_files
@@ -61,6 +80,7 @@ struct In_out_files
 
   std::string input_help, output_help;
   std::string input, output;
+  bool polygon_output = false; ///< OUT has polygonal faces: a triangle-only format is refused
 
   /// Adds the positional IN and OUT to `options` (after the command's own options) and parses
   /// `args`; false when --help was asked (see `parse_arguments()`). Refuses an OUT that is IN or
@@ -78,6 +98,8 @@ struct In_out_files
       return false;
     refuse_overwriting_inputs({{"OUT", output}}, {input});
     mesh_extension(output); // an unknown format is refused before the work, not after
+    if (polygon_output)
+      refuse_polygons_in_triangle_format(output);
     return true;
   }
 };
@@ -111,6 +133,8 @@ template <class PolygonMesh>
 void write_mesh(const std::string& path, const PolygonMesh& mesh)
 {
   const std::string extension = mesh_extension(path);
+  if (!CGAL::is_triangle_mesh(mesh))
+    refuse_polygons_in_triangle_format(path);
   CGAL::Surface_mesh_analysis::IO::Output_file file(path);
   if (!write_mesh_as(extension, file.stream(), path, mesh))
     file.stream().setstate(std::ios::failbit); // commit() then reports it, with the system's reason if any

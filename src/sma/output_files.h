@@ -9,6 +9,7 @@
 
 #include <CGAL/Surface_mesh_analysis/IO/output_file.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/compiled/read_triangle_soup.h>
 
 #include <CGAL/Surface_mesh/IO/PLY.h>
 
@@ -16,14 +17,21 @@
 #include <list>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sma {
 
-/// An output as the user gave it: the option ("--out", "OUT") and the path ("" when not given).
+/// An output as the user gave it: the option ("--out", "OUT"), the path ("" when not given),
+/// and the one extension its format has ("" when the command chooses the format by extension).
 struct Output_path
 {
-  std::string option, path;
+  Output_path(std::string option_name, std::string file_path, std::string format_extension = std::string())
+    : option(std::move(option_name)), path(std::move(file_path)), extension(std::move(format_extension))
+  {
+  }
+
+  std::string option, path, extension;
 };
 
 /// Refuses (`Invalid_input`, `bad_parameter`) an output that is the same file as one of
@@ -38,6 +46,26 @@ inline void refuse_overwriting_inputs(const std::vector<Output_path>& outputs,
         throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                                  output.option + " '" + output.path + "' is the input file '" + input +
                                      "': writing it would destroy the input, choose another path");
+}
+
+/// Refuses (`Invalid_input`, `bad_parameter`) an output that is one of `inputs` or whose
+/// extension names another format than the one it is written in (a PLY written into "x.off"
+/// would be read as OFF), before anything is read or written. A path without an extension
+/// (/dev/stdout, a pipe) is accepted.
+inline void check_outputs(const std::vector<Output_path>& outputs, const std::vector<std::string>& inputs)
+{
+  namespace SMA = CGAL::Surface_mesh_analysis;
+  refuse_overwriting_inputs(outputs, inputs);
+  for (const Output_path& output : outputs) {
+    if (output.path.empty() || output.extension.empty())
+      continue;
+    const std::string extension = SMA::internal::compiled::lower_case_extension(output.path);
+    if (!extension.empty() && extension != output.extension)
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                               output.option + " '" + output.path + "': this file is written as " +
+                                   output.extension + ", so its name must end in ." + output.extension +
+                                   " (not ." + extension + ")");
+  }
 }
 
 /// Writes `mesh` with its vertex properties (colours, values) to `out` as ASCII PLY, with 17

@@ -2,6 +2,7 @@
 // is DUAL, by the linear algorithm of Section 1.3.2 of the thesis.
 
 #include "command.h"
+#include "input_mesh.h"
 #include "json_output.h"
 #include "mesh_output.h"
 
@@ -178,7 +179,7 @@ int run_reconstruct(const Arguments& args)
   report["faces"] = out.number_of_faces();
   if (!reference.empty()) {
     Mesh original;
-    SMA::IO::read_surface_mesh(reference, original);
+    read_input_mesh(reference, original);
     const auto d = SMA::mesh_deviation(original, out);
     report["max_vertex_error"] = d.max_vertex_distance;
     report["mean_vertex_error"] = d.mean_vertex_distance;

@@ -5,6 +5,7 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "option_values.h"
 #include "output_files.h"
 #include "progress_bar.h"
 
@@ -164,7 +165,8 @@ int run_reeb(const Arguments& args)
   int count = 16;
   Field_request request;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")
-      ("levels", po::value(&count)->default_value(16), "er: number of uniformly spaced levels")
+      ("levels", bounded_integer(&count, 1, max_levels, "levels")->default_value(16),
+       "er: number of uniformly spaced levels, 1 to 10000")
       ("graph", po::value(&method)->default_value("er"),
        "er: extended Reeb graph by slicing (Section 3.2.1); pl: exact from the vertex order")
       ("json", po::value(&json_path), "write the graph as JSON to this file (default: stdout)")
@@ -178,12 +180,12 @@ int run_reeb(const Arguments& args)
     return success;
   if (method != "er" && method != "pl")
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--graph '" + method + "' is neither er nor pl");
-  refuse_overwriting_inputs({{"--json", json_path},
-                             {"--out", obj_path},
-                             {"the material library of --out", obj_path.empty() ? "" : mtl_path(obj_path)},
-                             {"--svg", svg_path},
-                             {"--png", png_path}},
-                            {input});
+  check_outputs({{"--json", json_path, ""},
+                 {"--out", obj_path, "obj"},
+                 {"the material library of --out", obj_path.empty() ? "" : mtl_path(obj_path), ""},
+                 {"--svg", svg_path, "svg"},
+                 {"--png", png_path, "png"}},
+                {input});
   Mesh mesh;
   std::string note;
   auto f = store_field(mesh, read_mesh_and_field(input, request, mesh, note));

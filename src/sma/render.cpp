@@ -2,6 +2,7 @@
 // cycles, its wireframe, or its connected components in distinct colours.
 
 #include "command.h"
+#include "input_mesh.h"
 #include "json_output.h"
 #include "output_files.h"
 
@@ -61,10 +62,10 @@ int run_render(const Arguments& args)
                                  "of the mesh in FILE (no display needed).",
                        args, options, positional, values))
     return success;
-  refuse_overwriting_inputs({{"--out", request.output}}, {request.input});
+  check_outputs({{"--out", request.output, "png"}}, {request.input});
 
   Mesh mesh;
-  SMA::IO::read_surface_mesh(request.input, mesh);
+  read_input_mesh(request.input, mesh);
   if (request.flat)
     request.options.shading = SMA::IO::Shading::flat;
   if (request.boundaries)

@@ -2,8 +2,10 @@
 // smoothing (Section 1.4 of the thesis).
 
 #include "command.h"
+#include "input_mesh.h"
 #include "json_output.h"
 #include "mesh_output.h"
+#include "option_values.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/smoothing.h>
@@ -27,11 +29,12 @@ int run_smooth(const Arguments& args)
   In_out_files files{"triangle mesh (OFF, OBJ, PLY, STL)", "smoothed mesh to write"};
   std::string method = "dual", weights = "uniform";
   SMA::Smoothing_options o;
+  int iterations = 10;
   bool free_border = false;
   options.add_options()("method", po::value(&method)->default_value("dual"), "dual | taubin | laplacian")(
       "lambda", po::value(&o.lambda)->default_value(0.6), "shrinking step, in (0, 1]")(
       "mu", po::value(&o.mu)->default_value(-0.5640), "inflating step, in [-1, 0) (dual, taubin)")(
-      "iterations", po::value(&o.iterations)->default_value(10), "k, in [1, 1000000]")(
+      "iterations", bounded_integer(&iterations, 1, 100000, "iterations")->default_value(10), "k, 1 to 100000")(
       "weights", po::value(&weights)->default_value("uniform"), "uniform | inverse-distance")(
       "free-border", po::bool_switch(&free_border), "smooth the border vertices too (default: fixed)");
   if (!files.parse("smooth", "IN OUT [--method dual|taubin|laplacian] [--lambda L] [--mu M] "
@@ -51,8 +54,9 @@ int run_smooth(const Arguments& args)
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                              "unknown --weights '" + weights + "' (uniform or inverse-distance)");
   o.fix_border = !free_border;
+  o.iterations = unsigned(iterations);
   Mesh mesh;
-  SMA::IO::read_surface_mesh(files.input, mesh);
+  read_input_mesh(files.input, mesh);
   const Mesh before = mesh;
   const bool closed = CGAL::is_closed(mesh);
   const auto start = std::chrono::steady_clock::now();

@@ -221,7 +221,7 @@ BOOST_AUTO_TEST_CASE(generate_writes_surfaces_of_the_asked_topology)
     }
   }
   check_rejected("generate klein --out x.off", "unknown surface 'klein'");
-  check_rejected("generate genus --genus 0 --out x.off", "genus must be at least 1");
+  check_rejected("generate genus --genus 0 --out x.off", "--genus 0 is out of range: it must be from 1 to 1000");
   check_rejected("generate cone --angle 95 --out x.off", "cone");
   check_rejected("generate sphere", "the option '--out' is required");
 }
@@ -790,4 +790,209 @@ BOOST_AUTO_TEST_CASE(bubbles_query_param_and_reeb_read_back_bit_for_bit)
   for (std::size_t i = 0; i < titled.size(); ++i)
     different += !same_bits(titled[i], graph["nodes"][i]["value"].get<double>());
   BOOST_TEST(different == 0u);
+}
+
+namespace {
+
+/// A file of the bad-input matrix: its name, its bytes, and a fragment of the reason every
+/// command that reads it must give.
+struct Bad_file
+{
+  std::string name, bytes, reason;
+};
+
+std::string ascii_ply(const std::string& counts_and_body)
+{
+  return "ply\nformat ascii 1.0\n" + counts_and_body;
+}
+
+std::string little_endian_32(std::uint32_t value)
+{
+  std::string bytes(4, '\0');
+  for (int i = 0; i < 4; ++i)
+    bytes[std::size_t(i)] = char((value >> (8 * i)) & 0xff);
+  return bytes;
+}
+
+/// eight.off (genus 2) with every coordinate multiplied by `scale`, as OFF text.
+std::string scaled_eight(double scale)
+{
+  const Off_mesh eight = read_off(sma_test::data_path("eight.off"));
+  std::ostringstream off;
+  off.precision(17);
+  off << "OFF\n" << eight.points.size() << " " << eight.faces.size() << " 0\n";
+  for (const Point& p : eight.points)
+    off << p[0] * scale << " " << p[1] * scale << " " << p[2] * scale << "\n";
+  for (const auto& f : eight.faces)
+    off << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  return off.str();
+}
+
+/// A Moebius strip of 12 triangles, as OFF text: a one-sided surface no orientation fits.
+std::string moebius_strip_off()
+{
+  const int steps = 6;
+  std::ostringstream off;
+  off.precision(17);
+  off << "OFF\n" << 2 * steps << " " << 2 * steps << " 0\n";
+  for (int i = 0; i < steps; ++i) {
+    const double a = 2 * M_PI * i / steps;
+    for (const double w : {-0.3, 0.3})
+      off << std::cos(a) * (1 + w * std::cos(a / 2)) << " " << std::sin(a) * (1 + w * std::cos(a / 2)) << " "
+          << w * std::sin(a / 2) << "\n";
+  }
+  for (int i = 0; i < steps; ++i) {
+    const int a0 = 2 * i, a1 = 2 * i + 1, j = (i + 1) % steps;
+    // the last band joins the first with its two sides swapped: the half twist
+    const int b0 = j != 0 ? 2 * j : 1, b1 = j != 0 ? 2 * j + 1 : 0;
+    off << "3 " << a0 << " " << b0 << " " << a1 << "\n3 " << a1 << " " << b0 << " " << b1 << "\n";
+  }
+  return off.str();
+}
+
+/// The bad-input matrix: every class of file a reader can be given, each with its reason.
+std::vector<Bad_file> bad_files()
+{
+  const std::string vertices3 = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string face_list = "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string binary_list = "element face 1\nproperty list uint int vertex_indices\nend_header\n";
+  const std::string triangle = "0 0 0\n1 0 0\n0 1 0\n";
+  const std::string huge = "announces";
+  const std::string binary_points(36, '\0');
+  return {
+      {"empty.off", "", "the file is empty"},
+      {"header_only.off", "OFF\n3 1 0\n", "truncated"},
+      {"garbage.obj", std::string("\x89\x01garbage\xff\xfe", 11), "cannot read"},
+      {"truncated.off", "OFF\n3 1 0\n0 0 0\n1 0", "truncated"},
+      {"truncated.ply", ascii_ply(vertices3 + face_list + "0 0 0\n1 0 0\n"), "truncated"},
+      {"truncated.stl", std::string(80, '\0') + little_endian_32(5) + std::string(60, '\0'), "announces 5 triangles"},
+      {"nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "non-finite coordinates"},
+      {"nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "non-finite coordinates: line 2"},
+      {"inf.ply", ascii_ply(vertices3 + face_list + "0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n"), "non-finite coordinates: line 11"},
+      {"nan.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 -nan 0\nvertex 0 1 0\n"
+                  "endloop\nendfacet\nendsolid t\n", "non-finite coordinates: line 5"},
+      {"bom.off", "\xEF\xBB\xBFOFF\n3 1 0\n" + triangle + "3 0 1 2\n", "byte-order mark"},
+      {"negative.off", "OFF\n-3 1 0\n" + triangle, "are not two non-negative integers"},
+      {"nan_count.off", "OFF\nnan 1 0\n" + triangle, "are not two non-negative integers"},
+      {"negative.ply", ascii_ply("element vertex -1\nproperty float x\nend_header\n"), "does not give a non-negative"},
+      {"huge_counts.off", "OFF\n1000000000 4000000000 0\n" + triangle + "3 0 1 2\n", huge},
+      {"huge_counts.ply", ascii_ply(vertices3 + "element face 4000000000\nproperty list uchar int "
+                                    "vertex_indices\nend_header\n" + triangle + "3 0 1 2\n"), huge},
+      {"huge_face.off", "OFF\n3 1 0\n" + triangle + "4000000000 0 1 2\n", "face 0 announces 4000000000"},
+      {"huge_face.ply", ascii_ply(vertices3 + binary_list + triangle + "4000000000 0 1 2\n"),
+       "face 0 announces 4000000000"},
+      {"huge_face_binary.ply", "ply\nformat binary_little_endian 1.0\n" + vertices3 + binary_list + binary_points +
+                                   little_endian_32(4000000000u) + std::string(12, '\0'),
+       "face 0 announces 4000000000"},
+      {"non_manifold.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n",
+       "non-manifold edge"},
+      {"moebius.off", moebius_strip_off(), "not orientable"},
+      {"tiny.off", scaled_eight(1e-300), "bounding-box diagonal"},
+      {"huge.off", scaled_eight(1e300), "bounding-box diagonal"},
+  };
+}
+
+// Every command that reads a mesh, with IN for its input and OUT_DIR for where it writes.
+const std::vector<std::string>& reading_commands()
+{
+  static const std::vector<std::string> all = {
+      "info IN",
+      "field IN --out OUT_DIR/f.ply",
+      "contours IN --levels 3 --out OUT_DIR/c.ply",
+      "bubbles IN --fractions 0.05 --out OUT_DIR/b.ply --json OUT_DIR/b.json",
+      "query IN 'AND [*]' --fractions 0.05 --out OUT_DIR/q.ply",
+      "reeb IN --field height --json OUT_DIR/r.json --svg OUT_DIR/r.svg",
+      "param IN OUT_DIR/p.obj --json OUT_DIR/p.json",
+      "cut IN --out OUT_DIR/c.obj --png OUT_DIR/c.png",
+      "render IN --out OUT_DIR/r.png",
+      "dual IN OUT_DIR/d.off",
+      "smooth IN OUT_DIR/s.off",
+  };
+  return all;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(every_command_refuses_every_bad_input_in_one_line_and_writes_nothing)
+{
+  fresh_directory("cli_bad");
+  fresh_directory("cli_bad_out");
+  fs::create_directory("cli_bad/a_directory.off");
+  std::vector<Bad_file> files = bad_files();
+  for (const Bad_file& file : files)
+    sma_test::write_text_file("cli_bad/" + file.name, file.bytes);
+  files.push_back({"missing.off", "", "cannot open 'cli_bad/missing.off': No such file or directory"});
+  files.push_back({"a_directory.off", "", "it is a directory"});
+  // A reader that allocates what a header announces fails under this limit instead of taking
+  // gigabytes: the refusal must come from checking the counts first.
+  const std::string one_gigabyte = "ulimit -v 1000000;";
+  for (const std::string& command : reading_commands())
+    for (const Bad_file& file : files) {
+      const bool any_size = command.rfind("info", 0) == 0; // info reports any size
+      if (any_size && file.reason == "bounding-box diagonal")
+        continue;
+      std::string with_input = with_outputs(command, "", "cli_bad_out");
+      with_input.replace(with_input.find("IN"), 2, "cli_bad/" + file.name);
+      check_rejected(with_input, file.reason, "", one_gigabyte);
+      BOOST_TEST(entries_of("cli_bad_out").empty(), "sma " << with_input << " left a file");
+    }
+}
+
+BOOST_AUTO_TEST_CASE(info_reports_the_lengths_of_meshes_at_extreme_scales)
+{
+  fresh_directory("cli_scaled");
+  const Off_mesh eight = read_off(sma_test::data_path("eight.off"));
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const auto& f : eight.faces)
+    for (int c = 0; c < 3; ++c) {
+      const Point& p = eight.points[f[std::size_t(c)]];
+      const Point& q = eight.points[f[std::size_t((c + 1) % 3)]];
+      shortest = std::min(shortest, std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+    }
+  for (const double scale : {1e-300, 1e300}) {
+    BOOST_TEST_CONTEXT("scale " << scale)
+    {
+      sma_test::write_text_file("cli_scaled/eight.off", scaled_eight(scale));
+      const nlohmann::json info = info_of("cli_scaled/eight.off");
+      BOOST_TEST(info["genus"] == 2);
+      // hypot of the scaled differences: the unscaled shortest edge times the scale, to rounding
+      BOOST_TEST(double(info["edge_length"]["min"]) == shortest * scale, boost::test_tools::tolerance(1e-12));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(options_out_of_bounds_or_malformed_are_refused_before_any_work)
+{
+  const Output_inputs inputs;
+  const std::string in = "cli_fine.off";
+  check_rejected("contours " + in + " --levels 100000", "--levels 100000 is out of range: it must be from 1 to 10000");
+  check_rejected("contours " + in + " --levels 1e9", "('1e9') for option '--levels' is invalid");
+  check_rejected("reeb " + in + " --levels 0", "--levels 0 is out of range");
+  check_rejected("bubbles " + in + " --auto 1000", "--auto 1000 is out of range: it must be from 2 to 256");
+  check_rejected("bubbles " + in + " --auto 3 --scale -1", "--scale -1 is out of range");
+  check_rejected("smooth " + in + " cli_s.off --iterations -1", "--iterations -1 is out of range");
+  check_rejected("smooth " + in + " cli_s.off --iterations 1000000", "it must be from 1 to 100000");
+  check_rejected("generate sphere --resolution -1 --out cli_g.off", "--resolution -1 is out of range");
+  check_rejected("field " + in + " --samples 0 --kind integral-geodesic", "--samples 0 is out of range");
+  check_rejected("field " + in + " --kind height --direction 1,2,3,4", "--direction '1,2,3,4' has 4 values; it needs 3");
+  check_rejected("field " + in + " --kind height --direction 1,,3", "--direction: an empty item");
+  check_rejected("contours " + in + " --values ''", "--values: an empty item");
+  check_rejected("contours " + in + " --values 0.2,inf", "'inf' is not a finite decimal number");
+  check_rejected("bubbles " + in + " --radii 0.1,", "--radii: an empty item");
+  check_rejected("bubbles " + in + " --radii 0x10", "'0x10' is not a finite decimal number");
+  // Outputs whose extension names another format than the one written.
+  check_rejected("field " + in + " --out cli_f.off", "--out 'cli_f.off': this file is written as ply");
+  check_rejected("contours " + in + " --out cli_c.obj", "so its name must end in .ply (not .obj)");
+  check_rejected("bubbles " + in + " --fractions 0.05 --out cli_b.off", "must end in .ply");
+  check_rejected("query " + in + " 'AND [*]' --fractions 0.05 --out cli_q.stl", "must end in .ply");
+  check_rejected("render " + in + " --out cli_r.jpg", "this file is written as png");
+  check_rejected("cut " + in + " --out cli_c.off", "this file is written as obj");
+  check_rejected("reeb " + in + " --field height --svg cli_r.png", "this file is written as svg");
+  check_rejected("dual " + in + " cli_d.stl", ".stl holds only triangles and this mesh has polygonal faces");
+  check_rejected("dual " + in + " cli_d.xyz", "unknown mesh file extension '.xyz'");
+  for (const char* name : {"cli_s.off", "cli_g.off", "cli_f.off", "cli_c.obj", "cli_b.off", "cli_q.stl", "cli_r.jpg",
+                           "cli_c.off", "cli_r.png", "cli_d.stl", "cli_d.xyz"})
+    BOOST_TEST(!fs::exists(name), name << " was written");
+  // No command: one line on stderr, nothing on stdout.
+  check_rejected("", "no command given (see sma --help)");
 }

@@ -60,14 +60,31 @@ class Invalid_input : public std::invalid_argument
 public:
   /// Builds the exception from its kind and its message.
   Invalid_input(Error_kind kind, const std::string& message)
-    : std::invalid_argument(message), kind_(kind)
+    : std::invalid_argument(message), kind_(kind), reason_(message)
+  {}
+
+  /// Builds the exception from its kind, the reason, and advice that names this package's C++
+  /// API (another function or a parameter to use). `what()` is `reason + "; " + api_hint`; a
+  /// program that does not expose the C++ API to its users (such as `sma`) shows `reason()`
+  /// and its own advice instead.
+  Invalid_input(Error_kind kind, const std::string& reason, const std::string& api_hint)
+    : std::invalid_argument(api_hint.empty() ? reason : reason + "; " + api_hint),
+      kind_(kind), reason_(reason), api_hint_(api_hint)
   {}
 
   /// The class of the problem.
   Error_kind kind() const noexcept { return kind_; }
 
+  /// What was wrong, without advice naming the C++ API.
+  const std::string& reason() const noexcept { return reason_; }
+
+  /// Advice naming the C++ API, or an empty string.
+  const std::string& api_hint() const noexcept { return api_hint_; }
+
 private:
   Error_kind kind_;
+  std::string reason_;
+  std::string api_hint_;
 };
 
 } // namespace Surface_mesh_analysis

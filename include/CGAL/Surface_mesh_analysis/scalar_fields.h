@@ -496,8 +496,7 @@ harmonic_field_between_far_vertices(const TriangleMesh& tm, VertexScalarMap fiel
       const auto p = internal::reeb::point_of(tm, by_index[i], np);
       for (auto w : CGAL::vertices_around_target(by_index[i], tm)) {
         const auto q = internal::reeb::point_of(tm, w, np);
-        const double len = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-                                     (p[2] - q[2]) * (p[2] - q[2]));
+        const double len = std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]); // no underflow at 1e-300
         const std::size_t j = get(vim, w);
         if (dv + len < d[j]) {
           d[j] = dv + len;

@@ -157,14 +157,12 @@ Edge_length_statistics edge_length_statistics(const PolygonMesh& pm,
                                               const NamedParameters& np = parameters::default_values())
 {
   auto vpm = internal::vertex_point_map(pm, np);
-  auto squared_distance = internal::geom_traits<PolygonMesh>(np).compute_squared_distance_3_object();
   Edge_length_statistics stats;
   stats.min = std::numeric_limits<double>::infinity();
   std::size_t count = 0;
   for (auto e : edges(pm)) {
     auto h = halfedge(e, pm);
-    const double length = std::sqrt(CGAL::to_double(
-        squared_distance(get(vpm, source(h, pm)), get(vpm, target(h, pm)))));
+    const double length = internal::edge_length(get(vpm, source(h, pm)), get(vpm, target(h, pm)));
     stats.min = (std::min)(stats.min, length);
     stats.max = (std::max)(stats.max, length);
     stats.mean += length;
@@ -204,8 +202,9 @@ template <class Point>
 void check_no_removed_elements(const CGAL::Surface_mesh<Point>& sm)
 {
   if (sm.has_garbage())
-    internal::throw_input_error(Error_kind::bad_parameter, "the Surface_mesh has removed elements not yet ",
-                                "collected (its indices have gaps): call collect_garbage() first");
+    throw Invalid_input(Error_kind::bad_parameter,
+                        "the Surface_mesh has removed elements not yet collected (its indices have gaps)",
+                        "call collect_garbage() first");
 }
 
 /// Nothing to check for other graphs, whose index maps are initialized from 0 without gaps.
@@ -260,9 +259,9 @@ void check_manifold(const PolygonMesh& pm, const NamedParameters& np = parameter
   }
   for (auto v : vertices(pm))
     if (halfedge(v, pm) == boost::graph_traits<PolygonMesh>::null_halfedge())
-      internal::throw_input_error(Error_kind::isolated_vertex, "isolated vertex: vertex ",
-                                  get(vim, v), " has no incident face (remove it with ",
-                                  "CGAL::Polygon_mesh_processing::remove_isolated_vertices)");
+      throw Invalid_input(Error_kind::isolated_vertex,
+                          "isolated vertex: vertex " + std::to_string(get(vim, v)) + " has no incident face",
+                          "remove it with CGAL::Polygon_mesh_processing::remove_isolated_vertices()");
   auto non_manifold = internal::non_manifold_vertices(pm, internal::vertex_fans(pm));
   if (!non_manifold.empty())
     internal::throw_input_error(Error_kind::non_manifold_vertex, "non-manifold vertex: the faces ",

@@ -39,6 +39,15 @@ template <class... Pieces>
   throw Invalid_input(kind, message.str());
 }
 
+/// |q - p| in double precision without the underflow or overflow of its square (std::hypot), so
+/// that a mesh scaled by 1e-300 or 1e300 has the lengths it has.
+template <class Point>
+double edge_length(const Point& p, const Point& q)
+{
+  return std::hypot(CGAL::to_double(q.x() - p.x()), CGAL::to_double(q.y() - p.y()),
+                    CGAL::to_double(q.z() - p.z()));
+}
+
 template <class PolygonMesh, class NamedParameters>
 auto vertex_point_map(const PolygonMesh& pm, const NamedParameters& np)
 {

@@ -7,6 +7,7 @@
 // Definitions of read_triangle_soup.h: inline in header-only use, compiled once by
 // src/library/read_triangle_soup.cpp otherwise.
 
+#include <CGAL/Surface_mesh_analysis/IO/internal/file_checks.h>
 #include <CGAL/Surface_mesh_analysis/IO/internal/off_diagnosis.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/compiled/read_triangle_soup.h>
@@ -112,36 +113,49 @@ inline std::string binary_stl_size_problem(const std::string& path)
   return std::string();
 }
 
+// Why CGAL's reader refused the text file `path` when this can be said more precisely than
+// "truncated or malformed"; the kind and reason are left as they are otherwise.
+inline void diagnose_refused_file(const std::string& path, const std::string& format, Error_kind& kind,
+                                  std::string& reason)
+{
+  if (format == "off") {
+    const IO::internal::Off_problem problem = IO::internal::diagnose_off(path);
+    if (!problem.reason.empty()) {
+      reason = problem.reason;
+      kind = problem.kind;
+    }
+    return;
+  }
+  if (const std::size_t line = IO::internal::first_non_finite_token_line(path)) {
+    reason = "non-finite coordinates: line " + std::to_string(line) + " has a NaN or infinite number";
+    kind = Error_kind::non_finite_coordinates;
+  }
+}
+
 inline void read_soup(const std::string& path, const std::string& format,
                       std::vector<Epick::Point_3>& points,
                       std::vector<std::vector<std::size_t>>& polygons)
 {
-  if (format == "stl") {
-    const std::string problem = binary_stl_size_problem(path);
-    if (!problem.empty())
-      throw Invalid_input(Error_kind::unreadable_file, "cannot read '" + path + "' as stl: " + problem);
-  }
+  std::string problem = IO::internal::file_problem_before_reading(path, format);
+  if (problem.empty() && format == "stl")
+    problem = binary_stl_size_problem(path);
+  if (!problem.empty())
+    throw Invalid_input(Error_kind::unreadable_file, "cannot read '" + path + "' as " + format + ": " + problem);
   bool parsed = false;
-  std::string failure = "the file is truncated or malformed";
   try {
     Silenced_cerr silence;
     parsed = CGAL::IO::read_polygon_soup(path, points, polygons);
-  } catch (const std::exception& e) {
-    failure = e.what();
+  } catch (const std::exception&) {
+    parsed = false; // a standard library message ("vector::_M_default_append") says nothing to a user
   }
   if (parsed)
     return;
   Error_kind kind = Error_kind::unreadable_file;
-  if (format == "off") {
-    const IO::internal::Off_problem problem = IO::internal::diagnose_off(path);
-    if (!problem.reason.empty()) {
-      failure = problem.reason;
-      kind = problem.kind;
-    }
-  }
-  throw Invalid_input(kind, "cannot read '" + path + "' as " + format + ": " + failure);
+  std::string reason = "the file is truncated or malformed";
+  if (IO::internal::is_text_mesh_file(path, format))
+    diagnose_refused_file(path, format, kind, reason);
+  throw Invalid_input(kind, "cannot read '" + path + "' as " + format + ": " + reason);
 }
-
 
 // The mesh in which the polygons of a soup are triangulated.
 using Polygon_mesh = Surface_mesh<Epick::Point_3>;

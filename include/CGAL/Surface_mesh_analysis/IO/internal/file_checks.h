@@ -1,0 +1,478 @@
+// Copyright (c) 2026 Surface_mesh_analysis contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_ANALYSIS_IO_INTERNAL_FILE_CHECKS_H
+#define CGAL_SURFACE_MESH_ANALYSIS_IO_INTERNAL_FILE_CHECKS_H
+
+// Checks of a mesh file's bytes that CGAL's readers do not make, or make with a message that
+// does not say what is wrong. CGAL's OFF and PLY readers reserve what a file's header announces,
+// and resize a polygon to the vertex count its face record announces, before reading them: a
+// 200-byte file announcing 4e9 faces or a face of 4e9 vertices makes them allocate gigabytes
+// (or loop for minutes). Every count is checked here against the bytes that remain in the file
+// first, so that what is then allocated is bounded by a small multiple of the file's size.
+
+#include <algorithm>
+#include <cctype>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_analysis {
+namespace IO {
+namespace internal {
+
+/// Walks the bytes of a file kept in memory: tokens, lines, and the bytes that remain.
+class Byte_cursor
+{
+public:
+  explicit Byte_cursor(const std::string& bytes) : s_(bytes) {}
+
+  std::size_t remaining() const { return s_.size() - pos_; }
+  bool at_end() const { return pos_ >= s_.size(); }
+  std::size_t position() const { return pos_; }
+  void skip(std::size_t n) { pos_ += (std::min)(n, remaining()); }
+  const char* data() const { return s_.data() + pos_; }
+
+  /// The next whitespace-separated token; a '#' starts a comment to the end of its line when
+  /// `comments` is set. Empty at the end of the file.
+  std::string token(bool comments)
+  {
+    for (;;) {
+      while (!at_end() && is_blank(s_[pos_]))
+        ++pos_;
+      if (comments && !at_end() && s_[pos_] == '#')
+        skip_line();
+      else
+        break;
+    }
+    const std::size_t start = pos_;
+    while (!at_end() && !is_blank(s_[pos_]) && !(comments && s_[pos_] == '#'))
+      ++pos_;
+    return s_.substr(start, pos_ - start);
+  }
+
+  /// The rest of the current line, without its end; the cursor moves past the line's end.
+  std::string line()
+  {
+    const std::size_t start = pos_;
+    while (!at_end() && s_[pos_] != '\n')
+      ++pos_;
+    std::string text = s_.substr(start, pos_ - start);
+    if (!at_end())
+      ++pos_;
+    return text;
+  }
+
+  void skip_line()
+  {
+    const void* end = std::memchr(s_.data() + pos_, '\n', remaining());
+    pos_ = end ? std::size_t(static_cast<const char*>(end) - s_.data()) + 1 : s_.size();
+  }
+
+  /// The next line that has something other than blanks and a comment, or false at the end.
+  bool next_meaningful_line(std::string& text)
+  {
+    while (!at_end()) {
+      text = line();
+      const auto hash = text.find('#');
+      if (hash != std::string::npos)
+        text.erase(hash);
+      if (text.find_first_not_of(" \t\r\f\v") != std::string::npos)
+        return true;
+    }
+    return false;
+  }
+
+private:
+  static bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+
+  const std::string& s_;
+  std::size_t pos_ = 0;
+};
+
+/// `text` as a count: a non-negative integer that fits 64 bits; false otherwise.
+inline bool parse_count(std::string_view text, std::uint64_t& count)
+{
+  if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string_view::npos)
+    return false;
+  count = 0;
+  for (char c : text)
+    count = count * 10 + std::uint64_t(c - '0');
+  return true;
+}
+
+/// The blank-separated tokens of `line` (views into it).
+inline void split_tokens(const std::string& line, std::vector<std::string_view>& tokens)
+{
+  tokens.clear();
+  const std::string_view text(line);
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
+      ++i;
+    const std::size_t start = i;
+    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])))
+      ++i;
+    if (i > start)
+      tokens.push_back(text.substr(start, i - start));
+  }
+}
+
+/// "needs at least X bytes but the file has only Y after the header", as a reason.
+inline std::string too_few_bytes(const std::string& what, long double needed, std::size_t available)
+{
+  std::ostringstream reason;
+  reason.precision(3);
+  reason << what << ", which needs at least " << needed << " bytes, but only " << available
+         << " remain in the file (truncated, or the count is wrong)";
+  return reason.str();
+}
+
+/// A list of an ASCII file announces `count` items, and `tokens_after` tokens follow the count on
+/// its line: the line must hold them, or (for a record spread over several lines) the rest of
+/// the file must have room for them.
+inline std::string ascii_list_problem(const std::string& element, std::uint64_t index,
+                                      std::uint64_t count, std::size_t tokens_after,
+                                      std::size_t remaining_bytes)
+{
+  if (count <= tokens_after || (long double)(count) * 2 <= (long double)(remaining_bytes) + 1)
+    return std::string();
+  return too_few_bytes(element + " " + std::to_string(index) + " announces " + std::to_string(count) +
+                           " vertex indices",
+                       (long double)(count) * 2 - 1, remaining_bytes);
+}
+
+/// Why an ASCII OFF file whose counts need more bytes than it has is short, said as the lines it
+/// has ("it announces 3 vertices but ends after 2"); `otherwise` when its lines are all there
+/// (they are then shorter than numbers can be, and the file malformed). Reads at most the file.
+inline std::string off_truncation(Byte_cursor& in, std::uint64_t vertices, std::uint64_t faces,
+                                  const std::string& otherwise)
+{
+  std::string line;
+  std::uint64_t found = 0;
+  while (found < vertices && in.next_meaningful_line(line))
+    ++found;
+  if (found < vertices)
+    return "the file is truncated: it announces " + std::to_string(vertices) + " vertices but ends after " +
+           std::to_string(found);
+  found = 0;
+  while (found < faces && in.next_meaningful_line(line))
+    ++found;
+  if (found < faces)
+    return "the file is truncated: it announces " + std::to_string(faces) + " faces but ends after " +
+           std::to_string(found);
+  return otherwise;
+}
+
+/// The first problem of the counts of the ASCII or binary OFF file in `bytes`, or "".
+/// Anything this reading does not understand is left to CGAL's reader and its diagnosis.
+inline std::string off_count_problem(const std::string& bytes)
+{
+  Byte_cursor in(bytes);
+  const std::string keyword = in.token(true);
+  if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0)
+    return std::string();
+  const bool homogeneous_dimension = keyword.find('n') != std::string::npos;
+  std::string next = in.token(true);
+  if (homogeneous_dimension)
+    next = in.token(true);
+  if (next == "BINARY") {
+    in.skip_line();
+    if (in.remaining() < 12)
+      return std::string();
+    auto be32 = [&](std::size_t at) {
+      const auto* b = reinterpret_cast<const unsigned char*>(in.data()) + at;
+      return (std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) | (std::uint32_t(b[2]) << 8) | b[3];
+    };
+    const std::uint64_t vertices = be32(0), faces = be32(4);
+    const long double needed = 12.0L + 12.0L * vertices + 16.0L * faces;
+    if (needed > in.remaining())
+      return too_few_bytes("the binary OFF header announces " + std::to_string(vertices) + " vertices and " +
+                               std::to_string(faces) + " faces",
+                           needed, in.remaining());
+    return std::string();
+  }
+  std::uint64_t vertices = 0, faces = 0;
+  std::string face_text = in.token(true);
+  if (!parse_count(next, vertices) || !parse_count(face_text, faces))
+    return "the vertex and face counts of the OFF header ('" + next + " " + face_text +
+           "') are not two non-negative integers";
+  in.skip_line();         // the edge count, ignored by readers
+  const long double needed = 6.0L * vertices + 8.0L * faces - 1;
+  if (needed > in.remaining())
+    return off_truncation(in, vertices, faces,
+                          too_few_bytes("the OFF header announces " + std::to_string(vertices) + " vertices and " +
+                                            std::to_string(faces) + " faces",
+                                        needed, in.remaining()));
+  std::string line;
+  std::vector<std::string_view> tokens;
+  for (std::uint64_t v = 0; v < vertices && in.next_meaningful_line(line); ++v) {
+  }
+  for (std::uint64_t f = 0; f < faces && in.next_meaningful_line(line); ++f) {
+    split_tokens(line, tokens);
+    std::uint64_t count = 0;
+    if (tokens.empty() || !parse_count(tokens[0], count))
+      continue; // diagnose_off() names a malformed face
+    const std::string problem = ascii_list_problem("face", f, count, tokens.size() - 1, in.remaining());
+    if (!problem.empty())
+      return problem;
+  }
+  return std::string();
+}
+
+/// One property of a PLY element: the byte size of a scalar, or of a list's count and items.
+struct Ply_property
+{
+  bool list = false;
+  std::size_t size = 0, count_size = 0; // item size; count size of a list
+};
+
+/// One element of a PLY header.
+struct Ply_element
+{
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<Ply_property> properties;
+};
+
+/// The byte size of a PLY scalar type name, or 0 when the name is not one.
+inline std::size_t ply_type_size(const std::string& type)
+{
+  for (const char* t : {"char", "int8", "uchar", "uint8"})
+    if (type == t)
+      return 1;
+  for (const char* t : {"short", "int16", "ushort", "uint16"})
+    if (type == t)
+      return 2;
+  for (const char* t : {"int", "int32", "uint", "uint32", "float", "float32"})
+    if (type == t)
+      return 4;
+  for (const char* t : {"double", "float64", "int64", "uint64"})
+    if (type == t)
+      return 8;
+  return 0;
+}
+
+/// Reads a PLY header into `elements` and `format` (ascii, binary_little_endian,
+/// binary_big_endian); false when it is not a header this check understands, with `problem`
+/// set when it can say what is wrong.
+inline bool read_ply_header(Byte_cursor& in, std::string& format, std::vector<Ply_element>& elements,
+                            std::string& problem)
+{
+  if (in.line().compare(0, 3, "ply") != 0)
+    return false;
+  while (!in.at_end()) {
+    std::istringstream words(in.line());
+    std::string word;
+    words >> word;
+    if (word == "end_header")
+      return !format.empty();
+    if (word == "format") {
+      words >> format;
+    } else if (word == "element") {
+      Ply_element element;
+      std::string count;
+      words >> element.name >> count;
+      if (!parse_count(count, element.count)) {
+        problem = "the PLY header's line 'element " + element.name + " " + count +
+                  "' does not give a non-negative integer count";
+        return false;
+      }
+      elements.push_back(element);
+    } else if (word == "property" && !elements.empty()) {
+      std::string type, count_type, item_type;
+      words >> type;
+      Ply_property property;
+      if (type == "list") {
+        words >> count_type >> item_type;
+        property.list = true;
+        property.count_size = ply_type_size(count_type);
+        property.size = ply_type_size(item_type);
+        if (property.count_size == 0 || property.size == 0)
+          return false;
+      } else if ((property.size = ply_type_size(type)) == 0) {
+        return false;
+      }
+      elements.back().properties.push_back(property);
+    }
+  }
+  return false;
+}
+
+/// The smallest number of bytes one instance of `element` can take (at least 1, so that an
+/// element without properties cannot announce an endless loop).
+inline std::size_t ply_min_instance_size(const Ply_element& element, bool ascii)
+{
+  std::size_t size = 0;
+  for (const Ply_property& p : element.properties)
+    size += ascii ? 2 : (p.list ? p.count_size : p.size);
+  return size == 0 ? 1 : size;
+}
+
+/// A binary PLY list count of `size` bytes at `data`, in the file's byte order.
+inline std::uint64_t ply_binary_count(const char* data, std::size_t size, bool big_endian)
+{
+  std::uint64_t value = 0;
+  for (std::size_t i = 0; i < size; ++i) {
+    const auto byte = std::uint64_t(static_cast<unsigned char>(data[big_endian ? i : size - 1 - i]));
+    value = (value << 8) | byte;
+  }
+  return value; // a signed count read as unsigned is huge, hence refused below
+}
+
+/// Walks the instances of one element, checking each list's count against what remains.
+inline std::string ply_element_problem(Byte_cursor& in, const Ply_element& element, bool ascii, bool big_endian)
+{
+  bool has_list = false;
+  std::size_t fixed_size = 0;
+  for (const Ply_property& p : element.properties) {
+    has_list = has_list || p.list;
+    fixed_size += p.size;
+  }
+  if (!has_list && !ascii) {
+    in.skip(std::size_t(element.count) * fixed_size); // the counts were checked against the size
+    return std::string();
+  }
+  std::string line;
+  std::vector<std::string_view> tokens;
+  for (std::uint64_t i = 0; i < element.count && !in.at_end(); ++i) {
+    if (ascii) {
+      if (!in.next_meaningful_line(line))
+        return std::string();
+      if (!has_list)
+        continue;
+      split_tokens(line, tokens);
+      std::size_t used = 0;
+      for (const Ply_property& p : element.properties) {
+        if (used >= tokens.size())
+          break;
+        const std::string_view value = tokens[used++];
+        std::uint64_t count = 0;
+        if (!p.list || !parse_count(value, count))
+          continue;
+        const std::string problem =
+            ascii_list_problem(element.name, i, count, tokens.size() - used, in.remaining());
+        if (!problem.empty())
+          return problem;
+        used += std::size_t((std::min)(count, std::uint64_t(tokens.size() - used)));
+      }
+      continue;
+    }
+    for (const Ply_property& p : element.properties) {
+      if (!p.list) {
+        in.skip(p.size);
+        continue;
+      }
+      if (in.remaining() < p.count_size)
+        return std::string();
+      const std::uint64_t count = ply_binary_count(in.data(), p.count_size, big_endian);
+      in.skip(p.count_size);
+      if ((long double)(count) * p.size > in.remaining())
+        return too_few_bytes(element.name + " " + std::to_string(i) + " announces " + std::to_string(count) +
+                                 " list items",
+                             (long double)(count) * p.size, in.remaining());
+      in.skip(std::size_t(count) * p.size);
+    }
+  }
+  return std::string();
+}
+
+/// The first problem of the counts of the PLY file in `bytes`, or "".
+inline std::string ply_count_problem(const std::string& bytes)
+{
+  Byte_cursor in(bytes);
+  std::string format;
+  std::vector<Ply_element> elements;
+  std::string problem;
+  if (!read_ply_header(in, format, elements, problem))
+    return problem; // when empty, CGAL's reader finds the problem
+  const bool ascii = format == "ascii";
+  long double needed = 0;
+  std::string announced;
+  for (const Ply_element& element : elements) {
+    needed += (long double)(element.count) * ply_min_instance_size(element, ascii);
+    announced += (announced.empty() ? "" : ", ") + std::to_string(element.count) + " " + element.name;
+  }
+  if (needed > in.remaining() + 1)
+    return too_few_bytes("the PLY header announces " + announced, needed, in.remaining());
+  for (const Ply_element& element : elements) {
+    const std::string problem = ply_element_problem(in, element, ascii, format == "binary_big_endian");
+    if (!problem.empty())
+      return problem;
+  }
+  return std::string();
+}
+
+/// Whether `bytes` start with the UTF-8 byte-order mark, which no mesh reader skips.
+inline bool has_byte_order_mark(const std::string& bytes)
+{
+  return bytes.compare(0, 3, "\xEF\xBB\xBF") == 0;
+}
+
+/// The problem found before a file in `format` is given to CGAL's reader: a byte-order mark, or
+/// for OFF and PLY the first count that the file's size cannot hold; "" when none.
+inline std::string file_problem_before_reading(const std::string& path, const std::string& format)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if (has_byte_order_mark(bytes))
+    return "the file starts with a UTF-8 byte-order mark (bytes EF BB BF), which mesh readers do not "
+           "accept; remove those three bytes";
+  if (format == "off")
+    return off_count_problem(bytes);
+  if (format == "ply")
+    return ply_count_problem(bytes);
+  return std::string();
+}
+
+/// Whether the mesh file `path` in `format` is text: OFF and OBJ are read as text, a PLY file
+/// whose header says "format ascii", an STL file that starts with "solid".
+inline bool is_text_mesh_file(const std::string& path, const std::string& format)
+{
+  if (format == "off" || format == "obj")
+    return true;
+  std::ifstream file(path, std::ios::binary);
+  std::string start(512, '\0');
+  file.read(&start[0], std::streamsize(start.size()));
+  start.resize(std::size_t(file.gcount()));
+  if (format == "stl")
+    return start.compare(0, 5, "solid") == 0;
+  return format == "ply" && start.find("format ascii") != std::string::npos;
+}
+
+/// The line (from 1) of the first token of the text file `path` that spells a non-finite number
+/// ("nan", "inf", "infinity" with an optional sign, in any case), or 0 when none does. CGAL's
+/// text readers refuse such a token without saying so.
+inline std::size_t first_non_finite_token_line(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::string line;
+  for (std::size_t number = 1; std::getline(file, line); ++number) {
+    std::istringstream words(line);
+    std::string word;
+    while (words >> word) {
+      if (!word.empty() && (word[0] == '-' || word[0] == '+'))
+        word.erase(0, 1);
+      for (char& c : word)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+      if (word == "nan" || word == "inf" || word == "infinity" || word.compare(0, 4, "nan(") == 0)
+        return number;
+    }
+  }
+  return 0;
+}
+
+} // namespace internal
+} // namespace IO
+} // namespace Surface_mesh_analysis
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_ANALYSIS_IO_INTERNAL_FILE_CHECKS_H
