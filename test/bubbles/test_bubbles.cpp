@@ -15,10 +15,13 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <queue>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -585,7 +588,7 @@ BOOST_AUTO_TEST_CASE(query_language)
     }
     return false;
   };
-  BOOST_CHECK(error_at("AND [T,*]", "9"));      // two scales instead of three
+  BOOST_CHECK(error_at("AND [T,*]", "8"));      // two scales instead of three (at the ']')
   BOOST_CHECK(error_at("AND [T,X,*]", "7"));    // unknown label X
   BOOST_CHECK(error_at("XOR [T,*,*]", "0"));    // unknown keyword
   BOOST_CHECK(error_at("AND [T,*,*", "10"));    // missing ']'
@@ -593,6 +596,263 @@ BOOST_AUTO_TEST_CASE(query_language)
   BOOST_CHECK(error_at("AND [T,*,*] x", "12")); // trailing text
   BOOST_CHECK_EXCEPTION(SMA::matches(SMA::parse_bubble_query("AND [*,*]", 2), c, 0), SMA::Invalid_input,
                         [](const SMA::Invalid_input& e) { return e.kind() == SMA::Error_kind::bad_parameter; });
+}
+
+namespace {
+
+// Every labelling of 3 scales by T, M, D or none: 64 vertices, vertex index = base-4 digits.
+const SMA::Bubble_label query_alphabet[4] = {SMA::Bubble_label::tip, SMA::Bubble_label::mount,
+                                             SMA::Bubble_label::dip, SMA::Bubble_label::none};
+const char query_letters[4] = {'T', 'M', 'D', '.'};
+
+SMA::Bubble_classification all_labellings()
+{
+  SMA::Bubble_classification c;
+  c.radii = {1, 2, 3};
+  c.vertex_count = 64;
+  for (std::size_t v = 0; v < 64; ++v)
+    for (std::size_t i = 0, code = v; i < 3; ++i, code /= 4) {
+      SMA::Bubble_measure m;
+      m.label = query_alphabet[code % 4];
+      c.measures.push_back(m);
+    }
+  return c;
+}
+
+// The letters of vertex v at its 3 scales, as the test writes them by hand (independent of the
+// classification's storage).
+std::array<char, 3> letters_of(std::size_t v)
+{
+  return {query_letters[v % 4], query_letters[(v / 4) % 4], query_letters[(v / 16) % 4]};
+}
+
+template <class Predicate>
+std::vector<std::size_t> brute_force(Predicate predicate)
+{
+  std::vector<std::size_t> out;
+  for (std::size_t v = 0; v < 64; ++v)
+    if (predicate(letters_of(v)))
+      out.push_back(v);
+  return out;
+}
+
+// A random query tree of the test's own, printed as text and evaluated directly.
+struct Test_expression
+{
+  int kind = 0;                        // 0 vector, 1 AND of children, 2 OR of children
+  bool all = true;                     // vector: AND / OR over its scales
+  std::vector<std::string> entries;    // vector: "*", or the allowed letters
+  std::vector<Test_expression> children;
+
+  bool eval(const std::array<char, 3>& l) const
+  {
+    if (kind == 0) {
+      bool constrained = false, every = true, some = false;
+      for (std::size_t i = 0; i < 3; ++i) {
+        if (entries[i] == "*")
+          continue;
+        constrained = true;
+        const bool ok = entries[i].find(l[i]) != std::string::npos;
+        every = every && ok;
+        some = some || ok;
+      }
+      return !constrained || (all ? every : some);
+    }
+    bool r = (kind == 1);
+    for (const auto& c : children)
+      r = (kind == 1) ? (r && c.eval(l)) : (r || c.eval(l));
+    return r;
+  }
+
+  // Parentheses only where precedence needs them (an OR inside an AND), or at random.
+  std::string text(std::mt19937& g, bool inside_and) const
+  {
+    std::string t;
+    if (kind == 0) {
+      t = std::string(g() % 2 ? (all ? "AND" : "OR") : (all ? "and" : "Or")) + (g() % 2 ? " [" : "[");
+      for (std::size_t i = 0; i < 3; ++i) {
+        const std::string& e = entries[i];
+        if (e == "*" || (e.size() == 1 && g() % 2))
+          t += e;
+        else {
+          t += '(';
+          for (std::size_t k = 0; k < e.size(); ++k)
+            t += (k > 0 ? (g() % 2 ? ", " : " ") : "") + std::string(1, char(g() % 2 ? e[k] : std::tolower(e[k])));
+          t += ')';
+        }
+        t += i < 2 ? (g() % 2 ? "," : " , ") : "]";
+      }
+      return t;
+    }
+    for (std::size_t k = 0; k < children.size(); ++k)
+      t += (k > 0 ? (kind == 1 ? " AND " : " or ") : "") + children[k].text(g, kind == 1);
+    return (kind == 2 && inside_and) || g() % 4 == 0 ? "(" + t + ")" : t;
+  }
+};
+
+Test_expression random_expression(std::mt19937& g, int depth)
+{
+  Test_expression e;
+  e.kind = depth == 0 ? 0 : int(g() % 3);
+  if (e.kind == 0) {
+    e.all = g() % 2;
+    for (int i = 0; i < 3; ++i) {
+      std::string set;
+      for (char c : query_letters)
+        if (g() % 3 == 0)
+          set += c;
+      e.entries.push_back(set.empty() ? "*" : set);
+    }
+    return e;
+  }
+  const int n = 2 + int(g() % 2);
+  for (int k = 0; k < n; ++k)
+    e.children.push_back(random_expression(g, depth - 1));
+  return e;
+}
+
+// Refused with bad_parameter, the message naming position `at` and containing `what`.
+bool refused_at(const std::string& q, std::size_t at, const std::string& what, std::size_t scales = 3)
+{
+  try {
+    SMA::parse_bubble_query(q, scales);
+  } catch (const SMA::Invalid_input& e) {
+    const std::string m = e.reason();
+    const bool ok = e.kind() == SMA::Error_kind::bad_parameter &&
+                    m.find(" at position " + std::to_string(at) + " of ") != std::string::npos &&
+                    m.find(what) != std::string::npos;
+    if (!ok)
+      BOOST_TEST_MESSAGE("query \"" << q << "\": " << m);
+    return ok;
+  }
+  BOOST_TEST_MESSAGE("query \"" << q << "\" was accepted");
+  return false;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(query_language_wild_cards_and_compounds)
+{
+  const auto c = all_labellings();
+  auto run = [&](const std::string& q) { return SMA::query_vertices(SMA::parse_bubble_query(q, 3), c); };
+  using A = std::array<char, 3>;
+
+  // '*' is no constraint: OR of the constrained scales; differs from AND as soon as two scales
+  // are constrained, coincides with it for one; a vector of wild cards matches every vertex.
+  BOOST_CHECK(run("OR [T,*,M]") == brute_force([](A l) { return l[0] == 'T' || l[2] == 'M'; }));
+  BOOST_CHECK(run("AND [T,*,M]") == brute_force([](A l) { return l[0] == 'T' && l[2] == 'M'; }));
+  BOOST_CHECK(run("OR [T,*,M]").size() == 16 + 16 - 4 && run("AND [T,*,M]").size() == 4);
+  BOOST_CHECK(run("OR [T,*,*]") == run("AND [T,*,*]"));
+  BOOST_CHECK_EQUAL(run("OR [T,*,*]").size(), 16u);
+  BOOST_CHECK_EQUAL(run("OR [*,*,*]").size(), 64u);
+  BOOST_CHECK_EQUAL(run("AND [*,*,*]").size(), 64u);
+  BOOST_CHECK(run("OR [(T M),*,(D .)]") ==
+              brute_force([](A l) { return l[0] == 'T' || l[0] == 'M' || l[2] == 'D' || l[2] == '.'; }));
+
+  // Compounds, nesting and precedence (AND before OR), against predicates written by hand.
+  BOOST_CHECK(run("(AND [T,*,M]) OR (AND [*,D,D])") ==
+              brute_force([](A l) { return (l[0] == 'T' && l[2] == 'M') || (l[1] == 'D' && l[2] == 'D'); }));
+  BOOST_CHECK(run("AND [T,*,*] AND OR [*,M,D]") ==
+              brute_force([](A l) { return l[0] == 'T' && (l[1] == 'M' || l[2] == 'D'); }));
+  const auto a_or_b_and_c = brute_force([](A l) { return l[0] == 'T' || (l[1] == 'M' && l[2] == 'D'); });
+  const auto a_or_b_then_c = brute_force([](A l) { return (l[0] == 'T' || l[1] == 'M') && l[2] == 'D'; });
+  BOOST_REQUIRE(a_or_b_and_c != a_or_b_then_c); // the data tell the two readings apart
+  BOOST_CHECK(run("AND [T,*,*] OR AND [*,M,*] AND AND [*,*,D]") == a_or_b_and_c);
+  BOOST_CHECK(run("AND [T,*,*] OR (AND [*,M,*] AND AND [*,*,D])") == a_or_b_and_c);
+  BOOST_CHECK(run("(AND [T,*,*] OR AND [*,M,*]) AND AND [*,*,D]") == a_or_b_then_c);
+  BOOST_CHECK(run(" ( ( (and[t,*,*]) ) )") == run("AND [T,*,*]"));
+  BOOST_CHECK(run("((AND [T,*,*] OR (OR [*,.,*])) AND (AND [*,*,(M D)] OR (AND [.,*,*])))") ==
+              brute_force([](A l) {
+                return (l[0] == 'T' || l[1] == '.') && ((l[2] == 'M' || l[2] == 'D') || l[0] == '.');
+              }));
+
+  // Random trees of the test's own, printed with random case, blanks and commas.
+  std::mt19937 g(12345);
+  for (int trial = 0; trial < 300; ++trial) {
+    const auto e = random_expression(g, 3);
+    const std::string text = e.text(g, false);
+    BOOST_CHECK_MESSAGE(run(text) == brute_force([&](A l) { return e.eval(l); }), text);
+  }
+
+  // Depth: 64 nested parentheses are fine, 65 (or a bomb of 100000) refused at the 65th '('.
+  auto nested = [](std::size_t depth) {
+    return std::string(depth, '(') + "AND [T,*,*]" + std::string(depth, ')');
+  };
+  BOOST_CHECK(run(nested(64)) == run("AND [T,*,*]"));
+  BOOST_CHECK(refused_at(nested(65), 64, "more than 64 nested parentheses"));
+  BOOST_CHECK(refused_at(std::string(100000, '('), 64, "more than 64 nested parentheses"));
+  // A long flat chain is no deep tree: neither parsing nor evaluation recurses on its length.
+  std::string chain = "AND [T,*,*]";
+  for (int k = 0; k < 20000; ++k)
+    chain += k % 2 ? " OR AND [T,*,*]" : " AND OR [T,*,*]";
+  BOOST_CHECK(run(chain) == run("AND [T,*,*]"));
+}
+
+BOOST_AUTO_TEST_CASE(query_language_errors)
+{
+  // Every malformed form: bad_parameter, the 0-based position and what was expected there.
+  BOOST_CHECK(refused_at("", 0, "expected a vector (AND [...] or OR [...]) or '('"));
+  BOOST_CHECK(refused_at("   ", 3, "found the end of the query"));
+  BOOST_CHECK(refused_at("AND", 3, "expected '[' after AND"));
+  BOOST_CHECK(refused_at("OR (T,*,*)", 3, "expected '[' after OR"));
+  BOOST_CHECK(refused_at("[T,*,*]", 0, "expected AND or OR before '['"));
+  BOOST_CHECK(refused_at("XOR [T,*,*]", 0, "unknown keyword 'XOR'"));
+  BOOST_CHECK(refused_at("ANDX [T,*,*]", 0, "unknown keyword 'ANDX'"));
+  BOOST_CHECK(refused_at("AND [T,*,*] AND NOT (OR [M,M,M])", 16, "unknown keyword 'NOT'"));
+  BOOST_CHECK(refused_at("AND []", 5, "expected '*', a label or '('"));
+  BOOST_CHECK(refused_at("AND [T,,*]", 7, "expected '*', a label or '('"));
+  BOOST_CHECK(refused_at("AND [T,Q,*]", 7, "unknown label 'Q'"));
+  BOOST_CHECK(refused_at("AND [(),*,*]", 6, "expected a label"));
+  BOOST_CHECK(refused_at("AND [(T *),*,*]", 8, "expected a label or ')'"));
+  BOOST_CHECK(refused_at("AND [(T M,*,*]", 10, "expected a label or ')'"));
+  BOOST_CHECK(refused_at("AND [TM,*,*]", 6, "between parentheses"));
+  BOOST_CHECK(refused_at("AND [T,*,*", 10, "expected ',' or ']', found the end of the query"));
+  BOOST_CHECK(refused_at("AND [T,*,*,M]", 10, "too many entries: the classification has 3 scales"));
+  BOOST_CHECK(refused_at("AND [T,*]", 8, "too few entries (2): the classification has 3 scales"));
+  BOOST_CHECK(refused_at("AND [T,*,*] OR", 14, "expected a vector"));
+  BOOST_CHECK(refused_at("AND [T,*,*] AND", 15, "expected a vector"));
+  BOOST_CHECK(refused_at("AND [T,*,*] AND [M,*,*]", 16, "expected AND or OR before '['"));
+  BOOST_CHECK(refused_at("AND [T,*,*] (AND [T,*,*])", 12, "expected AND, OR or the end of the query"));
+  BOOST_CHECK(refused_at("AND [T,*,*] x", 12, "expected AND, OR or the end of the query"));
+  BOOST_CHECK(refused_at("AND [T,*,*])", 11, "')' without a matching '('"));
+  BOOST_CHECK(refused_at("(AND [T,*,*]", 12, "closing the '(' at position 0"));
+  BOOST_CHECK(refused_at("(AND [T,*,*] OR (OR [M,*,*])", 28, "closing the '(' at position 0"));
+  BOOST_CHECK(refused_at("()", 1, "expected a vector"));
+  BOOST_CHECK(refused_at(std::string("AND [T,\0,*]", 11), 7, "byte 0x00"));
+  BOOST_CHECK(refused_at("AND [T]", 6, "too few entries (1): the classification has 2 scales", 2));
+  BOOST_CHECK(refused_at("AND [T,M]", 6, "too many entries: the classification has 1 scale ", 1));
+  // A long hostile text is quoted as an excerpt, not in full.
+  try {
+    SMA::parse_bubble_query(std::string(5000, ' ') + "?", 3);
+    BOOST_ERROR("accepted");
+  } catch (const SMA::Invalid_input& e) {
+    BOOST_CHECK(std::string(e.what()).size() < 300);
+    BOOST_CHECK(std::string(e.what()).find("position 5000") != std::string::npos);
+  }
+  BOOST_CHECK_EXCEPTION(SMA::parse_bubble_query("AND [T]", 0), SMA::Invalid_input,
+                        [](const SMA::Invalid_input& e) { return e.kind() == SMA::Error_kind::bad_parameter; });
+
+  // Queries built by hand are checked before they are evaluated.
+  const auto c = all_labellings();
+  auto bad = [](const SMA::Invalid_input& e) { return e.kind() == SMA::Error_kind::bad_parameter; };
+  SMA::Bubble_query q = SMA::parse_bubble_query("(AND [T,*,*]) OR (OR [*,M,D])", 3);
+  BOOST_REQUIRE_EQUAL(q.nodes.size(), 3u);
+  BOOST_CHECK(q.nodes.back().kind == SMA::Bubble_query::Node_kind::any_of);
+  BOOST_CHECK(q.nodes.back().operands == std::vector<std::size_t>({0, 1}));
+  BOOST_CHECK(!q.nodes[1].all_scales && q.nodes[1].allowed[0].empty());
+  BOOST_CHECK(SMA::matches(q, c, 0) && !SMA::matches(q, c, 63)); // T T T; . . .
+  BOOST_CHECK_EXCEPTION(SMA::matches(q, c, 64), SMA::Invalid_input, bad);
+  auto cycle = q;
+  cycle.nodes.back().operands.push_back(2);
+  BOOST_CHECK_EXCEPTION(SMA::query_vertices(cycle, c), SMA::Invalid_input, bad);
+  auto no_operand = q;
+  no_operand.nodes.back().operands.clear();
+  BOOST_CHECK_EXCEPTION(SMA::query_vertices(no_operand, c), SMA::Invalid_input, bad);
+  BOOST_CHECK_EXCEPTION(SMA::query_vertices(SMA::Bubble_query(), c), SMA::Invalid_input, bad);
+  BOOST_CHECK_EXCEPTION(SMA::query_vertices(SMA::parse_bubble_query("AND [T,*]", 2), c), SMA::Invalid_input, bad);
+  auto short_measures = c;
+  short_measures.measures.pop_back();
+  BOOST_CHECK_EXCEPTION(SMA::query_vertices(q, short_measures), SMA::Invalid_input, bad);
 }
 
 BOOST_AUTO_TEST_CASE(segmentations)

@@ -419,80 +419,138 @@ void write_scale(const TriangleMesh& tm, const Bubble_classification& classifica
 /// \name Queries (Section 2.5)
 /// @{
 
-/// A parsed query such as `AND [*,*,T,*,*,M,*,*,*,*]` or `OR [(T M),*,L]`: per scale the set of
-/// allowed labels (empty: the wild card `*`), combined over the scales by AND or OR.
+/// A parsed query (Section 2.5, Figure 2.17), such as `AND [*,*,T,*,*,M,*,*,*,*]`,
+/// `OR [(T M),*,L]` or `(AND [T,*,M]) OR (AND [*,D,D])`: query vectors (per scale a set of
+/// allowed labels or the wild card, the scales combined by AND or OR) combined by AND / OR.
+///
+/// A plain expression tree stored flat: every operand comes before the nodes that use it, and
+/// the last node is the whole query. It may also be built by hand; `matches()` and
+/// `query_vertices()` check it.
 struct Bubble_query
 {
-  /// True for AND (every scale must match), false for OR (some non-wild-card scale must match).
-  bool all_scales = true;
-  /// Per scale, the allowed labels; an empty set is the wild card `*`.
-  std::vector<std::vector<Bubble_label>> allowed;
+  /// What a node is.
+  enum class Node_kind {
+    scale_vector, ///< a vector of per-scale entries (`allowed`, `all_scales`)
+    all_of,       ///< AND of the nodes `operands`
+    any_of        ///< OR of the nodes `operands`
+  };
+
+  /// One node of the expression.
+  struct Node
+  {
+    /// What the node is.
+    Node_kind kind = Node_kind::scale_vector;
+    /// `scale_vector`: true when every constrained scale must match (AND), false when one is
+    /// enough (OR). A wild-card scale is no constraint; a vector without constraint matches
+    /// every vertex under both.
+    bool all_scales = true;
+    /// `scale_vector`: per scale, the allowed labels; an empty set is the wild card `*`.
+    std::vector<std::vector<Bubble_label>> allowed;
+    /// `all_of` / `any_of`: the indices in `nodes` of the operands, each smaller than this
+    /// node's index.
+    std::vector<std::size_t> operands;
+  };
+
+  /// The nodes, operands first; `nodes.back()` is the query.
+  std::vector<Node> nodes;
 };
 
-/// Parses a query: the keyword AND or OR, then one entry per scale between square brackets,
-/// separated by commas. An entry is the wild card (a star), a letter of Table 2.1
-/// (T P M D B L W J F S H, or a dot for `none`), or letters between parentheses, such as
-/// (T M), meaning T or M at that scale. Blanks are free; keywords and letters are
-/// case-insensitive. Example: AND [*, *, T, *, *, M, *, *, *, *].
+/// Parses a query of the language of Section 2.5, extended to combinations of query vectors:
+///
+/// \code{.unparsed}
+/// query       = disjunction ;
+/// disjunction = conjunction , { "OR" , conjunction } ;
+/// conjunction = primary , { "AND" , primary } ;
+/// primary     = vector | "(" , query , ")" ;
+/// vector      = ( "AND" | "OR" ) , "[" , entry , { "," , entry } , "]" ;
+/// entry       = "*" | label | "(" , label , { [ "," ] , label } , ")" ;
+/// label       = "T" | "P" | "M" | "D" | "B" | "L" | "W" | "J" | "F" | "S" | "H" | "." ;
+/// \endcode
+///
+/// A vector has one entry per scale. Its keyword says how its scales combine: AND, every
+/// constrained scale matches; OR, at least one does. An entry is the wild card `*` (no
+/// constraint at that scale: `OR [T,*,M]` is "T at scale 1 or M at scale 3", and hence
+/// `OR [T,*,*]` equals `AND [T,*,*]`), a label of Table 2.1 (a dot for `none`), or labels
+/// between parentheses, any of which matches at that scale. A vector of wild cards only
+/// matches every vertex. Between vectors, AND binds more tightly than OR
+/// (`A OR B AND C` is `A OR (B AND C)`), and parentheses group; they nest at most 64 deep.
+/// Blanks are free; keywords and labels are case-insensitive. There is no NOT: the thesis's
+/// language has none.
 ///
 /// \param text the query
-/// \param scales the number of scales of the classification it will be applied to
-/// \throws Invalid_input (`bad_parameter`) on a syntax error, an unknown label or a number of
-///         entries different from `scales`; the message gives the position (a 0-based character
-///         offset in `text`)
+/// \param scales the number of scales of the classification it will be applied to (≥ 1)
+/// \returns the query as a tree; a single vector gives one node
+/// \throws Invalid_input (`bad_parameter`) on a syntax error, an unknown keyword or label, a
+///         vector whose number of entries is not `scales`, parentheses nested more than 64 deep,
+///         or `scales` = 0; the message gives the 0-based character (byte) offset in `text`
+///         and what was expected there
 /// \note O(length of `text`).
 inline Bubble_query parse_bubble_query(const std::string& text, std::size_t scales)
 {
-  const auto parsed = internal::bubbles::Query_parser(text, scales).parse();
+  auto parsed = internal::bubbles::Query_parser(text, scales).parse();
   Bubble_query q;
-  q.all_scales = parsed.all;
-  for (const auto& set : parsed.allowed) {
-    q.allowed.emplace_back();
-    for (int code : set)
-      q.allowed.back().push_back(static_cast<Bubble_label>(code));
+  for (auto& p : parsed.nodes) {
+    Bubble_query::Node node;
+    node.kind = p.kind == internal::bubbles::Query_node_kind::scale_vector ? Bubble_query::Node_kind::scale_vector
+                : p.kind == internal::bubbles::Query_node_kind::all_of    ? Bubble_query::Node_kind::all_of
+                                                                          : Bubble_query::Node_kind::any_of;
+    node.all_scales = p.all_scales;
+    for (const auto& set : p.allowed) {
+      node.allowed.emplace_back();
+      for (int code : set)
+        node.allowed.back().push_back(static_cast<Bubble_label>(code));
+    }
+    node.operands = std::move(p.operands);
+    q.nodes.push_back(std::move(node));
   }
   return q;
 }
 
-/// Whether vertex index `v` matches `query`. AND: at every scale, the label is allowed; OR: at
-/// some scale that is not a wild card, the label is allowed (a query of wild cards only matches
-/// every vertex under both).
+namespace internal {
+namespace bubbles {
+// Throws unless `query` fits `c` and `c`'s measures are as many as its vertices × scales.
+inline void check_query_and_classification(const Bubble_query& query, const Bubble_classification& c,
+                                           const char* caller)
+{
+  if (c.measures.size() != c.vertex_count * c.radii.size())
+    throw_input_error(Error_kind::bad_parameter, caller, ": the classification has ", c.measures.size(),
+                      " measures for ", c.vertex_count, " vertices and ", c.radii.size(), " scales");
+  check_query(query, c.radii.size(), caller);
+}
+} // namespace bubbles
+} // namespace internal
+
+/// Whether vertex index `v` matches `query` (see `parse_bubble_query()` for the meaning).
 ///
-/// \throws Invalid_input (`bad_parameter`) when the query's number of scales differs from the
-///         classification's or `v` is out of range
-/// \note O(number of scales · labels per entry).
+/// \throws Invalid_input (`bad_parameter`) when a vector of the query has not one entry per
+///         scale of the classification, the query is not a tree as `Bubble_query` describes,
+///         or `v` ≥ `classification.vertex_count`
+/// \note O(size of the query).
 inline bool matches(const Bubble_query& query, const Bubble_classification& classification, std::size_t v)
 {
-  if (query.allowed.size() != classification.radii.size())
-    internal::throw_input_error(Error_kind::bad_parameter, "matches: the query has ", query.allowed.size(),
-                                " scales, the classification ", classification.radii.size());
-  bool any_constraint = false;
-  for (std::size_t i = 0; i < query.allowed.size(); ++i) {
-    const auto& set = query.allowed[i];
-    if (set.empty())
-      continue;
-    any_constraint = true;
-    const Bubble_label l = classification.at(v, i).label;
-    bool ok = false;
-    for (Bubble_label a : set)
-      ok = ok || (a == l);
-    if (query.all_scales && !ok)
-      return false;
-    if (!query.all_scales && ok)
-      return true;
-  }
-  return query.all_scales || !any_constraint;
+  internal::bubbles::check_query_and_classification(query, classification, "matches");
+  if (v >= classification.vertex_count)
+    internal::throw_input_error(Error_kind::bad_parameter, "matches: vertex index ", v, " is out of range (",
+                                classification.vertex_count, " vertices)");
+  std::vector<char> scratch;
+  return internal::bubbles::evaluate_query(
+      query, [&](std::size_t i) { return classification.measures[v * classification.radii.size() + i].label; },
+      scratch);
 }
 
 /// The vertex indices that match `query`, in increasing order.
 /// \throws Invalid_input as `matches()`
-/// \note O(V · number of scales).
+/// \note O(V · size of the query).
 inline std::vector<std::size_t> query_vertices(const Bubble_query& query,
                                                const Bubble_classification& classification)
 {
+  internal::bubbles::check_query_and_classification(query, classification, "query_vertices");
+  const std::size_t n = classification.radii.size();
+  std::vector<char> scratch;
   std::vector<std::size_t> out;
   for (std::size_t v = 0; v < classification.vertex_count; ++v)
-    if (matches(query, classification, v))
+    if (internal::bubbles::evaluate_query(
+            query, [&](std::size_t i) { return classification.measures[v * n + i].label; }, scratch))
       out.push_back(v);
   return out;
 }
