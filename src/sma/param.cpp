@@ -4,6 +4,7 @@
 // (Sections 4.8-4.9); OBJ with per-corner texture coordinates, SVG layout, JSON statistics.
 
 #include "command.h"
+#include "input_mesh.h"
 #include "json_output.h"
 #include "output_files.h"
 #include "progress_bar.h"
@@ -46,6 +47,37 @@ Enum parse_choice(const std::string& option, const std::string& value,
     names += (names.empty() ? "" : ", ") + c.first;
   throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                            "--" + option + " " + value + ": expected one of " + names);
+}
+
+/// The library's advice names C++ API (`api_hint()`); the CLI gives the matching options.
+std::string cli_advice(const std::string& api_hint)
+{
+  std::string advice;
+  auto add = [&](const std::string& a) { advice += (advice.empty() ? "" : " or ") + a; };
+  if (api_hint.find("Link_method::dijkstra") != std::string::npos)
+    add("--link dijkstra");
+  if (api_hint.find("Border_shape::circle") != std::string::npos ||
+      api_hint.find("use circle") != std::string::npos)
+    add("--border circle");
+  if (api_hint.find("positive weights") != std::string::npos)
+    add("--weights mean-value");
+  if (api_hint.find("parameterize_surface") != std::string::npos)
+    add("--cut loops");
+  return advice;
+}
+
+/// Runs a library call, turning its C++ advice into advice on sma's options.
+template <class F>
+auto with_cli_advice(F f) -> decltype(f())
+{
+  try {
+    return f();
+  } catch (const SMA::Invalid_input& e) {
+    const std::string advice = cli_advice(e.api_hint());
+    if (advice.empty())
+      throw;
+    throw SMA::Invalid_input(e.kind(), e.reason() + ": use " + advice);
+  }
 }
 
 json summary_json(const SMA::Distortion_summary& s)
@@ -217,7 +249,12 @@ int run_param(const Arguments& args)
                                 "other surface (closed, of any genus, with any\nnumber of "
                                 "boundaries and components) is cut along a cut graph into one disk "
                                 "per component,\nand the charts are packed into the unit square "
-                                "(Sections 4.8-4.9). Prints the statistics as JSON.",
+                                "(Sections 4.8-4.9). Prints the statistics as JSON.\n\nEvery map is "
+                                "certified with exact predicates; a map that is not a bijection "
+                                "(possible with harmonic\nor conformal weights) writes no file and "
+                                "exits with status 2. A straight link that cannot be\ninserted "
+                                "is replaced by a shortest path on the surface, with a note on "
+                                "stderr and its\nreason in the JSON (\"fallback_reason\").",
                        args, options, positional, values))
     return success;
   refuse_overwriting_inputs({{"OUT", output}, {"--svg", svg}, {"--json", json_path}, {"--png", png}},
@@ -249,7 +286,7 @@ int run_param(const Arguments& args)
       "link", link, {{"bifurcations", bif}, {"no-bifurcations", nobif}, {"source", src}, {"dijkstra", dij}});
 
   Mesh mesh;
-  SMA::IO::read_surface_mesh(input, mesh);
+  read_input_mesh(input, mesh);
   const auto topology = SMA::topology_summary(mesh);
 
   json report = {{"input", input},
@@ -286,7 +323,7 @@ int run_param(const Arguments& args)
     global.cut.link = link_choice == nobif ? SMA::Boundary_link::no_bifurcations
                       : link_choice == src ? SMA::Boundary_link::source_point
                                            : SMA::Boundary_link::tree;
-    const auto r = SMA::parameterize_surface(mesh, global);
+    const auto r = with_cli_advice([&] { return SMA::parameterize_surface(mesh, global); });
     bijective = r.bijective;
     positions = r.cut.mesh;
     disk = r.disks;
@@ -305,7 +342,7 @@ int run_param(const Arguments& args)
   } else if (topology.boundaries.size() == 1) {
     auto uv_map = mesh.add_property_map<Mesh::Vertex_index, Point_2>("v:uv").first;
     map.progress = sma::progress_bar("param");
-    const auto r = SMA::parameterize_disk(mesh, uv_map, map);
+    const auto r = with_cli_advice([&] { return SMA::parameterize_disk(mesh, uv_map, map); });
     bijective = r.certification.bijective;
     report["solver"] = r.solver;
     report["solver_iterations"] = r.solver_iterations;
@@ -328,7 +365,7 @@ int run_param(const Arguments& args)
     patch.progress = sma::progress_bar("param");
     if (source >= 0)
       patch.source_vertex = std::size_t(source);
-    const auto r = SMA::parameterize_patch(mesh, patch);
+    const auto r = with_cli_advice([&] { return SMA::parameterize_patch(mesh, patch); });
     bijective = r.bijective;
     positions = r.refined;
     disk = r.disk;
@@ -344,15 +381,36 @@ int run_param(const Arguments& args)
                        {"normalized_stretch_L2", s.normalized_stretch_L2},
                        {"bijective", s.bijective},
                        {"non_convex_inner_boundaries", s.non_convex_inner_boundaries},
-                       {"link_length", s.link_length}});
+                       {"link_length", s.link_length},
+                       {"link_method", s.boundaries > 1 ? (s.method == SMA::Link_method::dijkstra
+                                                                ? "dijkstra" : "straight")
+                                                         : ""},
+                       {"fallback_reason", s.fallback_reason}});
+    // A straight link that could not be inserted was replaced by a Dijkstra path: say so.
+    for (std::size_t i = 0; i < r.steps.size(); ++i)
+      if (!r.steps[i].fallback_reason.empty())
+        std::cerr << "sma param: note: link " << i + 1 << " is a shortest path on the surface, not a "
+                  << "straight segment: " << r.steps[i].fallback_reason << "\n";
     report["link"] = link;
     report["cut_length"] = r.cut_length;
     report["links"] = r.links.size();
     report["inserted_vertices"] = r.inserted_vertices;
+    report["fallback_links"] = r.fallback_links;
+    report["split_chords"] = r.split_chords;
     report["steps"] = steps;
   }
   auto uv_pm = CGAL::make_property_map(uv);
   distortion = SMA::distortion_summary(disk, uv_pm);
+  if (!bijective) // a folded map is no parameterization: no file, exit status 2
+    throw SMA::Invalid_input(
+        SMA::Error_kind::bad_parameter,
+        "the " + std::string(SMA::to_string(map.weights)) + " map is not a bijection (" +
+            std::to_string(distortion.flipped_faces) + " flipped and " +
+            std::to_string(distortion.degenerate_uv_faces) + " degenerate faces of " +
+            std::to_string(distortion.faces) + "); no file written" +
+            (map.weights == SMA::Weight_type::harmonic || map.weights == SMA::Weight_type::conformal
+                 ? ": use positive weights (--weights mean-value or shape-preserving)"
+                 : map.border != SMA::Border_shape::circle ? ": use --border circle" : ""));
   report["bijective"] = bijective;
   report["vertices"] = disk.number_of_vertices();
   report["faces"] = disk.number_of_faces();

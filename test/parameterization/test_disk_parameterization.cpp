@@ -21,8 +21,11 @@
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include <array>
 #include <cmath>
+#include <random>
 #include <string>
+#include <vector>
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 namespace SMP = CGAL::Surface_mesh_parameterization;
@@ -213,11 +216,10 @@ BOOST_AUTO_TEST_CASE(every_positive_family_is_certified_bijective_on_real_disks)
         BOOST_TEST_CONTEXT(name << " " << SMA::to_string(w) << " border " << int(b))
         {
           BOOST_TEST(report.negative_weights == 0u);
-          // On the square, an ear face with three border vertices on one side is degenerate:
-          // the certification must then say so rather than pass.
+          // On the square too: the corners keep the ears' interior edges off the sides.
           const auto& c = report.certification;
-          if (c.degenerate_faces == 0)
-            BOOST_TEST(c.bijective);
+          BOOST_TEST(c.bijective);
+          BOOST_TEST(c.degenerate_faces == 0u);
           BOOST_TEST(c.negative_faces == 0u);
           BOOST_TEST(c.outer_loops == 1u);
           // Theorem 10: every point inside the convex border polygon (here the unit box).
@@ -444,4 +446,256 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_the_right_kind)
   options.inverse_distance_power = -1;
   expect_error(SMA::Error_kind::bad_parameter, "power",
                [&] { SMA::parameterize_disk(flat, fuv, options); });
+}
+
+// ---- Floater's shape-preserving weights against an independent implementation.
+
+namespace {
+
+// Floater 1997 from its definition, written independently of shape_preserving_weights.h: the
+// geodesic polar map of the closed 1-ring (lengths kept, angles at x0 from acos, scaled to 2 pi),
+// then for every neighbour l the triangle (p_l, p_r, p_{r+1}) that contains the origin, found by
+// testing every r with the signs of the solution of a 2x2 system, and the average of the
+// barycentric coordinates of the origin there.
+std::vector<double> floater_reference(const K::Point_3& x0, const std::vector<K::Point_3>& ring)
+{
+  const std::size_t d = ring.size();
+  const double pi = std::acos(-1.);
+  std::vector<double> length(d), angle(d);
+  for (std::size_t k = 0; k < d; ++k) {
+    const K::Vector_3 a = ring[k] - x0, b = ring[(k + 1) % d] - x0;
+    length[k] = std::sqrt(a.squared_length());
+    const double c = (a * b) / std::sqrt(a.squared_length() * b.squared_length());
+    angle[k] = std::acos((std::max)(-1., (std::min)(1., c)));
+  }
+  double total = 0;
+  for (double a : angle)
+    total += a;
+  std::vector<std::array<double, 2>> p(d);
+  double phi = 0;
+  for (std::size_t k = 0; k < d; ++k) {
+    p[k] = {length[k] * std::cos(phi), length[k] * std::sin(phi)};
+    phi += angle[k] * 2 * pi / total;
+  }
+  std::vector<double> lambda(d, 0.);
+  for (std::size_t l = 0; l < d; ++l) {
+    bool found = false;
+    for (std::size_t r = 0; r < d && !found; ++r) {
+      const std::size_t s = (r + 1) % d;
+      if (r == l || s == l)
+        continue;
+      // 0 = p_l + u (p_r - p_l) + v (p_s - p_l), by Cramer's rule.
+      const double a11 = p[r][0] - p[l][0], a12 = p[s][0] - p[l][0];
+      const double a21 = p[r][1] - p[l][1], a22 = p[s][1] - p[l][1];
+      const double det = a11 * a22 - a12 * a21;
+      const double u = (-p[l][0] * a22 + p[l][1] * a12) / det;
+      const double v = (-a11 * p[l][1] + a21 * p[l][0]) / det;
+      if (u >= -1e-12 && v >= -1e-12 && u + v <= 1 + 1e-12) {
+        lambda[l] += 1 - u - v;
+        lambda[r] += u;
+        lambda[s] += v;
+        found = true;
+      }
+    }
+    BOOST_REQUIRE(found);
+  }
+  for (double& x : lambda)
+    x /= double(d);
+  return lambda;
+}
+
+// The coefficients of our implementation for the same closed 1-ring.
+std::vector<double> floater_ours(const K::Point_3& x0, const std::vector<K::Point_3>& ring)
+{
+  namespace P = SMA::internal::parameterization;
+  const std::size_t d = ring.size();
+  std::vector<double> lengths, angles, lambda;
+  for (std::size_t k = 0; k < d; ++k) {
+    const K::Vector_3 a = ring[k] - x0, b = ring[(k + 1) % d] - x0;
+    lengths.push_back(std::sqrt(a.squared_length()));
+    angles.push_back(std::atan2(std::sqrt(CGAL::cross_product(a, b).squared_length()), a * b));
+  }
+  BOOST_REQUIRE(P::shape_preserving_coefficients(lengths, angles, true, lambda));
+  return lambda;
+}
+
+// A point of the plane through (1, 2, 3) spanned by an orthonormal frame.
+K::Point_3 in_tilted_plane(double x, double y)
+{
+  const K::Vector_3 e1(2. / 3, 2. / 3, 1. / 3), e2(-2. / 3, 1. / 3, 2. / 3);
+  return K::Point_3(1, 2, 3) + x * e1 + y * e2;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(floater_weights_match_hand_computed_values_and_an_independent_implementation)
+{
+  const double pi = std::acos(-1.);
+  // A regular hexagon, flat and as the 1-ring of a cone tip: all six weights are 1/6.
+  for (double height : {0., 0.7}) {
+    std::vector<K::Point_3> ring;
+    for (int k = 0; k < 6; ++k)
+      ring.emplace_back(std::cos(k * pi / 3), std::sin(k * pi / 3), -height);
+    for (double w : floater_ours(K::Point_3(0, 0, 0), ring))
+      BOOST_TEST(w == 1. / 6, boost::test_tools::tolerance(1e-14));
+  }
+  // A planar asymmetric 1-ring A(1,0), B(0,1), C(-2,-1), D(1,-2) (anticlockwise), every ray
+  // through the origin leaving through the interior of an edge. By hand: the covering triangles
+  // of A, B, C, D are ABC, BCD, CAB, DBC with coordinates (1/2, 1/4, 1/4), (5/8, 1/8, 1/4),
+  // (1/4, 1/2, 1/4), (1/4, 5/8, 1/8), whose average is (1/4, 7/16, 3/16, 1/8).
+  const std::vector<K::Point_3> asymmetric = {in_tilted_plane(1, 0), in_tilted_plane(0, 1),
+                                              in_tilted_plane(-2, -1), in_tilted_plane(1, -2)};
+  const std::vector<double> by_hand = {1. / 4, 7. / 16, 3. / 16, 1. / 8};
+  const auto ours = floater_ours(in_tilted_plane(0, 0), asymmetric);
+  const auto reference = floater_reference(in_tilted_plane(0, 0), asymmetric);
+  for (std::size_t k = 0; k < 4; ++k) {
+    BOOST_TEST(ours[k] == by_hand[k], boost::test_tools::tolerance(1e-13));
+    BOOST_TEST(reference[k] == by_hand[k], boost::test_tools::tolerance(1e-13));
+  }
+  // Non-planar 1-rings of 3 to 9 neighbours, irregular angles and lengths.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0., 1.);
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::size_t d = 3 + std::size_t(trial % 7);
+    std::vector<double> gaps(d);
+    double total = 0;
+    for (double& g : gaps)
+      total += (g = 0.3 + unit(rng));
+    std::vector<K::Point_3> ring;
+    double phi = 0;
+    for (std::size_t k = 0; k < d; ++k) {
+      const double r = 0.2 + 2 * unit(rng);
+      ring.emplace_back(r * std::cos(phi), r * std::sin(phi), unit(rng) - 0.5);
+      phi += gaps[k] * 2 * pi / total;
+    }
+    const auto a = floater_ours(K::Point_3(0, 0, 0), ring);
+    const auto b = floater_reference(K::Point_3(0, 0, 0), ring);
+    double sum = 0;
+    for (std::size_t k = 0; k < d; ++k) {
+      BOOST_TEST(a[k] == b[k], boost::test_tools::tolerance(1e-10));
+      BOOST_TEST(a[k] > 0);
+      sum += a[k];
+    }
+    BOOST_TEST(sum == 1., boost::test_tools::tolerance(1e-13));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(floater_weights_are_the_ones_the_solver_uses)
+{
+  // One interior vertex x0 over the asymmetric 1-ring above, lifted off the plane (so that the
+  // flattening matters), the border given: the solved UV of x0 is sum_k lambda_k u_k with the
+  // reference weights.
+  Mesh m;
+  const std::vector<K::Point_3> ring = {K::Point_3(1, 0, 0.3), K::Point_3(0, 1, -0.2),
+                                        K::Point_3(-2, -1, 0.5), K::Point_3(1, -2, 0.1)};
+  const K::Point_3 x0(0, 0, 0.4);
+  const auto centre = m.add_vertex(x0);
+  std::vector<vertex_descriptor> vs;
+  for (const auto& p : ring)
+    vs.push_back(m.add_vertex(p));
+  for (std::size_t k = 0; k < 4; ++k)
+    m.add_face(centre, vs[k], vs[(k + 1) % 4]);
+  Uv_map uv = uv_of(m);
+  const std::vector<K::Point_2> border = {K::Point_2(1, 0), K::Point_2(0.5, 1), K::Point_2(-1, 0.5),
+                                          K::Point_2(0, -1)};
+  for (std::size_t k = 0; k < 4; ++k)
+    put(uv, vs[k], border[k]);
+  SMA::Convex_combination_options options;
+  options.border = SMA::Border_shape::given;
+  SMA::parameterize_disk(m, uv, options);
+  const auto lambda = floater_reference(x0, ring);
+  double x = 0, y = 0;
+  for (std::size_t k = 0; k < 4; ++k)
+    x += lambda[k] * border[k].x(), y += lambda[k] * border[k].y();
+  BOOST_TEST(get(uv, centre).x() == x, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(get(uv, centre).y() == y, boost::test_tools::tolerance(1e-12));
+}
+
+// ---- Polygonal borders: no face flattened onto a side.
+
+namespace {
+
+// Count of UV faces that are not strictly anticlockwise, by the exact orientation predicate.
+template <class Graph, class UvMap>
+std::size_t not_positive_faces(const Graph& g, UvMap uv)
+{
+  std::size_t count = 0;
+  for (auto f : faces(g)) {
+    const auto h = halfedge(f, g);
+    if (CGAL::orientation(get(uv, source(h, g)), get(uv, target(h, g)),
+                          get(uv, target(next(h, g), g))) != CGAL::LEFT_TURN)
+      ++count;
+  }
+  return count;
+}
+
+// A pentagon fanned around a centre, with an ear triangle on each of its sides: 10 border
+// vertices, and each pentagon side is an interior edge cutting one ear tip off the border.
+Mesh pentagon_with_ears()
+{
+  Mesh m;
+  const double pi = std::acos(-1.);
+  const auto c = m.add_vertex(K::Point_3(0, 0, 0));
+  std::vector<vertex_descriptor> p, tip;
+  for (int k = 0; k < 5; ++k)
+    p.push_back(m.add_vertex(K::Point_3(std::cos(2 * pi * k / 5), std::sin(2 * pi * k / 5), 0)));
+  for (int k = 0; k < 5; ++k)
+    tip.push_back(m.add_vertex(K::Point_3(1.3 * std::cos(2 * pi * (k + 0.5) / 5),
+                                          1.3 * std::sin(2 * pi * (k + 0.5) / 5), 0)));
+  for (int k = 0; k < 5; ++k) {
+    m.add_face(c, p[k], p[(k + 1) % 5]);
+    m.add_face(p[k], tip[k], p[(k + 1) % 5]);
+  }
+  return m;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(square_corners_keep_every_interior_edge_off_the_sides)
+{
+  // A strip of 6 triangles: every vertex on the border and every interior edge joins two of
+  // them; the two end ears force corners at their tips. The map must still be a bijection.
+  Mesh strip;
+  std::vector<vertex_descriptor> bottom, top;
+  for (int i = 0; i < 4; ++i) {
+    bottom.push_back(strip.add_vertex(K::Point_3(i, 0, 0)));
+    top.push_back(strip.add_vertex(K::Point_3(i, 1, 0)));
+  }
+  for (int i = 0; i < 3; ++i) {
+    strip.add_face(bottom[i], bottom[i + 1], top[i + 1]);
+    strip.add_face(bottom[i], top[i + 1], top[i]);
+  }
+  for (SMA::Border_spacing spacing : {SMA::Border_spacing::arc_length, SMA::Border_spacing::uniform}) {
+    Uv_map uv = uv_of(strip);
+    SMA::Convex_combination_options options;
+    options.border = SMA::Border_shape::square;
+    options.spacing = spacing;
+    options.weights = SMA::Weight_type::uniform;
+    const auto report = SMA::parameterize_disk(strip, uv, options);
+    BOOST_TEST(report.certification.bijective);
+    BOOST_TEST(not_positive_faces(strip, uv) == 0u);
+  }
+
+  // Five ears need five corners: refused on the square (with the reason and the C++ advice
+  // apart), bijective on a circle and on a pentagon.
+  Mesh ears = pentagon_with_ears();
+  Uv_map uv = uv_of(ears);
+  SMA::Convex_combination_options options;
+  options.border = SMA::Border_shape::square;
+  try {
+    SMA::parameterize_disk(ears, uv, options);
+    BOOST_ERROR("the square border was accepted");
+  } catch (const SMA::Invalid_input& e) {
+    BOOST_TEST((e.kind() == SMA::Error_kind::bad_parameter));
+    BOOST_TEST(e.reason().find("cannot be mapped onto the square") != std::string::npos);
+    BOOST_TEST(e.reason().find("Border_shape") == std::string::npos);
+    BOOST_TEST(e.api_hint().find("Border_shape::circle") != std::string::npos);
+  }
+  options.border = SMA::Border_shape::circle;
+  BOOST_TEST(SMA::parameterize_disk(ears, uv, options).certification.bijective);
+  options.border = SMA::Border_shape::polygon;
+  for (int k = 0; k < 5; ++k)
+    options.polygon.push_back({std::cos(2 * std::acos(-1.) * k / 5), std::sin(2 * std::acos(-1.) * k / 5)});
+  BOOST_TEST(SMA::parameterize_disk(ears, uv, options).certification.bijective);
+  BOOST_TEST(not_positive_faces(ears, uv) == 0u);
 }

@@ -416,3 +416,91 @@ BOOST_AUTO_TEST_CASE(bad_patch_input_is_rejected)
   expect_error(SMA::Error_kind::bad_parameter, "outer_boundary",
                [&] { SMA::parameterize_patch(pants, options); });
 }
+
+// ---- Polygonal borders, link fallbacks, bifurcations.
+
+namespace {
+
+// UV faces of the disk that are not strictly anticlockwise, by the exact orientation predicate.
+template <class Result>
+std::size_t not_positive_disk_faces(const Result& r)
+{
+  std::size_t count = 0;
+  for (auto f : r.disk.faces()) {
+    const auto h = r.disk.halfedge(f);
+    if (CGAL::orientation(r.uv[std::size_t(r.disk.source(h))], r.uv[std::size_t(r.disk.target(h))],
+                          r.uv[std::size_t(r.disk.target(r.disk.next(h)))]) != CGAL::LEFT_TURN)
+      ++count;
+  }
+  return count;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(square_border_maps_of_cut_patches_are_bijective)
+{
+  // The ends of every link are border vertices on both copies of the cut: the faces there have
+  // interior edges between border vertices, which the corners must keep off the sides (or which
+  // are split); every face of the final map must then turn anticlockwise.
+  Mesh cylinder;
+  SMA::make_cylinder(cylinder, 16); // what `sma generate cylinder` makes
+  Mesh shark = read_mesh("mech-holes-shark.off");
+  for (const Mesh* m : {&cylinder, &shark}) {
+    const std::size_t k = SMA::topology_summary(*m).boundaries.size();
+    SMA::Patch_options options;
+    options.map.border = SMA::Border_shape::square;
+    const auto r = SMA::parameterize_patch(*m, options);
+    BOOST_TEST_CONTEXT((m == &shark ? "shark" : "cylinder"))
+    {
+      check_patch_result(r, *m, k);
+      BOOST_TEST(not_positive_disk_faces(r) == 0u);
+      // Every border vertex of the disk lies on the boundary of the unit square (exactly: the
+      // corners are exact and the sides axis-parallel).
+      for (auto v : r.disk.vertices())
+        if (r.disk.is_border(v)) {
+          const auto& p = r.uv[std::size_t(v)];
+          BOOST_TEST((p.x() == 0 || p.x() == 1 || p.y() == 0 || p.y() == 1));
+        }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(straight_links_fall_back_to_shortest_paths_on_lion)
+{
+  // lion.off has 5 boundaries. Whatever the weights, a link that cannot be a straight segment
+  // is found by Dijkstra, and the report says which and why.
+  Mesh lion = read_mesh("lion.off");
+  BOOST_REQUIRE(SMA::topology_summary(lion).boundaries.size() == 5u);
+  for (SMA::Weight_type w : {SMA::Weight_type::uniform, SMA::Weight_type::inverse_distance,
+                             SMA::Weight_type::shape_preserving, SMA::Weight_type::mean_value,
+                             SMA::Weight_type::harmonic, SMA::Weight_type::conformal}) {
+    SMA::Patch_options options;
+    options.map.weights = w;
+    const auto r = SMA::parameterize_patch(lion, options);
+    BOOST_TEST_CONTEXT(SMA::to_string(w))
+    {
+      const auto disk = SMA::topology_summary(r.disk);
+      BOOST_TEST(disk.boundaries.size() == 1u);
+      BOOST_TEST(disk.euler_characteristic == 1);
+      BOOST_TEST(r.links.size() == 4u);
+      BOOST_TEST(r.steps.size() == 5u);
+      std::size_t fallbacks = 0;
+      for (std::size_t i = 0; i + 1 < r.steps.size(); ++i) {
+        const auto& s = r.steps[i];
+        const bool fell_back = !s.fallback_reason.empty();
+        fallbacks += fell_back;
+        BOOST_TEST((s.method == SMA::Link_method::dijkstra) == fell_back);
+        // A straight link needs a bijective map of its step: without one it must fall back.
+        if (!s.bijective)
+          BOOST_TEST(fell_back);
+        BOOST_TEST(s.link_length > 0);
+      }
+      BOOST_TEST(fallbacks == r.fallback_links);
+      BOOST_TEST(r.cut_length > 0);
+      // The certification agrees with an independent count of the faces that do not turn left.
+      BOOST_TEST(r.bijective == (not_positive_disk_faces(r) == 0));
+      if (w != SMA::Weight_type::harmonic && w != SMA::Weight_type::conformal)
+        BOOST_TEST(r.bijective);
+    }
+  }
+}

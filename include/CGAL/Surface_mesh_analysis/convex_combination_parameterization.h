@@ -24,6 +24,7 @@
 
 #include <array>
 #include <cstddef>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -311,27 +312,68 @@ bool is_bijective(const TriangleMesh& tm, VertexUVMap uv,
 namespace internal {
 namespace parameterization {
 
+/// Throws `Invalid_input(kind, reason, api_hint)`, the reason made of `pieces` (as
+/// `throw_input_error`), the hint naming the C++ API to use instead.
+template <class... Pieces>
+[[noreturn]] void throw_hinted_error(Error_kind kind, const std::string& api_hint,
+                                     const Pieces&... pieces)
+{
+  std::ostringstream reason;
+  reason.precision(17);
+  (reason << ... << pieces);
+  throw Invalid_input(kind, reason.str(), api_hint);
+}
+
 /// The vertex message of the topology errors of the parameterization functions.
 template <class Summary>
 [[noreturn]] void throw_not_a_disk(const char* caller, const Summary& s)
 {
   const long genus = s.genus;
   const std::size_t b = s.boundaries.size();
-  const char* use = genus > 0        ? "use parameterize_surface (global_parameterization.h)"
-                    : b == 0         ? "a closed sphere must be cut first: use parameterize_surface"
-                                       " (global_parameterization.h)"
-                                     : "use parameterize_patch (patch_parameterization.h)";
-  throw_input_error(Error_kind::wrong_topology, caller,
-                    " needs one boundary and genus 0; the mesh has genus ", genus, " and ", b,
-                    b == 1 ? " boundary: " : " boundaries: ", use);
+  const char* use = genus > 0 ? "use parameterize_surface (global_parameterization.h)"
+                    : b == 0  ? "a closed sphere must be cut first: use parameterize_surface"
+                                " (global_parameterization.h)"
+                              : "use parameterize_patch (patch_parameterization.h)";
+  throw_hinted_error(Error_kind::wrong_topology, use, caller,
+                     " needs one boundary and genus 0; the mesh has genus ", genus, " and ", b,
+                     b == 1 ? " boundary" : " boundaries");
+}
+
+/// The chords of a border loop: its interior edges whose two ends are vertices of the loop, as
+/// positions along the loop (`Border_chord`, smaller first) and as halfedges of `tm`.
+template <class TM, class VIM, class Halfedges>
+std::vector<Border_chord>
+loop_chords(const TM& tm, VIM vim, const Halfedges& loop,
+            std::vector<typename boost::graph_traits<TM>::halfedge_descriptor>* halfedges = nullptr)
+{
+  const std::size_t none = std::size_t(-1);
+  std::vector<std::size_t> position(num_vertices(tm), none);
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    position[get(vim, source(loop[i], tm))] = i;
+  std::vector<Border_chord> chords;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    for (auto h : CGAL::halfedges_around_source(source(loop[i], tm), tm)) {
+      const std::size_t j = position[get(vim, target(h, tm))];
+      if (j == none || j <= i || is_border_edge(h, tm))
+        continue;
+      chords.push_back({i, j});
+      if (halfedges)
+        halfedges->push_back(h);
+    }
+  return chords;
 }
 
 /// Positions of the vertices of one border loop (border halfedges `loop`) on the domain of
 /// `opt`; `uv` is indexed by `vim` and receives them. Reads the given UVs from `uv_map` for
-/// `Border_shape::given`.
+/// `Border_shape::given`. On a polygon the corners are placed so that no interior edge has both
+/// ends on one side (see border.h); when that is impossible, the function returns false and
+/// fills `unplaceable` with those edges (halfedges of `tm`) if it is given, and throws
+/// `bad_parameter` otherwise.
 template <class TM, class VPM, class VIM, class UVMap, class Halfedges>
-void place_border(const TM& tm, VPM vpm, VIM vim, UVMap uv_map, const Halfedges& loop,
-                  const Convex_combination_options& opt, std::vector<Uv>& uv, const char* caller)
+bool place_border(const TM& tm, VPM vpm, VIM vim, UVMap uv_map, const Halfedges& loop,
+                  const Convex_combination_options& opt, std::vector<Uv>& uv, const char* caller,
+                  std::vector<typename boost::graph_traits<TM>::halfedge_descriptor>* unplaceable =
+                      nullptr)
 {
   using Point_2 = typename boost::property_traits<UVMap>::value_type;
   const std::size_t n = loop.size();
@@ -361,7 +403,7 @@ void place_border(const TM& tm, VPM vpm, VIM vim, UVMap uv_map, const Halfedges&
     for (std::size_t i = 0; i < n; ++i)
       uv[get(vim, source(loop[i], tm))] = {CGAL::to_double(polygon[i].x()),
                                            CGAL::to_double(polygon[i].y())};
-    return;
+    return true;
   }
   std::vector<double> lengths(n);
   for (std::size_t i = 0; i < n; ++i)
@@ -384,13 +426,36 @@ void place_border(const TM& tm, VPM vpm, VIM vim, UVMap uv_map, const Halfedges&
       if (!ccw) // keep corners[0] first, reverse the others
         std::reverse(corners.begin() + 1, corners.end());
     }
+    const char* shape = opt.border == Border_shape::square ? "square" : "polygon";
     if (n < corners.size())
-      throw_input_error(Error_kind::bad_parameter, caller, ": the border has ", n,
-                        " vertices, fewer than the ", corners.size(), " corners of the polygon");
-    placed = place_on_polygon(s, corners);
+      throw_hinted_error(Error_kind::bad_parameter, "use Border_shape::circle", caller,
+                         ": the border has ", n, " vertices, fewer than the ", corners.size(),
+                         " corners of the ", shape);
+    std::vector<Uv> clockwise;
+    const auto tau = corner_fractions(corners, clockwise);
+    std::vector<typename boost::graph_traits<TM>::halfedge_descriptor> chord_halfedges;
+    const auto chords = loop_chords(tm, vim, loop, &chord_halfedges);
+    const Corner_choice choice = choose_corners(s, tau, chords);
+    if (!choice.found) {
+      if (unplaceable) {
+        *unplaceable = chord_halfedges;
+        return false;
+      }
+      const auto h = chord_halfedges.front();
+      throw_hinted_error(
+          Error_kind::bad_parameter,
+          "use Border_shape::circle, or split these edges first (CGAL::Euler::split_edge)", caller,
+          ": the border of ", n, " vertices cannot be mapped onto the ", shape,
+          " without flattening faces: ", chords.size(),
+          " interior edges join two border vertices (the first between vertices ",
+          get(vim, source(h, tm)), " and ", get(vim, target(h, tm)), "), and every placement of the ",
+          corners.size(), " corners puts both ends of one of them on one side");
+    }
+    placed = place_on_polygon(s, clockwise, choice.vertex);
   }
   for (std::size_t i = 0; i < n; ++i)
     uv[get(vim, source(loop[i], tm))] = placed[i];
+  return true;
 }
 
 template <class Report>

@@ -31,7 +31,10 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -85,6 +88,16 @@ struct Patch_step
   bool bijective = false;                  ///< exact certification of the map of this step
   std::size_t non_convex_inner_boundaries = 0; ///< exact; Proposition 15 says 0
   double link_length = 0;                  ///< 3D length of the link path added (0 at the last step)
+  /// Length of the straight link in the domain of this step (the quantity the segment search
+  /// minimises); 0 for a Dijkstra link and at the last step.
+  double link_uv_length = 0;
+  /// How the link of this step was found: `Patch_options::method`, or `Link_method::dijkstra`
+  /// when a straight segment was asked for but could not be inserted (see `fallback_reason`).
+  Link_method method = Link_method::straight_segment;
+  /// Empty, or why the straight link of this step fell back to a Dijkstra path: the map of the
+  /// step folds (straight segments need a bijection), no segment was found, or its insertion
+  /// failed (the mesh is then rolled back before the Dijkstra search).
+  std::string fallback_reason;
 };
 
 /// Result of `parameterize_patch()`.
@@ -120,7 +133,11 @@ struct Patch_parameterization
   std::vector<Patch_step> steps;              ///< one per map computed (k of them)
   Distortion_summary distortion;              ///< of the final map of the disk
   bool bijective = false;                     ///< exact certification of the final map
-  std::size_t inserted_vertices = 0;          ///< vertices created by the segment insertions
+  std::size_t inserted_vertices = 0;          ///< vertices created by the segment insertions and chord splits
+  std::size_t fallback_links = 0;             ///< straight links replaced by Dijkstra paths (see `Patch_step`)
+  /// Interior edges split at their midpoint because, with a polygonal border, they joined two
+  /// outer border vertices that no corner placement keeps off one side (see `split_chords`).
+  std::size_t split_chords = 0;
 };
 
 namespace internal {
@@ -136,10 +153,10 @@ Topology_summary<TriangleMesh> check_patch(const TriangleMesh& tm, const char* c
   requirements.require_connected = true;
   auto summary = internal::checked_topology_summary(tm, caller, requirements, np);
   if (summary.genus != 0 || summary.boundaries.empty())
-    throw_input_error(Error_kind::wrong_topology, caller,
-                      " needs genus 0 and at least one boundary; the mesh has genus ", summary.genus,
-                      " and ", summary.boundaries.size(), " boundaries: use parameterize_surface",
-                      " (global_parameterization.h)");
+    throw_hinted_error(Error_kind::wrong_topology,
+                       "use parameterize_surface (global_parameterization.h)", caller,
+                       " needs genus 0 and at least one boundary; the mesh has genus ",
+                       summary.genus, " and ", summary.boundaries.size(), " boundaries");
   return summary;
 }
 
@@ -161,6 +178,191 @@ std::size_t count_non_convex_loops(const Mesh& m, UvOf uv, const Loops& loops, s
       }
   }
   return count;
+}
+
+/// Splits every edge of R under the D halfedges `chords` at its midpoint (3D and UV), which
+/// leaves the surface unchanged and makes the midpoint an interior vertex. Returns the count.
+template <class K>
+std::size_t split_chords(Refined_mesh<K>& r, const Cut_mesh<K>& d,
+                         const std::vector<typename Refined_mesh<K>::halfedge_descriptor>& chords)
+{
+  using Mesh = typename Refined_mesh<K>::Mesh;
+  // By their R end vertices: an earlier split changes the faces, not the other chords' ends.
+  std::vector<std::pair<typename Mesh::Vertex_index, typename Mesh::Vertex_index>> ends;
+  for (auto h : chords)
+    ends.push_back({d.to_refined[std::size_t(d.mesh.source(h))],
+                    d.to_refined[std::size_t(d.mesh.target(h))]});
+  for (const auto& [a, b] : ends) {
+    const auto h = r.mesh.halfedge(a, b);
+    if (h == Mesh::null_halfedge() || r.mesh.is_border(r.mesh.edge(h)))
+      throw std::runtime_error("parameterize_patch: a border chord is not an interior edge");
+    split_edge_at(r, h, typename K::FT(0.5));
+  }
+  return ends.size();
+}
+
+/// The link of one step as the minimal straight segment of the domain, inserted into R
+/// (Proposition 16). Returns an empty string on success (`link` holds its vertices), or why no
+/// straight link could be inserted; R and `link_vertices` are then as on entry.
+template <class K, class Certification>
+std::string straight_link(Refined_mesh<K>& r, const Cut_mesh<K>& d, const std::vector<Uv>& uv,
+                          const std::vector<std::vector<typename Refined_mesh<K>::halfedge_descriptor>>& loops,
+                          std::size_t douter, Link_mode mode,
+                          typename Refined_mesh<K>::vertex_descriptor source_r,
+                          const Certification& certification,
+                          std::vector<std::vector<typename Refined_mesh<K>::vertex_descriptor>>& link_vertices,
+                          std::vector<typename Refined_mesh<K>::vertex_descriptor>& link,
+                          double& uv_length)
+{
+  using Rhalfedge = typename Refined_mesh<K>::halfedge_descriptor;
+  using Rvertex = typename Refined_mesh<K>::vertex_descriptor;
+  const auto& D = d.mesh;
+  if (!certification.bijective) {
+    std::ostringstream why;
+    why << "the map of this step is not a bijection (" << certification.negative_faces << " flipped, "
+        << certification.degenerate_faces << " degenerate faces)";
+    return why.str();
+  }
+  std::vector<char> allowed(loops[douter].size(), 1);
+  std::vector<Rhalfedge> sources;
+  for (std::size_t i = 0; i < loops[douter].size(); ++i) {
+    const Rhalfedge hr = refined_halfedge(r, d, D.opposite(loops[douter][i]));
+    if (mode == Link_mode::no_bifurcations && r.seam[r.mesh.edge(hr)])
+      allowed[i] = 0;
+    if (mode == Link_mode::source_point &&
+        d.to_refined[std::size_t(D.source(loops[douter][i]))] == source_r)
+      sources.push_back(loops[douter][i]);
+  }
+  const auto uv_array = [&](Rvertex v) { return uv[std::size_t(v)]; };
+  const auto choice = minimal_segment(D, uv_array, loops, douter, allowed, sources);
+  if (!choice.found)
+    return "no segment of the domain joins the outer boundary to an inner one";
+
+  // Insertion may fail midway (a walk that loses its way on a nearly degenerate map): work on
+  // R and keep a copy to roll back to.
+  Refined_mesh<K> saved = copy_refined_mesh(r);
+  const auto saved_links = link_vertices;
+  try {
+    // The ends as vertices of R, splitting their edges if needed.
+    auto end_vertex = [&](const Loop_point<Rhalfedge>& lp) {
+      const Rhalfedge inner = D.opposite(lp.h); // non-border in D: target(h) -> source(h)
+      const Rhalfedge hr = refined_halfedge(r, d, inner);
+      if (lp.t == 0)
+        return Walk_end<K>{r.mesh.target(hr), r.corner_uv[hr]};
+      if (lp.t == 1)
+        return Walk_end<K>{r.mesh.source(hr), r.corner_uv[r.mesh.prev(hr)]};
+      const Rvertex x = r.mesh.source(hr), y = r.mesh.target(hr);
+      const bool was_seam = r.seam[r.mesh.edge(hr)];
+      const Rhalfedge xw = split_edge_at(r, hr, typename K::FT(1 - lp.t));
+      const Rvertex w = r.mesh.target(xw);
+      if (was_seam) // keep the recorded link paths through the split seam edge
+        for (auto& path : link_vertices)
+          for (std::size_t i = 0; i + 1 < path.size(); ++i)
+            if ((path[i] == x && path[i + 1] == y) || (path[i] == y && path[i + 1] == x)) {
+              path.insert(path.begin() + std::ptrdiff_t(i) + 1, w);
+              break;
+            }
+      return Walk_end<K>{w, r.corner_uv[xw]};
+    };
+    // Resolve both ends on the current D before splitting either.
+    const Rhalfedge q_inner = refined_halfedge(r, d, D.opposite(choice.q.h));
+    const Walk_end<K> p_end = end_vertex(choice.p);
+    // The q edge is an original border edge: its halfedge survives the p split.
+    Walk_end<K> q_end;
+    if (choice.q.t == 0)
+      q_end = {r.mesh.target(q_inner), r.corner_uv[q_inner]};
+    else if (choice.q.t == 1)
+      q_end = {r.mesh.source(q_inner), r.corner_uv[r.mesh.prev(q_inner)]};
+    else {
+      const Rhalfedge xw = split_edge_at(r, q_inner, typename K::FT(1 - choice.q.t));
+      q_end = {r.mesh.target(xw), r.corner_uv[xw]};
+    }
+    const auto path = insert_uv_segment(r, p_end, q_end);
+    link.assign(1, p_end.v);
+    for (auto h : path)
+      link.push_back(r.mesh.target(h));
+    uv_length = choice.length;
+  } catch (const std::runtime_error& e) {
+    r = std::move(saved);
+    rebind_properties(r);
+    link_vertices = saved_links;
+    link.clear();
+    return std::string("the segment could not be inserted (") + e.what() + ")";
+  }
+  return std::string();
+}
+
+/// The link of one step as a Dijkstra path on R (Section 4.7, "Minimizing the cut length and
+/// the related parameterization distortion"), edge weights lambda * length + (1 - lambda) /
+/// (s1 + s2) with the L2 stretch s of the current map. Returns its vertices.
+template <class K>
+std::vector<typename Refined_mesh<K>::vertex_descriptor>
+dijkstra_step(const Refined_mesh<K>& r, const Cut_mesh<K>& d,
+              const std::vector<std::vector<typename Refined_mesh<K>::halfedge_descriptor>>& loops,
+              std::size_t douter, Link_mode mode,
+              typename Refined_mesh<K>::vertex_descriptor source_r, double lambda,
+              const Distortion_summary& distortion)
+{
+  using Rhalfedge = typename Refined_mesh<K>::halfedge_descriptor;
+  using Rvertex = typename Refined_mesh<K>::vertex_descriptor;
+  const auto& D = d.mesh;
+  // Border vertices of D are the vertices of R on a cut edge.
+  std::vector<char> on_cut(r.mesh.number_of_vertices(), 0), on_hole(r.mesh.number_of_vertices(), 0);
+  for (auto e : r.mesh.edges())
+    if (r.is_cut(e)) {
+      on_cut[std::size_t(r.mesh.vertex(e, 0))] = 1;
+      on_cut[std::size_t(r.mesh.vertex(e, 1))] = 1;
+    }
+  std::vector<Rvertex> sources;
+  std::vector<char> is_source(r.mesh.number_of_vertices(), 0);
+  for (std::size_t l = 0; l < loops.size(); ++l)
+    for (Rhalfedge b : loops[l]) {
+      const Rhalfedge hr = refined_halfedge(r, d, D.opposite(b));
+      const Rvertex v = r.mesh.target(hr); // = source(b) in R
+      if (l != douter) {
+        on_hole[std::size_t(v)] = 1;
+        continue;
+      }
+      bool ok = true;
+      if (mode == Link_mode::source_point)
+        ok = v == source_r;
+      if (mode == Link_mode::no_bifurcations) {
+        ok = false; // v must touch an original border edge
+        for (auto h : CGAL::halfedges_around_source(v, r.mesh))
+          ok |= r.mesh.is_border(r.mesh.edge(h));
+      }
+      if (ok && !is_source[std::size_t(v)]) {
+        is_source[std::size_t(v)] = 1;
+        sources.push_back(v);
+      }
+    }
+  std::vector<double> stretch(r.mesh.number_of_faces(), 1.);
+  const double scale =
+      distortion.area_3d > 0 ? std::sqrt(std::abs(distortion.area_uv) / distortion.area_3d) : 1.;
+  if (lambda < 1)
+    for (auto f : r.mesh.faces()) {
+      const Rhalfedge h = r.mesh.halfedge(f);
+      const Face_distortion fd = face_distortion(
+          r.mesh.point(r.mesh.source(h)), r.mesh.point(r.mesh.target(h)),
+          r.mesh.point(r.mesh.target(r.mesh.next(h))), r.corner_uv[r.mesh.prev(h)],
+          r.corner_uv[h], r.corner_uv[r.mesh.next(h)]);
+      stretch[std::size_t(f)] = std::isfinite(fd.stretch_L2) ? fd.stretch_L2 * scale : 1e300;
+    }
+  auto weight = [&](Rhalfedge h) {
+    const double length = std::sqrt(CGAL::to_double(
+        CGAL::squared_distance(r.mesh.point(r.mesh.source(h)), r.mesh.point(r.mesh.target(h)))));
+    if (lambda == 1)
+      return length;
+    const double s = stretch[std::size_t(r.mesh.face(h))] +
+                     stretch[std::size_t(r.mesh.face(r.mesh.opposite(h)))];
+    return lambda * length + (1 - lambda) / s;
+  };
+  auto link = dijkstra_link(
+      r, sources, [&](Rvertex v) { return on_hole[std::size_t(v)] != 0; },
+      [&](Rvertex v) { return on_cut[std::size_t(v)] == 0; }, weight);
+  if (link.size() < 2)
+    throw std::runtime_error("parameterize_patch: no Dijkstra link found");
+  return link;
 }
 
 } // namespace parameterization
@@ -246,6 +448,15 @@ Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
 /// internal/parameterization/segment_insertion.h), or as a Dijkstra path; the surface is cut
 /// along it; until one boundary remains, which is mapped onto the convex domain.
 ///
+/// A straight link needs a bijective map of its step; when that map folds (harmonic or
+/// conformal weights, or a nearly degenerate patch), when no segment is found or when its
+/// insertion fails, that link is found by Dijkstra instead (same `mode`, same
+/// `dijkstra_lambda`) and `Patch_step::fallback_reason` says why. On a polygonal border
+/// (`Border_shape::square`, `polygon`) the corners are placed so that no interior edge has its
+/// two ends on one side of the polygon (such an edge flattens the faces beyond it); where no
+/// placement does that, as at the ends of the links, those edges are split at their midpoints
+/// (`Patch_parameterization::split_chords`), which does not change the surface.
+///
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \param np optional `vertex_point_map`, `geom_traits` (its kernel is that of the outputs),
 ///        `vertex_index_map`, `face_index_map`
@@ -255,8 +466,8 @@ Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
 ///        O(n log n)
 /// \throws Invalid_input `wrong_topology` (genus or boundaries), `bad_parameter` (source vertex
 ///         not on a boundary of the patch, outer boundary index out of range, lambda outside
-///         [0, 1], `Border_shape::given`, a straight link requested on a map that folds), and
-///         the kinds of `check_surface_mesh()` and `parameterize_disk()`; `Operation_cancelled`
+///         [0, 1], `Border_shape::given`, a cut border with fewer vertices than the polygon has
+///         corners), and the kinds of `check_surface_mesh()` and `parameterize_disk()`; `Operation_cancelled`
 ///         when `options.progress` returns false
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Patch_parameterization<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
@@ -274,8 +485,11 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
 
   const auto summary = P::check_patch(tm, caller, options.map.weights, np);
   if (options.map.border == Border_shape::given)
-    internal::throw_input_error(Error_kind::bad_parameter, caller,
-                                ": Border_shape::given is not available for patches");
+    P::throw_hinted_error(Error_kind::bad_parameter,
+                          "Border_shape::given is not available for patches: use circle, square "
+                          "or polygon", caller,
+                          ": the border UVs cannot be given, the outer boundary of the cut "
+                          "surface changes with every cut");
   if (!(options.dijkstra_lambda >= 0 && options.dijkstra_lambda <= 1))
     internal::throw_input_error(Error_kind::bad_parameter, caller, ": dijkstra_lambda = ",
                                 options.dijkstra_lambda, " is not in [0, 1]");
@@ -345,32 +559,46 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
   for (std::size_t step = 0;; ++step) {
     if (step > max_steps)
       throw std::runtime_error("parameterize_patch: the cut does not reduce the boundaries");
-    P::Cut_mesh<K> d = P::cut_refined_mesh(r);
-    const Mesh& D = d.mesh;
-    const auto dsum = topology_summary(D);
+    P::Cut_mesh<K> d;
     std::vector<std::vector<Rhalfedge>> loops;
-    std::size_t douter = dsum.boundaries.size();
-    for (std::size_t l = 0; l < dsum.boundaries.size(); ++l) {
-      loops.push_back(dsum.boundaries[l].halfedges);
-      for (Rhalfedge b : loops.back()) {
-        const Rhalfedge hr = P::refined_halfedge(r, d, D.opposite(b));
-        if (r.seam[r.mesh.edge(hr)] || r.outer[r.mesh.edge(hr)])
-          douter = l;
+    std::size_t douter = 0;
+    std::vector<P::Uv> uv;
+    // The cut surface and its border on the domain. On a polygon, interior edges joining two
+    // outer border vertices that no corner placement keeps off one side are split at their
+    // midpoints in R (the surface does not change), and the cut surface is rebuilt.
+    for (int attempt = 0;; ++attempt) {
+      d = P::cut_refined_mesh(r);
+      const auto dsum = topology_summary(d.mesh);
+      loops.clear();
+      douter = dsum.boundaries.size();
+      for (std::size_t l = 0; l < dsum.boundaries.size(); ++l) {
+        loops.push_back(dsum.boundaries[l].halfedges);
+        for (Rhalfedge b : loops.back()) {
+          const Rhalfedge hr = P::refined_halfedge(r, d, d.mesh.opposite(b));
+          if (r.seam[r.mesh.edge(hr)] || r.outer[r.mesh.edge(hr)])
+            douter = l;
+        }
       }
+      if (douter == dsum.boundaries.size() || dsum.genus != 0 || dsum.components.size() != 1)
+        throw std::runtime_error("parameterize_patch: the cut surface lost its outer boundary");
+      uv.assign(d.mesh.number_of_vertices(), P::Uv{0., 0.});
+      std::vector<Rhalfedge> chords;
+      if (P::place_border(d.mesh, get(CGAL::vertex_point, d.mesh), get(CGAL::vertex_index, d.mesh),
+                          CGAL::Constant_property_map<Rvertex, Point_2>(Point_2(0, 0)),
+                          loops[douter], options.map, uv, caller, &chords))
+        break;
+      if (attempt > 0)
+        throw std::runtime_error("parameterize_patch: border chords remain after their split");
+      result.split_chords += P::split_chords(r, d, chords);
     }
-    if (douter == dsum.boundaries.size() || dsum.genus != 0 || dsum.components.size() != 1)
-      throw std::runtime_error("parameterize_patch: the cut surface lost its outer boundary");
+    const Mesh& D = d.mesh;
 
     // The map of this step (Proposition 15); the last one is the disk map.
-    std::vector<P::Uv> uv(D.number_of_vertices(), P::Uv{0., 0.});
     std::vector<char> fixed(D.number_of_vertices(), 0);
-    auto dvim = get(CGAL::vertex_index, D);
-    P::place_border(D, get(CGAL::vertex_point, D), dvim,
-                    CGAL::Constant_property_map<Rvertex, Point_2>(Point_2(0, 0)), loops[douter],
-                    options.map, uv, caller);
     for (Rhalfedge b : loops[douter])
       fixed[std::size_t(D.source(b))] = 1;
-    P::solve_convex_combination(D, get(CGAL::vertex_point, D), dvim, fixed, uv, options.map, caller);
+    P::solve_convex_combination(D, get(CGAL::vertex_point, D), get(CGAL::vertex_index, D), fixed,
+                                uv, options.map, caller);
     std::vector<Point_2> duv(uv.size());
     for (std::size_t i = 0; i < uv.size(); ++i)
       duv[i] = Point_2(uv[i][0], uv[i][1]);
@@ -400,127 +628,19 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
     progress.advance();
 
     std::vector<Rvertex> link;
+    record.method = options.method;
     if (options.method == Link_method::straight_segment) {
-      if (!certification.bijective)
-        internal::throw_input_error(Error_kind::bad_parameter, caller, ": the ",
-                                    to_string(options.map.weights), " map of the patch is not a ",
-                                    "bijection (", certification.negative_faces + certification.degenerate_faces,
-                                    " flipped or degenerate faces); straight link segments need one:",
-                                    " use positive weights or Link_method::dijkstra",
-                                    options.mode == Link_mode::source_point
-                                        ? " (the source's boundary is the outer one: a source on"
-                                          " the longest boundary works best)"
-                                        : "");
-      std::vector<char> allowed(loops[douter].size(), 1);
-      std::vector<Rhalfedge> sources;
-      for (std::size_t i = 0; i < loops[douter].size(); ++i) {
-        const Rhalfedge hr = P::refined_halfedge(r, d, D.opposite(loops[douter][i]));
-        if (options.mode == Link_mode::no_bifurcations && r.seam[r.mesh.edge(hr)])
-          allowed[i] = 0;
-        if (options.mode == Link_mode::source_point &&
-            d.to_refined[std::size_t(D.source(loops[douter][i]))] == source_r)
-          sources.push_back(loops[douter][i]);
+      record.fallback_reason = P::straight_link(r, d, uv, loops, douter, options.mode, source_r,
+                                                certification, link_vertices, link,
+                                                record.link_uv_length);
+      if (!record.fallback_reason.empty()) {
+        record.method = Link_method::dijkstra;
+        ++result.fallback_links;
       }
-      const auto uv_array = [&](Rvertex v) { return uv[std::size_t(v)]; };
-      const auto choice = P::minimal_segment(D, uv_array, loops, douter, allowed, sources);
-      if (!choice.found)
-        throw std::runtime_error("parameterize_patch: no link segment found");
-      // The ends as vertices of R, splitting their edges if needed.
-      auto end_vertex = [&](const P::Loop_point<Rhalfedge>& lp) {
-        const Rhalfedge inner = D.opposite(lp.h); // non-border in D: target(h) -> source(h)
-        const Rhalfedge hr = P::refined_halfedge(r, d, inner);
-        if (lp.t == 0)
-          return P::Walk_end<K>{r.mesh.target(hr), r.corner_uv[hr]};
-        if (lp.t == 1)
-          return P::Walk_end<K>{r.mesh.source(hr), r.corner_uv[r.mesh.prev(hr)]};
-        const Rvertex x = r.mesh.source(hr), y = r.mesh.target(hr);
-        const bool was_seam = r.seam[r.mesh.edge(hr)];
-        const Rhalfedge xw = P::split_edge_at(r, hr, typename K::FT(1 - lp.t));
-        const Rvertex w = r.mesh.target(xw);
-        if (was_seam) // keep the recorded link paths through the split seam edge
-          for (auto& path : link_vertices)
-            for (std::size_t i = 0; i + 1 < path.size(); ++i)
-              if ((path[i] == x && path[i + 1] == y) || (path[i] == y && path[i + 1] == x)) {
-                path.insert(path.begin() + std::ptrdiff_t(i) + 1, w);
-                break;
-              }
-        return P::Walk_end<K>{w, r.corner_uv[xw]};
-      };
-      // Resolve both ends on the current D before splitting either.
-      const Rhalfedge q_inner = P::refined_halfedge(r, d, D.opposite(choice.q.h));
-      const P::Walk_end<K> p_end = end_vertex(choice.p);
-      // The q edge is an original border edge: its halfedge survives the p split.
-      P::Loop_point<Rhalfedge> q_point = choice.q;
-      P::Walk_end<K> q_end;
-      if (q_point.t == 0)
-        q_end = {r.mesh.target(q_inner), r.corner_uv[q_inner]};
-      else if (q_point.t == 1)
-        q_end = {r.mesh.source(q_inner), r.corner_uv[r.mesh.prev(q_inner)]};
-      else {
-        const Rhalfedge xw = P::split_edge_at(r, q_inner, typename K::FT(1 - q_point.t));
-        q_end = {r.mesh.target(xw), r.corner_uv[xw]};
-      }
-      const auto path = P::insert_uv_segment(r, p_end, q_end);
-      link.push_back(p_end.v);
-      for (auto h : path)
-        link.push_back(r.mesh.target(h));
-    } else {
-      // Dijkstra on R. Border vertices of D are the vertices of R on a cut edge.
-      std::vector<char> on_cut(r.mesh.number_of_vertices(), 0), on_hole(r.mesh.number_of_vertices(), 0);
-      for (auto e : r.mesh.edges())
-        if (r.is_cut(e)) {
-          on_cut[std::size_t(r.mesh.vertex(e, 0))] = 1;
-          on_cut[std::size_t(r.mesh.vertex(e, 1))] = 1;
-        }
-      std::vector<Rvertex> sources;
-      std::vector<char> is_source(r.mesh.number_of_vertices(), 0);
-      for (std::size_t l = 0; l < loops.size(); ++l)
-        for (Rhalfedge b : loops[l]) {
-          const Rhalfedge hr = P::refined_halfedge(r, d, D.opposite(b));
-          const Rvertex v = r.mesh.target(hr); // = source(b) in R
-          if (l != douter) {
-            on_hole[std::size_t(v)] = 1;
-            continue;
-          }
-          bool ok = true;
-          if (options.mode == Link_mode::source_point)
-            ok = v == source_r;
-          if (options.mode == Link_mode::no_bifurcations) {
-            ok = false; // v must touch an original border edge
-            for (auto h : CGAL::halfedges_around_source(v, r.mesh))
-              ok |= r.mesh.is_border(r.mesh.edge(h));
-          }
-          if (ok && !is_source[std::size_t(v)]) {
-            is_source[std::size_t(v)] = 1;
-            sources.push_back(v);
-          }
-        }
-      const double lambda = options.dijkstra_lambda;
-      std::vector<double> stretch(r.mesh.number_of_faces(), 1.);
-      const double scale = distortion.area_3d > 0 ? std::sqrt(std::abs(distortion.area_uv) / distortion.area_3d) : 1.;
-      if (lambda < 1)
-        for (auto f : r.mesh.faces()) {
-          const Rhalfedge h = r.mesh.halfedge(f);
-          const Face_distortion fd = face_distortion(
-              r.mesh.point(r.mesh.source(h)), r.mesh.point(r.mesh.target(h)),
-              r.mesh.point(r.mesh.target(r.mesh.next(h))), r.corner_uv[r.mesh.prev(h)],
-              r.corner_uv[h], r.corner_uv[r.mesh.next(h)]);
-          stretch[std::size_t(f)] = std::isfinite(fd.stretch_L2) ? fd.stretch_L2 * scale : 1e300;
-        }
-      auto weight = [&](Rhalfedge h) {
-        const double length = std::sqrt(CGAL::to_double(
-            CGAL::squared_distance(r.mesh.point(r.mesh.source(h)), r.mesh.point(r.mesh.target(h)))));
-        if (lambda == 1)
-          return length;
-        const double s = stretch[std::size_t(r.mesh.face(h))] +
-                         stretch[std::size_t(r.mesh.face(r.mesh.opposite(h)))];
-        return lambda * length + (1 - lambda) / s;
-      };
-      link = P::dijkstra_link(
-          r, sources, [&](Rvertex v) { return on_hole[std::size_t(v)] != 0; },
-          [&](Rvertex v) { return on_cut[std::size_t(v)] == 0; }, weight);
-      if (link.size() < 2)
-        throw std::runtime_error("parameterize_patch: no Dijkstra link found");
+    }
+    if (record.method == Link_method::dijkstra) {
+      link = P::dijkstra_step(r, d, loops, douter, options.mode, source_r,
+                              options.dijkstra_lambda, distortion);
       for (std::size_t i = 0; i + 1 < link.size(); ++i)
         r.seam[r.mesh.edge(r.mesh.halfedge(link[i], link[i + 1]))] = true;
     }
@@ -532,7 +652,6 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
     result.steps.push_back(record);
     link_vertices.push_back(link);
   }
-
   // Outputs.
   result.inserted_vertices = r.mesh.number_of_vertices() - initial_vertices;
   result.face_origin.resize(r.mesh.number_of_faces());

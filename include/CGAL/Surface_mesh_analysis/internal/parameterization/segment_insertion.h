@@ -33,6 +33,29 @@ namespace Surface_mesh_analysis {
 namespace internal {
 namespace parameterization {
 
+/// Re-binds the property maps of `r` to the arrays of `r.mesh` (after the mesh was copied or
+/// moved: a Surface_mesh property map points into one mesh's arrays).
+template <class K>
+void rebind_properties(Refined_mesh<K>& r)
+{
+  using R = Refined_mesh<K>;
+  r.corner_uv = r.mesh.template property_map<typename R::halfedge_descriptor, typename K::Point_2>(
+                          "h:sma_uv").first;
+  r.seam = r.mesh.template property_map<typename R::edge_descriptor, bool>("e:sma_seam").first;
+  r.outer = r.mesh.template property_map<typename R::edge_descriptor, bool>("e:sma_outer").first;
+  r.origin = r.mesh.template property_map<typename R::face_descriptor, std::size_t>("f:sma_origin").first;
+}
+
+/// A deep copy of `r` (mesh and properties), to roll back an insertion that failed midway.
+template <class K>
+Refined_mesh<K> copy_refined_mesh(const Refined_mesh<K>& r)
+{
+  Refined_mesh<K> copy;
+  copy.mesh = r.mesh; // copies the custom property arrays too
+  rebind_properties(copy);
+  return copy;
+}
+
 /// After an edge split made the new vertex w, splits the quadrilateral face of `into_w` (a
 /// halfedge ending at w) by the diagonal from w to the vertex after `out_of_w` (the next
 /// halfedge leaving w in that face), setting the corner UVs: `uv_w` at w, `uv_after_w` at the
@@ -162,7 +185,8 @@ insert_uv_segment(Refined_mesh<K>& r, const Walk_end<K>& p, const Walk_end<K>& q
   using Point_2 = typename K::Point_2;
   using FT = typename K::FT;
   Mesh& R = r.mesh;
-  const Point_2 p0 = p.uv, uq = q.uv;
+  Point_2 p0 = p.uv; // the start of the (remaining) segment: moves when the link bends
+  const Point_2 uq = q.uv;
   std::vector<halfedge_descriptor> path;
   // Parameter of the crossing of the segment's line with the edge of s (x -> y), from x.
   auto crossing = [&](halfedge_descriptor s) {
@@ -185,8 +209,32 @@ insert_uv_segment(Refined_mesh<K>& r, const Walk_end<K>& p, const Walk_end<K>& q
     return xw;
   };
 
+  // The link is ours to choose: where the segment would cross an edge within a millionth of the
+  // edge of one of its ends (a split there makes a needle triangle and, in double precision,
+  // possibly a zero-length edge, as when a symmetric link runs along a column of vertices), it
+  // bends through that end instead, which the current vertex shares a face with, and the rest
+  // of the walk follows the segment from there to q.
+  const double bend_tolerance = 1e-6;
+  auto near_end = [&](halfedge_descriptor s) { // source(s), target(s) or null
+    const double t = CGAL::to_double(crossing(s));
+    if (t < bend_tolerance)
+      return R.source(s);
+    if (t > 1 - bend_tolerance)
+      return R.target(s);
+    return Mesh::null_vertex();
+  };
   vertex_descriptor v = p.v;
   Point_2 pv = p.uv;
+  // Walks from the current vertex `from` along its edge to `end`, where the segment restarts.
+  auto bend_to = [&](vertex_descriptor from, vertex_descriptor end, halfedge_descriptor s) {
+    const halfedge_descriptor step = R.halfedge(from, end);
+    if (step == Mesh::null_halfedge() || R.is_border(step))
+      throw std::runtime_error("insert_uv_segment: lost the bend vertex");
+    path.push_back(step);
+    v = end;
+    pv = end == R.source(s) ? r.corner_uv[R.prev(s)] : r.corner_uv[s];
+    p0 = pv;
+  };
   // When the walk is at a crossing vertex: the halfedge x -> w (w the crossing), in the face
   // behind; the face ahead is across the edge (x, y).
   halfedge_descriptor at_crossing = Mesh::null_halfedge();
@@ -222,7 +270,11 @@ insert_uv_segment(Refined_mesh<K>& r, const Walk_end<K>& p, const Walk_end<K>& q
           break;
         }
         if (oa == CGAL::LEFT_TURN && ob == CGAL::RIGHT_TURN) {
-          at_crossing = cross_edge(ab, v); // a -> w
+          const vertex_descriptor end = near_end(ab);
+          if (end != Mesh::null_vertex())
+            bend_to(v, end, ab);
+          else
+            at_crossing = cross_edge(ab, v); // a -> w
           moved = true;
           break;
         }
@@ -257,6 +309,12 @@ insert_uv_segment(Refined_mesh<K>& r, const Walk_end<K>& p, const Walk_end<K>& q
     (void)dw;
     // d on the side of x: the walk leaves through (d, y); else through (x, d).
     const halfedge_descriptor s = (sd == sx) ? dy : xd;
+    const vertex_descriptor end = near_end(s);
+    if (end != Mesh::null_vertex()) {
+      bend_to(w, end, s);
+      at_crossing = Mesh::null_halfedge();
+      continue;
+    }
     at_crossing = cross_edge(s, w);
     // The face (x, y, d) is now the triangle at the common vertex of its two crossed edges and
     // a quadrilateral split by (w, d): keep its shorter diagonal (Fig. 4.9 (b)).
