@@ -290,12 +290,12 @@ BOOST_AUTO_TEST_CASE(symbolic_start_when_no_odd_edge)
   BOOST_TEST(SMA::mesh_deviation(m, out).max_vertex_distance <= 1e-9);
 }
 
-BOOST_AUTO_TEST_CASE(symbolic_coefficients_overflow_is_reported)
+BOOST_AUTO_TEST_CASE(large_icosphere_with_doubles_is_rejected_by_the_residual_check)
 {
-  // On icospheres the integer coefficients of the symbolic start grow exponentially along the
-  // propagation (measured: largest |a| 10, 236, 7503, 304986 for n = 2, 4, 6, 8, about 35 times
-  // per step of 2) and pass 2^63 at n = 26: the documented wrong_topology error must come,
-  // not a wrapped coefficient (a silently wrong mesh), and the mesh must be left as it was.
+  // On an icosphere of resolution 26 (no edge of two odd-valence vertices: a symbolic start),
+  // S and T are fixed early, but the propagation (1.3) in doubles amplifies rounding beyond the
+  // tolerance: the documented residual error must come, not a silently wrong mesh, and the
+  // mesh must be left as it was.
   const Mesh m = sphere(26);
   for (auto e : m.edges())
     BOOST_TEST_REQUIRE((m.degree(m.vertex(e, 0)) % 2 == 0 || m.degree(m.vertex(e, 1)) % 2 == 0));
@@ -307,8 +307,9 @@ BOOST_AUTO_TEST_CASE(symbolic_coefficients_overflow_is_reported)
     SMA::reconstruct_geometry_from_barycenters(out, CGAL::make_property_map(b));
     BOOST_FAIL("no Invalid_input thrown");
   } catch (const SMA::Invalid_input& e) {
-    BOOST_TEST(int(e.kind()) == int(SMA::Error_kind::wrong_topology), SMA::to_string(e.kind()));
-    BOOST_TEST(std::string(e.what()).find("overflows 64-bit coefficients") != std::string::npos, e.what());
+    BOOST_TEST(int(e.kind()) == int(SMA::Error_kind::bad_parameter), SMA::to_string(e.kind()));
+    BOOST_TEST(std::string(e.what()).find("rounding errors of the doubles were amplified") != std::string::npos,
+               e.what());
   }
   for (auto v : out.vertices())
     BOOST_TEST(out.point(v) == Point(0, 0, 0));

@@ -286,7 +286,7 @@ void check_connectivity(const TriangleMesh& tm, const NamedParameters& np, const
     internal::check_manifold_triangle_mesh(tm, np);
     check_no_removed_elements(tm);
   } catch (const Invalid_input& e) {
-    throw Invalid_input(e.kind(), std::string(caller) + ": " + e.what());
+    throw Invalid_input(e.kind(), std::string(caller) + ": " + e.reason(), e.api_hint());
   }
 }
 
@@ -338,23 +338,27 @@ Reconstruction_report run_linear_reconstruction(const TriangleMesh& tm, const Ba
 /// Sets the points of `tm` from the barycenters of its faces by the linear algorithm of Section
 /// 1.3.2 of the thesis: on each connected component, the two end points of an edge of interior
 /// vertices with odd valences by (1.4), then the third vertex of every face reached across an
-/// edge by (1.3), n_F steps in all. When a component has no such edge, two symbolic start
-/// vertices are fixed by two independent face equations instead (the footnote's face split
-/// needs the primal positions, see `internal/duality/linear_reconstruction.h`). The connectivity
-/// of `tm` is used as is; only its points change.
+/// edge by (1.3), n_F steps in all. When a component has no such edge (every Loop-subdivided
+/// mesh), two symbolic start vertices are fixed by the first two independent face equations
+/// instead (the footnote's face split needs the primal positions, see
+/// `internal/duality/linear_reconstruction.h`). Their integer coefficients are 64-bit; where
+/// they would overflow before the second independent equation, the component is grown again
+/// with big integers, whose bit length is at most the breadth-first depth of the component
+/// plus 3. The connectivity of `tm` is used as is; only its points change.
 ///
 /// With an exact number type, the points are the unique solution of N_FV M = B exactly: if
-/// `barycenters` are those of a mesh with this connectivity, its points are recovered with `==`.
+/// `barycenters` are those of a mesh with this connectivity, its points are recovered with `==`,
+/// whatever the size of the symbolic start's coefficients.
 ///
 /// \tparam BarycenterMap a readable property map from the faces of `tm` to the traits' `Point_3`
 /// \param np optional `vertex_point_map` (written), `geom_traits`, `vertex_index_map`, `face_index_map`
 /// \pre `tm` is a non-empty manifold triangle mesh (checked; its coordinates are not read)
 /// \throws Invalid_input `wrong_topology` when a component's barycenters do not determine its
 ///         vertices (no edge of two interior odd-valence vertices and fewer than two independent
-///         face equations: for example every vertex of even valence), and when the integer
-///         coefficients of the symbolic start would overflow 64 bits (they can grow
-///         exponentially along the propagation: `make_sphere()` of resolution 26, 13520 faces; the
-///         points of `tm` are then left unchanged); `bad_parameter` when
+///         face equations: for example every vertex of even valence), and, with an inexact
+///         number type only, when the coefficients of the symbolic start exceed 53 bits before
+///         two independent equations fix it (the rounding errors would be amplified as much: use
+///         an exact kernel; the points of `tm` are then left unchanged); `bad_parameter` when
 ///         `options.validate` and a face residual exceeds the tolerance (the barycenters are not
 ///         those of a mesh with this connectivity); `non_finite_coordinates` for a non-finite
 ///         barycenter; `bad_parameter` for a negative or non-finite tolerance

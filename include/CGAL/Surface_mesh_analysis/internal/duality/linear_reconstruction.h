@@ -19,10 +19,12 @@
 // has no edge of interior odd-valence vertices, we start instead from an arbitrary edge with
 // symbolic end points S and T: every vertex found by (1.3) is P + a S + c T with integer a, c,
 // and every face whose three vertices are already known when it is reached gives a linear
-// equation (a0+a1+a2) S + (c0+c1+c2) T = 3 b - (P0+P1+P2). Two independent equations fix S and T;
-// when there are none, the barycenters do not determine the mesh (the kernel of N_FV of (1.5) is
-// not trivial; every vertex of even valence makes it 3-colourable and gives a 2-dimensional
-// family), and we say so. With (1.4) the same bookkeeping has a = c = 0 everywhere, and the
+// equation (a0+a1+a2) S + (c0+c1+c2) T = 3 b - (P0+P1+P2). The first two independent equations
+// fix S and T as soon as they come (see `grow_symbolic_component()`: the coefficients, 64-bit,
+// or big integers where 64 bits overflow, grow only after the first equation); when there are
+// none, the barycenters do not determine the mesh (the kernel of N_FV of (1.5) is not trivial;
+// every vertex of even valence makes it 3-colourable and gives a 2-dimensional family), and we
+// say so. With (1.4) the same bookkeeping has a = c = 0 everywhere, and the
 // faces reached with three known vertices are the consistency checks of the input.
 //
 // The computation is in the traits' number type: with exact rationals it is exact.
@@ -35,13 +37,18 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/number_utils.h>
 
+#include <boost/multiprecision/cpp_int.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <iterator>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -62,6 +69,11 @@ struct Component_start
   std::size_t v = 0, w = 0;             // vertex indices of the start edge
   std::size_t valence_v = 0, valence_w = 0;
   std::size_t faces = 0;                // faces of the component
+  // symbolic start only: faces solved before S and T were fixed, the bit length of the largest
+  // coefficient until then, and whether 64 bits overflowed (then big integers were used)
+  std::size_t symbolic_faces = 0;
+  std::size_t coefficient_bits = 0;
+  bool big_integers = false;
 };
 
 struct Linear_reconstruction_stats
@@ -328,19 +340,31 @@ Vector alternating_sum_around_corner(const Flat_triangles& flat, const B& b, std
   return sum;
 }
 
-/// Throws the error of a face residual beyond the tolerance (exact: not 0).
+/// Builds the reason from its pieces and throws `Invalid_input` of `kind` with the advice `api_hint`
+/// (which names C++ API, and which `sma` does not print).
+template <class... Pieces>
+[[noreturn]] void throw_input_error_with_hint(Error_kind kind, const std::string& api_hint, const Pieces&... pieces)
+{
+  std::ostringstream reason;
+  reason.precision(17);
+  (reason << ... << pieces);
+  throw Invalid_input(kind, reason.str(), api_hint);
+}
+
+/// Throws the error of a face residual beyond the tolerance (exact: not 0). The advice that names
+/// C++ API goes to the hint, which `sma` does not print.
 [[noreturn]] inline void throw_residual_error(const char* caller, std::size_t face_index, double residual,
                                               bool exact)
 {
-  throw_input_error(Error_kind::bad_parameter, caller, ": the points are not the barycenters of ",
-                    "a triangle mesh with this connectivity: at face ", face_index,
-                    ", |3 b - (x_u + x_v + x_w)| = ", residual, " after reconstruction",
-                    exact ? " (exact arithmetic: it must be 0)" : "", ", i.e. relations (1.1)/(1.2) of ",
-                    "Proposition 3 fail around its vertices",
-                    exact ? "" : ", or the rounding errors of the doubles were amplified along the "
-                                 "propagation (use an exact constructions kernel, or raise "
-                                 "relative_tolerance)",
-                    "; for smoothed or rounded barycenters use least_squares_reconstruction");
+  throw_input_error_with_hint(
+      Error_kind::bad_parameter,
+      std::string(exact ? "" : "use an exact constructions kernel, or raise relative_tolerance; ") +
+          "for smoothed or rounded barycenters use least_squares_reconstruction",
+      caller, ": the points are not the barycenters of ", "a triangle mesh with this connectivity: at face ",
+      face_index, ", |3 b - (x_u + x_v + x_w)| = ", residual, " after reconstruction",
+      exact ? " (exact arithmetic: it must be 0)" : "", ", i.e. relations (1.1)/(1.2) of ",
+      "Proposition 3 fail around its vertices",
+      exact ? "" : ", or the rounding errors of the doubles were amplified along the propagation");
 }
 
 /// The validation of a reconstruction with doubles, after the propagation: throws at the first
@@ -379,13 +403,232 @@ struct Propagation_state
   bool nan_seen = false;
 };
 
+/// The big integers of the symbolic start once 64 bits overflow: Boost's header-only cpp_int,
+/// so that the header does not depend on which big-integer library CGAL was configured with (the
+/// case is rare and its cost is the component's propagation, not the integers' speed).
+using Big_integer = boost::multiprecision::cpp_int;
+
 /// The coefficients (a, c) of a vertex P + a S + c T of the symbolic start (see the top of this
-/// file). They obey the recurrence of (1.3), a_u = -a_p - a_q, which can grow exponentially along
-/// the propagation: overflow is detected and reported instead of wrapping.
+/// file), in 64 bits (overflow detected, see `add_coefficients()`) or as `Big_integer`s.
+template <class Coefficient>
 struct Symbolic_coefficients
 {
-  std::int64_t a = 0, c = 0;
+  Coefficient a = 0, c = 0;
+  bool is_zero() const { return a == 0 && c == 0; }
 };
+
+/// s = x + y; false when the sum overflows 64 bits or is INT64_MIN (whose negation, the next
+/// step of (1.3), would overflow). Big integers never overflow.
+inline bool add_coefficients(std::int64_t x, std::int64_t y, std::int64_t& s)
+{
+  return !__builtin_add_overflow(x, y, &s) && s != (std::numeric_limits<std::int64_t>::min)();
+}
+inline bool add_coefficients(const Big_integer& x, const Big_integer& y, Big_integer& s)
+{
+  s = x + y;
+  return true;
+}
+
+/// a1 c2 != a2 c1, decided exactly (in 128 bits for 64-bit coefficients).
+inline bool independent(std::int64_t a1, std::int64_t c1, std::int64_t a2, std::int64_t c2)
+{
+  return __int128(a1) * c2 != __int128(a2) * c1;
+}
+inline bool independent(const Big_integer& a1, const Big_integer& c1, const Big_integer& a2, const Big_integer& c2)
+{
+  return a1 * c2 != a2 * c1;
+}
+
+/// The number of bits of |x|.
+inline std::size_t bit_length(std::int64_t x)
+{
+  const std::uint64_t m = x < 0 ? std::uint64_t(0) - std::uint64_t(x) : std::uint64_t(x);
+  return m == 0 ? 0 : std::size_t(64 - __builtin_clzll(m));
+}
+inline std::size_t bit_length(const Big_integer& x)
+{
+  return x == 0 ? 0 : std::size_t(boost::multiprecision::msb(boost::multiprecision::abs(x))) + 1;
+}
+
+/// x in the number type FT (exactly when FT is exact, and for |x| < 2^53 in doubles).
+template <class FT>
+FT to_number(std::int64_t x)
+{
+  return FT(x);
+}
+/// A big integer by 32-bit digits (Horner), which needs nothing of FT but FT(double) and its
+/// ring operations: exact with an exact FT.
+template <class FT>
+FT to_number(const Big_integer& x)
+{
+  std::vector<std::uint32_t> digits; // most significant first
+  const Big_integer magnitude = boost::multiprecision::abs(x);
+  boost::multiprecision::export_bits(magnitude, std::back_inserter(digits), 32);
+  const FT base(4294967296.0);
+  FT r(0);
+  for (const std::uint32_t d : digits)
+    r = r * base + FT(double(d));
+  return x < 0 ? FT(-r) : r;
+}
+
+/// What the symbolic start found on one component.
+struct Symbolic_outcome
+{
+  enum Status {
+    fixed,          ///< two independent equations fixed S and T
+    overflow,       ///< a 64-bit coefficient overflowed (run again with big integers)
+    underdetermined ///< fewer than two independent equations on the whole component
+  };
+  Status status = fixed;
+  int dimension = 0;                // of the family of solutions, when underdetermined
+  std::size_t face = 0;             // the face of the overflow, or of the second equation
+  std::size_t faces = 0;            // faces of the component
+  std::size_t symbolic_faces = 0;   // faces solved before S and T were fixed
+  std::size_t coefficient_bits = 0; // bit length of the largest coefficient until then
+};
+
+/// The symbolic start on the component of face `start` (no vertex of it known yet), grown
+/// breadth-first over `flat`: corners 0 and 2 of `start` are S and T, every vertex found by (1.3)
+/// is P + a S + c T, and a face reached with its three vertices known whose coefficients do not
+/// cancel gives an equation A S + C T = R. As soon as an equation independent of the first one
+/// comes, the two fix S and T (plus `noise`); the points known so far get P + a S + c T, the
+/// equations met so far become residual checks, and the rest of the component is grown by the
+/// plain (1.3) step `solve(f)`. Faces whose coefficients cancel are checked by
+/// `check_residual(R, f)` at once.
+///
+/// Why not hold S and T symbolic to the end: the coefficients keep the three values (1, 0),
+/// (0, 1), (-1, -1) as long as every face passed on is a face solved by (1.3) (its coefficients
+/// sum to 0, so the vertex across an edge gets the value of the vertex left behind); only from
+/// a face whose coefficients do not cancel, an equation, do they grow, by at most a factor 2 per
+/// face of the breadth-first order. Fixing S and T at the second independent equation stops
+/// this early: on the Loop-subdivided meshes of the tests the coefficients stay below 2^63, and
+/// the points are not sums of huge terms that cancel (which with doubles lose every digit).
+///
+/// Bound: the coefficients of the corners of a face at breadth-first depth d (the start face at
+/// depth 0) are at most 2^(d+1) in absolute value (induction: the known corners of a face are
+/// those of the face it was reached from, and |a_u| <= |a_p| + |a_q|), those of an equation at
+/// most 3 2^(d+1): at most d + 3 bits, and d is less than the n faces of the component. The
+/// symbolic phase lasts until the second independent equation; with exact numbers the points P
+/// of that phase have about as many bits more than the barycenters.
+template <class FT, class Coefficient, class Vector, class B, class Solve, class CheckResidual>
+Symbolic_outcome grow_symbolic_component(const Flat_triangles& flat, const B& b, std::uint32_t start,
+                                         Propagation_state<Vector>& st, Flags& visited,
+                                         std::vector<std::uint32_t>& queue,
+                                         std::vector<Symbolic_coefficients<Coefficient>>& sym, const Vector& noise,
+                                         const Solve& solve, const CheckResidual& check_residual)
+{
+  using Coefficients = Symbolic_coefficients<Coefficient>;
+  struct Equation { Coefficient A, C; Vector R; std::uint32_t face; };
+  std::vector<Equation> equations;
+  Symbolic_outcome out;
+  bool is_fixed = false, overflowed = false;
+  const std::size_t begin = queue.size();
+  {
+    const std::uint32_t* c = flat.faces[start].corner;
+    sym[c[0]] = {1, 0};
+    sym[c[2]] = {0, 1};
+    st.P[c[0]] = st.P[c[2]] = Vector(CGAL::NULL_VECTOR);
+    st.known[c[0]] = st.known[c[2]] = 1;
+  }
+  auto note_bits = [&](const Coefficients& k) {
+    out.coefficient_bits = (std::max)(out.coefficient_bits, (std::max)(bit_length(k.a), bit_length(k.c)));
+  };
+  // S and T from equations e and g; then the points known so far, and the equations met so far
+  auto fix = [&](const Equation& e, const Equation& g) {
+    const FT A1 = to_number<FT>(e.A), C1 = to_number<FT>(e.C), A2 = to_number<FT>(g.A), C2 = to_number<FT>(g.C);
+    const FT det = A1 * C2 - A2 * C1;
+    const Vector S = (e.R * C2 - g.R * C1) / det + noise;
+    const Vector T = (g.R * A1 - e.R * A2) / det + noise;
+    for (std::size_t q = begin; q < queue.size(); ++q)
+      for (const std::uint32_t u : flat.faces[queue[q]].corner) {
+        Coefficients& k = sym[u];
+        if (!k.is_zero()) { // reset: an unknown vertex has 0, for the next component
+          st.P[u] = st.P[u] + S * to_number<FT>(k.a) + T * to_number<FT>(k.c);
+          k = Coefficients();
+        }
+      }
+    for (const Equation& eq : equations)
+      check_residual(eq.R - S * to_number<FT>(eq.A) - T * to_number<FT>(eq.C), eq.face);
+    equations.clear();
+    is_fixed = true;
+  };
+  // a face whose three corners are known: an equation, or a residual check
+  auto closing_face = [&](std::uint32_t f, const Vector& b3, const std::uint32_t* c) {
+    Coefficients K, s;
+    if (!add_coefficients(sym[c[0]].a, sym[c[1]].a, s.a) || !add_coefficients(s.a, sym[c[2]].a, K.a) ||
+        !add_coefficients(sym[c[0]].c, sym[c[1]].c, s.c) || !add_coefficients(s.c, sym[c[2]].c, K.c))
+      return false;
+    const Vector R = b3 - st.P[c[0]] - st.P[c[1]] - st.P[c[2]];
+    if (K.is_zero()) {
+      check_residual(R, f);
+      return true;
+    }
+    note_bits(K);
+    equations.push_back({K.a, K.c, R, f});
+    const Equation& e = equations.front();
+    if (equations.size() > 1 && independent(e.A, e.C, K.a, K.c)) {
+      out.face = f;
+      fix(e, equations.back());
+    }
+    return true;
+  };
+  // (1.3) at face f: corner u is unknown, p and q (the next corners) are known
+  auto new_vertex = [&](const Vector& b3, const std::uint32_t* c, int u) {
+    const std::uint32_t iu = c[u], p = c[(u + 1) % 3], q = c[(u + 2) % 3];
+    Coefficients K;
+    if (!add_coefficients(sym[p].a, sym[q].a, K.a) || !add_coefficients(sym[p].c, sym[q].c, K.c))
+      return false;
+    st.P[iu] = b3 - st.P[p] - st.P[q];
+    st.known[iu] = 1;
+    sym[iu] = {-K.a, -K.c};
+    note_bits(K);
+    return true;
+  };
+  auto step = [&](std::uint32_t f) {
+    if (overflowed)
+      return;
+    if (is_fixed) {
+      solve(f);
+      return;
+    }
+    const std::uint32_t* c = flat.faces[f].corner;
+    const Vector b3 = b(f) * 3;
+    const bool k0 = st.known[c[0]] != 0, k1 = st.known[c[1]] != 0, k2 = st.known[c[2]] != 0;
+    // reached across an edge of a solved face (or the start face): two corners at least are known
+    const bool ok = k0 && k1 && k2 ? closing_face(f, b3, c) : new_vertex(b3, c, k0 && k1 ? 2 : k1 && k2 ? 0 : 1);
+    if (!ok) {
+      overflowed = true;
+      out.face = f;
+      return;
+    }
+    ++st.steps;
+    ++out.symbolic_faces;
+  };
+  out.faces = visit_breadth_first(flat, start, visited, queue, step);
+  if (overflowed) {
+    out.status = Symbolic_outcome::overflow;
+  } else if (!is_fixed) {
+    out.status = Symbolic_outcome::underdetermined;
+    out.dimension = equations.empty() ? 2 : 1;
+  }
+  return out;
+}
+
+/// Undoes the growth of a component from position `begin` of `queue`: its faces are no longer
+/// visited, its vertices no longer known and their coefficients 0.
+template <class Coefficient>
+void forget_component(const Flat_triangles& flat, std::size_t begin, Flags& visited, std::vector<std::uint32_t>& queue,
+                      std::uint32_t* known, std::vector<Symbolic_coefficients<Coefficient>>& sym)
+{
+  for (std::size_t q = begin; q < queue.size(); ++q) {
+    visited.reset(queue[q]);
+    for (const std::uint32_t u : flat.faces[queue[q]].corner) {
+      known[u] = 0;
+      sym[u] = Symbolic_coefficients<Coefficient>();
+    }
+  }
+  queue.resize(begin);
+}
 
 /// Reconstructs the vertex positions of `tm` from `barycenter(f)` and writes them with
 /// `set_point(v, Vector)` (position vector from the origin).
@@ -444,7 +687,10 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   // Not set to 0 first (the default constructor of a vector of doubles leaves it as it is): only
   // known positions are read, and a vertex in no face (the public calls reject them) gets 0.
   std::vector<Vector> P(nv);
-  std::vector<Symbolic_coefficients> sym; // allocated for the first symbolic component only
+  // of the symbolic start, allocated for the first symbolic component only (64-bit, then big
+  // integers for a component where 64 bits overflow)
+  std::vector<Symbolic_coefficients<std::int64_t>> sym;
+  std::vector<Symbolic_coefficients<Big_integer>> big_sym;
   // uint32 rather than char flags: a char store may alias any object, so that the compiler would
   // reload the positions and the mesh's arrays after each one in the hot loop
   std::vector<std::uint32_t> known(nv, 0);
@@ -455,9 +701,6 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
   std::vector<std::uint32_t> queue; // faces of the components grown breadth-first
   Linear_reconstruction_stats stats;
   const Vector noise(start_noise, start_noise, start_noise);
-
-  struct Equation { std::int64_t A, C; Vector R; std::size_t face; };
-  std::vector<Equation> equations; // of the symbolic start
 
   auto fail_residual = [&](std::size_t face_index, double residual) {
     throw_residual_error(caller, face_index, residual, exact);
@@ -488,58 +731,34 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
       }
     }
   };
-  auto sum3 = [&](std::int64_t x, std::int64_t y, std::int64_t z, std::size_t face_index) {
-    std::int64_t s;
-    if (__builtin_add_overflow(x, y, &s) || __builtin_add_overflow(s, z, &s) || s == INT64_MIN)
-      throw_input_error(Error_kind::wrong_topology, caller, ": the symbolic start (used because the ",
-                        "component has no edge of two interior vertices of odd valence) overflows ",
-                        "64-bit coefficients at face ", face_index, ": the propagation (1.3) amplifies ",
-                        "them exponentially on this mesh; a mesh with two adjacent interior vertices of ",
-                        "odd valence starts by (1.4) instead and has no such limit");
-    return s;
-  };
-
   // (1.3) at face f: its corner u is unknown, p and q (the next corners) are known.
   auto new_vertex = [&](Propagation_state<Vector>& st, std::uint32_t f, const Vector& b3, std::uint32_t u,
-                        std::uint32_t p, std::uint32_t q, auto symbolic_tag) {
+                        std::uint32_t p, std::uint32_t q) {
+    (void)f;
     st.P[u] = b3 - st.P[p] - st.P[q];
     st.known[u] = 1;
-    if constexpr (decltype(symbolic_tag)::value) {
-      sym[u].a = -sum3(sym[p].a, sym[q].a, 0, f);
-      sym[u].c = -sum3(sym[p].c, sym[q].c, 0, f);
-    }
   };
-  // A face whose three corners are known: a consistency check, or an equation of the symbolic start.
+  // A face whose three corners are known: a consistency check.
   auto closing_face = [&](Propagation_state<Vector>& st, std::uint32_t f, const Vector& b3,
-                          const std::uint32_t* c, auto symbolic_tag) {
-    const Vector R = b3 - st.P[c[0]] - st.P[c[1]] - st.P[c[2]];
-    if constexpr (decltype(symbolic_tag)::value) {
-      const std::int64_t A = sum3(sym[c[0]].a, sym[c[1]].a, sym[c[2]].a, f);
-      const std::int64_t C = sum3(sym[c[0]].c, sym[c[1]].c, sym[c[2]].c, f);
-      if (A != 0 || C != 0) {
-        equations.push_back({A, C, R, f});
-        return;
-      }
-    }
-    check_residual(st, R, f);
+                          const std::uint32_t* c) {
+    check_residual(st, b3 - st.P[c[0]] - st.P[c[1]] - st.P[c[2]], f);
   };
   // One step at face f of corners c[0..2] and barycenter bf: (1.3) gives the unknown corner when
   // two are known, or the face is closing when the three are; false (nothing done) when fewer
   // than two are known. One branch per case, rather than a corner index computed from the
   // flags: the sequence of cases follows the mesh and is predicted, so that the loads of the
   // next faces need not wait for the flags written by this one (a measured 15% per face).
-  auto solve = [&](Propagation_state<Vector>& st, std::uint32_t f, const std::uint32_t* c, const Vector& bf,
-                   auto symbolic_tag) {
+  auto solve = [&](Propagation_state<Vector>& st, std::uint32_t f, const std::uint32_t* c, const Vector& bf) {
     const bool k0 = st.known[c[0]] != 0, k1 = st.known[c[1]] != 0, k2 = st.known[c[2]] != 0;
     if (k0 && k1) {
       if (k2)
-        closing_face(st, f, bf * 3, c, symbolic_tag);
+        closing_face(st, f, bf * 3, c);
       else
-        new_vertex(st, f, bf * 3, c[2], c[0], c[1], symbolic_tag);
+        new_vertex(st, f, bf * 3, c[2], c[0], c[1]);
     } else if (k1 && k2) {
-      new_vertex(st, f, bf * 3, c[0], c[1], c[2], symbolic_tag);
+      new_vertex(st, f, bf * 3, c[0], c[1], c[2]);
     } else if (k2 && k0) {
-      new_vertex(st, f, bf * 3, c[1], c[2], c[0], symbolic_tag);
+      new_vertex(st, f, bf * 3, c[1], c[2], c[0]);
     } else {
       return false;
     }
@@ -549,10 +768,10 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
 
   // Grows breadth-first from face `start` (whose vertices include the two known start vertices)
   // over the faces reachable across edges, appending them to `queue`; returns their number.
-  auto grow_breadth_first = [&](std::uint32_t start, auto symbolic_tag) {
-    return visit_breadth_first(flat, start, visited, queue, [&](std::uint32_t f) {
-      solve(state, f, flat.faces[f].corner, b(f), symbolic_tag); // reached across an edge: two known vertices
-    });
+  // one face reached across an edge of a solved face: two known vertices
+  auto solve_reached = [&](std::uint32_t f) { solve(state, f, flat.faces[f].corner, b(f)); };
+  auto grow_breadth_first = [&](std::uint32_t start) {
+    return visit_breadth_first(flat, start, visited, queue, solve_reached);
   };
 
   // The sweep described above, from the known start vertices of the first (1.4) component; it
@@ -590,7 +809,7 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
       const std::uint32_t i = std::uint32_t(get(fim, f));
       const auto bf = barycenter(f);
       sum.add(bf);
-      if (!solve(state, i, corners(f).data(), bf - CGAL::ORIGIN, std::false_type())) {
+      if (!solve(state, i, corners(f).data(), bf - CGAL::ORIGIN)) {
         deferred.set(i);
         ++pending;
         return;
@@ -605,7 +824,7 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
         deferred.reset(j);
         --pending;
         // across an edge of a solved face: two known vertices
-        solve(state, j, corners(g).data(), barycenter(g) - CGAL::ORIGIN, std::false_type());
+        solve(state, j, corners(g).data(), barycenter(g) - CGAL::ORIGIN);
         collect_deferred_neighbours(g);
       }
     };
@@ -624,7 +843,7 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
         const auto f = *it;
         const auto bf = barycenter(f);
         const auto c = corners(f);
-        if (!solve(st, std::uint32_t(get(fim, f)), c.data(), bf - CGAL::ORIGIN, std::false_type()))
+        if (!solve(st, std::uint32_t(get(fim, f)), c.data(), bf - CGAL::ORIGIN))
           break;
         hot_sum.add(bf);
         last = f;
@@ -707,69 +926,64 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
       const std::uint32_t g = flat.faces[fi].across[k];
       const Vector beta = alternating_sum_around_corner<Vector>(flat, b, g, flat.corner_of(g, iw), n2);
       Component_start s = start_on_odd_edge(iv, iw, alpha, n1, beta, n2);
-      s.faces = grow_breadth_first(fi, std::false_type());
+      s.faces = grow_breadth_first(fi);
       stats.starts.push_back(s);
       break;
     }
   }
 
-  // symbolic start on the components left
+  // symbolic start on the components left: 64-bit coefficients first; where they overflow, the
+  // component is grown again with big integers
+  auto check_symbolic = [&](const Vector& R, std::size_t face_index) { check_residual(state, R, face_index); };
   for (std::uint32_t fi = 0; fi < nf && state.steps < nf; ++fi) { // stops when all are solved
     if (visited[fi])
       continue;
     sym.resize(nv);
-    const std::uint32_t iv = flat.faces[fi].corner[0], iw = flat.faces[fi].corner[2];
-    sym[iv] = {1, 0}; // P + a S + c T with P = 0
-    sym[iw] = {0, 1};
-    P[iv] = P[iw] = Vector(CGAL::NULL_VECTOR);
-    known[iv] = known[iw] = 1;
-    equations.clear();
     const std::size_t begin = queue.size();
+    const Propagation_state<Vector> before = state;
+    const double residual_before = stats.max_face_residual;
+    Symbolic_outcome r = grow_symbolic_component<FT>(flat, b, fi, state, visited, queue, sym, noise, solve_reached,
+                                                     check_symbolic);
+    const bool big = r.status == Symbolic_outcome::overflow;
+    if (big) {
+      forget_component(flat, begin, visited, queue, known.data(), sym);
+      state = before;
+      stats.max_face_residual = residual_before;
+      big_sym.resize(nv);
+      r = grow_symbolic_component<FT>(flat, b, fi, state, visited, queue, big_sym, noise, solve_reached,
+                                      check_symbolic);
+    }
     Component_start s;
     s.method = Start_method::symbolic;
-    s.v = iv; s.w = iw; s.valence_v = flat.valence(fi, 0); s.valence_w = flat.valence(fi, 2);
-    s.faces = grow_breadth_first(fi, std::true_type());
+    s.v = flat.faces[fi].corner[0]; s.w = flat.faces[fi].corner[2];
+    s.valence_v = flat.valence(fi, 0); s.valence_w = flat.valence(fi, 2);
+    s.faces = r.faces;
+    s.symbolic_faces = r.symbolic_faces;
+    s.coefficient_bits = r.coefficient_bits;
+    s.big_integers = big;
     stats.starts.push_back(s);
-
-    // two independent equations: e.A g.C != g.A e.C, decided exactly (products in 128 bits)
-    auto cross = [](const Equation& e, const Equation& g) {
-      return __int128(e.A) * g.C - __int128(g.A) * e.C;
-    };
-    std::size_t first = equations.size(), second = equations.size();
-    for (std::size_t i = 0; i < equations.size() && second == equations.size(); ++i) {
-      if (first == equations.size())
-        first = i;
-      else if (cross(equations[first], equations[i]) != 0)
-        second = i;
-    }
-    if (second == equations.size()) {
-      const int dimension = first == equations.size() ? 2 : 1;
+    if (r.status == Symbolic_outcome::underdetermined)
       throw_input_error(Error_kind::wrong_topology, caller, ": the barycenters do not determine ",
                         "the mesh: the component of face ", fi, " has no edge of two interior ",
                         "vertices of odd valence, and its face equations N_FV M = B leave a ",
-                        dimension, "-dimensional family of solutions",
-                        dimension == 2 ? " (every interior vertex has even valence: the mesh is 3-colourable "
-                                         "and adding (s, t, -s-t) to the three colour classes keeps "
-                                         "every barycenter)"
-                                       : " (a pattern of values summing to 0 on every face exists)",
+                        r.dimension, "-dimensional family of solutions",
+                        r.dimension == 2 ? " (every interior vertex has even valence: the mesh is 3-colourable "
+                                           "and adding (s, t, -s-t) to the three colour classes keeps "
+                                           "every barycenter)"
+                                         : " (a pattern of values summing to 0 on every face exists)",
                         "; Proposition 3 needs two adjacent interior vertices of odd valence");
-    }
-    const Equation& e1 = equations[first];
-    const Equation& e2 = equations[second];
-    auto ft = [](std::int64_t x) { return FT(x); };
-    const FT det = ft(e1.A) * ft(e2.C) - ft(e2.A) * ft(e1.C);
-    const Vector S = (e1.R * ft(e2.C) - e2.R * ft(e1.C)) / det + noise;
-    const Vector T = (e2.R * ft(e1.A) - e1.R * ft(e2.A)) / det + noise;
-    for (std::size_t q = begin; q < queue.size(); ++q)
-      for (const std::uint32_t u : flat.faces[queue[q]].corner) {
-        auto& cu = sym[u];
-        if (cu.a != 0 || cu.c != 0) {
-          P[u] = P[u] + S * ft(cu.a) + T * ft(cu.c);
-          cu = {0, 0};
-        }
-      }
-    for (const Equation& e : equations)
-      check_residual(state, e.R - S * ft(e.A) - T * ft(e.C), e.face);
+    // With doubles a coefficient beyond 2^53 is not even representable, and the points are sums
+    // of terms that large which cancel: no digit of the result would be right.
+    if (!exact && r.coefficient_bits > std::size_t(std::numeric_limits<double>::digits))
+      throw_input_error_with_hint(
+          Error_kind::wrong_topology,
+          "use an exact constructions kernel (CGAL::Exact_predicates_exact_constructions_kernel), with "
+          "which the same barycenters give the points exactly",
+          caller, ": the component of face ", fi, " has no edge of two interior vertices of odd ",
+          "valence, and the symbolic start, whose two unknown vertices are fixed by the first two ",
+          "independent face equations (at face ", r.face, ", after ", r.symbolic_faces, " faces), needs ",
+          "integer coefficients of ", r.coefficient_bits, " bits until then: with doubles the rounding errors ",
+          "are amplified about 2^", r.coefficient_bits, " times, so the reconstruction would be meaningless");
   }
 
   stats.steps = state.steps;
