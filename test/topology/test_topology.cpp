@@ -1,4 +1,4 @@
-// Tests of topology.h and IO/read_mesh.h: invariants of real meshes against known values and
+// Tests of topology.h, soup_diagnosis.h and IO/read_mesh.h: invariants of real meshes against known values and
 // against an independent computation on the raw polygon soup, every entry check, every soup
 // check, and the reader's handling of broken files.
 
@@ -6,6 +6,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/soup_diagnosis.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
 #include "test_data.h"
@@ -26,7 +27,9 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace SMA = CGAL::Surface_mesh_analysis;
@@ -626,4 +629,253 @@ BOOST_AUTO_TEST_CASE(reader_rejects_broken_files_with_their_reason)
   Surface_mesh mesh;
   BOOST_CHECK_EXCEPTION(SMA::IO::read_surface_mesh("does/not/exist.off", mesh), SMA::Invalid_input,
                         message_contains("cannot open 'does/not/exist.off'"));
+}
+
+// ------------------------------------------------------------------ soup diagnosis
+
+namespace {
+
+using Indices = std::vector<std::size_t>;
+
+/// Edges as text, "(0,1) (2,3)", so that a failed comparison prints them.
+std::string edges_text(const std::vector<SMA::Soup_edge>& edges)
+{
+  std::string text;
+  for (const auto& e : edges)
+    text += (text.empty() ? "(" : " (") + std::to_string(e[0]) + "," + std::to_string(e[1]) + ")";
+  return text;
+}
+
+/// "true", "false" or "null" (not manifold), as `sma info --lenient` prints it.
+std::string orientability(const SMA::Soup_diagnosis& d)
+{
+  const std::optional<bool> orientable = d.is_orientable();
+  return orientable ? (*orientable ? "true" : "false") : "null";
+}
+
+/// A strip of 2n triangles around the z axis, closed with a half twist (a Moebius strip) or
+/// without (an annulus). Points 2i and 2i+1 are the two ends of the i-th rung.
+void make_strip(int n, bool twisted, std::vector<Point>& points, Polygons& triangles)
+{
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * CGAL_PI * i / n;
+    for (double s : {-0.3, 0.3}) {
+      const double w = twisted ? s * std::cos(t / 2) : s;
+      points.emplace_back((1 + w) * std::cos(t), (1 + w) * std::sin(t),
+                          twisted ? s * std::sin(t / 2) : 0.0);
+    }
+  }
+  for (std::size_t i = 0; i < std::size_t(n); ++i) {
+    const bool last = i + 1 == std::size_t(n);
+    const std::size_t a = 2 * i, b = 2 * i + 1;
+    const std::size_t c = last ? (twisted ? 1 : 0) : 2 * i + 2;
+    const std::size_t d = last ? (twisted ? 0 : 1) : 2 * i + 3;
+    triangles.push_back({a, b, d});
+    triangles.push_back({a, d, c});
+  }
+}
+
+/// The diagnosis agrees with check_polygon_soup(): it throws exactly when the diagnosis finds
+/// one of the problems it rejects (isolated points, degenerate and duplicate polygons pass).
+void check_agrees_with_soup_check(const std::vector<Point>& points, const Polygons& polygons,
+                                  const SMA::Soup_diagnosis& d)
+{
+  const bool rejected = polygons.empty() || !d.is_manifold() || d.non_finite_points.count > 0 ||
+                        d.inconsistently_oriented_edges.count > 0 ||
+                        d.non_orientable_components.count > 0;
+  bool threw = false;
+  try {
+    SMA::check_polygon_soup(points, polygons);
+  } catch (const SMA::Invalid_input&) {
+    threw = true;
+  }
+  BOOST_TEST(threw == rejected);
+}
+
+/// Only the classes named in `nonzero` have elements (boundary edges aside).
+void check_only_problems(const SMA::Soup_diagnosis& d, const std::set<std::string>& nonzero)
+{
+  const std::map<std::string, std::size_t> counts = {
+      {"short", d.short_polygons.count},
+      {"repeated", d.repeated_vertices.count},
+      {"out_of_range", d.out_of_range_indices.count},
+      {"non_finite", d.non_finite_points.count},
+      {"isolated", d.isolated_points.count},
+      {"degenerate", d.degenerate_polygons.count},
+      {"duplicate", d.duplicate_polygons.count},
+      {"nm_edge", d.non_manifold_edges.count},
+      {"nm_vertex", d.non_manifold_vertices.count},
+      {"same_direction", d.inconsistently_oriented_edges.count},
+      {"non_orientable", d.non_orientable_components.count}};
+  for (const auto& [name, count] : counts)
+    BOOST_TEST_CONTEXT(name) { BOOST_TEST((count > 0) == (nonzero.count(name) > 0)); }
+}
+
+const std::vector<Point> six_points = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0),
+                                       Point(1, 1, 0), Point(0, 0, 1), Point(-1, 0, -1)};
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(diagnosis_of_moebius_strip_and_annulus)
+{
+  // 8 rungs, 16 points, 16 triangles; χ = 0 for both, hence 32 edges, 16 of them on the border
+  // (one circle through all points for the strip, two circles of 8 for the annulus).
+  for (const bool twisted : {true, false}) {
+    BOOST_TEST_CONTEXT((twisted ? "Moebius strip" : "annulus"))
+    {
+      std::vector<Point> points;
+      Polygons triangles;
+      make_strip(8, twisted, points, triangles);
+      const auto d = SMA::diagnose_polygon_soup(points, triangles);
+      BOOST_TEST(d.used_points == 16u);
+      BOOST_TEST(d.edges == 32u);
+      BOOST_TEST(d.euler_characteristic() == 0);
+      BOOST_TEST(d.boundary_edges.count == 16u);
+      BOOST_TEST(d.is_manifold());
+      BOOST_REQUIRE(d.components.size() == 1u);
+      BOOST_TEST(d.components[0].polygons == 16u);
+      BOOST_TEST(orientability(d) == (twisted ? "false" : "true"));
+      BOOST_TEST(d.components[0].orientable == !twisted);
+      if (twisted) {
+        // The gluing of the last rung to the first reverses it: triangles 0 and 15 both walk
+        // 0 -> 1, the only edge whose two triangles disagree.
+        BOOST_TEST(edges_text(d.inconsistently_oriented_edges.first) == "(0,1)");
+        BOOST_TEST(d.non_orientable_components.count == 1u);
+        check_only_problems(d, {"same_direction", "non_orientable"});
+      } else {
+        check_only_problems(d, {});
+      }
+      check_agrees_with_soup_check(points, triangles, d);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(diagnosis_of_edges_walked_in_the_same_direction)
+{
+  const Polygons polygons = {{0, 1, 2}, {1, 2, 3}};
+  const auto d = SMA::diagnose_polygon_soup(six_points, polygons);
+  BOOST_TEST(d.inconsistently_oriented_edges.count == 1u);
+  BOOST_TEST(edges_text(d.inconsistently_oriented_edges.first) == "(1,2)");
+  BOOST_TEST(d.is_manifold());
+  BOOST_TEST(orientability(d) == "true"); // flipping face 1 repairs it
+  BOOST_TEST(d.edges == 5u);
+  BOOST_TEST(edges_text(d.boundary_edges.first) == "(0,1) (0,2) (1,3) (2,3)");
+  // points 4 and 5 are named by no polygon
+  BOOST_TEST(d.isolated_points.first == Indices({4, 5}), boost::test_tools::per_element());
+  check_only_problems(d, {"same_direction", "isolated"});
+  check_agrees_with_soup_check(six_points, polygons, d);
+}
+
+BOOST_AUTO_TEST_CASE(diagnosis_of_a_book_of_three_triangles)
+{
+  const Polygons polygons = {{0, 1, 2}, {1, 0, 4}, {0, 1, 5}, {2, 1, 3}};
+  const auto d = SMA::diagnose_polygon_soup(six_points, polygons);
+  BOOST_TEST(d.non_manifold_edges.count == 1u);
+  BOOST_TEST(edges_text(d.non_manifold_edges.first) == "(0,1)");
+  // Across the manifold edges only, the corners at 0 and at 1 form three fans each.
+  BOOST_TEST(d.non_manifold_vertices.first == Indices({0, 1}), boost::test_tools::per_element());
+  BOOST_TEST(!d.is_manifold());
+  BOOST_TEST(orientability(d) == "null");
+  BOOST_REQUIRE(d.components.size() == 1u); // joined through the edge (0, 1)
+  BOOST_TEST(d.components[0].polygons == 4u);
+  BOOST_TEST(d.edges == 9u);
+  BOOST_TEST(d.boundary_edges.count == 7u); // all but (0, 1) and (1, 2)
+  BOOST_TEST(d.euler_characteristic() == 6 - 9 + 4);
+  check_only_problems(d, {"nm_edge", "nm_vertex"});
+  check_agrees_with_soup_check(six_points, polygons, d);
+}
+
+BOOST_AUTO_TEST_CASE(diagnosis_of_a_bowtie)
+{
+  // Two triangles that share point 0 only, plus a third glued to the first along (1, 2).
+  const Polygons polygons = {{0, 1, 2}, {0, 4, 5}, {2, 1, 3}};
+  const auto d = SMA::diagnose_polygon_soup(six_points, polygons);
+  BOOST_TEST(d.non_manifold_vertices.first == Indices({0}), boost::test_tools::per_element());
+  BOOST_TEST(d.non_manifold_edges.count == 0u);
+  BOOST_TEST(!d.is_manifold());
+  BOOST_TEST(orientability(d) == "null");
+  BOOST_REQUIRE(d.components.size() == 2u); // a vertex does not join components
+  BOOST_TEST(d.components[0].first_polygon == 0u);
+  BOOST_TEST(d.components[0].polygons == 2u);
+  BOOST_TEST(d.components[1].first_polygon == 1u);
+  BOOST_TEST(d.components[1].polygons == 1u);
+  check_only_problems(d, {"nm_vertex"});
+  check_agrees_with_soup_check(six_points, polygons, d);
+}
+
+BOOST_AUTO_TEST_CASE(diagnosis_of_degenerate_and_duplicate_polygons)
+{
+  const std::vector<Point> points = {Point(0, 0, 0), Point(1, 1, 1), Point(2, 2, 2), Point(3, 3, 3),
+                                     Point(1, 0, 0), Point(0.5, 1e-300, 0), Point(0, 0, 0)};
+  const Polygons polygons = {
+      {0, 1, 2},     // collinear
+      {0, 4, 5},     // a sliver, exactly not degenerate
+      {0, 1, 2, 3},  // four corners on one line
+      {0, 6, 4},     // two corners at one position
+      {5, 4, 0},     // the points of polygon 1 again
+      {4, 0, 5},     // and again
+  };
+  const auto d = SMA::diagnose_polygon_soup(points, polygons);
+  BOOST_TEST(d.degenerate_polygons.first == Indices({0, 2, 3}), boost::test_tools::per_element());
+  BOOST_TEST(d.duplicate_polygons.first == Indices({4, 5}), boost::test_tools::per_element());
+  // the exact answer on the sliver, checked with the exact kernel
+  using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+  BOOST_TEST(!CGAL::collinear(EK::Point_3(0, 0, 0), EK::Point_3(1, 0, 0), EK::Point_3(0.5, 1e-300, 0)));
+}
+
+BOOST_AUTO_TEST_CASE(diagnosis_of_invalid_polygons_and_points)
+{
+  std::vector<Point> points = six_points;
+  points[3] = Point(std::nan(""), 0, 0);
+  const Polygons polygons = {{0, 1, 2}, {0, 1}, {0, 1, 9}, {2, 1, 0, 1}, {2, 1, 3}, {}};
+  const auto d = SMA::diagnose_polygon_soup(points, polygons);
+  BOOST_TEST(d.short_polygons.first == Indices({1, 5}), boost::test_tools::per_element());
+  BOOST_TEST(d.out_of_range_indices.first == Indices({2}), boost::test_tools::per_element());
+  BOOST_TEST(d.repeated_vertices.first == Indices({3}), boost::test_tools::per_element());
+  BOOST_TEST(d.non_finite_points.first == Indices({3}), boost::test_tools::per_element());
+  BOOST_TEST(d.isolated_points.first == Indices({4, 5}), boost::test_tools::per_element());
+  // Only polygons 0 and 4 are valid: two triangles glued along (1, 2), oppositely walked.
+  BOOST_TEST(d.valid_polygons == 2u);
+  BOOST_TEST(d.used_points == 4u);
+  BOOST_TEST(d.edges == 5u);
+  BOOST_TEST(d.inconsistently_oriented_edges.count == 0u);
+  BOOST_TEST(d.degenerate_polygons.count == 0u); // polygon 4 has a NaN point: not tested
+  BOOST_TEST(!d.is_manifold());
+  check_only_problems(d, {"short", "out_of_range", "repeated", "non_finite", "isolated"});
+  check_agrees_with_soup_check(points, polygons, d);
+
+  // Counts are complete; lists stop at max_listed.
+  std::vector<Point> many(20, Point(0, 0, 0));
+  const auto lone = SMA::diagnose_polygon_soup(many, Polygons{{0, 1, 2}}, 4);
+  BOOST_TEST(lone.isolated_points.count == 17u);
+  BOOST_TEST(lone.isolated_points.first == Indices({3, 4, 5, 6}), boost::test_tools::per_element());
+
+  const auto empty = SMA::diagnose_polygon_soup(std::vector<Point>(), Polygons());
+  BOOST_TEST(empty.components.empty());
+  BOOST_TEST(empty.euler_characteristic() == 0);
+}
+
+BOOST_AUTO_TEST_CASE(diagnosis_of_valid_meshes_finds_no_problem)
+{
+  const Known_topology meshes[] = {{"cow.off", 1, 0, 0}, {"mech-holes-shark.off", 1, 0, 4},
+                                   {"knot2.off", 2, 1, 0}};
+  for (const auto& known : meshes) {
+    BOOST_TEST_CONTEXT(known.file)
+    {
+      std::vector<Point> points;
+      Polygons polygons;
+      BOOST_REQUIRE(CGAL::IO::read_polygon_soup(sma_test::data_path(known.file), points, polygons));
+      const auto d = SMA::diagnose_polygon_soup(points, polygons);
+      check_only_problems(d, {});
+      BOOST_TEST(orientability(d) == "true");
+      BOOST_TEST(d.components.size() == known.components);
+      BOOST_TEST((d.boundary_edges.count == 0) == (known.boundaries == 0));
+      // χ = Σ (2 − 2g − b) over the components
+      BOOST_TEST(d.euler_characteristic() ==
+                 long(known.components) * (2 - 2 * known.genus_per_component) - long(known.boundaries));
+      const Soup_invariants independent = soup_invariants(points.size(), polygons);
+      BOOST_TEST(d.euler_characteristic() == independent.euler_characteristic);
+      BOOST_TEST(d.used_points == points.size());
+    }
+  }
 }
