@@ -114,3 +114,8 @@ if(SMA_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
 add_subdirectory(doc)
+
+option(SMA_FUZZ "Build the libFuzzer targets of test/fuzz (clang only)" OFF)
+if(SMA_FUZZ)
+  add_subdirectory(test/fuzz)
+endif()

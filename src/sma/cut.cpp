@@ -5,6 +5,7 @@
 #include "command.h"
 #include "input_mesh.h"
 #include "json_output.h"
+#include "option_values.h"
 #include "output_files.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/png.h>
@@ -93,7 +94,7 @@ int run_cut(const Arguments& args)
   po::options_description options("options");
   std::string input, method = "loops", meridian = "shortest", link = "bifurcations", obj_path, json_path,
       png_path;
-  std::size_t roots = 4;
+  int roots = 4;
   Field_request field;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
       "cut", po::value(&method),
@@ -105,7 +106,7 @@ int run_cut(const Arguments& args)
       "link", po::value(&link),
       "reeb: how the boundaries left by the meridians are joined: bifurcations (a shortest-path "
       "tree) | no-bifurcations | source (default bifurcations)")(
-      "roots", po::value(&roots), "roots of the shortest-path tree tried, 1 to 64 (default 4)")(
+      "roots", bounded_integer(&roots, 1, 64, "roots"), "roots of the shortest-path tree tried, 1 to 64 (default 4)")(
       "out", po::value(&obj_path), "write the mesh and the cut curves (OBJ, `l` polylines)")(
       "json", po::value(&json_path), "write the report as JSON")(
       "png", po::value(&png_path), "write a picture of the cut on the surface");
@@ -131,10 +132,7 @@ int run_cut(const Arguments& args)
   cut_options.link = link == "no-bifurcations" ? SMA::Boundary_link::no_bifurcations
                      : link == "source"        ? SMA::Boundary_link::source_point
                                                : SMA::Boundary_link::tree;
-  if (roots < 1 || roots > 64)
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                             "--roots " + std::to_string(roots) + ": expected 1 to 64");
-  cut_options.loop_roots = roots;
+  cut_options.loop_roots = std::size_t(roots);
 
   Mesh mesh;
   read_input_mesh(input, mesh);

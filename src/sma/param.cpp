@@ -20,6 +20,7 @@
 #include <CGAL/Surface_mesh_analysis/patch_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -236,7 +237,7 @@ int run_param(const Arguments& args)
       "default loops. A genus-0 patch is cut by --link unless --cut is given")(
       "meridian", po::value(&meridian), "--cut reeb: shortest | middle meridian of each arc (default shortest)")(
       "svg", po::value(&svg), "write the UV layout, faces coloured by L2 stretch, cut in red")(
-      "json", po::value(&json_path), "write the distortion statistics as JSON")(
+      "json", po::value(&json_path), "write the distortion statistics and the time taken (\"seconds\") as JSON")(
       "png", po::value(&png),
       "surfaces cut along a cut graph: write a picture of the mesh textured with a checkerboard "
       "through its UVs, the cut drawn");
@@ -257,8 +258,8 @@ int run_param(const Arguments& args)
                                 "stderr and its\nreason in the JSON (\"fallback_reason\").",
                        args, options, positional, values))
     return success;
-  refuse_overwriting_inputs({{"OUT", output}, {"--svg", svg}, {"--json", json_path}, {"--png", png}},
-                            {input});
+  check_outputs({{"OUT", output, "obj"}, {"--svg", svg, "svg"}, {"--json", json_path}, {"--png", png, "png"}},
+                {input});
 
   SMA::Convex_combination_options map;
   map.weights = parse_choice<SMA::Weight_type>(
@@ -288,6 +289,7 @@ int run_param(const Arguments& args)
   Mesh mesh;
   read_input_mesh(input, mesh);
   const auto topology = SMA::topology_summary(mesh);
+  const auto start = std::chrono::steady_clock::now();
 
   json report = {{"input", input},
                  {"output", output},
@@ -415,6 +417,7 @@ int run_param(const Arguments& args)
   report["vertices"] = disk.number_of_vertices();
   report["faces"] = disk.number_of_faces();
   report["distortion"] = summary_json(distortion);
+  report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Output_files files; // committed together: a failure leaves none of them
   write_obj(files.add(output), positions, disk, uv, position_of);
   if (!svg.empty()) {

@@ -100,7 +100,7 @@ void soup_to_mesh(const std::vector<Point>& points, const Polygons& polygons, Po
   try {
     SMA::check_polygon_soup(points, polygons);
   } catch (const SMA::Invalid_input& e) {
-    throw SMA::Invalid_input(e.kind(), "'" + path + "': " + e.what());
+    throw e.prefixed("'" + path + "': ");
   }
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
 }

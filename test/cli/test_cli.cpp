@@ -291,6 +291,8 @@ BOOST_AUTO_TEST_CASE(param_writes_uvs_of_disks_and_of_surfaces_of_any_genus)
   for (std::size_t at = obj.find("\nvt "); at != std::string::npos; at = obj.find("\nvt ", at + 1))
     ++texture_coordinates;
   BOOST_TEST(texture_coordinates == 2337u); // one UV per vertex of the disk
+  const nlohmann::json mushroom = nlohmann::json::parse(read_file("cli_mushroom.json"));
+  BOOST_TEST(double(mushroom["seconds"]) >= 0); // the time of the cut and map, a number
   const Run_result knot = run_sma("param '" + sma_test::data_path("knot1.off") + "' cli_knot.obj");
   BOOST_REQUIRE_MESSAGE(knot.status == 0, knot.err);
   BOOST_TEST(knot.out.find("\"genus\": 1") != std::string::npos);
@@ -988,11 +990,28 @@ BOOST_AUTO_TEST_CASE(options_out_of_bounds_or_malformed_are_refused_before_any_w
   check_rejected("render " + in + " --out cli_r.jpg", "this file is written as png");
   check_rejected("cut " + in + " --out cli_c.off", "this file is written as obj");
   check_rejected("reeb " + in + " --field height --svg cli_r.png", "this file is written as svg");
+  check_rejected("param cli_disk.off cli_p.off", "OUT 'cli_p.off': this file is written as obj");
+  check_rejected("cut " + in + " --roots -1", "--roots -1 is out of range: it must be from 1 to 64");
   check_rejected("dual " + in + " cli_d.stl", ".stl holds only triangles and this mesh has polygonal faces");
   check_rejected("dual " + in + " cli_d.xyz", "unknown mesh file extension '.xyz'");
   for (const char* name : {"cli_s.off", "cli_g.off", "cli_f.off", "cli_c.obj", "cli_b.off", "cli_q.stl", "cli_r.jpg",
-                           "cli_c.off", "cli_r.png", "cli_d.stl", "cli_d.xyz"})
+                           "cli_c.off", "cli_r.png", "cli_d.stl", "cli_d.xyz", "cli_p.off"})
     BOOST_TEST(!fs::exists(name), name << " was written");
   // No command: one line on stderr, nothing on stdout.
   check_rejected("", "no command given (see sma --help)");
+}
+
+BOOST_AUTO_TEST_CASE(every_file_the_fuzzers_broke_the_reader_with_is_refused_in_one_line)
+{
+  // test/fuzz/regressions: inputs on which the readers once crashed, overran a buffer, hung or
+  // allocated gigabytes (doc/pages/developer.md, Fuzzing). Beside data/ in the source tree.
+  const fs::path regressions = fs::path(sma_test::data_dir()).parent_path() / "test" / "fuzz" / "regressions";
+  BOOST_REQUIRE_MESSAGE(fs::is_directory(regressions), regressions);
+  std::size_t files = 0;
+  for (const auto& folder : fs::directory_iterator(regressions))
+    for (const auto& file : fs::directory_iterator(folder.path())) {
+      ++files;
+      check_rejected("info '" + file.path().string() + "'", "sma info: ", "", "ulimit -v 1000000; ulimit -t 20;");
+    }
+  BOOST_TEST(files >= 13u);
 }

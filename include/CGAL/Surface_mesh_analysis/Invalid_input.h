@@ -81,6 +81,13 @@ public:
   /// Advice naming the C++ API, or an empty string.
   const std::string& api_hint() const noexcept { return api_hint_; }
 
+  /// The same problem with `prefix` (such as the caller's name or a file's path) before its
+  /// reason, its kind and advice kept: what a function rethrows with its context.
+  Invalid_input prefixed(const std::string& prefix) const
+  {
+    return Invalid_input(kind_, prefix + reason_, api_hint_);
+  }
+
 private:
   Error_kind kind_;
   std::string reason_;

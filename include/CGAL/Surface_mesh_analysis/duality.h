@@ -286,7 +286,7 @@ void check_connectivity(const TriangleMesh& tm, const NamedParameters& np, const
     internal::check_manifold_triangle_mesh(tm, np);
     check_no_removed_elements(tm);
   } catch (const Invalid_input& e) {
-    throw Invalid_input(e.kind(), std::string(caller) + ": " + e.reason(), e.api_hint());
+    throw e.prefixed(std::string(caller) + ": ");
   }
 }
 
@@ -542,7 +542,7 @@ reconstruct_from_dual(const PolygonMesh& dual, TriangleMesh& primal,
   try {
     check_no_removed_elements(dual);
   } catch (const Invalid_input& e) {
-    throw Invalid_input(e.kind(), std::string(caller) + ": the dual: " + e.what());
+    throw e.prefixed(std::string(caller) + ": the dual: ");
   }
   for (auto h : halfedges(dual))
     if (is_border(h, dual))

@@ -251,30 +251,6 @@ void diagnose_duplicate_polygons(const PolygonRange& polygons, const std::vector
     d.duplicate_polygons.add(p, d.max_listed);
 }
 
-/// The edge uses of the valid polygons, sorted so that the uses of one edge are adjacent; the
-/// corner indices count the corners of every polygon, valid or not.
-template <class PolygonRange>
-std::vector<Edge_use> valid_edge_uses(const PolygonRange& polygons, const std::vector<bool>& valid)
-{
-  std::vector<Edge_use> uses;
-  std::size_t corner = 0;
-  for (std::size_t p = 0; p < polygons.size(); ++p) {
-    const auto& polygon = polygons[p];
-    const std::size_t n = polygon.size();
-    for (std::size_t i = 0; valid[p] && i < n; ++i) {
-      const std::size_t s = polygon[i], t = polygon[(i + 1) % n];
-      const std::size_t cs = corner + i, ct = corner + (i + 1) % n;
-      if (s < t)
-        uses.push_back({s, t, p, cs, ct, true});
-      else
-        uses.push_back({t, s, p, ct, cs, false});
-    }
-    corner += n;
-  }
-  std::sort(uses.begin(), uses.end());
-  return uses;
-}
-
 /// The ranges [begin, end) of `uses` that are the uses of one edge.
 inline std::vector<std::pair<std::size_t, std::size_t>> edge_runs(const std::vector<Edge_use>& uses)
 {
@@ -438,7 +414,7 @@ Soup_diagnosis diagnose_polygon_soup(const PointRange& points, const PolygonRang
   const std::vector<bool> valid = internal::diagnose_soup_polygons(polygons, d);
   internal::diagnose_soup_geometry(points, polygons, valid, d);
   internal::diagnose_duplicate_polygons(polygons, valid, d);
-  const std::vector<internal::Edge_use> uses = internal::valid_edge_uses(polygons, valid);
+  const std::vector<internal::Edge_use> uses = internal::sorted_edge_uses(polygons, &valid);
   const auto runs = internal::edge_runs(uses);
   internal::diagnose_soup_edges(uses, runs, d);
   internal::diagnose_soup_vertices(polygons, valid, uses, runs, d);

@@ -340,7 +340,7 @@ Topology_summary<TriangleMesh> checked_topology_summary(const TriangleMesh& tm,
   } catch (const Invalid_input& e) {
     if (caller.empty())
       throw;
-    throw Invalid_input(e.kind(), caller + ": " + e.what());
+    throw e.prefixed(caller + ": ");
   }
 }
 

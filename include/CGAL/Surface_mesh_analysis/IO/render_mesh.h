@@ -493,7 +493,7 @@ Image render_mesh(const TriangleMesh& tm,
     check_triangle_mesh(tm, np);
     check_finite_coordinates(tm, np);
   } catch (const Invalid_input& e) {
-    throw Invalid_input(e.kind(), std::string("render_mesh: ") + e.what());
+    throw e.prefixed("render_mesh: ");
   }
 
   const render::Mesh_geometry<TriangleMesh, NamedParameters> geometry(tm, np);

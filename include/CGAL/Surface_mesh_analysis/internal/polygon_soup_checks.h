@@ -71,16 +71,17 @@ void check_soup_points_finite(const PointRange& points)
                           v, " has ", "xyz"[i], " = ", CGAL::to_double(points[v][i]));
 }
 
-/// All edge uses, sorted so that the uses of one edge are adjacent.
+/// All edge uses, sorted so that the uses of one edge are adjacent; only those of the polygons
+/// p with `(*valid)[p]` when `valid` is given (corner indices still count every polygon).
 template <class PolygonRange>
-std::vector<Edge_use> sorted_edge_uses(const PolygonRange& polygons)
+std::vector<Edge_use> sorted_edge_uses(const PolygonRange& polygons, const std::vector<bool>* valid = nullptr)
 {
   std::vector<Edge_use> uses;
   std::size_t corner = 0;
   for (std::size_t p = 0; p < polygons.size(); ++p) {
     const auto& polygon = polygons[p];
     const std::size_t n = polygon.size();
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; (valid == nullptr || (*valid)[p]) && i < n; ++i) {
       const std::size_t s = polygon[i], t = polygon[(i + 1) % n];
       const std::size_t cs = corner + i, ct = corner + (i + 1) % n;
       if (s < t)

@@ -11,6 +11,8 @@
 // (or loop for minutes). Every count is checked here against the bytes that remain in the file
 // first, so that what is then allocated is bounded by a small multiple of the file's size.
 
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstddef>
@@ -28,6 +30,15 @@ namespace CGAL {
 namespace Surface_mesh_analysis {
 namespace IO {
 namespace internal {
+
+/// Removes the comment ('#' to the end) of `line`; true when something else than blanks is left.
+inline bool strip_comment(std::string& line)
+{
+  const auto hash = line.find('#');
+  if (hash != std::string::npos)
+    line.erase(hash);
+  return line.find_first_not_of(" \t\r\f\v") != std::string::npos;
+}
 
 /// Walks the bytes of a file kept in memory: tokens, lines, and the bytes that remain.
 class Byte_cursor
@@ -82,10 +93,7 @@ public:
   {
     while (!at_end()) {
       text = line();
-      const auto hash = text.find('#');
-      if (hash != std::string::npos)
-        text.erase(hash);
-      if (text.find_first_not_of(" \t\r\f\v") != std::string::npos)
+      if (strip_comment(text))
         return true;
     }
     return false;
@@ -172,40 +180,170 @@ inline std::string off_truncation(Byte_cursor& in, std::uint64_t vertices, std::
   return otherwise;
 }
 
-/// The first problem of the counts of the ASCII or binary OFF file in `bytes`, or "".
-/// Anything this reading does not understand is left to CGAL's reader and its diagnosis.
-inline std::string off_count_problem(const std::string& bytes)
+/// The flags of an OFF keyword, as CGAL's header reader parses them: [ST][C][N][4][n]OFF.
+struct Off_keyword
+{
+  bool valid = false, textures = false, colors = false, normals = false, homogeneous = false,
+       dimensional = false;
+  std::string text;
+};
+
+inline Off_keyword parse_off_keyword(const std::string& text)
+{
+  Off_keyword k;
+  k.text = text;
+  std::size_t j = 0;
+  auto flag = [&](const char* letters) {
+    const std::size_t n = std::strlen(letters);
+    if (text.compare(j, n, letters) != 0)
+      return false;
+    j += n;
+    return true;
+  };
+  k.textures = flag("ST");
+  k.colors = flag("C");
+  k.normals = flag("N");
+  k.homogeneous = flag("4");
+  k.dimensional = flag("n");
+  k.valid = text.compare(j, std::string::npos, "OFF") == 0;
+  return k;
+}
+
+/// The first control byte (other than blanks and line ends) of `bytes` after `from`, or npos.
+inline std::size_t first_control_byte(const std::string& bytes, std::size_t from)
+{
+  for (std::size_t i = from; i < bytes.size(); ++i) {
+    const auto c = static_cast<unsigned char>(bytes[i]);
+    if ((c < 32 && !std::isspace(c)) || c == 127)
+      return i;
+  }
+  return std::string::npos;
+}
+
+/// Each element of a binary OFF file (keyword OFF only) checked against the bytes that remain:
+/// 3 floats per vertex, then per face a count, its indices, a colour count and its colours.
+inline std::string binary_off_problem(Byte_cursor& in)
+{
+  auto be32 = [&]() {
+    const auto* b = reinterpret_cast<const unsigned char*>(in.data());
+    const std::uint32_t value =
+        (std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) | (std::uint32_t(b[2]) << 8) | b[3];
+    in.skip(4);
+    return value;
+  };
+  if (in.remaining() < 12)
+    return "the binary OFF file ends inside its counts";
+  const std::uint64_t vertices = be32(), faces = be32();
+  be32(); // edges, unused
+  const long double needed = 12.0L * vertices + 8.0L * faces;
+  if (needed > in.remaining())
+    return too_few_bytes("the binary OFF header announces " + std::to_string(vertices) + " vertices and " +
+                             std::to_string(faces) + " faces",
+                         needed, in.remaining());
+  in.skip(std::size_t(vertices) * 12);
+  for (std::uint64_t f = 0; f < faces; ++f)
+    for (const char* what : {" vertex indices", " colour values"}) {
+      if (in.remaining() < 4)
+        return "the binary OFF file is truncated inside face " + std::to_string(f);
+      const std::uint64_t count = be32();
+      if (4.0L * count > in.remaining())
+        return too_few_bytes("face " + std::to_string(f) + " announces " + std::to_string(count) + what,
+                             4.0L * count, in.remaining());
+      in.skip(std::size_t(count) * 4);
+    }
+  return std::string();
+}
+
+/// A vertex line of `tokens` numbers checked against what the keyword says it holds: its
+/// coordinates (and normal, texture coordinates), and for C, 1, 3 or 4 colour values (CGAL's
+/// reader overruns its buffer otherwise).
+inline std::string off_vertex_problem(const Off_keyword& k, std::uint64_t v, std::size_t tokens)
+{
+  const std::size_t base = (k.homogeneous ? 4 : 3) + (k.normals ? 3 : 0) + (k.textures ? 2 : 0);
+  const std::size_t colors = tokens >= base ? tokens - base : 0;
+  if (tokens >= base && (!k.colors || colors == 1 || colors == 3 || colors == 4))
+    return std::string();
+  return "vertex " + std::to_string(v) + " has " + std::to_string(tokens) + " numbers on its line; a " + k.text +
+         " vertex needs " + std::to_string(base) + (k.colors ? " and 1, 3 or 4 colour values" : "") +
+         " (one vertex per line)";
+}
+
+/// A face line: a vertex count, that many indices of existing vertices, and 0, 1, 3 or 4
+/// colour values (one face per line, as CGAL's reader then reads its colour to the line's end).
+inline std::string off_face_problem(const std::vector<std::string_view>& tokens, std::uint64_t f,
+                                    std::uint64_t vertices, std::size_t remaining_bytes)
+{
+  std::uint64_t count = 0;
+  const std::string where = "face " + std::to_string(f);
+  if (tokens.empty() || !parse_count(tokens[0], count))
+    return where + " does not start with a non-negative integer vertex count";
+  const std::string list = ascii_list_problem("face", f, count, tokens.size() - 1, remaining_bytes);
+  if (!list.empty())
+    return list;
+  if (count > tokens.size() - 1)
+    return where + " announces " + std::to_string(count) + " vertices but its line has " +
+           std::to_string(tokens.size() - 1) + " values (one face per line)";
+  for (std::size_t i = 1; i <= count; ++i) {
+    std::uint64_t index = 0;
+    if (!parse_count(tokens[i], index) || index >= vertices)
+      return "invalid polygon: " + where + " refers to vertex " + std::string(tokens[i]) + " but there are only " +
+             std::to_string(vertices) + " vertices, numbered from 0";
+  }
+  const std::size_t colors = tokens.size() - 1 - std::size_t(count);
+  if (colors == 2 || colors > 4)
+    return where + " has " + std::to_string(colors) + " values after its indices; a colour has 1, 3 or 4";
+  return std::string();
+}
+
+/// The first problem of the counts of the ASCII or binary OFF file in `bytes`, or "" (`kind` is
+/// set to `invalid_polygon` for a face that is not a polygon of the file's vertices). The header
+/// is read as CGAL reads it; the body must have one vertex or face per line. Anything this
+/// reading does not understand is left to CGAL's reader and its diagnosis.
+inline std::string off_count_problem(const std::string& bytes, Error_kind& kind)
 {
   Byte_cursor in(bytes);
-  const std::string keyword = in.token(true);
-  if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0)
-    return std::string();
-  const bool homogeneous_dimension = keyword.find('n') != std::string::npos;
+  std::string first = in.token(true);
+  std::size_t alnum = 0; // CGAL's keyword is the run of letters and digits
+  while (alnum < first.size() && std::isalnum(static_cast<unsigned char>(first[alnum])))
+    ++alnum;
+  const Off_keyword k = parse_off_keyword(first.substr(0, alnum));
+  if (!k.valid)
+    return first.find("OFF") == std::string::npos && first.find("SKEL") == std::string::npos
+               ? std::string() // not an OFF header: diagnose_off() says so
+               : "unknown OFF keyword '" + first + "' (known: [ST][C][N][4][n]OFF)";
+  if (alnum != first.size())
+    return "the OFF keyword '" + first.substr(0, alnum) + "' is followed by '" + first.substr(alnum) + "'";
   std::string next = in.token(true);
-  if (homogeneous_dimension)
-    next = in.token(true);
   if (next == "BINARY") {
+    if (k.text != "OFF")
+      return "binary " + k.text + " files (with colours, normals, textures or dimensions) are not supported: "
+             "convert the file to ASCII OFF or PLY";
     in.skip_line();
-    if (in.remaining() < 12)
-      return std::string();
-    auto be32 = [&](std::size_t at) {
-      const auto* b = reinterpret_cast<const unsigned char*>(in.data()) + at;
-      return (std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) | (std::uint32_t(b[2]) << 8) | b[3];
-    };
-    const std::uint64_t vertices = be32(0), faces = be32(4);
-    const long double needed = 12.0L + 12.0L * vertices + 16.0L * faces;
-    if (needed > in.remaining())
-      return too_few_bytes("the binary OFF header announces " + std::to_string(vertices) + " vertices and " +
-                               std::to_string(faces) + " faces",
-                           needed, in.remaining());
-    return std::string();
+    return binary_off_problem(in);
   }
-  std::uint64_t vertices = 0, faces = 0;
+  if (k.dimensional) {
+    if (next != "3")
+      return "the " + k.text + " file's dimension is '" + next + "'; only 3 is supported";
+    next = in.token(true);
+  }
+  if (const std::size_t control = first_control_byte(bytes, 0); control != std::string::npos)
+    return "the ASCII OFF file has a control byte (" + std::to_string(int(static_cast<unsigned char>(bytes[control]))) +
+           ") at byte " + std::to_string(control);
+  std::uint64_t vertices = 0, faces = 0, edges = 0;
   std::string face_text = in.token(true);
   if (!parse_count(next, vertices) || !parse_count(face_text, faces))
     return "the vertex and face counts of the OFF header ('" + next + " " + face_text +
            "') are not two non-negative integers";
-  in.skip_line();         // the edge count, ignored by readers
+  std::string rest = in.line(); // the edge count, ignored by readers but read by CGAL's as an int
+  if (strip_comment(rest)) {
+    std::vector<std::string_view> tokens;
+    split_tokens(rest, tokens);
+    if (tokens.size() != 1 || !parse_count(tokens[0], edges) || edges > (std::uint64_t(1) << 30))
+      return "the OFF header's edge count '" + rest + "' is not one integer from 0 to 2^30";
+  }
+  if (vertices > (std::uint64_t(1) << 31) || faces > (std::uint64_t(1) << 31))
+    return "the OFF header announces " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+           " faces; CGAL's reader counts them with 32-bit integers";
   const long double needed = 6.0L * vertices + 8.0L * faces - 1;
   if (needed > in.remaining())
     return off_truncation(in, vertices, faces,
@@ -215,15 +353,18 @@ inline std::string off_count_problem(const std::string& bytes)
   std::string line;
   std::vector<std::string_view> tokens;
   for (std::uint64_t v = 0; v < vertices && in.next_meaningful_line(line); ++v) {
+    split_tokens(line, tokens);
+    const std::string problem = off_vertex_problem(k, v, tokens.size());
+    if (!problem.empty())
+      return problem;
   }
   for (std::uint64_t f = 0; f < faces && in.next_meaningful_line(line); ++f) {
     split_tokens(line, tokens);
-    std::uint64_t count = 0;
-    if (tokens.empty() || !parse_count(tokens[0], count))
-      continue; // diagnose_off() names a malformed face
-    const std::string problem = ascii_list_problem("face", f, count, tokens.size() - 1, in.remaining());
-    if (!problem.empty())
+    const std::string problem = off_face_problem(tokens, f, vertices, in.remaining());
+    if (!problem.empty()) {
+      kind = Error_kind::invalid_polygon;
       return problem;
+    }
   }
   return std::string();
 }
@@ -287,7 +428,10 @@ inline bool read_ply_header(Byte_cursor& in, std::string& format, std::vector<Pl
         return false;
       }
       elements.push_back(element);
-    } else if (word == "property" && !elements.empty()) {
+    } else if (word == "property" && elements.empty()) {
+      problem = "the PLY header has a 'property' line before any 'element' line";
+      return false;
+    } else if (word == "property") {
       std::string type, count_type, item_type;
       words >> type;
       Ply_property property;
@@ -418,16 +562,19 @@ inline bool has_byte_order_mark(const std::string& bytes)
 }
 
 /// The problem found before a file in `format` is given to CGAL's reader: a byte-order mark, or
-/// for OFF and PLY the first count that the file's size cannot hold; "" when none.
-inline std::string file_problem_before_reading(const std::string& path, const std::string& format)
+/// for OFF and PLY the first count that the file's size cannot hold or that CGAL's reader would
+/// misread; "" when none. `kind` is the problem's kind (`unreadable_file` unless said otherwise).
+inline std::string file_problem_before_reading(const std::string& path, const std::string& format,
+                                               Error_kind& kind)
 {
+  kind = Error_kind::unreadable_file;
   std::ifstream file(path, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   if (has_byte_order_mark(bytes))
     return "the file starts with a UTF-8 byte-order mark (bytes EF BB BF), which mesh readers do not "
            "accept; remove those three bytes";
   if (format == "off")
-    return off_count_problem(bytes);
+    return off_count_problem(bytes, kind);
   if (format == "ply")
     return ply_count_problem(bytes);
   return std::string();

@@ -8,6 +8,7 @@
 // ASCII OFF file finds what is wrong (a truncated list, a NaN, an index out of range) so that the
 // user is told where to look. It runs only after a failure.
 
+#include <CGAL/Surface_mesh_analysis/IO/internal/file_checks.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 
 #include <cmath>
@@ -33,10 +34,7 @@ public:
   {
     while (std::getline(in_, line)) {
       ++number_;
-      const auto hash = line.find('#');
-      if (hash != std::string::npos)
-        line.erase(hash);
-      if (line.find_first_not_of(" \t\r") != std::string::npos)
+      if (strip_comment(line))
         return true;
     }
     return false;

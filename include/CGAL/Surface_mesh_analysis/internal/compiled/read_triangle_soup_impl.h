@@ -136,11 +136,12 @@ inline void read_soup(const std::string& path, const std::string& format,
                       std::vector<Epick::Point_3>& points,
                       std::vector<std::vector<std::size_t>>& polygons)
 {
-  std::string problem = IO::internal::file_problem_before_reading(path, format);
+  Error_kind problem_kind = Error_kind::unreadable_file;
+  std::string problem = IO::internal::file_problem_before_reading(path, format, problem_kind);
   if (problem.empty() && format == "stl")
     problem = binary_stl_size_problem(path);
   if (!problem.empty())
-    throw Invalid_input(Error_kind::unreadable_file, "cannot read '" + path + "' as " + format + ": " + problem);
+    throw Invalid_input(problem_kind, "cannot read '" + path + "' as " + format + ": " + problem);
   bool parsed = false;
   try {
     Silenced_cerr silence;
@@ -190,12 +191,67 @@ inline bool fan_triangulate(Polygon_mesh& mesh, Polygon_mesh::Face_index f)
 // faces of a dual mesh) defeats the 2D constrained Delaunay triangulation; it is then
 // triangulated as a hole is filled (minimal area in 3D), which needs no projection, and when
 // that fails too (the filling would repeat an edge), by a fan.
+// Whether the corners of face f, projected along the axis its (Newell) normal is closest to, are
+// strictly convex in their order: then a fan is its triangulation, and CGAL's, which can fail on
+// a projection of coincident points, is not needed.
+inline bool is_strictly_convex(const Polygon_mesh& mesh, Polygon_mesh::Face_index f)
+{
+  std::vector<Epick::Point_3> p;
+  for (auto v : vertices_around_face(mesh.halfedge(f), mesh))
+    p.push_back(mesh.point(v));
+  const std::size_t n = p.size();
+  double normal[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = p[i];
+    const auto& b = p[(i + 1) % n];
+    normal[0] += (a.y() - b.y()) * (a.z() + b.z());
+    normal[1] += (a.z() - b.z()) * (a.x() + b.x());
+    normal[2] += (a.x() - b.x()) * (a.y() + b.y());
+  }
+  int drop = 0;
+  for (int axis = 1; axis < 3; ++axis)
+    if (std::abs(normal[axis]) > std::abs(normal[drop]))
+      drop = axis;
+  auto projected = [&](std::size_t i) {
+    const auto& q = p[i % n];
+    return Epick::Point_2(drop == 0 ? q.y() : q.x(), drop == 2 ? q.y() : q.z());
+  };
+  CGAL::Orientation turn = CGAL::COLLINEAR;
+  for (std::size_t i = 0; i < n; ++i) {
+    const CGAL::Orientation o = CGAL::orientation(projected(i), projected(i + 1), projected(i + 2));
+    if (o == CGAL::COLLINEAR || (turn != CGAL::COLLINEAR && o != turn))
+      return false;
+    turn = o;
+  }
+  // the turns agree: convex if the boundary winds once (the angles sum to 2 pi, not a multiple)
+  double winding = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto a = projected(i), b = projected(i + 1), c = projected(i + 2);
+    winding += std::atan2(CGAL::to_double((b.x() - a.x()) * (c.y() - b.y()) - (b.y() - a.y()) * (c.x() - b.x())),
+                          CGAL::to_double((b.x() - a.x()) * (c.x() - b.x()) + (b.y() - a.y()) * (c.y() - b.y())));
+  }
+  return std::abs(winding) < 3 * CGAL_PI; // 2 pi for a convex polygon, 4 pi or more for a star
+}
+
 inline bool triangulate_polygons(Polygon_mesh& mesh)
 {
-  if (Polygon_mesh_processing::triangulate_faces(mesh) ||
-      Polygon_mesh_processing::triangulate_faces(
-          mesh, parameters::use_2d_constrained_delaunay_triangulation(false)))
-    return true;
+  std::vector<Polygon_mesh::Face_index> convex;
+  for (auto f : mesh.faces())
+    if (mesh.degree(f) > 3 && is_strictly_convex(mesh, f))
+      convex.push_back(f);
+  for (auto f : convex)
+    if (!fan_triangulate(mesh, f))
+      return false;
+  // CGAL's triangulation runs on a copy: when it fails, it can leave a face whose halfedges no
+  // longer form a cycle, and the fans below need the polygons as they were.
+  for (const bool cdt : {true, false}) {
+    Polygon_mesh attempt = mesh;
+    if (Polygon_mesh_processing::triangulate_faces(
+            attempt, parameters::use_2d_constrained_delaunay_triangulation(cdt))) {
+      mesh = std::move(attempt);
+      return true;
+    }
+  }
   std::vector<Polygon_mesh::Face_index> polygons;
   for (auto f : mesh.faces())
     if (mesh.degree(f) > 3)
@@ -204,6 +260,29 @@ inline bool triangulate_polygons(Polygon_mesh& mesh)
     if (!fan_triangulate(mesh, f))
       return false;
   return true;
+}
+
+// Refuses a polygon of more than three corners that no triangulation can make of triangles of
+// positive area: two corners at the same point, or all corners on one line (exact predicates).
+inline void check_polygon_is_not_degenerate(const std::string& path, const std::vector<Epick::Point_3>& points,
+                                            const std::vector<std::size_t>& polygon, std::size_t index)
+{
+  std::vector<std::size_t> sorted = polygon;
+  std::sort(sorted.begin(), sorted.end(), [&](std::size_t a, std::size_t b) { return points[a] < points[b]; });
+  for (std::size_t i = 0; i + 1 < sorted.size(); ++i)
+    if (points[sorted[i]] == points[sorted[i + 1]])
+      throw Invalid_input(Error_kind::degenerate_face,
+                          path + ": degenerate polygon: polygon " + std::to_string(index) + " has two corners at the "
+                                 "same point (vertices " + std::to_string(sorted[i]) + " and " +
+                              std::to_string(sorted[i + 1]) + ")");
+  const auto& a = points[polygon[0]];
+  const auto& b = points[polygon[1]];
+  for (std::size_t k = 2; k < polygon.size(); ++k)
+    if (!CGAL::collinear(a, b, points[polygon[k]]))
+      return;
+  throw Invalid_input(Error_kind::degenerate_face, path + ": degenerate polygon: the " +
+                                                       std::to_string(polygon.size()) + " corners of polygon " +
+                                                       std::to_string(index) + " lie on one line");
 }
 
 inline Triangle_soup triangulated_soup(const std::string& path,
@@ -216,6 +295,19 @@ inline Triangle_soup triangulated_soup(const std::string& path,
     throw Invalid_input(Error_kind::not_triangle_mesh,
                         path + ": a polygonal face could not be triangulated");
   mesh.collect_garbage();
+  // What a fan or a hole filling made must still be a valid soup before it becomes a mesh.
+  std::vector<Epick::Point_3> triangle_points(mesh.points().begin(), mesh.points().end());
+  std::vector<std::vector<std::size_t>> triangles;
+  for (auto f : mesh.faces()) {
+    triangles.emplace_back();
+    for (auto v : vertices_around_face(mesh.halfedge(f), mesh))
+      triangles.back().push_back(std::size_t(v));
+  }
+  try {
+    check_polygon_soup(triangle_points, triangles);
+  } catch (const Invalid_input& e) {
+    throw e.prefixed(path + ": after triangulating its polygons: ");
+  }
   Triangle_soup soup;
   soup.points.reserve(mesh.number_of_vertices());
   for (auto v : mesh.vertices()) {
@@ -250,11 +342,13 @@ CGAL_SMA_COMPILED_FUNCTION Triangle_soup read_triangle_soup(const std::string& p
   try {
     check_polygon_soup(points, polygons);
   } catch (const Invalid_input& e) {
-    throw Invalid_input(e.kind(), path + ": " + e.what());
+    throw e.prefixed(path + ": ");
   }
-  for (const auto& polygon : polygons)
-    if (polygon.size() > 3)
+  for (std::size_t p = 0; p < polygons.size(); ++p)
+    if (polygons[p].size() > 3) {
+      check_polygon_is_not_degenerate(path, points, polygons[p], p);
       ++report.triangulated_polygons;
+    }
   if (report.triangulated_polygons > 0) {
     report.notes.push_back("triangulated " + std::to_string(report.triangulated_polygons) +
                            " polygonal faces into triangles");
