@@ -73,6 +73,7 @@ int run_contours(const Arguments& args);
 int run_reeb(const Arguments& args);
 int run_bubbles(const Arguments& args);
 int run_query(const Arguments& args);
+int run_analyze(const Arguments& args);
 
 /// The scalar field options shared by `field`, `contours` and `reeb` (field.cpp).
 struct Field_request

@@ -7,6 +7,7 @@
 #include "json_output.h"
 #include "option_values.h"
 #include "output_files.h"
+#include "parameterization_output.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/png.h>
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
@@ -75,14 +76,7 @@ SMA::IO::Image cut_picture(const Cut& cut)
   SMA::IO::Render_options<Mesh> options;
   options.width = 800;
   options.height = 600;
-  for (std::size_t i = 0; i < cut.curves.size(); ++i) {
-    SMA::IO::Highlighted_polyline line;
-    for (const auto& p : cut.curves[i].polyline)
-      line.points.push_back({{p.x(), p.y(), p.z()}});
-    line.closed = cut.curves[i].closed;
-    line.color = SMA::IO::categorical_color(i + 2);
-    options.polylines.push_back(line);
-  }
+  options.polylines = cut_curve_polylines(cut.curves);
   return SMA::IO::render_mesh(cut.mesh, options);
 }
 

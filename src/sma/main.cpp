@@ -12,6 +12,7 @@ namespace sma {
 const std::vector<Command>& commands()
 {
   static const std::vector<Command> all = {
+      {"analyze", "the whole analysis of a mesh as a report: DIR/index.html, report.json, pictures, OBJ, PLY", run_analyze},
       {"info", "print the topology and geometry of a mesh file as JSON", run_info},
       {"generate", "write a test surface (sphere, torus, genus-g, disk, cylinder, ...) to a file",
        run_generate},

@@ -7,6 +7,7 @@
 #include "input_mesh.h"
 #include "json_output.h"
 #include "output_files.h"
+#include "parameterization_output.h"
 #include "progress_bar.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/png.h>
@@ -79,31 +80,6 @@ auto with_cli_advice(F f) -> decltype(f())
       throw;
     throw SMA::Invalid_input(e.kind(), e.reason() + ": use " + advice);
   }
-}
-
-json summary_json(const SMA::Distortion_summary& s)
-{
-  auto finite = [](double x) { return std::isfinite(x) ? json(x) : json("inf"); };
-  return {{"faces", s.faces},
-          {"flipped_faces", s.flipped_faces},
-          {"degenerate_uv_faces", s.degenerate_uv_faces},
-          {"degenerate_3d_faces", s.degenerate_3d_faces},
-          {"area_3d", s.area_3d},
-          {"area_uv", s.area_uv},
-          {"stretch_L2", finite(s.stretch_L2)},
-          {"stretch_Linf", finite(s.stretch_Linf)},
-          {"normalized_stretch_L2", finite(s.normalized_stretch_L2)},
-          {"normalized_stretch_Linf", finite(s.normalized_stretch_Linf)},
-          {"mean_E1", finite(s.mean_E1)},
-          {"mean_E2", finite(s.mean_E2)},
-          {"mean_E3", finite(s.mean_E3)},
-          {"mean_E4", finite(s.mean_E4)},
-          {"max_E1", finite(s.max_E1)},
-          {"area_distortion", finite(s.area_distortion)},
-          {"mean_angle_distortion", s.mean_angle_distortion},
-          {"max_angle_distortion", s.max_angle_distortion},
-          {"dirichlet_energy", finite(s.dirichlet_energy)},
-          {"conformal_energy", finite(s.conformal_energy)}};
 }
 
 /// Per-face normalised L2 stretch (the colour of the SVG faces).
@@ -194,13 +170,7 @@ SMA::IO::Image checkerboard_picture(const SMA::Surface_parameterization<Kernel>&
   options.width = 800;
   options.height = 600;
   options.surface_texture = SMA::IO::checkerboard_texture(r.cut.mesh, CGAL::make_property_map(r.corner_uv), 24);
-  for (const auto& curve : r.cut.curves) {
-    SMA::IO::Highlighted_polyline line;
-    for (const auto& p : curve.polyline)
-      line.points.push_back({{p.x(), p.y(), p.z()}});
-    line.closed = curve.closed;
-    options.polylines.push_back(line);
-  }
+  options.polylines = cut_curve_polylines(r.cut.curves);
   return SMA::IO::render_mesh(r.cut.mesh, options);
 }
 
@@ -416,7 +386,7 @@ int run_param(const Arguments& args)
   report["bijective"] = bijective;
   report["vertices"] = disk.number_of_vertices();
   report["faces"] = disk.number_of_faces();
-  report["distortion"] = summary_json(distortion);
+  report["distortion"] = distortion_json(distortion);
   report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Output_files files; // committed together: a failure leaves none of them
   write_obj(files.add(output), positions, disk, uv, position_of);

@@ -4,4 +4,22 @@ if(TARGET sma)
   target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
   # The tests find sma through the environment: a path compiled in would differ between clones.
   set_property(TEST cli APPEND PROPERTY ENVIRONMENT "SMA_EXECUTABLE=$<TARGET_FILE:sma>")
+
+  # sma analyze: report.json and index.html checked against computations of the Python script
+  # (topology from the OFF file, radii, exact UV orientations, PNG decoding); the browser test
+  # opens the page in headless Chromium and is skipped (77) when Chromium is not installed.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    set(check_analyze ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_analyze_report.py)
+    add_test(NAME cli_analyze_generated COMMAND ${check_analyze} generated $<TARGET_FILE:sma>)
+    add_test(NAME cli_analyze_elephant
+             COMMAND ${check_analyze} run $<TARGET_FILE:sma> ${SMA_DATA_DIR}/meshes/elephant.off)
+    add_test(NAME cli_analyze_bad_input COMMAND ${check_analyze} bad-input $<TARGET_FILE:sma>)
+    set_tests_properties(cli_analyze_generated cli_analyze_elephant cli_analyze_bad_input
+                         PROPERTIES LABELS cli TIMEOUT 120)
+    add_test(NAME cli_analyze_browser
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_check.py $<TARGET_FILE:sma>
+                     ${SMA_DATA_DIR}/meshes/elephant.off)
+    set_tests_properties(cli_analyze_browser PROPERTIES LABELS "cli;browser" SKIP_RETURN_CODE 77 TIMEOUT 180)
+  endif()
 endif()

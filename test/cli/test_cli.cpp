@@ -909,6 +909,7 @@ const std::vector<std::string>& reading_commands()
       "render IN --out OUT_DIR/r.png",
       "dual IN OUT_DIR/d.off",
       "smooth IN OUT_DIR/s.off",
+      "analyze IN --out OUT_DIR/report",
   };
   return all;
 }
