@@ -796,6 +796,19 @@ BOOST_AUTO_TEST_CASE(bubbles_query_param_and_reeb_read_back_bit_for_bit)
 
 namespace {
 
+/// A shell prefix that limits sma's address space to 1 GB, so that a reader allocating what a
+/// file announces fails instead of taking gigabytes. AddressSanitizer reserves terabytes of
+/// address space for its shadow memory, so there no limit is set: its allocator refuses such an
+/// allocation itself (and aborts, which fails the test as well).
+std::string memory_limit()
+{
+#if defined(__SANITIZE_ADDRESS__)
+  return "";
+#else
+  return "ulimit -v 1000000;";
+#endif
+}
+
 /// A file of the bad-input matrix: its name, its bytes, and a fragment of the reason every
 /// command that reads it must give.
 struct Bad_file
@@ -928,7 +941,7 @@ BOOST_AUTO_TEST_CASE(every_command_refuses_every_bad_input_in_one_line_and_write
   files.push_back({"a_directory.off", "", "it is a directory"});
   // A reader that allocates what a header announces fails under this limit instead of taking
   // gigabytes: the refusal must come from checking the counts first.
-  const std::string one_gigabyte = "ulimit -v 1000000;";
+  const std::string one_gigabyte = memory_limit();
   for (const std::string& command : reading_commands())
     for (const Bad_file& file : files) {
       const bool any_size = command.rfind("info", 0) == 0; // info reports any size
@@ -1012,7 +1025,7 @@ BOOST_AUTO_TEST_CASE(every_file_the_fuzzers_broke_the_reader_with_is_refused_in_
   for (const auto& folder : fs::directory_iterator(regressions))
     for (const auto& file : fs::directory_iterator(folder.path())) {
       ++files;
-      check_rejected("info '" + file.path().string() + "'", "sma info: ", "", "ulimit -v 1000000; ulimit -t 20;");
+      check_rejected("info '" + file.path().string() + "'", "sma info: ", "", memory_limit() + " ulimit -t 20;");
     }
   BOOST_TEST(files >= 13u);
 }

@@ -244,6 +244,7 @@ inline bool triangulate_polygons(Polygon_mesh& mesh)
       return false;
   // CGAL's triangulation runs on a copy: when it fails, it can leave a face whose halfedges no
   // longer form a cycle, and the fans below need the polygons as they were.
+  Silenced_cerr silence; // CGAL's warnings (in builds with its checks) are not the user's concern
   for (const bool cdt : {true, false}) {
     Polygon_mesh attempt = mesh;
     if (Polygon_mesh_processing::triangulate_faces(
