@@ -34,6 +34,12 @@ const std::vector<Command>& commands()
        run_bubbles},
       {"query", "vertices whose multi-scale labels match a query like \"AND [*,T,(M D)]\" (PLY in red)",
        run_query},
+      {"plumber", "tubes, caps and bodies by rolling spheres (Plumber), with the shape graph: PLY, JSON, dot, PNG",
+       run_plumber},
+      {"segment", "segment a mesh into 0-genus patches (cones, cylinders, bodies): coloured PLY, JSON, PNG",
+       run_segment},
+      {"atlas", "parameterize every patch of a 0-genus segmentation and pack the charts: OBJ, SVG, PNG",
+       run_atlas},
   };
   return all;
 }

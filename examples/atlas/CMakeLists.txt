@@ -1,0 +1,1 @@
+# Examples of atlas (filled by its author).

@@ -1,0 +1,1 @@
+# Examples of plumber (filled by its author).

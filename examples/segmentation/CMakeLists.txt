@@ -1,0 +1,1 @@
+# Examples of segmentation (filled by its author).

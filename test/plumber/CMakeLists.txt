@@ -1,0 +1,1 @@
+# Tests of plumber (filled by its author).

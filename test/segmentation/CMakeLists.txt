@@ -1,0 +1,1 @@
+# Tests of segmentation (filled by its author).

@@ -1,0 +1,1 @@
+# Tests of shape_graph (filled by its author).
