@@ -333,7 +333,7 @@ void diagnose_soup_components(const PolygonRange& polygons, const std::vector<bo
   const std::size_t n = polygons.size();
   std::vector<std::size_t> parent(n);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
-  std::vector<std::vector<std::pair<std::size_t, bool>>> adjacent(n); // (neighbour, must differ)
+  Flip_adjacency adjacent(n); // (neighbour, must differ)
   for (auto [begin, end] : runs) {
     for (std::size_t i = begin + 1; i < end; ++i)
       parent[find_soup_root(parent, uses[i].polygon)] = find_soup_root(parent, uses[begin].polygon);
@@ -356,29 +356,12 @@ void diagnose_soup_components(const PolygonRange& polygons, const std::vector<bo
     }
     ++d.components[c].polygons;
   }
-  std::vector<int> flipped(n, -1);
   std::vector<std::size_t> contradiction(d.components.size(), n); // first polygon where found
-  std::vector<std::size_t> stack;
-  for (std::size_t seed = 0; seed < n; ++seed) {
-    if (!valid[seed] || flipped[seed] != -1)
-      continue;
-    const std::size_t c = component_of_root[find_soup_root(parent, seed)];
-    flipped[seed] = 0;
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      const std::size_t p = stack.back();
-      stack.pop_back();
-      for (auto [q, differ] : adjacent[p]) {
-        const int wanted = differ ? 1 - flipped[p] : flipped[p];
-        if (flipped[q] == -1) {
-          flipped[q] = wanted;
-          stack.push_back(q);
-        } else if (flipped[q] != wanted) {
-          contradiction[c] = std::min(contradiction[c], q);
-        }
-      }
-    }
-  }
+  auto invalid = [&](std::size_t seed) { return !valid[seed]; };
+  propagate_flips(adjacent, invalid, [&](std::size_t, std::size_t q) {
+    std::size_t& first = contradiction[component_of_root[find_soup_root(parent, q)]];
+    first = std::min(first, q);
+  });
   for (std::size_t c = 0; c < d.components.size(); ++c)
     if (contradiction[c] != n) {
       d.components[c].orientable = false;

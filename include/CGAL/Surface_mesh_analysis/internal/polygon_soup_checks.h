@@ -110,6 +110,39 @@ inline void check_edge_multiplicity(const std::vector<Edge_use>& uses)
     }
 }
 
+/// For each polygon, its neighbours across shared edges and whether their colours must differ.
+using Flip_adjacency = std::vector<std::vector<std::pair<std::size_t, bool>>>;
+
+/// Two-colours the polygons ("flipped or not") by propagation from every polygon not yet coloured
+/// (unless `skip(seed)`); `on_conflict(p, q)` is called when q already has the other colour than
+/// the one p asks for. Returns the colours (-1 for skipped polygons).
+template <class Skip, class OnConflict>
+std::vector<int> propagate_flips(const Flip_adjacency& adjacent, Skip skip, OnConflict on_conflict)
+{
+  std::vector<int> flipped(adjacent.size(), -1);
+  std::vector<std::size_t> stack;
+  for (std::size_t seed = 0; seed < adjacent.size(); ++seed) {
+    if (flipped[seed] != -1 || skip(seed))
+      continue;
+    flipped[seed] = 0;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const std::size_t p = stack.back();
+      stack.pop_back();
+      for (auto [q, differ] : adjacent[p]) {
+        const int wanted = differ ? 1 - flipped[p] : flipped[p];
+        if (flipped[q] == -1) {
+          flipped[q] = wanted;
+          stack.push_back(q);
+        } else if (flipped[q] != wanted) {
+          on_conflict(p, q);
+        }
+      }
+    }
+  }
+  return flipped;
+}
+
 /// Two-colours the polygons by "flipped or not" across shared edges: an edge walked in the same
 /// direction by its two polygons asks for different colours. A contradiction means that no
 /// orientation exists; a consistent colouring with some flipped polygon means that the
@@ -118,8 +151,7 @@ template <class PolygonRange>
 void check_soup_orientation(const PolygonRange& polygons, const std::vector<Edge_use>& uses)
 {
   const std::size_t n = polygons.size();
-  // adjacency: for each polygon, (neighbour, must_differ)
-  std::vector<std::vector<std::pair<std::size_t, bool>>> adjacent(n);
+  Flip_adjacency adjacent(n);
   const Edge_use* first_same_direction = nullptr;
   for (std::size_t i = 0; i + 1 < uses.size(); ++i) {
     const Edge_use& u = uses[i];
@@ -132,29 +164,11 @@ void check_soup_orientation(const PolygonRange& polygons, const std::vector<Edge
     adjacent[u.polygon].emplace_back(w.polygon, same_direction);
     adjacent[w.polygon].emplace_back(u.polygon, same_direction);
   }
-  std::vector<int> flipped(n, -1);
-  std::vector<std::size_t> stack;
-  for (std::size_t seed = 0; seed < n; ++seed) {
-    if (flipped[seed] != -1)
-      continue;
-    flipped[seed] = 0;
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      std::size_t p = stack.back();
-      stack.pop_back();
-      for (auto [q, differ] : adjacent[p]) {
-        const int wanted = differ ? 1 - flipped[p] : flipped[p];
-        if (flipped[q] == -1) {
-          flipped[q] = wanted;
-          stack.push_back(q);
-        } else if (flipped[q] != wanted) {
-          throw_input_error(Error_kind::not_orientable, "not orientable: faces ", p, " and ", q,
-                            " cannot both be oriented consistently with their neighbours ",
-                            "(the surface is one-sided, like a Moebius strip)");
-        }
-      }
-    }
-  }
+  propagate_flips(adjacent, [](std::size_t) { return false; }, [](std::size_t p, std::size_t q) {
+    throw_input_error(Error_kind::not_orientable, "not orientable: faces ", p, " and ", q,
+                      " cannot both be oriented consistently with their neighbours ",
+                      "(the surface is one-sided, like a Moebius strip)");
+  });
   if (first_same_direction != nullptr) {
     const Edge_use& u = *first_same_direction;
     const Edge_use& w = *(first_same_direction + 1);
