@@ -10,6 +10,7 @@
 #include "json_output.h"
 #include "output_files.h"
 #include "parameterization_output.h"
+#include "reeb_picture.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/png.h>
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
@@ -509,57 +510,13 @@ void bubbles_stage(Analysis& a, Stage& s)
                          std::to_string(centres.size()) + " centres of " + std::to_string(vertices));
 }
 
-/// The Reeb graph drawn over the field-coloured mesh: contours hidden behind the surface, the
-/// graph seen through it (three renders with one camera, composited where the graph changed a
-/// pixel). The same picture as `sma reeb --png` (reeb.cpp draws it inside run_reeb).
-SMA::IO::Image reeb_picture(const Mesh& mesh, const std::vector<double>& f, const SMA::Extended_reeb_graph<Mesh>& er)
+/// The Reeb graph over the field-coloured mesh, as `sma reeb --png` draws it.
+SMA::IO::Image field_reeb_picture(const Mesh& mesh, const std::vector<double>& f, const SMA::Extended_reeb_graph<Mesh>& er)
 {
   const double lo = *std::min_element(f.begin(), f.end()), hi = *std::max_element(f.begin(), f.end());
   auto options = picture_options();
   options.vertex_color = [&](Mesh::Vertex_index v) { return SMA::IO::scalar_color(f[std::size_t(v)], lo, hi); };
-  const auto plain = SMA::IO::render_mesh(mesh, options);
-  for (const auto& c : er.contours) {
-    SMA::IO::Highlighted_polyline line;
-    for (auto h : c.curve.halfedges) {
-      const auto& p = mesh.point(mesh.source(h));
-      line.points.push_back({{p.x(), p.y(), p.z()}});
-    }
-    if (!c.curve.closed) {
-      const auto& p = mesh.point(mesh.target(c.curve.halfedges.back()));
-      line.points.push_back({{p.x(), p.y(), p.z()}});
-    }
-    line.closed = c.curve.closed;
-    line.color = {250, 250, 250};
-    line.width = 1.5;
-    options.polylines.push_back(std::move(line));
-  }
-  options.polyline_depth_tolerance = 0.005;
-  auto picture = SMA::IO::render_mesh(mesh, options);
-  options.polylines.clear();
-  for (const auto& arc : er.graph.arcs) {
-    SMA::IO::Highlighted_polyline line;
-    line.points = arc.polyline;
-    line.color = {20, 20, 20};
-    options.polylines.push_back(line);
-  }
-  for (const auto& node : er.graph.nodes) {
-    SMA::IO::Highlighted_polyline dot;
-    dot.points = {node.position, node.position};
-    dot.color = node.kind == SMA::Reeb_node_kind::minimum   ? SMA::IO::Rgb{40, 90, 220}
-                : node.kind == SMA::Reeb_node_kind::maximum ? SMA::IO::Rgb{220, 40, 40}
-                : node.kind == SMA::Reeb_node_kind::saddle  ? SMA::IO::Rgb{30, 170, 60}
-                                                            : SMA::IO::Rgb{120, 120, 120};
-    dot.width = 12;
-    options.polylines.push_back(dot);
-  }
-  options.polyline_depth_tolerance = std::numeric_limits<double>::infinity();
-  const auto with_graph = SMA::IO::render_mesh(mesh, options);
-  for (std::size_t i = 0; i + 3 < picture.rgba.size(); i += 4)
-    if (!std::equal(with_graph.rgba.begin() + long(i), with_graph.rgba.begin() + long(i) + 4,
-                    plain.rgba.begin() + long(i)))
-      std::copy(with_graph.rgba.begin() + long(i), with_graph.rgba.begin() + long(i) + 4,
-                picture.rgba.begin() + long(i));
-  return picture;
+  return reeb_picture(mesh, options, contour_polylines(mesh, er.contours), er.graph);
 }
 
 void reeb_stage(Analysis& a, Stage& s)
@@ -599,7 +556,7 @@ void reeb_stage(Analysis& a, Stage& s)
   std::vector<double> sliced_values(sliced.number_of_vertices());
   for (auto v : sliced.vertices())
     sliced_values[std::size_t(v)] = field[v];
-  s.add_png("reeb.png", reeb_picture(sliced, sliced_values, er),
+  s.add_png("reeb.png", field_reeb_picture(sliced, sliced_values, er),
             "harmonic field (viridis), its level sets (white) and its Reeb graph: minima blue, maxima red, "
             "saddles green");
   std::vector<SMA::IO::Rgb> colors(values.size());

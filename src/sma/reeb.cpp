@@ -8,6 +8,7 @@
 #include "option_values.h"
 #include "output_files.h"
 #include "progress_bar.h"
+#include "reeb_picture.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/png.h>
 #include <CGAL/Surface_mesh_analysis/IO/render_mesh.h>
@@ -26,16 +27,6 @@ namespace SMA = CGAL::Surface_mesh_analysis;
 using Graph = SMA::Reeb_graph<Mesh>;
 
 namespace {
-
-SMA::IO::Rgb kind_color(SMA::Reeb_node_kind kind)
-{
-  switch (kind) {
-    case SMA::Reeb_node_kind::minimum: return {40, 90, 220};
-    case SMA::Reeb_node_kind::maximum: return {220, 40, 40};
-    case SMA::Reeb_node_kind::saddle: return {30, 170, 60};
-    default: return {120, 120, 120};
-  }
-}
 
 /// The material library written next to the OBJ `obj_path` (same name, extension .mtl).
 std::string mtl_path(const std::string& obj_path)
@@ -80,7 +71,7 @@ void write_obj(Output_files& files, const std::string& path, const Graph& g)
     std::ostream& m = files.add(mtl);
     for (auto kind : {SMA::Reeb_node_kind::minimum, SMA::Reeb_node_kind::maximum,
                       SMA::Reeb_node_kind::saddle, SMA::Reeb_node_kind::component}) {
-      const auto c = kind_color(kind);
+      const auto c = reeb_kind_color(kind);
       m << "newmtl " << SMA::to_string(kind) << "\nKd " << c.r / 255.0 << " " << c.g / 255.0 << " "
         << c.b / 255.0 << "\n";
     }
@@ -146,7 +137,7 @@ void write_svg(std::ostream& out, const Graph& g)
     out << "\"/>\n";
   }
   for (const auto& n : g.nodes) {
-    const auto c = kind_color(n.kind);
+    const auto c = reeb_kind_color(n.kind);
     out << "<circle cx=\"" << X(n.position[axis]) << "\" cy=\"" << Y(n.value) << "\" r=\"7\" fill=\"rgb("
         << int(c.r) << "," << int(c.g) << "," << int(c.b) << ")\" stroke=\"black\"><title>"
         << SMA::to_string(n.kind) << " f=" << std::setprecision(std::numeric_limits<double>::max_digits10)
@@ -208,21 +199,7 @@ int run_reeb(const Arguments& args)
     report["contours"] = er.contours.size();
     report["refinement_rounds"] = er.refinement_rounds;
     report["regions_with_genus"] = er.regions_with_genus;
-    for (const auto& c : er.contours) {
-      SMA::IO::Highlighted_polyline line;
-      for (auto h : c.curve.halfedges) {
-        const auto& p = mesh.point(mesh.source(h));
-        line.points.push_back({p.x(), p.y(), p.z()});
-      }
-      if (!c.curve.closed) {
-        const auto& p = mesh.point(mesh.target(c.curve.halfedges.back()));
-        line.points.push_back({p.x(), p.y(), p.z()});
-      }
-      line.closed = c.curve.closed;
-      line.color = {250, 250, 250};
-      line.width = 1.5;
-      curves.push_back(std::move(line));
-    }
+    curves = contour_polylines(mesh, er.contours);
   }
   report["file"] = input;
   report["field"] = request.kind;
@@ -243,34 +220,7 @@ int run_reeb(const Arguments& args)
       hi = std::max(hi, f[v]);
     }
     ro.vertex_color = [&](Mesh::Vertex_index v) { return SMA::IO::scalar_color(f[v], lo, hi); };
-    // three renders with the same camera: the contours hidden behind the surface, the graph
-    // seen through it, composited where the graph changed a pixel
-    const auto plain = SMA::IO::render_mesh(mesh, ro);
-    ro.polylines = curves;
-    ro.polyline_depth_tolerance = 0.005;
-    auto picture = SMA::IO::render_mesh(mesh, ro);
-    ro.polylines.clear();
-    for (const auto& a : graph.arcs) {
-      SMA::IO::Highlighted_polyline line;
-      line.points = a.polyline;
-      line.color = {20, 20, 20};
-      line.width = 3;
-      ro.polylines.push_back(line);
-    }
-    for (const auto& n : graph.nodes) {
-      SMA::IO::Highlighted_polyline dot;
-      dot.points = {n.position, n.position};
-      dot.color = kind_color(n.kind);
-      dot.width = 12;
-      ro.polylines.push_back(dot);
-    }
-    ro.polyline_depth_tolerance = std::numeric_limits<double>::infinity();
-    const auto with_graph = SMA::IO::render_mesh(mesh, ro);
-    for (std::size_t i = 0; i + 3 < picture.rgba.size(); i += 4)
-      if (!std::equal(with_graph.rgba.begin() + long(i), with_graph.rgba.begin() + long(i) + 4,
-                      plain.rgba.begin() + long(i)))
-        std::copy(with_graph.rgba.begin() + long(i), with_graph.rgba.begin() + long(i) + 4,
-                  picture.rgba.begin() + long(i));
+    const auto picture = reeb_picture(mesh, ro, curves, graph);
     const auto png = SMA::IO::encode_png(picture);
     files.add(png_path).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
   }
