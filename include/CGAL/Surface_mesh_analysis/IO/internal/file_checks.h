@@ -21,6 +21,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <locale>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -268,6 +269,33 @@ inline std::string off_vertex_problem(const Off_keyword& k, std::uint64_t v, std
          " (one vertex per line)";
 }
 
+/// How many numbers CGAL's OFF reader takes from a vertex line: it reads doubles with the
+/// stream operator until one fails, and indexes colours and texture coordinates by that count.
+inline std::size_t leading_numbers(const std::string& line)
+{
+  std::istringstream in(line);
+  in.imbue(std::locale::classic());
+  double value = 0;
+  std::size_t count = 0;
+  while (in >> value)
+    ++count;
+  return count;
+}
+
+/// A vertex line of a file with colours or texture coordinates whose token `bad` is not a number
+/// the stream operator reads (CGAL's reader would then index its colour past the numbers read).
+inline std::string off_vertex_token_problem(std::uint64_t v, std::string_view bad, Error_kind& kind)
+{
+  std::string lower(bad);
+  for (char& c : lower)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+  const bool non_finite = lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos;
+  if (non_finite)
+    kind = Error_kind::non_finite_coordinates;
+  return "vertex " + std::to_string(v) + " has '" + std::string(bad) + "' on its line, " +
+         (non_finite ? "a non-finite number" : "which is not a number");
+}
+
 /// A face line: a vertex count, that many indices of existing vertices, and 0, 1, 3 or 4
 /// colour values (one face per line, as CGAL's reader then reads its colour to the line's end).
 inline std::string off_face_problem(const std::vector<std::string_view>& tokens, std::uint64_t f,
@@ -357,6 +385,9 @@ inline std::string off_count_problem(const std::string& bytes, Error_kind& kind)
     const std::string problem = off_vertex_problem(k, v, tokens.size());
     if (!problem.empty())
       return problem;
+    if (k.colors || k.textures)
+      if (const std::size_t numbers = leading_numbers(line); numbers < tokens.size())
+        return off_vertex_token_problem(v, tokens[numbers], kind);
   }
   for (std::uint64_t f = 0; f < faces && in.next_meaningful_line(line); ++f) {
     split_tokens(line, tokens);
