@@ -19,10 +19,12 @@
 #include <CGAL/Surface_mesh_analysis/distortion.h>
 #include <CGAL/Surface_mesh_analysis/global_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/patch_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/polygonal_schema.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <map>
 #include <ostream>
@@ -117,23 +119,63 @@ void write_obj(std::ostream& out, const Mesh& positions, const Mesh& faces_mesh,
   }
 }
 
-/// The cut in the layout: the disk's border edges that are seams of the uncut mesh.
-std::vector<SMA::IO::Svg_segment> seam_segments(const Mesh& positions, const Mesh& disk,
-                                                const std::vector<Point_2>& uv,
-                                                const std::vector<Mesh::Vertex_index>& position_of,
-                                                const std::vector<char>& seam)
+/// The cut in the layout, one colour per side of the polygonal schema: the two copies of a side
+/// (glued to each other) share a colour, so the picture shows which sides the seams identify.
+struct Cut_sides
 {
-  std::vector<SMA::IO::Svg_segment> cut;
-  for (auto h : disk.halfedges())
-    if (disk.is_border(h)) {
-      const auto a = position_of[std::size_t(disk.source(h))], b = position_of[std::size_t(disk.target(h))];
-      const auto hr = positions.halfedge(a, b);
-      if (hr != Mesh::null_halfedge() && seam[std::size_t(positions.edge(hr))]) {
-        const auto& pa = uv[std::size_t(disk.source(h))];
-        const auto& pb = uv[std::size_t(disk.target(h))];
-        cut.push_back({{{pa.x(), pa.y()}, {pb.x(), pb.y()}}});
+  std::vector<SMA::IO::Svg_segment> segments;
+  std::vector<std::string> colors;
+};
+
+/// A colour per schema label, hues spread by the golden angle.
+std::string side_color(std::size_t label)
+{
+  const double hue = std::fmod(0.07 + 0.618033988749895 * double(label), 1.0) * 6;
+  const int sector = int(hue);
+  const double f = hue - sector, v = 0.85, p = v * 0.2, q = v * (1 - 0.8 * f), t = v * (1 - 0.8 * (1 - f));
+  const double rgb[6][3] = {{v, t, p}, {q, v, p}, {p, v, t}, {p, q, v}, {t, p, v}, {v, p, q}};
+  char text[8];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", int(255 * rgb[sector % 6][0]), int(255 * rgb[sector % 6][1]),
+                int(255 * rgb[sector % 6][2]));
+  return text;
+}
+
+/// Each boundary cycle of `disk` (one per chart) as a polygonal schema: an edge whose 3D edge of
+/// `positions` is a seam is glued to the other copy of that edge.
+Cut_sides seam_sides(const Mesh& positions, const Mesh& disk, const std::vector<Point_2>& uv,
+                     const std::vector<Mesh::Vertex_index>& position_of, const std::vector<char>& seam)
+{
+  Cut_sides cut;
+  std::size_t labels = 0;
+  for (const auto& boundary : SMA::topology_summary(disk).boundaries) {
+    const auto& cycle = boundary.halfedges;
+    std::vector<std::size_t> twin(cycle.size(), SMA::Polygonal_schema::npos);
+    std::map<std::size_t, std::size_t> first_copy; // seam edge of `positions` -> cycle position
+    for (std::size_t i = 0; i < cycle.size(); ++i) {
+      const auto hr = positions.halfedge(position_of[std::size_t(disk.source(cycle[i]))],
+                                         position_of[std::size_t(disk.target(cycle[i]))]);
+      if (hr == Mesh::null_halfedge() || !seam[std::size_t(positions.edge(hr))])
+        continue;
+      const auto [copy, first] = first_copy.emplace(std::size_t(positions.edge(hr)), i);
+      if (!first) {
+        twin[i] = copy->second;
+        twin[copy->second] = i;
       }
     }
+    const auto schema = SMA::polygonal_schema(twin);
+    for (const auto& side : schema.sides) {
+      if (side.border)
+        continue;
+      for (std::size_t k = 0; k < side.edge_count; ++k) {
+        const auto h = cycle[(side.first_edge + k) % cycle.size()];
+        const auto& a = uv[std::size_t(disk.source(h))];
+        const auto& b = uv[std::size_t(disk.target(h))];
+        cut.segments.push_back({{{a.x(), a.y()}, {b.x(), b.y()}}});
+        cut.colors.push_back(side_color(labels + side.label));
+      }
+    }
+    labels += schema.sides.size();
+  }
   return cut;
 }
 
@@ -270,7 +312,7 @@ int run_param(const Arguments& args)
   Mesh positions, disk;
   std::vector<Point_2> uv;
   std::vector<Mesh::Vertex_index> position_of;
-  std::vector<SMA::IO::Svg_segment> cut;
+  Cut_sides cut;
   SMA::Distortion_summary distortion;
   bool bijective = false;
   SMA::IO::Image picture;
@@ -305,7 +347,7 @@ int run_param(const Arguments& args)
     std::vector<char> seam(positions.number_of_edges(), 0);
     for (auto e : r.cut.cut_edges)
       seam[std::size_t(e)] = 1;
-    cut = seam_segments(positions, disk, uv, position_of, seam);
+    cut = seam_sides(positions, disk, uv, position_of, seam);
     report["cut"] = SMA::to_string(global.cut.method);
     report["cut_length"] = r.cut.length;
     report["charts"] = charts_json(r);
@@ -346,7 +388,7 @@ int run_param(const Arguments& args)
     std::vector<char> seam(positions.number_of_edges(), 0);
     for (auto e : r.seam_edges)
       seam[std::size_t(e)] = 1;
-    cut = seam_segments(positions, disk, uv, position_of, seam);
+    cut = seam_sides(positions, disk, uv, position_of, seam);
     json steps = json::array();
     for (const auto& s : r.steps)
       steps.push_back({{"boundaries", s.boundaries},
@@ -393,8 +435,11 @@ int run_param(const Arguments& args)
   if (!svg.empty()) {
     SMA::IO::Svg_layout_options svg_options;
     svg_options.draw_edges = disk.number_of_faces() < 50000;
-    svg_options.title = std::string(SMA::to_string(map.weights)) + ", faces coloured by L2 stretch";
-    SMA::IO::write_svg_layout(files.add(svg), disk, uv_pm, face_stretch(disk, uv_pm, distortion), cut,
+    svg_options.title = std::string(SMA::to_string(map.weights)) + ", faces coloured by L2 stretch" +
+                        (cut.segments.empty() ? "" : ", glued sides of the cut in one colour");
+    svg_options.highlighted_colors = cut.colors;
+    svg_options.boundary_width = cut.segments.empty() ? svg_options.boundary_width : 2.5;
+    SMA::IO::write_svg_layout(files.add(svg), disk, uv_pm, face_stretch(disk, uv_pm, distortion), cut.segments,
                               svg_options);
   }
   if (!json_path.empty())

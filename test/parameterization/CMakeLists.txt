@@ -19,9 +19,18 @@ if(TARGET sma)
   # Any orientable surface: a genus-2 mesh and a closed genus-0 mesh are cut open along a cut graph.
   add_test(NAME param_cli_genus_2
     COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight.obj --svg param_eight.svg
+            --json param_eight.json
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(param_cli_genus_2 PROPERTIES LABELS unit
+  set_tests_properties(param_cli_genus_2 PROPERTIES LABELS unit FIXTURES_SETUP param_eight
     PASS_REGULAR_EXPRESSION "\"cut\": \"loops\",[^}]*\"genus\": 2")
+  # The layout colours the cut by the schema's identifications: one colour per glued label.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME param_cli_schema_colours
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema_svg.py param_eight.svg param_eight.json
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(param_cli_schema_colours PROPERTIES LABELS unit FIXTURES_REQUIRED param_eight)
+  endif()
   add_test(NAME param_cli_closed_genus_0
     COMMAND sma param "${SMA_DATA_DIR}/meshes/cow.off" param_cow.obj --cut loops
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -43,6 +43,9 @@ struct Svg_layout_options
   /// Upper end of the colour scale of the face values; NaN: the 98th percentile (see `value_min`).
   double value_max = std::numeric_limits<double>::quiet_NaN();
   std::string title;         ///< drawn in the top-left corner when not empty
+  /// The colour of each highlighted segment (an SVG colour such as "#1f77b4"); used when it has
+  /// one entry per segment, otherwise every highlighted segment is red.
+  std::vector<std::string> highlighted_colors;
 };
 
 /// A 2D segment to highlight (for example an edge of a cut), in UV coordinates.
@@ -71,7 +74,8 @@ inline std::string diverging_colour(double t)
 
 /// Writes the UV layout of `tm` to `out` as SVG. `face_values`, when not empty, holds one value
 /// per face in the order of `faces(tm)` and colours the faces (blue = low, red = high); the
-/// border edges of `tm` are drawn in black and `highlighted` segments in red.
+/// border edges of `tm` are drawn in black and `highlighted` segments in red (or in
+/// `options.highlighted_colors`).
 ///
 /// \tparam VertexUVMap readable property map, vertex -> `Point_2`
 /// \pre the UVs are finite (non-finite UVs are written as 0)
@@ -155,10 +159,15 @@ void write_svg_layout(std::ostream& out, const TriangleMesh& tm, VertexUVMap uv,
     }
   out << "</g>\n<g stroke=\"#d01010\" stroke-width=\"" << options.boundary_width * 1.5
       << "\" stroke-linecap=\"round\">\n";
-  for (const Svg_segment& s : highlighted) {
-    std::snprintf(buffer, sizeof buffer, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"/>\n",
+  const bool coloured = options.highlighted_colors.size() == highlighted.size();
+  for (std::size_t i = 0; i < highlighted.size(); ++i) {
+    const Svg_segment& s = highlighted[i];
+    std::snprintf(buffer, sizeof buffer, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"",
                   X(s[0][0]), Y(s[0][1]), X(s[1][0]), Y(s[1][1]));
     out << buffer;
+    if (coloured)
+      out << " stroke=\"" << options.highlighted_colors[i] << "\"";
+    out << "/>\n";
   }
   out << "</g>\n";
   if (!options.title.empty())
