@@ -74,6 +74,7 @@ int run_reeb(const Arguments& args);
 int run_plumber(const Arguments& args);
 int run_segment(const Arguments& args);
 int run_atlas(const Arguments& args);
+int run_geometry_image(const Arguments& args);
 int run_bubbles(const Arguments& args);
 int run_query(const Arguments& args);
 int run_analyze(const Arguments& args);

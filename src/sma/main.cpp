@@ -38,6 +38,8 @@ const std::vector<Command>& commands()
        run_plumber},
       {"segment", "segment a mesh into 0-genus patches (cones, cylinders, bodies): coloured PLY, JSON, PNG",
        run_segment},
+      {"geometry-image", "resample a surface cut open and mapped onto the square on an N x N grid: 16-bit PNG",
+       run_geometry_image},
       {"atlas", "parameterize every patch of a 0-genus segmentation and pack the charts: OBJ, SVG, PNG",
        run_atlas},
   };

@@ -12,6 +12,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <map>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -87,6 +88,20 @@ inline std::vector<double> parse_number_list(const std::string& text, const std:
                              "--" + option + " '" + text + "' has " + std::to_string(values.size()) +
                                  " values; it needs " + std::to_string(count));
   return values;
+}
+
+/// The value of `--option` among named `choices`; an unknown name is refused with the list.
+template <class Enum>
+Enum parse_choice(const std::string& option, const std::string& value, const std::map<std::string, Enum>& choices)
+{
+  const auto it = choices.find(value);
+  if (it != choices.end())
+    return it->second;
+  std::string names;
+  for (const auto& c : choices)
+    names += (names.empty() ? "" : ", ") + c.first;
+  throw CGAL::Surface_mesh_analysis::Invalid_input(CGAL::Surface_mesh_analysis::Error_kind::bad_parameter,
+                                                   "--" + option + " " + value + ": expected one of " + names);
 }
 
 } // namespace sma

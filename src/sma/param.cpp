@@ -6,6 +6,7 @@
 #include "command.h"
 #include "input_mesh.h"
 #include "json_output.h"
+#include "option_values.h"
 #include "output_files.h"
 #include "parameterization_output.h"
 #include "progress_bar.h"
@@ -38,20 +39,6 @@ namespace {
 namespace SMA = CGAL::Surface_mesh_analysis;
 using nlohmann::json;
 using Point_2 = Kernel::Point_2;
-
-template <class Enum>
-Enum parse_choice(const std::string& option, const std::string& value,
-                  const std::map<std::string, Enum>& choices)
-{
-  const auto it = choices.find(value);
-  if (it != choices.end())
-    return it->second;
-  std::string names;
-  for (const auto& c : choices)
-    names += (names.empty() ? "" : ", ") + c.first;
-  throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                           "--" + option + " " + value + ": expected one of " + names);
-}
 
 /// The library's advice names C++ API (`api_hint()`); the CLI gives the matching options.
 std::string cli_advice(const std::string& api_hint)
@@ -274,14 +261,7 @@ int run_param(const Arguments& args)
                 {input});
 
   SMA::Convex_combination_options map;
-  map.weights = parse_choice<SMA::Weight_type>(
-      "weights", weights,
-      {{"uniform", SMA::Weight_type::uniform},
-       {"inverse-distance", SMA::Weight_type::inverse_distance},
-       {"shape-preserving", SMA::Weight_type::shape_preserving},
-       {"mean-value", SMA::Weight_type::mean_value},
-       {"harmonic", SMA::Weight_type::harmonic},
-       {"conformal", SMA::Weight_type::conformal}});
+  map.weights = parse_weights(weights);
   map.border = parse_choice<SMA::Border_shape>(
       "border", border, {{"circle", SMA::Border_shape::circle}, {"square", SMA::Border_shape::square}});
   map.spacing = parse_choice<SMA::Border_spacing>(

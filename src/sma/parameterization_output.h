@@ -4,16 +4,33 @@
 #ifndef SMA_PARAMETERIZATION_OUTPUT_H
 #define SMA_PARAMETERIZATION_OUTPUT_H
 
+#include "option_values.h"
+
 #include <CGAL/Surface_mesh_analysis/IO/render_mesh.h>
+#include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/distortion.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace sma {
+
+/// The weight family named by `--weights` (the names of `sma param --help`).
+inline CGAL::Surface_mesh_analysis::Weight_type parse_weights(const std::string& name)
+{
+  using W = CGAL::Surface_mesh_analysis::Weight_type;
+  return parse_choice<W>("weights", name,
+                         {{"uniform", W::uniform},
+                          {"inverse-distance", W::inverse_distance},
+                          {"shape-preserving", W::shape_preserving},
+                          {"mean-value", W::mean_value},
+                          {"harmonic", W::harmonic},
+                          {"conformal", W::conformal}});
+}
 
 /// The distortion measures of a parameterization (distortion.h) as JSON; an infinite value
 /// (a degenerate face) is written as "inf".

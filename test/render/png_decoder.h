@@ -20,9 +20,11 @@ struct Decoded_png
 {
   std::uint32_t width = 0, height = 0;
   int colour_type = 0;                  ///< 2 RGB, 6 RGBA
+  int bit_depth = 8;                    ///< 8, or 16 (RGB only)
   std::vector<std::string> chunk_types; ///< in file order
   std::vector<int> block_types;         ///< deflate BTYPE of every block, in order
-  std::vector<std::uint8_t> rgba;       ///< always 4 channels (alpha 255 for RGB)
+  std::vector<std::uint8_t> rgba;       ///< always 4 channels (alpha 255 for RGB); 8-bit files
+  std::vector<std::uint16_t> rgb16;     ///< 3 channels per pixel; 16-bit files
 };
 
 inline void fail(const std::string& what) { throw std::runtime_error("PNG decoder: " + what); }
@@ -303,7 +305,9 @@ inline Decoded_png decode_png(const std::vector<std::uint8_t>& bytes)
       png.width = read_u32(bytes, data);
       png.height = read_u32(bytes, data + 4);
       png.colour_type = bytes[data + 9];
-      if (bytes[data + 8] != 8 || (png.colour_type != 2 && png.colour_type != 6) ||
+      png.bit_depth = bytes[data + 8];
+      const bool depth_ok = png.bit_depth == 8 || (png.bit_depth == 16 && png.colour_type == 2);
+      if (!depth_ok || (png.colour_type != 2 && png.colour_type != 6) ||
           bytes[data + 10] != 0 || bytes[data + 11] != 0 || bytes[data + 12] != 0)
         fail("unsupported IHDR");
     } else if (type == "IDAT") {
@@ -317,7 +321,8 @@ inline Decoded_png decode_png(const std::vector<std::uint8_t>& bytes)
 
   const auto raw = zlib_decompress(compressed, png.block_types);
   const std::size_t channels = png.colour_type == 6 ? 4 : 3;
-  const std::size_t row_bytes = channels * png.width;
+  const std::size_t pixel_bytes = channels * std::size_t(png.bit_depth / 8);
+  const std::size_t row_bytes = pixel_bytes * png.width;
   if (raw.size() != (row_bytes + 1) * png.height)
     fail("wrong amount of pixel data");
   std::vector<std::uint8_t> pixels(row_bytes * png.height);
@@ -327,12 +332,17 @@ inline Decoded_png decode_png(const std::vector<std::uint8_t>& bytes)
       fail("unknown filter type");
     for (std::size_t i = 0; i < row_bytes; ++i) {
       const int x = raw[y * (row_bytes + 1) + 1 + i];
-      const int a = i >= channels ? pixels[y * row_bytes + i - channels] : 0;
+      const int a = i >= pixel_bytes ? pixels[y * row_bytes + i - pixel_bytes] : 0;
       const int b = y > 0 ? pixels[(y - 1) * row_bytes + i] : 0;
-      const int c = (y > 0 && i >= channels) ? pixels[(y - 1) * row_bytes + i - channels] : 0;
+      const int c = (y > 0 && i >= pixel_bytes) ? pixels[(y - 1) * row_bytes + i - pixel_bytes] : 0;
       const int predictor[5] = {0, a, b, (a + b) / 2, paeth(a, b, c)};
       pixels[y * row_bytes + i] = std::uint8_t((x + predictor[filter]) & 0xFF);
     }
+  }
+  if (png.bit_depth == 16) {
+    for (std::size_t i = 0; i + 1 < pixels.size(); i += 2)
+      png.rgb16.push_back(std::uint16_t((pixels[i] << 8) | pixels[i + 1]));
+    return png;
   }
   png.rgba.resize(4 * std::size_t(png.width) * png.height);
   for (std::size_t p = 0; p < std::size_t(png.width) * png.height; ++p)

@@ -210,19 +210,13 @@ inline void append_best_filtered_row(std::vector<std::uint8_t>& out, const std::
   out.insert(out.end(), best.begin(), best.end());
 }
 
-/// The PNG scanlines (filter byte + pixels) of `image`, 3 or 4 bytes per pixel.
-inline std::vector<std::uint8_t> filtered_scanlines(const IO::Image& image, std::size_t pixel_bytes,
-                                                    bool filter)
+/// The PNG scanlines (filter byte + pixels) of rows of `row_bytes` packed bytes each.
+inline std::vector<std::uint8_t> filtered_rows(const std::vector<std::uint8_t>& packed, std::size_t row_bytes,
+                                               std::size_t height, std::size_t pixel_bytes, bool filter)
 {
-  const std::size_t width = std::size_t(image.width);
-  const std::size_t row_bytes = width * pixel_bytes;
-  std::vector<std::uint8_t> packed(row_bytes * std::size_t(image.height));
-  for (std::size_t p = 0; p < width * std::size_t(image.height); ++p)
-    std::memcpy(&packed[p * pixel_bytes], &image.rgba[4 * p], pixel_bytes);
-
   std::vector<std::uint8_t> out;
-  out.reserve((row_bytes + 1) * std::size_t(image.height));
-  for (std::size_t y = 0; y < std::size_t(image.height); ++y) {
+  out.reserve((row_bytes + 1) * height);
+  for (std::size_t y = 0; y < height; ++y) {
     const std::uint8_t* row = &packed[y * row_bytes];
     const std::uint8_t* above = y > 0 ? row - row_bytes : nullptr;
     if (filter) {
@@ -233,6 +227,38 @@ inline std::vector<std::uint8_t> filtered_scanlines(const IO::Image& image, std:
     }
   }
   return out;
+}
+
+/// The PNG scanlines (filter byte + pixels) of `image`, 3 or 4 bytes per pixel.
+inline std::vector<std::uint8_t> filtered_scanlines(const IO::Image& image, std::size_t pixel_bytes,
+                                                    bool filter)
+{
+  const std::size_t width = std::size_t(image.width);
+  std::vector<std::uint8_t> packed(width * pixel_bytes * std::size_t(image.height));
+  for (std::size_t p = 0; p < width * std::size_t(image.height); ++p)
+    std::memcpy(&packed[p * pixel_bytes], &image.rgba[4 * p], pixel_bytes);
+  return filtered_rows(packed, width * pixel_bytes, std::size_t(image.height), pixel_bytes, filter);
+}
+
+/// The IHDR chunk's data: size, bit depth, colour type, deflate, adaptive filters, no interlacing.
+inline std::vector<std::uint8_t> png_header(int width, int height, std::uint8_t bit_depth, std::uint8_t colour_type)
+{
+  std::vector<std::uint8_t> header;
+  append_big_endian(header, std::uint32_t(width));
+  append_big_endian(header, std::uint32_t(height));
+  header.insert(header.end(), {bit_depth, colour_type, 0, 0, 0});
+  return header;
+}
+
+/// A whole PNG file of the given header and scanlines, one IDAT chunk.
+inline std::vector<std::uint8_t> png_file(const std::vector<std::uint8_t>& header,
+                                          const std::vector<std::uint8_t>& scanlines, bool compress)
+{
+  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  append_chunk(png, "IHDR", header);
+  append_chunk(png, "IDAT", Surface_mesh_analysis::internal::compiled::zlib_stream(scanlines, compress));
+  append_chunk(png, "IEND", {});
+  return png;
 }
 
 } // namespace render
@@ -258,21 +284,31 @@ inline std::vector<std::uint8_t> encode_png(const Image& image,
   const bool opaque = detail::is_opaque(image);
   const bool compress = compression == Png_compression::deflate;
 
-  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-  std::vector<std::uint8_t> header;
-  detail::append_big_endian(header, std::uint32_t(image.width));
-  detail::append_big_endian(header, std::uint32_t(image.height));
-  header.push_back(8);                            // bits per channel
-  header.push_back(std::uint8_t(opaque ? 2 : 6)); // colour type: RGB or RGBA
-  header.push_back(0);                            // compression method: deflate
-  header.push_back(0);                            // filter method: adaptive
-  header.push_back(0);                            // no interlacing
-  detail::append_chunk(png, "IHDR", header);
+  const auto header = detail::png_header(image.width, image.height, 8, opaque ? 2 : 6); // RGB or RGBA
+  return detail::png_file(header, detail::filtered_scanlines(image, opaque ? 3 : 4, compress), compress);
+}
 
-  const auto scanlines = detail::filtered_scanlines(image, opaque ? 3 : 4, compress);
-  detail::append_chunk(png, "IDAT", Surface_mesh_analysis::internal::compiled::zlib_stream(scanlines, compress));
-  detail::append_chunk(png, "IEND", {});
-  return png;
+/// The bytes of a 16-bit RGB PNG file (colour type 2, bit depth 16) of `width` × `height`
+/// pixels: `rgb` holds 3 values per pixel, rows from top to bottom (for data images, such as
+/// geometry images, whose 8 bits per channel would lose precision).
+/// 	hrows Invalid_input of kind `bad_parameter` when a size is not positive or `rgb` does not
+///         hold `3 * width * height` values
+inline std::vector<std::uint8_t> encode_png16_rgb(int width, int height, const std::vector<std::uint16_t>& rgb,
+                                                  Png_compression compression = Png_compression::deflate)
+{
+  namespace detail = Surface_mesh_analysis::internal::render;
+  if (width <= 0 || height <= 0 || rgb.size() != 3 * std::size_t(width) * std::size_t(height))
+    throw Invalid_input(Error_kind::bad_parameter, "encode_png16_rgb: " + std::to_string(rgb.size()) +
+                        " values for a " + std::to_string(width) + " x " + std::to_string(height) + " image");
+  std::vector<std::uint8_t> packed;
+  packed.reserve(2 * rgb.size());
+  for (std::uint16_t value : rgb) { // PNG samples are big-endian
+    packed.push_back(std::uint8_t(value >> 8));
+    packed.push_back(std::uint8_t(value & 0xFF));
+  }
+  const bool compress = compression == Png_compression::deflate;
+  const auto scanlines = detail::filtered_rows(packed, 6 * std::size_t(width), std::size_t(height), 6, compress);
+  return detail::png_file(detail::png_header(width, height, 16, 2), scanlines, compress);
 }
 
 /// Writes `image` to the PNG file `path` (see `encode_png()` for the format) through an
