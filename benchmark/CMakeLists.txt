@@ -42,6 +42,7 @@ else()
 endif()
 
 sma_add_benchmark(bubbles bench_bubbles.cpp)
+sma_add_benchmark(plumber bench_plumber.cpp)
 
 # ---------------------------------------------------------------- after the last benchmark
 get_property(sma_benchmark_files GLOBAL PROPERTY SMA_BENCHMARK_FILES)

@@ -1,1 +1,1 @@
-# Tests of plumber (filled by its author).
+sma_add_test(plumber test_plumber.cpp)

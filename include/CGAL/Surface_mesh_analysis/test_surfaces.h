@@ -37,6 +37,7 @@
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/compiled/test_surface_soups.h>
+#include <CGAL/Surface_mesh_analysis/internal/test_surfaces/body_with_tubes.h>
 #include <CGAL/Surface_mesh_analysis/internal/triangle_soup.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -261,6 +262,59 @@ void make_cone(TriangleMesh& tm, double half_apex_angle, int resolution = 8, dou
                const NamedParameters& np = parameters::default_values())
 {
   internal::fill_mesh(internal::compiled::checked_cone_soup(half_apex_angle, resolution, slant_length), tm, np);
+}
+
+/// @}
+
+/// \name Bodies with tubes (known answers of Plumber)
+/// These two are header-only (not in the compiled library): they mesh the body with the planar
+/// Delaunay refinement of `make_sphere_with_holes()`, and zip the tubes' rings to its holes.
+/// @{
+
+/// Fills `tm` with a body with k = `arm_radii.size()` arms: the unit sphere minus k round holes,
+/// the hole of arm j of radius r_j = `arm_radii[j]` (angular radius asin r_j) centred on the j-th
+/// of the directions of `make_sphere_with_holes()` (the first the north pole), each continued
+/// along its direction by a cylinder of radius r_j and length `arm_length` ending in a
+/// hemispherical tip. With `end_radius_factor` f ≠ 1 the last 40 % of each arm has radius f r_j
+/// (a conical transition of length r_j in between): an arm whose section changes.
+/// Outward normals; closed, genus 0 (χ = 2), one component. The body has edges of about
+/// π/(3n), n = `resolution`, and angles above 20°; the arms' rings have as many vertices as
+/// their length asks for, one ring every 0.87 edge (the bands between rings are nearly
+/// equilateral; the tip's last band is a fan). The arms meet the body at a crease (the sphere's
+/// tangent plane and the cylinder make an angle of 90° − asin r_j).
+///
+/// \param arm_radii 1 to 12 radii in (0, 0.5]; two holes must not come closer than 0.2 times
+///        the angle between their directions
+/// \param arm_length the length of the cylindrical part, finite, positive
+/// \param resolution n ≥ 4
+/// \param end_radius_factor f > 0 with f r_j ≤ 0.75
+/// \throws Invalid_input (`bad_parameter`) when an argument is out of range, the holes would
+///         meet, or the face count would exceed ten million
+/// \note O(n² log n (1 + k · arm_length)) time.
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+void make_body_with_arms(TriangleMesh& tm, const std::vector<double>& arm_radii, double arm_length = 1.5,
+                         int resolution = 12, double end_radius_factor = 1,
+                         const NamedParameters& np = parameters::default_values())
+{
+  internal::fill_mesh(internal::test_surfaces::body_with_arms_soup(arm_radii, arm_length, resolution, end_radius_factor),
+                      tm, np);
+}
+
+/// Fills `tm` with a pot: the unit sphere with two round holes of radius r = `handle_radius`
+/// centred at the north pole and at (1, 0, 0) directions (90° apart), joined by a handle, the
+/// tube of radius r around the circular arc that leaves each hole along its normal (arc radius
+/// cos(asin r), 270° of it). Outward normals; closed, genus 1 (χ = 0), one component: one
+/// H-junction tube on the body. Edges and angles as `make_body_with_arms()`.
+///
+/// \param resolution n ≥ 4
+/// \param handle_radius r in (0, 0.3]
+/// \throws Invalid_input (`bad_parameter`) when an argument is out of range
+/// \note O(n² log n) time.
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+void make_pot(TriangleMesh& tm, int resolution = 12, double handle_radius = 0.15,
+              const NamedParameters& np = parameters::default_values())
+{
+  internal::fill_mesh(internal::test_surfaces::pot_soup(resolution, handle_radius), tm, np);
 }
 
 /// @}
