@@ -1,5 +1,6 @@
 // sma field FILE --kind KIND --out field.ply: a scalar field of Section 3.2.2 on a mesh, written
-// as a PLY with the field (property "field") and its viridis colours. Also the field options
+// as a PLY with the field (property "field") and its viridis colours; --gradient grad.ply: the
+// field's per-face gradients (Section 3.2.2, `face_gradients()`), face properties gx gy gz. Also the field options
 // and their computation shared with `sma contours` and `sma reeb`.
 
 #include "command.h"
@@ -125,6 +126,28 @@ void write_colored_ply(const std::string& path, Mesh& mesh, const std::vector<do
   file.commit();
 }
 
+// ASCII PLY of `mesh` with the field (vertex property "field") and its gradient on each face (face
+// properties "gx", "gy", "gz", doubles written with 17 digits: they read back bit for bit).
+void write_gradient_ply(std::ostream& out, Mesh& mesh, const std::vector<double>& field)
+{
+  auto value = mesh.add_property_map<Mesh::Vertex_index, double>("v:field").first;
+  for (auto v : mesh.vertices())
+    value[v] = field[std::size_t(v)];
+  auto gradient = get(CGAL::dynamic_face_property_t<Kernel::Vector_3>(), mesh);
+  auto rotated = get(CGAL::dynamic_face_property_t<Kernel::Vector_3>(), mesh);
+  SMA::face_gradients(mesh, value, gradient, rotated);
+  std::array<Mesh::Property_map<Mesh::Face_index, double>, 3> g;
+  for (int d = 0; d < 3; ++d)
+    g[std::size_t(d)] = mesh.add_property_map<Mesh::Face_index, double>(std::string("f:g") + "xyz"[d]).first;
+  for (auto f : mesh.faces())
+    for (int d = 0; d < 3; ++d)
+      g[std::size_t(d)][f] = get(gradient, f)[d];
+  write_ascii_ply(out, mesh);
+  for (auto& map : g)
+    mesh.remove_property_map(map);
+  mesh.remove_property_map(value);
+}
+
 bool parse_field_command(const std::string& command, const std::string& usage, const Arguments& args,
                          boost::program_options::options_description& options,
                          const std::string& field_option, Field_request& request)
@@ -155,26 +178,40 @@ int run_field(const Arguments& args)
 {
   namespace po = boost::program_options;
   po::options_description options("options");
-  std::string input, output;
+  std::string input, output, gradient;
   Field_request request;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")
-      ("out,o", po::value(&output), "PLY file to write, with the field and its colours");
-  if (!parse_field_command("field", "FILE --kind KIND [--out field.ply]\n\nComputes a scalar field "
-                                    "(thesis Section 3.2.2) and prints its range as JSON.",
+      ("out,o", po::value(&output), "PLY file to write, with the field and its colours")
+      ("gradient", po::value(&gradient),
+       "PLY file to write, with the field and its gradient on each face (face properties gx gy gz)");
+  if (!parse_field_command("field", "FILE --kind KIND [--out field.ply] [--gradient grad.ply]\n\n"
+                                    "Computes a scalar field (thesis Section 3.2.2) and prints its range "
+                                    "as JSON.",
                            args, options, "kind", request))
     return success;
-  check_outputs({{"--out", output, "ply"}}, {input});
+  check_outputs({{"--out", output, "ply"}, {"--gradient", gradient, "ply"}}, {input});
+  if (!output.empty() && !gradient.empty() && SMA::IO::same_file(output, gradient))
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--out and --gradient are the same file '" + output + "'");
   Mesh mesh;
   std::string note;
   const auto field = read_mesh_and_field(input, request, mesh, note);
-  if (!output.empty())
+  if (!gradient.empty()) {
+    SMA::IO::Output_file file(gradient);
+    write_gradient_ply(file.stream(), mesh, field);
+    file.close();
+    if (!output.empty())
+      write_colored_ply(output, mesh, field);
+    file.commit();
+  } else if (!output.empty())
     write_colored_ply(output, mesh, field);
   print_json({{"file", input},
               {"kind", request.kind},
               {"min", *std::min_element(field.begin(), field.end())},
               {"max", *std::max_element(field.begin(), field.end())},
               {"note", note},
-              {"out", output}});
+              {"out", output},
+              {"gradient", gradient}});
   return success;
 }
 
