@@ -22,8 +22,10 @@
 #include <CGAL/Surface_mesh_analysis/distortion.h>
 #include <CGAL/Surface_mesh_analysis/global_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/patch_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/plumber.h>
 #include <CGAL/Surface_mesh_analysis/reeb_graph.h>
 #include <CGAL/Surface_mesh_analysis/scalar_fields.h>
+#include <CGAL/Surface_mesh_analysis/shape_graph.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
 #include <CGAL/IO/Color.h>
@@ -77,6 +79,9 @@ struct Settings
     return std::max<std::size_t>(100, std::size_t(budget / double(std::max<std::size_t>(faces, 1))));
   }
   int reeb_levels() const { return fast ? 8 : 16; }
+  /// The largest mesh Plumber runs on: it classifies every vertex at three radii per scale, each
+  /// a traversal of a ball, so its cost grows as vertices x faces (1.3 s on cow.off, 5804 faces).
+  std::size_t plumber_faces() const { return fast ? 8000 : 20000; }
 };
 
 /// `text` quoted for a POSIX shell when it needs it, so that the commands on the page run as shown.
@@ -510,6 +515,49 @@ void bubbles_stage(Analysis& a, Stage& s)
                          std::to_string(centres.size()) + " centres of " + std::to_string(vertices));
 }
 
+/// The radii of Plumber in the report: fractions of the bounding-box diagonal around the size
+/// of limbs (the automatic radii start at the shortest edge, where every wrinkle is a tube).
+std::vector<double> plumber_fractions(const Settings& settings)
+{
+  return settings.fast ? std::vector<double>{0.03, 0.06, 0.1} : std::vector<double>{0.02, 0.04, 0.06, 0.08, 0.1, 0.12};
+}
+
+std::string joined(const std::vector<double>& values)
+{
+  std::ostringstream out;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    out << (i ? "," : "") << values[i];
+  return out.str();
+}
+
+/// Plumber's tubes, caps and bodies and their shape graph (Sections 2.7-2.8).
+void segmentation_stage(Analysis& a, Stage& s)
+{
+  const auto fractions = plumber_fractions(a.settings);
+  const auto radii = SMA::diagonal_fraction_radii(a.mesh, fractions);
+  const auto plumber = SMA::plumber_segmentation<CGAL::Parallel_if_available_tag>(
+      a.mesh, radii, SMA::Plumber_options(), CGAL::parameters::callback(a.progress.callback()));
+  const auto graph = SMA::shape_graph(a.mesh, plumber);
+  using Kind = SMA::Plumber_segment_kind;
+  s.results = {{"radii", radii},
+               {"tubes", graph.count(Kind::tube)},
+               {"caps", graph.count(Kind::cap)},
+               {"bodies", graph.count(Kind::body)},
+               {"arcs", graph.arcs.size()},
+               {"h_junctions", graph.count(SMA::Shape_graph_junction::h_junction)},
+               {"t_junctions", graph.count(SMA::Shape_graph_junction::t_junction)},
+               {"graph_cycles", graph.cycle_count()}};
+  std::ostringstream json_text, dot_text;
+  SMA::write_shape_graph_json(json_text, graph);
+  SMA::write_shape_graph_dot(dot_text, graph);
+  s.outputs.push_back({"shape_graph.json", json_text.str()});
+  s.outputs.push_back({"shape_graph.dot", dot_text.str()});
+  s.add_png("plumber.png", SMA::render_shape_graph(a.mesh, plumber, graph, picture_options()),
+            "Plumber's segments (tubes, caps in dark, bodies in light grey), tube skeletons and the shape graph");
+  s.commands = {"sma plumber " + a.in() + " --fractions " + joined(fractions) +
+                " --json shape_graph.json --dot shape_graph.dot --png plumber.png"};
+}
+
 /// The Reeb graph over the field-coloured mesh, as `sma reeb --png` draws it.
 SMA::IO::Image field_reeb_picture(const Mesh& mesh, const std::vector<double>& f, const SMA::Extended_reeb_graph<Mesh>& er)
 {
@@ -791,12 +839,20 @@ void run_stages(Analysis& a)
   auto& patch = a.add("patch", "patch parameterization");
   run_stage(checks, a.progress, 0.05, [&](Stage& s) { checks_stage(a, s); });
   checks.seconds += a.read_seconds;
-  run_stage(bubbles, a.progress, 0.3, [&](Stage& s) { bubbles_stage(a, s); });
-  segmentation.status = "not_available";
-  segmentation.reason = "not available yet (issue 18): the library has no segmentation or shape graph";
-  run_stage(reeb, a.progress, 0.2, [&](Stage& s) { reeb_stage(a, s); });
+  run_stage(bubbles, a.progress, 0.25, [&](Stage& s) { bubbles_stage(a, s); });
+  if (a.mesh.number_of_faces() <= a.settings.plumber_faces()) {
+    run_stage(segmentation, a.progress, 0.15, [&](Stage& s) { segmentation_stage(a, s); });
+  } else {
+    segmentation.status = "not_applicable";
+    segmentation.reason = "the mesh has " + std::to_string(a.mesh.number_of_faces()) + " faces; this report runs "
+                          "Plumber (whose cost grows as vertices x faces) on meshes of at most " +
+                          std::to_string(a.settings.plumber_faces()) + ": run the command below";
+    segmentation.commands = {"sma plumber " + a.in() + " --fractions " + joined(plumber_fractions(a.settings)) +
+                             " --json shape_graph.json --png plumber.png"};
+  }
+  run_stage(reeb, a.progress, 0.15, [&](Stage& s) { reeb_stage(a, s); });
   run_stage(cut, a.progress, 0.1, [&](Stage& s) { cut_stage(a, s); });
-  run_stage(global, a.progress, 0.2, [&](Stage& s) { global_stage(a, s); });
+  run_stage(global, a.progress, 0.15, [&](Stage& s) { global_stage(a, s); });
   if (is_patch(a.topology)) {
     run_stage(patch, a.progress, 0.15, [&](Stage& s) { patch_stage(a, s); });
   } else {

@@ -7,6 +7,7 @@
 #include "option_values.h"
 #include "output_files.h"
 #include "progress_bar.h"
+#include "radii_options.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/blowing_bubbles.h>
@@ -31,36 +32,17 @@ namespace SMA = CGAL::Surface_mesh_analysis;
 namespace po = boost::program_options;
 using nlohmann::json;
 
-struct Radii_request
+/// The radii and the arc-length measure of `sma bubbles` and `sma query`.
+struct Bubble_request : Radii_request
 {
-  std::string radii, fractions;
-  int automatic = 0;
   bool chord_angle = false;
 };
 
-void add_radii_options(po::options_description& options, Radii_request& r)
+void add_bubble_options(po::options_description& options, Bubble_request& r)
 {
-  options.add_options()("radii", po::value(&r.radii), "explicit radii, comma separated, increasing")(
-      "auto", bounded_integer(&r.automatic, 2, max_scales, "auto"),
-      "N radii from the shortest edge to half the bounding-box diagonal (the thesis's default), 2 to 256")(
-      "fractions", po::value(&r.fractions), "radii as fractions of the bounding-box diagonal, comma separated")(
-      "chord-angle", po::bool_switch(&r.chord_angle), "measure arcs by the thesis's R*theta (default: exact arcs)");
-}
-
-std::vector<double> radii_of(const Mesh& mesh, const Radii_request& r)
-{
-  const int given = int(!r.radii.empty()) + int(r.automatic != 0) + int(!r.fractions.empty());
-  if (given != 1)
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                             "give exactly one of --radii, --auto N, --fractions");
-  if (!r.radii.empty()) {
-    const auto radii = parse_number_list(r.radii, "radii", 0, max_scales);
-    SMA::internal::bubbles::check_radii(radii, "--radii");
-    return radii;
-  }
-  if (r.automatic != 0)
-    return SMA::automatic_radii(mesh, r.automatic);
-  return SMA::diagonal_fraction_radii(mesh, parse_number_list(r.fractions, "fractions", 0, max_scales));
+  add_radii_options(options, r);
+  options.add_options()("chord-angle", po::bool_switch(&r.chord_angle),
+                        "measure arcs by the thesis's R*theta (default: exact arcs)");
 }
 
 const char* const bubbles_usage =
@@ -96,7 +78,7 @@ struct Output_option
 std::optional<Loaded_mesh> load_mesh_and_radii(const std::string& command, const std::string& usage,
                                                const Arguments& args, po::options_description& options,
                                                const std::vector<const char*>& positional_names,
-                                               const std::string& input, const Radii_request& request,
+                                               const std::string& input, const Bubble_request& request,
                                                const std::vector<Output_option>& outputs)
 {
   po::positional_options_description positional;
@@ -113,7 +95,7 @@ std::optional<Loaded_mesh> load_mesh_and_radii(const std::string& command, const
   return loaded;
 }
 
-SMA::Bubble_classification classify(const Mesh& mesh, const std::vector<double>& radii, const Radii_request& r)
+SMA::Bubble_classification classify(const Mesh& mesh, const std::vector<double>& radii, const Bubble_request& r)
 {
   SMA::Bubble_options options;
   options.arc_length = r.chord_angle ? SMA::Arc_length::chord_angle : SMA::Arc_length::exact_arc;
@@ -151,12 +133,12 @@ int run_bubbles(const Arguments& args)
   po::options_description options("options");
   std::string input, output, report;
   int scale = 0;
-  Radii_request request;
+  Bubble_request request;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
       "scale", bounded_integer(&scale, 0, max_scales - 1, "scale"), "index of the scale to colour (0-based, default 0)")(
       "out,o", po::value(&output), "PLY file to write, vertices coloured by the labels of Table 2.1")(
       "json", po::value(&report), "JSON report file (default: stdout)");
-  add_radii_options(options, request);
+  add_bubble_options(options, request);
   auto loaded = load_mesh_and_radii("bubbles", bubbles_usage, args, options, {"input"}, input, request,
                                     {{"--out", &output, "ply"}, {"--json", &report, ""}});
   if (!loaded)
@@ -207,12 +189,12 @@ int run_query(const Arguments& args)
 {
   po::options_description options("options");
   std::string input, text, output;
-  Radii_request request;
+  Bubble_request request;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
       "query", po::value(&text)->required(),
       "query, e.g. \"AND [*,T,(M D)]\" or \"(OR [T,*,*]) AND (AND [*,L,L])\" (one entry per radius)")(
       "out,o", po::value(&output), "PLY file to write, matching vertices in red");
-  add_radii_options(options, request);
+  add_bubble_options(options, request);
   auto loaded = load_mesh_and_radii("query", query_usage, args, options, {"input", "query"}, input, request,
                                     {{"--out", &output, "ply"}});
   if (!loaded)

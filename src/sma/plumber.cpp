@@ -7,6 +7,7 @@
 #include "json_output.h"
 #include "option_values.h"
 #include "output_files.h"
+#include "radii_options.h"
 #include "progress_bar.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/png.h>
@@ -30,7 +31,7 @@ namespace po = boost::program_options;
 using nlohmann::json;
 
 const char* const plumber_usage =
-    "FILE (--radii R1,R2,... | --auto N) [--strict] [--epsilon E] [--out segments.ply] "
+    "FILE (--radii R1,R2,... | --auto N | --fractions F1,...) [--strict] [--epsilon E] [--out segments.ply] "
     "[--json graph.json] [--dot graph.dot] [--png picture.png]\n\n"
     "Segments a closed surface into tubes, caps and bodies by rolling spheres of the given radii "
     "(Plumber, thesis Sections 2.7-2.8) and builds the shape graph of the segments. At least one "
@@ -38,24 +39,11 @@ const char* const plumber_usage =
 
 struct Plumber_request
 {
-  std::string input, radii, epsilon = "0", out, json_path, dot, png;
-  int automatic = 0;
+  std::string input, epsilon = "0", out, json_path, dot, png;
+  Radii_request radii;
   int width = 800, height = 600;
   bool strict = false;
 };
-
-// The radii of --radii (explicit, increasing) or --auto N (from the shortest edge to half the
-// bounding-box diagonal), as `sma bubbles` reads them.
-std::vector<double> radii_of(const Mesh& mesh, const Plumber_request& r)
-{
-  if (r.radii.empty() == (r.automatic == 0))
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "give exactly one of --radii and --auto N");
-  if (r.automatic != 0)
-    return SMA::automatic_radii(mesh, r.automatic);
-  const auto radii = parse_number_list(r.radii, "radii", 0, max_scales);
-  SMA::internal::bubbles::check_radii(radii, "--radii");
-  return radii;
-}
 
 // ASCII PLY: each face's colour by the kind of its segment and its segment id ("segment").
 void write_segments_ply(std::ostream& out, Mesh& mesh, const SMA::Plumber_result<Kernel>& result)
@@ -105,9 +93,6 @@ int run_plumber(const Arguments& args)
   po::options_description options("options");
   Plumber_request r;
   options.add_options()("input", po::value(&r.input)->required(), "mesh file (OFF, OBJ, PLY, STL), closed")(
-      "radii", po::value(&r.radii), "explicit radii, comma separated, increasing")(
-      "auto", bounded_integer(&r.automatic, 2, max_scales, "auto"),
-      "N radii from the shortest edge to half the bounding-box diagonal, 2 to 256")(
       "strict", po::bool_switch(&r.strict), "strict mode: compare each loop with the first loops of its tube")(
       "epsilon", po::value(&r.epsilon), "radius offset of the limb test (R - E, R, R + E): >= 0, below the smallest radius and gap (default 0: automatic)")(
       "out,o", po::value(&r.out), "PLY file: faces coloured by kind, property 'segment' = segment id")(
@@ -116,6 +101,7 @@ int run_plumber(const Arguments& args)
       "png", po::value(&r.png), "picture of the segments, skeletons and graph")(
       "width", bounded_integer(&r.width, 16, 4096, "width")->default_value(r.width), "picture width, 16 to 4096")(
       "height", bounded_integer(&r.height, 16, 4096, "height")->default_value(r.height), "picture height, 16 to 4096");
+  add_radii_options(options, r.radii);
   po::positional_options_description positional;
   positional.add("input", 1);
   po::variables_map values;
@@ -132,7 +118,7 @@ int run_plumber(const Arguments& args)
 
   Mesh mesh;
   read_input_mesh(r.input, mesh);
-  const std::vector<double> radii = radii_of(mesh, r);
+  const std::vector<double> radii = radii_of(mesh, r.radii);
   const auto result = SMA::plumber_segmentation<CGAL::Parallel_if_available_tag>(
       mesh, radii, plumber_options, CGAL::parameters::callback(progress_bar("plumber")));
   const auto graph = SMA::shape_graph(mesh, result);

@@ -257,6 +257,24 @@ def check_uv_obj(path, expected_charts, expected_faces):
     return disks
 
 
+def check_shape_graph(report_dir, results, faces):
+    """The shape graph file against the stage's counts: nodes by kind, arcs and junctions, every
+    face in one node, arcs between existing nodes, and nodes - arcs + cycles = components."""
+    graph = json.load(open(os.path.join(report_dir, "shape_graph.json")))
+    nodes, arcs = graph["nodes"], graph["arcs"]
+    for kind, key in (("tube", "tubes"), ("cap", "caps"), ("body", "bodies")):
+        count = sum(1 for n in nodes if n["kind"] == kind)
+        check(count == results[key], "shape graph: %d %s nodes, the stage says %d" % (count, kind, results[key]))
+    check(len(arcs) == results["arcs"], "shape graph: %d arcs, the stage says %d" % (len(arcs), results["arcs"]))
+    check(sum(n["faces"] for n in nodes) == faces, "shape graph: the nodes do not hold every face once")
+    check(all(0 <= a["source"] < len(nodes) and 0 <= a["target"] < len(nodes) for a in arcs), "arc ends")
+    for name, key in (("H", "h_junctions"), ("T", "t_junctions")):
+        count = sum(1 for a in arcs if a["junction"] == name)
+        check(count == results[key], "shape graph: %d %s-junctions, the stage says %d" % (count, name, results[key]))
+    check(len(nodes) - len(arcs) + graph["cycles"] == graph["components"], "shape graph: Euler relation")
+    check(png_size(os.path.join(report_dir, "plumber.png")) is not None, "plumber.png")
+
+
 def check_report(report_dir, mesh_path, fast, expect_patch):
     report = json.load(open(os.path.join(report_dir, "report.json")))
     for field in REPORT_FIELDS:
@@ -278,13 +296,18 @@ def check_report(report_dir, mesh_path, fast, expect_patch):
     check(checks["genus"] == topo["genus"] and checks["boundaries"] == topo["boundaries"],
           "checks stage: genus %s boundaries %s" % (checks["genus"], checks["boundaries"]))
 
-    # statuses: everything ran; the segmentation does not exist yet; the patch only for patches
-    check(stages["segmentation"]["status"] == "not_available", "segmentation status")
+    # statuses: everything ran; Plumber up to its face limit; the patch only for patches
+    plumber_limit = 8000 if fast else 20000
+    check(stages["segmentation"]["status"] == ("ok" if topo["faces"] <= plumber_limit else "not_applicable"),
+          "segmentation status %s %s" % (stages["segmentation"]["status"], stages["segmentation"]["reason"]))
     for sid in ("checks", "bubbles", "reeb", "cut", "global"):
         check(stages[sid]["status"] == "ok", "stage %s: %s %s" % (sid, stages[sid]["status"], stages[sid]["reason"]))
     check(stages["patch"]["status"] == ("ok" if expect_patch else "not_applicable"),
           "patch status %s" % stages["patch"]["status"])
     check(report["all_succeeded"] is True and report["failed_stages"] == [], "all_succeeded")
+
+    if stages["segmentation"]["status"] == "ok":
+        check_shape_graph(report_dir, stages["segmentation"]["results"], topo["faces"])
 
     # bubbles: the automatic radii from the shortest edge to half the diagonal (Section 2.3.1)
     bubbles = stages["bubbles"]["results"]

@@ -23,7 +23,7 @@ if(TARGET sma)
   add_test(NAME cli_plumber_two_radii_kinds COMMAND sma plumber ${sg_dir}/plumber_sphere.off --auto 3
     --radii 0.1,0.2 --dot ${sg_dir}/bad.dot)
   set_tests_properties(cli_plumber_two_radii_kinds PROPERTIES FIXTURES_REQUIRED plumber_sphere LABELS cli
-    PASS_REGULAR_EXPRESSION "give exactly one of --radii and --auto N")
+    PASS_REGULAR_EXPRESSION "give exactly one of --radii, --auto N, --fractions")
   add_test(NAME cli_plumber_bad_extension COMMAND sma plumber ${sg_dir}/plumber_sphere.off --auto 3
     --json ${sg_dir}/graph.txt)
   set_tests_properties(cli_plumber_bad_extension PROPERTIES FIXTURES_REQUIRED plumber_sphere LABELS cli

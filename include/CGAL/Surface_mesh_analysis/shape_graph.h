@@ -981,14 +981,17 @@ IO::Image render_shape_graph(const TriangleMesh& tm, const Plumber_result<GeomTr
       for (int d = 0; d < 3; ++d)
         c[std::size_t(d)] += sg::to_vec(p)[std::size_t(d)] / double(a.curve.size());
     IO::Highlighted_polyline line;
-    line.points = {anchor[a.source], c, anchor[a.target]};
+    // push_back, not an initializer list: GCC 12 misreads the latter's copy as a null memmove
+    line.points.push_back(anchor[a.source]);
+    line.points.push_back(c);
+    line.points.push_back(anchor[a.target]);
     line.color = a.junction == Shape_graph_junction::h_junction ? IO::Rgb{200, 30, 30} : IO::Rgb{20, 20, 20};
     line.width = 2;
     options.polylines.push_back(std::move(line));
   }
   for (std::size_t s = 0; s < graph.nodes.size(); ++s) {
     IO::Highlighted_polyline dot;
-    dot.points = {anchor[s]};
+    dot.points.push_back(anchor[s]);
     dot.color = internal::render::scaled(sg::kind_color(graph.nodes[s].kind, 0), 0.55);
     dot.width = 12;
     options.polylines.push_back(std::move(dot));
