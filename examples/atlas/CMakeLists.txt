@@ -1,1 +1,2 @@
-# Examples of atlas (filled by its author).
+# The graph-based atlas of a mesh sliced into bands (doc/pages/atlas.md).
+sma_add_example(patch_atlas patch_atlas.cpp "${SMA_DATA_DIR}/meshes/cow.off" 5)
