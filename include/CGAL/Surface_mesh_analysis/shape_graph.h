@@ -587,6 +587,15 @@ inline Shape_graph_arc_kind arc_kind(Plumber_segment_kind a, Plumber_segment_kin
 }
 
 /// Writes `x` as JSON: 17 significant digits (reads back bit for bit), `null` if not finite.
+/// An index, or null for `none`.
+inline void write_json_index(std::ostream& out, std::size_t index, std::size_t none)
+{
+  if (index == none)
+    out << "null";
+  else
+    out << index;
+}
+
 inline void write_json_number(std::ostream& out, double x)
 {
   if (std::isfinite(x))
@@ -655,10 +664,7 @@ void write_json_node(std::ostream& out, const Shape_graph_node<GT>& n)
   out << ']';
   if (n.kind != Plumber_segment_kind::body) {
     out << ",\"scale\":";
-    if (n.scale == npos)
-      out << "null";
-    else
-      out << n.scale;
+    write_json_index(out, n.scale, npos);
     out << ",\"radius\":";
     write_json_number(out, n.radius);
     out << ",\"axis_length\":";
@@ -672,10 +678,7 @@ void write_json_node(std::ostream& out, const Shape_graph_node<GT>& n)
     write_json_number(out, n.volume);
   } else {
     out << ",\"tube\":";
-    if (n.tube == npos)
-      out << "null";
-    else
-      out << n.tube;
+    write_json_index(out, n.tube, npos);
     out << ",\"basis_length\":";
     write_json_number(out, n.basis_length);
     out << ",\"basis_area\":";
