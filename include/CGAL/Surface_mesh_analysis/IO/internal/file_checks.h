@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -269,17 +270,38 @@ inline std::string off_vertex_problem(const Off_keyword& k, std::uint64_t v, std
          " (one vertex per line)";
 }
 
-/// How many numbers CGAL's OFF reader takes from a vertex line: it reads doubles with the
-/// stream operator until one fails, and indexes colours and texture coordinates by that count.
-inline std::size_t leading_numbers(const std::string& line)
+/// The numbers CGAL's OFF reader takes from a vertex line: it reads doubles with the stream
+/// operator until one fails, and indexes colours and texture coordinates by their count.
+inline std::vector<double> leading_numbers(const std::string& line)
 {
   std::istringstream in(line);
   in.imbue(std::locale::classic());
+  std::vector<double> values;
   double value = 0;
-  std::size_t count = 0;
   while (in >> value)
-    ++count;
-  return count;
+    values.push_back(value);
+  return values;
+}
+
+/// Colour values CGAL's OFF reader converts to bytes without overflow: one value is an index
+/// into its colour map (read as an int, negative ones past the map's start); three or four are
+/// integers in [0, 255], or fractions in [0, 1] (multiplied by 255) when one is not an integer.
+inline std::string off_color_problem(const std::string& where, const std::vector<double>& color)
+{
+  if (color.empty())
+    return std::string();
+  if (color.size() == 1)
+    return color[0] >= 0 && color[0] < 2147483648.0
+               ? std::string()
+               : where + "'s colour index " + std::to_string(color[0]) + " is not in [0, 2^31)";
+  if (color.size() < 3)
+    return std::string(); // a count CGAL does not read as a colour: off_vertex_problem() says so
+  const bool integers = std::all_of(color.begin(), color.begin() + 3, [](double c) { return std::floor(c) == c; });
+  for (std::size_t c = 0; c < 3; ++c)
+    if (!(color[c] >= 0 && color[c] <= (integers ? 255.0 : 1.0)))
+      return where + "'s colour value " + std::to_string(color[c]) +
+             (integers ? " is not an integer from 0 to 255" : " is not a fraction from 0 to 1");
+  return std::string();
 }
 
 /// A vertex line of a file with colours or texture coordinates whose token `bad` is not a number
@@ -294,6 +316,24 @@ inline std::string off_vertex_token_problem(std::uint64_t v, std::string_view ba
     kind = Error_kind::non_finite_coordinates;
   return "vertex " + std::to_string(v) + " has '" + std::string(bad) + "' on its line, " +
          (non_finite ? "a non-finite number" : "which is not a number");
+}
+
+/// The colour tokens of a face line, as CGAL's reader converts them: a token with a '.' is a
+/// fraction (in [0, 1]), any other an integer (in [0, 255]; one value is a colour-map index).
+inline std::string off_face_color_problem(const std::string& where, const std::vector<std::string_view>& tokens)
+{
+  for (std::string_view token : tokens) {
+    const std::string text(token);
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    const bool fraction = text.find('.') != std::string::npos;
+    const bool parsed = end != text.c_str();
+    if (parsed && (fraction ? value >= 0 && value <= 1 : value >= 0 && value <= 255))
+      continue;
+    return where + "'s colour value '" + text + "' is not " +
+           (fraction ? "a fraction from 0 to 1" : "an integer from 0 to 255");
+  }
+  return std::string();
 }
 
 /// A face line: a vertex count, that many indices of existing vertices, and 0, 1, 3 or 4
@@ -320,7 +360,7 @@ inline std::string off_face_problem(const std::vector<std::string_view>& tokens,
   const std::size_t colors = tokens.size() - 1 - std::size_t(count);
   if (colors == 2 || colors > 4)
     return where + " has " + std::to_string(colors) + " values after its indices; a colour has 1, 3 or 4";
-  return std::string();
+  return off_face_color_problem(where, std::vector<std::string_view>(tokens.begin() + 1 + long(count), tokens.end()));
 }
 
 /// The first problem of the counts of the ASCII or binary OFF file in `bytes`, or "" (`kind` is
@@ -380,15 +420,27 @@ inline std::string off_count_problem(const std::string& bytes, Error_kind& kind)
                                         needed, in.remaining()));
   std::string line;
   std::vector<std::string_view> tokens;
-  for (std::uint64_t v = 0; v < vertices && in.next_meaningful_line(line); ++v) {
+  std::uint64_t v = 0;
+  for (; v < vertices && in.next_meaningful_line(line); ++v) {
     split_tokens(line, tokens);
     const std::string problem = off_vertex_problem(k, v, tokens.size());
     if (!problem.empty())
       return problem;
-    if (k.colors || k.textures)
-      if (const std::size_t numbers = leading_numbers(line); numbers < tokens.size())
-        return off_vertex_token_problem(v, tokens[numbers], kind);
+    if (!k.colors && !k.textures)
+      continue;
+    const std::vector<double> numbers = leading_numbers(line);
+    if (numbers.size() < tokens.size())
+      return off_vertex_token_problem(v, tokens[numbers.size()], kind);
+    const long h = k.homogeneous ? 1 : 0, first = 3 + h + (k.normals ? 3 + h : 0);
+    const long after = k.textures ? 2 + h : 0; // CGAL's order: point, normal, colour, texture
+    if (k.colors && long(numbers.size()) >= first + after)
+      if (std::string color = off_color_problem("vertex " + std::to_string(v),
+                                                std::vector<double>(numbers.begin() + first, numbers.end() - after));
+          !color.empty())
+        return color;
   }
+  if (v < vertices)
+    return "the file ends after " + std::to_string(v) + " of its " + std::to_string(vertices) + " vertices";
   for (std::uint64_t f = 0; f < faces && in.next_meaningful_line(line); ++f) {
     split_tokens(line, tokens);
     const std::string problem = off_face_problem(tokens, f, vertices, in.remaining());
