@@ -283,6 +283,15 @@ inline std::vector<double> leading_numbers(const std::string& line)
   return values;
 }
 
+/// `value` as a person writes it ("256", "0.5"), not std::to_string's "256.000000".
+inline std::string shown_number(double value)
+{
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out << value;
+  return out.str();
+}
+
 /// Colour values CGAL's OFF reader converts to bytes without overflow: one value is an index
 /// into its colour map (read as an int, negative ones past the map's start); three or four are
 /// integers in [0, 255], or fractions in [0, 1] (multiplied by 255) when one is not an integer.
@@ -293,13 +302,13 @@ inline std::string off_color_problem(const std::string& where, const std::vector
   if (color.size() == 1)
     return color[0] >= 0 && color[0] < 2147483648.0
                ? std::string()
-               : where + "'s colour index " + std::to_string(color[0]) + " is not in [0, 2^31)";
+               : where + "'s colour index " + shown_number(color[0]) + " is not in [0, 2^31)";
   if (color.size() < 3)
     return std::string(); // a count CGAL does not read as a colour: off_vertex_problem() says so
   const bool integers = std::all_of(color.begin(), color.begin() + 3, [](double c) { return std::floor(c) == c; });
   for (std::size_t c = 0; c < 3; ++c)
     if (!(color[c] >= 0 && color[c] <= (integers ? 255.0 : 1.0)))
-      return where + "'s colour value " + std::to_string(color[c]) +
+      return where + "'s colour value " + shown_number(color[c]) +
              (integers ? " is not an integer from 0 to 255" : " is not a fraction from 0 to 1");
   return std::string();
 }
