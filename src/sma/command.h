@@ -75,6 +75,8 @@ int run_plumber(const Arguments& args);
 int run_segment(const Arguments& args);
 int run_atlas(const Arguments& args);
 int run_geometry_image(const Arguments& args);
+int run_deform(const Arguments& args);
+int run_remesh(const Arguments& args);
 int run_bubbles(const Arguments& args);
 int run_query(const Arguments& args);
 int run_analyze(const Arguments& args);

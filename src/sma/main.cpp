@@ -42,6 +42,10 @@ const std::vector<Command>& commands()
        run_geometry_image},
       {"atlas", "parameterize every patch of a 0-genus segmentation and pack the charts: OBJ, SVG, PNG",
        run_atlas},
+      {"deform", "deform a cone or cylinder patch by editing its skeleton (Section 5.1): OFF + JSON",
+       run_deform},
+      {"remesh", "remesh a surface through its parameterization, regular or adaptive (Section 5.2)",
+       run_remesh},
   };
   return all;
 }

@@ -1,0 +1,1 @@
+# Examples of issue 20 (remeshing).

@@ -1,0 +1,1 @@
+# Tests of issue 20 (deformation): filled in by its owner.

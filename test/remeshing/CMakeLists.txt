@@ -1,0 +1,1 @@
+# Tests of issue 20 (remeshing): filled in by its owner.
