@@ -42,11 +42,13 @@ struct Length_case
 
 void print_cut_lengths(const sma_bench::Settings& settings)
 {
-  std::printf("\ncut length / bounding-box diagonal (ratio = ours / libigl cut_to_disk)\n");
-  std::printf("%-16s %8s %9s %9s %9s %10s %8s %9s %9s\n", "mesh", "faces", "loops_r1", "loops_r4", "reeb",
-              "libigl_ref", "best/ref", "L2_loops", "L2_reeb");
-  const std::vector<Length_case> cases = {
-      {"eight.off", 4.03}, {"knot1.off", 4.22}, {"elephant.off", 2.90}, {"femur.off", 1.72}};
+  std::printf("\ncut length / bounding-box diagonal (best/ref = shortest of ours / libigl cut_to_disk);\n"
+              "L2 = normalised L2 stretch of the map (shape-preserving, circle); reeb0 = the Reeb cut\n"
+              "without stretch branches, reeb = with them (Global_parameterization_options::stretch_branches)\n");
+  std::printf("%-20s %7s %8s %8s %8s %8s %10s %8s %9s %9s %9s %4s %6s\n", "mesh", "faces", "loops_r1", "loops_r4",
+              "reeb0", "reeb", "libigl_ref", "best/ref", "L2_loops", "L2_reeb0", "L2_reeb", "br", "target");
+  const std::vector<Length_case> cases = {{"eight.off", 4.03},    {"knot1.off", 4.22}, {"elephant.off", 2.90},
+                                          {"femur.off", 1.72},    {"mech-holes-shark.off", 0}};
   for (const auto& c : cases) {
     if (settings.smoke && std::string(c.mesh) != "eight.off")
       continue;
@@ -59,12 +61,25 @@ void print_cut_lengths(const sma_bench::Settings& settings)
     const auto loops = SMA::parameterize_surface(m);
     SMA::Global_parameterization_options reeb_options;
     reeb_options.cut.method = SMA::Cut_method::reeb_meridians;
+    SMA::Global_parameterization_options plain_options = reeb_options;
+    plain_options.stretch_branches = 0;
+    const auto reeb0 = SMA::parameterize_surface(m, plain_options);
     const auto reeb = SMA::parameterize_surface(m, reeb_options);
-    const double r4 = loops.cut.length / d, rr = reeb.cut.length / d;
-    std::printf("%-16s %8zu %9.3f %9.3f %9.3f %10.3f %8.3f %9.3g %9.3g\n", c.mesh,
-                std::size_t(m.number_of_faces()), r1, r4, rr, c.libigl, (std::min)(r4, rr) / c.libigl,
-                loops.distortion.normalized_stretch_L2, reeb.distortion.normalized_stretch_L2);
+    const double r4 = loops.cut.length / d, rr0 = reeb0.cut.length / d, rr = reeb.cut.length / d;
+    std::size_t branches = 0;
+    for (const auto& component : reeb.cut.components)
+      branches += component.stretch_branches;
+    const double l2_loops = loops.distortion.normalized_stretch_L2, l2_reeb = reeb.distortion.normalized_stretch_L2;
+    char ref[32] = "-", ratio[32] = "-";
+    if (c.libigl > 0) {
+      std::snprintf(ref, sizeof ref, "%.3f", c.libigl);
+      std::snprintf(ratio, sizeof ratio, "%.3f", (std::min)(r4, rr0) / c.libigl);
+    }
+    std::printf("%-20s %7zu %8.3f %8.3f %8.3f %8.3f %10s %8s %9.3g %9.3g %9.3g %4zu %6s\n", c.mesh,
+                std::size_t(m.number_of_faces()), r1, r4, rr0, rr, ref, ratio, l2_loops,
+                reeb0.distortion.normalized_stretch_L2, l2_reeb, branches, l2_reeb <= l2_loops ? "met" : "MISSED");
   }
+  std::printf("target: L2_reeb <= L2_loops (the Reeb cut's map no more distorted than the loops cut's)\n");
 }
 
 void print_scaling(const sma_bench::Settings& settings, const sma_bench::Table& table)

@@ -86,7 +86,7 @@ int run_cut(const Arguments& args)
 {
   namespace po = boost::program_options;
   po::options_description options("options");
-  std::string input, method = "loops", meridian = "shortest", link = "bifurcations", obj_path, json_path,
+  std::string input, method = "loops", meridian = "middle", link = "bifurcations", obj_path, json_path,
       png_path;
   int roots = 4;
   Field_request field;
@@ -96,7 +96,7 @@ int run_cut(const Arguments& args)
       "(Section 4.9.1), then links (default loops)")(
       "meridian", po::value(&meridian),
       "reeb: shortest (the shortest candidate contour of each arc) | middle (the middle of its "
-      "range) (default shortest)")(
+      "range) (default middle)")(
       "link", po::value(&link),
       "reeb: how the boundaries left by the meridians are joined: bifurcations (a shortest-path "
       "tree) | no-bifurcations | source (default bifurcations)")(

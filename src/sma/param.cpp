@@ -179,6 +179,7 @@ json charts_json(const SMA::Surface_parameterization<Kernel>& r)
                       {"boundaries", component.boundaries},
                       {"cut", SMA::to_string(component.method)},
                       {"cut_length", component.length},
+                      {"stretch_branches", component.stretch_branches},
                       {"faces", c.faces},
                       {"border_vertices", c.border_vertices},
                       {"solver", c.solver},
@@ -210,9 +211,13 @@ int run_param(const Arguments& args)
   namespace po = boost::program_options;
   po::options_description options("options");
   std::string input, output, weights = "shape-preserving", border = "circle", spacing = "arc-length",
-                             svg, json_path, png, link = "bifurcations", solver = "automatic", cut_method, meridian = "shortest";
+                             svg, json_path, png, link = "bifurcations", solver = "automatic", cut_method, meridian = "middle";
   double power = 1, alpha = 1, beta = 1, lambda = 1;
   long source = -1;
+  long stretch_branches = 8;
+  // The field of --cut reeb: the options of `sma cut`, but its geodesic source is --field-source
+  // (--source is the source vertex of --link source here).
+  Field_request field;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
       "output", po::value(&output)->required(), "OBJ file with texture coordinates")(
       "weights", po::value(&weights),
@@ -234,7 +239,20 @@ int run_param(const Arguments& args)
       "loops | reeb: how a surface that is not a genus-0 patch is cut into disks: greedy shortest "
       "loops, or meridians of the Reeb graph of the harmonic field then links (Section 4.9.1); "
       "default loops. A genus-0 patch is cut by --link unless --cut is given")(
-      "meridian", po::value(&meridian), "--cut reeb: shortest | middle meridian of each arc (default shortest)")(
+      "meridian", po::value(&meridian), "--cut reeb: shortest | middle meridian of each arc (default middle)")(
+      "field", po::value(&field.kind),
+      "--cut reeb: the field whose Reeb graph places the meridians: harmonic | height | pca-height | "
+      "barycenter | geodesic | integral-geodesic | rings (default harmonic, between two far-apart "
+      "vertices of each component)")(
+      "direction", po::value(&field.direction), "--field height: direction x,y,z (default 0,0,1)")(
+      "weighted", po::bool_switch(&field.weighted), "--field pca-height: weight the normals by face area")(
+      "field-source", po::value(&field.source), "--field geodesic, rings: index of the source vertex (default 0)")(
+      "method", po::value(&field.method), "--field geodesic: heat | exact (default heat)")(
+      "samples", bounded_integer(&field.samples, 1, 4096, "samples"),
+      "--field integral-geodesic: number of base samples, 1 to 4096 (default 32)")(
+      "stretch-branches", bounded_integer(&stretch_branches, 0L, 64L, "stretch-branches"),
+      "--cut reeb: at most N branches added to the cut, each kept only if it lowers the L2 "
+      "stretch of the map, 0 to 64 (default 8)")(
       "svg", po::value(&svg), "write the UV layout, faces coloured by L2 stretch, cut in red")(
       "json", po::value(&json_path), "write the distortion statistics and the time taken (\"seconds\") as JSON")(
       "png", po::value(&png),
@@ -257,6 +275,10 @@ int run_param(const Arguments& args)
                                 "stderr and its\nreason in the JSON (\"fallback_reason\").",
                        args, options, positional, values))
     return success;
+  const bool field_given = values.count("field") > 0;
+  if (field_given && cut_method != "reeb")
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--field places the meridians of --cut reeb; add --cut reeb");
   check_outputs({{"OUT", output, "obj"}, {"--svg", svg, "svg"}, {"--json", json_path}, {"--png", png, "png"}},
                 {input});
 
@@ -310,6 +332,22 @@ int run_param(const Arguments& args)
                                                        {"reeb", SMA::Cut_method::reeb_meridians}});
     global.cut.shortest_meridian =
         parse_choice<bool>("meridian", meridian, {{"shortest", true}, {"middle", false}});
+    global.stretch_branches = std::size_t(stretch_branches);
+    if (field_given) {
+      std::string note;
+      // The field's own check would name --source, which is another option here.
+      if ((field.kind == "geodesic" || field.kind == "rings") &&
+          (field.source < 0 || field.source >= long(mesh.number_of_vertices())))
+        throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                                 "--field-source " + std::to_string(field.source) + " is not a vertex index (0 to " +
+                                     std::to_string(long(mesh.number_of_vertices()) - 1) + ")");
+      // The default harmonic field is chosen per component by the library.
+      if (field.kind != "harmonic")
+        global.cut.field = compute_field(mesh, field, note);
+      report["field"] = field.kind;
+      if (!note.empty())
+        report["field_note"] = note;
+    }
     if (link_choice == dij)
       throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                                "--link dijkstra joins the boundaries of genus-0 patches only; with --cut use "

@@ -36,6 +36,29 @@ if(TARGET sma)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(param_cli_closed_genus_0 PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "\"bijective\": true,[^{]*\"boundaries\": 0")
+  # --field: the field of the Reeb meridians, with the options of sma cut; its geodesic source is
+  # --field-source, beside param's own --source (the vertex of --link source).
+  add_test(NAME param_cli_field
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_field.obj --cut reeb
+            --field geodesic --field-source 5 --method exact --source 3 --stretch-branches 2
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_field PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "\"field\": \"geodesic\"[^}]*\"genus\": 2")
+  add_test(NAME param_cli_field_source_range
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_bad_source.obj --cut reeb
+            --field geodesic --field-source 999999 --source 3
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_field_source_range PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "--field-source 999999 is not a vertex index \\(0 to 314\\)")
+  add_test(NAME param_cli_field_needs_reeb
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_no_field.obj --field height
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_field_needs_reeb PROPERTIES LABELS unit WILL_FAIL TRUE)
+  add_test(NAME param_cli_field_needs_reeb_message
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_no_field.obj --field height
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_field_needs_reeb_message PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "--field places the meridians of --cut reeb")
   add_test(NAME cut_cli_reeb
     COMMAND sma cut "${SMA_DATA_DIR}/meshes/eight.off" --cut reeb --link no-bifurcations
             --out cut_eight.obj --png cut_eight.png --json cut_eight.json

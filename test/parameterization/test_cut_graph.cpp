@@ -19,6 +19,7 @@
 #include <CGAL/boost/graph/Seam_mesh.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <map>
@@ -318,6 +319,105 @@ BOOST_AUTO_TEST_CASE(reeb_meridian_cuts_open_every_surface)
       BOOST_TEST(meridians == genus);
       BOOST_TEST_MESSAGE(name << ": Reeb cut length " << p.cut.length << ", L2 "
                               << p.distortion.normalized_stretch_L2);
+    }
+  }
+}
+
+// Item 9's distortion target: the Reeb cut's map no more stretched than the loops cut's. The
+// fixed convex border compresses the parts of a shape far from a short cut (elephant.off: L² 637,
+// femur.off: 7·10⁷); the stretch branches open them (geometry images' cut augmentation).
+BOOST_AUTO_TEST_CASE(reeb_stretch_branches_lower_the_distortion)
+{
+  SMA::Global_parameterization_options reeb;
+  reeb.cut.method = SMA::Cut_method::reeb_meridians;
+  SMA::Global_parameterization_options plain = reeb;
+  plain.stretch_branches = 0;
+  for (std::string name : {"elephant.off", "femur.off"}) {
+    BOOST_TEST_CONTEXT(name)
+    {
+      const Mesh m = read(name);
+      const auto loops = SMA::parameterize_surface(m);
+      const auto p0 = SMA::parameterize_surface(m, plain);
+      const auto p = SMA::parameterize_surface(m, reeb);
+      check_disks(p.cut, 1);
+      check_parameterization(p);
+      BOOST_TEST(p0.cut.components[0].stretch_branches == 0u);
+      BOOST_TEST(p.cut.components[0].stretch_branches >= 1u);
+      BOOST_TEST(p.cut.components[0].stretch_branches <= reeb.stretch_branches);
+      BOOST_TEST(p.cut.components[0].meridians == p0.cut.components[0].meridians);
+      BOOST_TEST(p.cut.length > p0.cut.length);
+      BOOST_TEST(p.distortion.normalized_stretch_L2 < 0.5 * p0.distortion.normalized_stretch_L2);
+      BOOST_TEST(p.distortion.normalized_stretch_L2 <= loops.distortion.normalized_stretch_L2);
+      BOOST_TEST(std::isfinite(p.distortion.normalized_stretch_L2));
+      // every branch is a slit: one more branch curve each, and the cut graph alone is unchanged
+      std::size_t branches0 = 0, branches = 0;
+      for (const auto& c : p0.cut.curves)
+        branches0 += c.kind == SMA::Cut_curve_kind::branch ? 1 : 0;
+      for (const auto& c : p.cut.curves)
+        branches += c.kind == SMA::Cut_curve_kind::branch ? 1 : 0;
+      BOOST_TEST(branches > branches0);
+      BOOST_TEST(SMA::compute_cut_graph(m, reeb.cut).length == p0.cut.length);
+      BOOST_TEST_MESSAGE(name << ": L2 loops " << loops.distortion.normalized_stretch_L2 << ", Reeb "
+                              << p0.distortion.normalized_stretch_L2 << " -> "
+                              << p.distortion.normalized_stretch_L2 << " with "
+                              << p.cut.components[0].stretch_branches << " branches");
+    }
+  }
+  // the target on eight.off (no branch lowers its stretch: the middle meridians do) and on the
+  // shark (genus 0: the same cut as the loops)
+  for (std::string name : {"eight.off", "mech-holes-shark.off"}) {
+    BOOST_TEST_CONTEXT(name)
+    {
+      const Mesh m = read(name);
+      const auto p = SMA::parameterize_surface(m, reeb);
+      check_parameterization(p);
+      BOOST_TEST(p.distortion.normalized_stretch_L2 <= SMA::parameterize_surface(m).distortion.normalized_stretch_L2);
+    }
+  }
+  // links without bifurcations keep their schema: no branch
+  SMA::Global_parameterization_options chained = reeb;
+  chained.cut.link = SMA::Boundary_link::no_bifurcations;
+  const auto no_branch = SMA::parameterize_surface(read("elephant.off"), chained);
+  BOOST_TEST(no_branch.cut.components[0].stretch_branches == 0u);
+  check_parameterization(no_branch);
+  // the loops are left as they are
+  const Mesh eight = read("eight.off");
+  SMA::Global_parameterization_options loops_options;
+  loops_options.stretch_branches = 8;
+  const auto loops = SMA::parameterize_surface(eight, loops_options);
+  BOOST_TEST(loops.cut.components[0].stretch_branches == 0u);
+  BOOST_TEST(loops.cut.length == SMA::compute_cut_graph(eight).length);
+}
+
+// Cut_graph_options::link_poles: the links also reach the field's lowest and highest vertices.
+BOOST_AUTO_TEST_CASE(reeb_links_reach_the_field_poles)
+{
+  for (std::string name : {"elephant.off", "eight.off"}) {
+    BOOST_TEST_CONTEXT(name)
+    {
+      const Mesh m = read(name);
+      SMA::Cut_graph_options options;
+      options.method = SMA::Cut_method::reeb_meridians;
+      for (auto v : m.vertices())
+        options.field.push_back(m.point(v).z() + 0.25 * m.point(v).x());
+      const std::size_t lowest = std::size_t(std::min_element(options.field.begin(), options.field.end()) - options.field.begin());
+      const std::size_t highest = std::size_t(std::max_element(options.field.begin(), options.field.end()) - options.field.begin());
+      const auto plain = SMA::compute_cut_graph(m, options);
+      options.link_poles = true;
+      const auto poles = SMA::compute_cut_graph(m, options);
+      check_disks(poles, 1);
+      BOOST_TEST(poles.components[0].meridians == plain.components[0].meridians);
+      BOOST_TEST(poles.components[0].fallback_reason.empty());
+      std::set<std::size_t> on_cut;
+      for (auto e : poles.cut_edges)
+        for (int i = 0; i < 2; ++i)
+          on_cut.insert(poles.vertex_origin[std::size_t(poles.mesh.vertex(e, i))]);
+      BOOST_TEST(on_cut.count(lowest) == 1u);
+      BOOST_TEST(on_cut.count(highest) == 1u);
+      BOOST_TEST(poles.length >= plain.length);
+      SMA::Global_parameterization_options o;
+      o.cut = options;
+      check_parameterization(SMA::parameterize_surface(m, o));
     }
   }
 }

@@ -71,11 +71,19 @@ struct Cut_graph_options
   /// (`harmonic_field_between_far_vertices()`).
   std::vector<double> field;
   /// `Cut_method::reeb_meridians`: the meridian of an arc is its shortest candidate contour
-  /// (true) or the contour at the middle of its value range (false).
-  bool shortest_meridian = true;
+  /// (true) or the contour at the middle of its value range (false, the default: its map is the
+  /// less stretched on eight.off, knot1.off and femur.off, for a cut at most 2 % longer).
+  bool shortest_meridian = false;
   /// `Cut_method::reeb_meridians`: how the 2g + b boundaries are joined. (The loops join them
   /// by their own tree.)
   Boundary_link link = Boundary_link::tree;
+  /// `Cut_method::reeb_meridians` with `Boundary_link::tree`: the cut also reaches the field's
+  /// two poles (its lowest and highest vertices: for the default harmonic field, two far ends of
+  /// the shape), each by the shortest path to the links or a boundary. A convex border then
+  /// opens the shape at both far ends instead of compressing them into the middle of the disk
+  /// (elephant.off without stretch branches: L² stretch 637 → 35, cut 2.21 → 2.56 diagonals;
+  /// eight.off and knot1.off: more stretched). Off by default.
+  bool link_poles = false;
   /// `Cut_method::shortest_loops`: roots of the shortest-path tree tried (the shortest cut is
   /// kept), in [1, 64]; on a bordered surface the roots are the boundaries.
   std::size_t loop_roots = 4;
@@ -122,6 +130,9 @@ struct Cut_graph
     Cut_method method = Cut_method::shortest_loops; ///< the method that produced its cut
     std::string fallback_reason; ///< non-empty when the requested method failed: why
     std::size_t meridians = 0;   ///< meridians cut (reeb_meridians)
+    /// Branches added by `parameterize_surface()` to lower the stretch of the map
+    /// (`Global_parameterization_options::stretch_branches`); 0 from `compute_cut_graph()`.
+    std::size_t stretch_branches = 0;
     double length = 0;           ///< 3D length of its cut edges
   };
 
@@ -304,6 +315,54 @@ std::vector<char> link_cut(const CGAL::Surface_mesh<typename K::Point_3>& m, con
   return cut;
 }
 
+/// Adds to `cut` the shortest path from vertex `target` of `m` to the nearest vertex on a cut edge
+/// or on the border (nothing when `target` is on one): the path's inner vertices are on neither,
+/// so the surface cut along it stays a disk when it was one. False when no such vertex is
+/// reachable.
+template <class Mesh>
+bool add_shortest_branch(const Mesh& m, const std::vector<double>& length, std::vector<char>& cut,
+                         typename Mesh::Vertex_index target)
+{
+  std::vector<char> on_cut(m.number_of_vertices(), 0);
+  for (auto e : m.edges())
+    if (cut[std::size_t(e)] || m.is_border(e))
+      for (int i = 0; i < 2; ++i)
+        on_cut[std::size_t(m.vertex(e, i))] = 1;
+  if (on_cut[std::size_t(target)])
+    return true;
+  std::vector<double> distance(m.number_of_vertices(), std::numeric_limits<double>::infinity());
+  std::vector<typename Mesh::Halfedge_index> reached_by(m.number_of_vertices(), Mesh::null_halfedge());
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  distance[std::size_t(target)] = 0;
+  queue.push({0., std::size_t(target)});
+  while (!queue.empty()) {
+    const auto [d, i] = queue.top();
+    queue.pop();
+    if (d > distance[i])
+      continue;
+    const typename Mesh::Vertex_index v{typename Mesh::size_type(i)};
+    if (on_cut[i]) { // the first cut vertex popped: every earlier vertex of its path is off the cut
+      for (auto x = v; x != target;) {
+        const auto h = reached_by[std::size_t(x)];
+        cut[std::size_t(m.edge(h))] = 1;
+        x = m.source(h);
+      }
+      return true;
+    }
+    for (auto h : CGAL::halfedges_around_source(v, m)) {
+      const std::size_t w = std::size_t(m.target(h));
+      const double dw = d + length[std::size_t(m.edge(h))];
+      if (dw < distance[w]) {
+        distance[w] = dw;
+        reached_by[w] = h;
+        queue.push({dw, w});
+      }
+    }
+  }
+  return false;
+}
+
 /// Links joining the k boundaries of the genus-0 surface `m` one at a time by shortest paths
 /// (`Boundary_link::no_bifurcations` or `source_point`): each path runs through vertices on no
 /// boundary and no earlier link, from the allowed sources to the nearest vertex of a boundary not
@@ -441,8 +500,16 @@ Component_cut<K> meridian_cut_component(const Component_mesh<typename K::Point_3
     if (links.empty())
       failure = "the links could not join every boundary without crossing; joined by a tree";
   }
-  if (links.empty())
+  if (links.empty()) {
     links = link_cut<K>(opened.mesh, opened_field, options);
+    if (options.link_poles) {
+      const std::vector<double> opened_length = edge_lengths(opened.mesh);
+      for (bool highest : {false, true}) {
+        const typename Mesh::Vertex_index pole{typename Mesh::size_type(extreme_vertex(opened_field, highest))};
+        add_shortest_branch(opened.mesh, opened_length, links, pole);
+      }
+    }
+  }
   c.cut = meridian_edges;
   for (auto e : opened.mesh.edges())
     if (links[std::size_t(e)]) {

@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -41,6 +42,18 @@ struct Global_parameterization_options
   /// Empty space left between packed charts, as a fraction of the largest chart's size, in
   /// [0, 1].
   double chart_gap = 0.02;
+  /// `Cut_method::reeb_meridians`: at most this many branches added to each component's cut to
+  /// lower the stretch of its map (after Gu, Gortler and Hoppe's geometry images, 2002): the
+  /// face that contributes most to the L² stretch gets the shortest path from one of its vertices
+  /// to the cut, the disk is mapped again, and the branch is kept only if the normalised L²
+  /// stretch falls; the rounds stop at the first that does not. Each branch is a slit from the
+  /// disk's border, so the cut stays a cut graph (checked exactly); a branch whose map has more
+  /// flipped or flat UV triangles, or cannot be made (no corner placement of a square border), is
+  /// not taken. 0: the cut as computed. Only with `Boundary_link::tree` (the other links promise
+  /// the schemas of Section 4.9.2, which a branch would change); the loops, the shortest-cut
+  /// baseline, are left as they are. Cost: up to 3 disk solves per round.
+  /// Numbers and the cause in doc/pages/global_parameterization.md ("Stretch branches").
+  std::size_t stretch_branches = 8;
 };
 
 /// The result of `parameterize_surface()`.
@@ -116,6 +129,108 @@ Mapped_chart<K> map_component(Component_cut<K>& c, const Global_parameterization
   m.chart.border_vertices = report.border_vertices;
   m.chart.solver = report.solver;
   return m;
+}
+
+/// The normalised L² stretch of a mapped chart and the disk vertices off its border whose faces
+/// contribute most to it (largest sum of area × stretch² over the faces around them), at most
+/// `count` of them, the worst first (an infinite stretch, a flat UV triangle, ranks first).
+template <class K>
+std::pair<double, std::vector<std::size_t>> chart_stretch(const Mapped_chart<K>& m, std::size_t count,
+                                                          std::size_t& flipped)
+{
+  const auto& dm = m.disk.mesh;
+  std::vector<Face_distortion> per_face(dm.number_of_faces());
+  const Distortion_summary s =
+      measure_distortion(dm, CGAL::make_property_map(m.uv), CGAL::make_property_map(per_face));
+  flipped = s.flipped_faces + s.degenerate_uv_faces;
+  std::vector<double> star(dm.number_of_vertices(), 0.);
+  for (auto f : dm.faces()) {
+    const Face_distortion& d = per_face[std::size_t(f)];
+    if (d.degenerate_3d)
+      continue;
+    const double value = d.area_3d * d.stretch_L2 * d.stretch_L2;
+    for (auto v : CGAL::vertices_around_face(dm.halfedge(f), dm))
+      star[std::size_t(v)] += value;
+  }
+  std::vector<std::size_t> inner;
+  for (auto v : dm.vertices())
+    if (!dm.is_border(v))
+      inner.push_back(std::size_t(v));
+  count = (std::min)(count, inner.size());
+  std::partial_sort(inner.begin(), inner.begin() + std::ptrdiff_t(count), inner.end(),
+                    [&](std::size_t a, std::size_t b) { return star[a] > star[b] || (star[a] == star[b] && a < b); });
+  inner.resize(count);
+  const double stretch = std::isfinite(s.normalized_stretch_L2) ? s.normalized_stretch_L2
+                                                                : std::numeric_limits<double>::max();
+  return {stretch, inner};
+}
+
+/// Maps the disk of one component; for the Reeb method, then adds up to
+/// `options.stretch_branches` branches to its cut while each lowers the L² stretch (see
+/// `Global_parameterization_options::stretch_branches`). `c` gets the final cut.
+template <class K>
+Mapped_chart<K> map_component_with_branches(Component_cut<K>& c, const Global_parameterization_options& options)
+{
+  constexpr std::size_t tries = 3; // branch ends tried per round
+  const std::vector<char> first_cut = c.cut;
+  Mapped_chart<K> best = map_component(c, options);
+  if (c.record.method != Cut_method::reeb_meridians || options.stretch_branches == 0 ||
+      options.cut.link != Boundary_link::tree) // the other links promise a schema without branches
+    return best;
+  std::size_t best_flipped = 0;
+  auto [best_stretch, worst] = chart_stretch(best, tries, best_flipped);
+  const std::vector<double> length = edge_lengths(c.mesh);
+  std::vector<char> best_cut = c.cut;
+  for (std::size_t round = 0; round < options.stretch_branches; ++round) {
+    std::optional<Mapped_chart<K>> chosen;
+    std::vector<char> chosen_cut;
+    double chosen_stretch = best_stretch;
+    std::vector<std::size_t> chosen_worst;
+    std::size_t chosen_flipped = best_flipped;
+    std::vector<typename CGAL::Surface_mesh<typename K::Point_3>::Vertex_index> ends;
+    for (std::size_t v : worst)
+      ends.push_back(best.disk.to_refined[v]);
+    for (const auto target : ends) {
+      std::vector<char> cut = best_cut;
+      if (!add_shortest_branch(c.mesh, length, cut, target) || cut == best_cut)
+        continue;
+      c.cut = cut;
+      c.disk = cut_along<K>(c.mesh, c.cut);
+      if (!is_one_disk(c.disk))
+        continue; // cannot happen (a slit from the border); never returned
+      std::optional<Mapped_chart<K>> trial;
+      try {
+        trial = map_component(c, options);
+      } catch (const Invalid_input&) {
+        continue; // e.g. no corner placement of a square border: the branch is not taken
+      }
+      std::size_t flipped = 0;
+      auto [stretch, trial_worst] = chart_stretch(*trial, tries, flipped);
+      if (stretch < chosen_stretch && flipped <= best_flipped) {
+        chosen = std::move(trial);
+        chosen_cut = std::move(cut);
+        chosen_flipped = flipped;
+        chosen_stretch = stretch;
+        chosen_worst = std::move(trial_worst);
+      }
+    }
+    if (!chosen)
+      break;
+    best = std::move(*chosen);
+    best_cut = std::move(chosen_cut);
+    best_stretch = chosen_stretch;
+    worst = std::move(chosen_worst);
+    best_flipped = chosen_flipped;
+    ++c.record.stretch_branches;
+  }
+  c.cut = best_cut;
+  if (c.cut != first_cut) {
+    c.record.length = 0;
+    for (std::size_t e = 0; e < c.cut.size(); ++e)
+      if (c.cut[e])
+        c.record.length += length[e];
+  }
+  return best; // its schema was computed with its own cut, best_cut
 }
 
 /// The schema of a chart: the disk's boundary cycle, each edge glued to the other copy of its
@@ -275,8 +390,8 @@ parameterize_surface(const TriangleMesh& tm,
   std::vector<C::Mapped_chart<K>> charts;
   for (std::size_t k = 0; k < parts.size(); ++k) {
     cuts.push_back(C::cut_component<K>(parts[k], options.cut, k));
+    charts.push_back(C::map_component_with_branches(cuts.back(), options));
     C::append_cut(result.cut, cuts.back(), parts[k]);
-    charts.push_back(C::map_component(cuts.back(), options));
   }
   C::pack_charts(charts, options.chart_gap);
 
