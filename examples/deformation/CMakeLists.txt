@@ -1,1 +1,2 @@
-# Examples of issue 20 (deformation).
+# Skeleton-driven deformation of a cow's leg (doc/pages/deformation.md).
+sma_add_example(cow_leg cow_leg.cpp "${SMA_DATA_DIR}/meshes/cow.off" 35)

@@ -30,11 +30,6 @@ namespace {
 namespace SMA = CGAL::Surface_mesh_analysis;
 using nlohmann::json;
 
-const char* kind_name(SMA::Patch_kind kind)
-{
-  return kind == SMA::Patch_kind::cone ? "cone" : kind == SMA::Patch_kind::cylinder ? "cylinder" : "body";
-}
-
 /// One object per chart: what the patch is, how it was cut, its certification and distortion.
 json charts_json(const SMA::Atlas<Kernel>& atlas)
 {
@@ -42,7 +37,7 @@ json charts_json(const SMA::Atlas<Kernel>& atlas)
   for (std::size_t k = 0; k < atlas.charts.size(); ++k) {
     const auto& c = atlas.charts[k];
     charts.push_back({{"chart", k},
-                      {"kind", kind_name(c.kind)},
+                      {"kind", SMA::patch_kind_name(c.kind)},
                       {"boundaries", c.boundaries},
                       {"input_faces", c.input_faces},
                       {"faces", c.faces},

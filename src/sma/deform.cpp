@@ -1,13 +1,393 @@
-// sma deform: placeholder until the command is built (issue 20).
+// sma deform IN OUT [--segment M --patch ID | --patch-at V] [--nodes N] [--range A:B]
+// [--scale S] [--bend DEG] [--rotate DEG] [--translate X,Y,Z] [--axis X,Y,Z] [--pivot X,Y,Z]
+// [--json J] [--png P] [--allow-self-intersection]: skeleton-driven deformation of a cone or
+// cylinder patch (thesis Section 5.1), with the envelope and exact self-intersection verdicts.
 
 #include "command.h"
+#include "input_mesh.h"
+#include "json_output.h"
+#include "mesh_output.h"
+#include "option_values.h"
+#include "output_files.h"
+
+#include <CGAL/Surface_mesh_analysis/IO/png.h>
+#include <CGAL/Surface_mesh_analysis/IO/render_mesh.h>
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/blowing_bubbles.h>
+#include <CGAL/Surface_mesh_analysis/segmentation.h>
+#include <CGAL/Surface_mesh_analysis/skeleton_deformation.h>
+
+#include <cmath>
+#include <optional>
+#include <tuple>
+#include <string>
+#include <vector>
 
 namespace sma {
+namespace {
 
-int run_deform(const Arguments&)
+namespace SMA = CGAL::Surface_mesh_analysis;
+using nlohmann::json;
+using Operation = SMA::Skeleton_operation<Kernel>;
+
+const double degree = 3.14159265358979323846 / 180;
+
+json point_json(const Kernel::Point_3& p) { return json::array({p.x(), p.y(), p.z()}); }
+
+json points_json(const std::vector<Kernel::Point_3>& points)
 {
-  std::cerr << "sma deform: not built yet\n";
-  return failure;
+  json out = json::array();
+  for (const auto& p : points)
+    out.push_back(point_json(p));
+  return out;
+}
+
+/// The mesh the patch lives on and the patch of every face: IN itself (one patch) or the
+/// refined copy of a segmentation.
+struct Patches
+{
+  Mesh mesh;
+  std::vector<std::size_t> face_patch;
+  std::vector<SMA::Patch_kind> kinds;
+  std::string method = "none";
+};
+
+Patches segment(const Mesh& input, const std::string& method, const std::string& direction)
+{
+  Patches p;
+  p.method = method;
+  if (method == "none") {
+    p.mesh = input;
+    p.face_patch.assign(input.number_of_faces(), 0);
+    return p;
+  }
+  SMA::Segmentation_options o;
+  o.method = parse_choice<SMA::Segmentation_method>("segment", method,
+                                                    {{"reeb", SMA::Segmentation_method::reeb},
+                                                     {"adaptive", SMA::Segmentation_method::adaptive},
+                                                     {"plumber", SMA::Segmentation_method::plumber},
+                                                     {"persistence", SMA::Segmentation_method::persistence},
+                                                     {"curvature", SMA::Segmentation_method::curvature}});
+  if (!direction.empty()) {
+    if (o.method != SMA::Segmentation_method::reeb && o.method != SMA::Segmentation_method::adaptive)
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--direction: only --segment reeb and adaptive use a field");
+    const auto d = parse_number_list(direction, "direction", 3);
+    o.field = SMA::Segmentation_field::height;
+    o.direction = {{d[0], d[1], d[2]}};
+  }
+  if (o.method != SMA::Segmentation_method::reeb && o.method != SMA::Segmentation_method::adaptive)
+    o.radii = SMA::automatic_radii(input, 8);
+  auto s = SMA::segment_into_zero_genus_patches(input, o);
+  p.mesh = std::move(s.mesh);
+  p.face_patch = std::move(s.face_patch);
+  p.kinds = std::move(s.patch_kind);
+  return p;
+}
+
+/// The vertex of the segmented mesh at the point of input vertex `v`, and its patch (that of a
+/// face around it).
+std::pair<Mesh::Vertex_index, std::size_t> patch_at_vertex(const Mesh& input, const Patches& p, std::size_t v)
+{
+  if (v >= input.number_of_vertices())
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch-at " + std::to_string(v) + ": IN has " +
+                                                                 std::to_string(input.number_of_vertices()) + " vertices");
+  const auto& point = input.point(Mesh::Vertex_index(Mesh::size_type(v)));
+  for (auto w : p.mesh.vertices())
+    if (p.mesh.point(w) == point)
+      for (auto h : CGAL::halfedges_around_target(p.mesh.halfedge(w), p.mesh))
+        if (!p.mesh.is_border(h))
+          return {w, p.face_patch[std::size_t(p.mesh.face(h))]};
+  throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch-at " + std::to_string(v) + ": the vertex has no face");
+}
+
+/// True when `w` is an inner vertex of patch `id` (all its faces in the patch, not on a border).
+bool inner_vertex_of(const Patches& p, Mesh::Vertex_index w, std::size_t id)
+{
+  for (auto h : CGAL::halfedges_around_target(p.mesh.halfedge(w), p.mesh))
+    if (p.mesh.is_border(h) || p.face_patch[std::size_t(p.mesh.face(h))] != id)
+      return false;
+  return true;
+}
+
+/// Whether patch `id` has one boundary (a cone), counted on the whole mesh when unsegmented.
+bool is_cone(const Patches& p, std::size_t id)
+{
+  return p.kinds.empty() ? SMA::topology_summary(p.mesh).boundaries.size() == 1 : p.kinds[id] == SMA::Patch_kind::cone;
+}
+
+/// The cone and cylinder patches, for the message that asks for --patch.
+std::string patch_list(const Patches& p)
+{
+  std::string cones, cylinders;
+  for (std::size_t i = 0; i < p.kinds.size(); ++i) {
+    std::string& list = p.kinds[i] == SMA::Patch_kind::cone ? cones : cylinders;
+    if (p.kinds[i] != SMA::Patch_kind::body)
+      list += (list.empty() ? "" : ", ") + std::to_string(i);
+  }
+  return std::to_string(p.kinds.size()) + " patches; cones: " + (cones.empty() ? "none" : cones) +
+         "; cylinders: " + (cylinders.empty() ? "none" : cylinders);
+}
+
+Kernel::Vector_3 vector_option(const std::string& text, const std::string& option)
+{
+  const auto v = parse_number_list(text, option, 3);
+  return Kernel::Vector_3(v[0], v[1], v[2]);
+}
+
+/// The node range "A:B" (inclusive) of a skeleton of `nodes` nodes; empty: all of them.
+std::pair<std::size_t, std::size_t> parse_range(const std::string& text, std::size_t nodes)
+{
+  if (text.empty())
+    return {0, nodes - 1};
+  const auto colon = text.find(':');
+  const auto bad = [&] {
+    return SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--range " + text + ": expected A:B, two node indices with 0 <= A <= B <= " +
+                                                                  std::to_string(nodes - 1) + " (--nodes " + std::to_string(nodes) + ")");
+  };
+  if (colon == std::string::npos)
+    throw bad();
+  const double a = parse_number(text.substr(0, colon), "range"), b = parse_number(text.substr(colon + 1), "range");
+  if (!(a >= 0 && a <= b && b <= double(nodes - 1)) || a != std::floor(a) || b != std::floor(b))
+    throw bad();
+  return {std::size_t(a), std::size_t(b)};
+}
+
+/// The operations of the options, in the order scale, bend, rotate, translate.
+struct Edit_options
+{
+  std::string range, translate, axis, pivot;
+  double scale = 1, bend = 0, rotate = 0;
+};
+
+SMA::Skeleton_edit<Kernel> make_edit(const Edit_options& e, std::size_t nodes, json& report)
+{
+  const auto [first, last] = parse_range(e.range, nodes);
+  const Kernel::Vector_3 axis = e.axis.empty() ? Kernel::Vector_3(0, 0, 0) : vector_option(e.axis, "axis");
+  if (!(e.scale > 0) || !std::isfinite(e.scale))
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--scale: expected a finite positive factor");
+  for (const auto& [name, value] : {std::pair<const char*, double>{"bend", e.bend}, {"rotate", e.rotate}})
+    if (!(std::abs(value) <= 3600))
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, std::string("--") + name + ": expected degrees in [-3600, 3600]");
+  if (e.bend != 0 && first == last)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--bend: the --range " + std::to_string(first) + ":" +
+                                                                 std::to_string(last) + " has one node; a bend needs two or more");
+  SMA::Skeleton_edit<Kernel> edit;
+  auto add = [&](SMA::Skeleton_operation_kind kind) -> Operation& {
+    Operation op;
+    op.kind = kind;
+    op.first = first;
+    op.last = last;
+    op.vector = axis;
+    edit.push_back(op);
+    return edit.back();
+  };
+  if (e.scale != 1)
+    add(SMA::Skeleton_operation_kind::scale).factor = e.scale;
+  if (e.bend != 0)
+    add(SMA::Skeleton_operation_kind::bend).angle = e.bend * degree;
+  if (e.rotate != 0) {
+    Operation& op = add(SMA::Skeleton_operation_kind::rotate);
+    op.angle = e.rotate * degree;
+    if (!e.pivot.empty())
+      op.pivot = CGAL::ORIGIN + vector_option(e.pivot, "pivot");
+  } else if (!e.pivot.empty()) {
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--pivot: only with --rotate");
+  }
+  if (!e.translate.empty())
+    add(SMA::Skeleton_operation_kind::translate).vector = vector_option(e.translate, "translate");
+  report = {{"range", {first, last}},
+            {"scale", e.scale},
+            {"bend_degrees", e.bend},
+            {"rotate_degrees", e.rotate},
+            {"axis", e.axis.empty() ? json("node frame normal at the hinge") : json::array({axis.x(), axis.y(), axis.z()})},
+            {"operations", edit.size()}};
+  if (!e.translate.empty())
+    report["translate"] = json::array({edit.back().vector.x(), edit.back().vector.y(), edit.back().vector.z()});
+  return edit;
+}
+
+/// `e` (from the library, its reason starting with the C++ function's name and the patch) with
+/// the reason in the terms of the command's options.
+[[noreturn]] void rethrow_for_cli(const SMA::Invalid_input& e, const std::string& function, bool whole_mesh, std::size_t id)
+{
+  std::string reason = e.reason();
+  for (const std::string& prefix : {function + ": ", "patch " + std::to_string(id) + ": "})
+    if (reason.compare(0, prefix.size(), prefix) == 0)
+      reason = reason.substr(prefix.size());
+  const std::string option = reason.compare(0, 17, "the centre vertex") == 0 ? "--center-vertex: "
+                             : whole_mesh                                     ? "IN: "
+                                                                              : "--patch " + std::to_string(id) + ": ";
+  const bool wrong_kind = reason.find("a skeleton needs") != std::string::npos;
+  throw SMA::Invalid_input(e.kind(), option + reason +
+                                         (wrong_kind && whole_mesh ? "; segment it (--segment reeb) and choose a patch (--patch)"
+                                          : wrong_kind            ? "; choose a cone or cylinder patch"
+                                                                  : ""));
+}
+
+/// The deformed mesh, the patch tinted, the edited skeleton drawn.
+SMA::IO::Image picture(const Mesh& mesh, const std::vector<std::size_t>& face_patch, std::size_t patch,
+                       const std::vector<Kernel::Point_3>& nodes)
+{
+  SMA::IO::Render_options<Mesh> options;
+  options.width = 800;
+  options.height = 600;
+  options.face_color = [&](Mesh::Face_index f) {
+    return face_patch[std::size_t(f)] == patch ? SMA::IO::Rgb{235, 170, 90} : SMA::IO::Rgb{200, 200, 205};
+  };
+  SMA::IO::Highlighted_polyline line;
+  for (const auto& p : nodes)
+    line.points.push_back({{p.x(), p.y(), p.z()}});
+  line.width = 3;
+  line.color = {30, 60, 220};
+  options.polylines.push_back(line);
+  options.polyline_depth_tolerance = std::numeric_limits<double>::infinity();
+  return SMA::IO::render_mesh(mesh, options);
+}
+
+} // namespace
+
+int run_deform(const Arguments& args)
+{
+  namespace po = boost::program_options;
+  po::options_description options("options");
+  In_out_files files_in_out("mesh file (OFF, OBJ, PLY, STL)",
+                            "the deformed mesh (OFF, OBJ, PLY, STL; 17 digits or binary: doubles read back bit for bit)");
+  std::string method = "none", direction, json_path, png;
+  long long patch = -1, patch_at = -1, center = -1;
+  long long nodes = 16;
+  Edit_options e;
+  bool allow = false;
+  options.add_options()(
+      "segment", po::value(&method),
+      "none | reeb | adaptive | plumber | persistence | curvature: how the patch is found (default none: "
+      "IN itself must be a cone, one boundary, or a cylinder, two boundaries); OUT is then the segmented "
+      "mesh (IN refined along the patch boundaries) deformed")(
+      "direction", po::value(&direction), "reeb, adaptive: segment by the height along X,Y,Z (default: the harmonic field)")(
+      "patch", bounded_integer<long long>(&patch, 0, 1000000000, "patch"), "the patch to deform (a cone or cylinder of the segmentation)")(
+      "patch-at", bounded_integer<long long>(&patch_at, 0, 1000000000, "patch-at"),
+      "the patch containing vertex V of IN (instead of --patch); for a cone, also the centre of the circles "
+      "(unless --center-vertex, or V is on the patch's boundary)")(
+      "nodes", bounded_integer<long long>(&nodes, 2, 100000, "nodes")->default_value(nodes),
+      "nodes of the skeleton, 2 to 100000, whatever the mesh's size")(
+      "center-vertex", bounded_integer<long long>(&center, 0, 1000000000, "center-vertex"),
+      "cone: centre the circles at this inner vertex (index in OUT's mesh); default the disk's centre")(
+      "range", po::value(&e.range), "the skeleton nodes A:B the edit acts on (inclusive; default all). Node 0 is a cone's "
+                                    "centre (its tip) and a cylinder's shorter boundary")(
+      "scale", po::value(&e.scale), "multiply the sections' distances to the skeleton by S > 0")(
+      "bend", po::value(&e.bend), "bend the range into an arc turning by DEG degrees about --axis, from its hinge")(
+      "rotate", po::value(&e.rotate), "turn the range rigidly by DEG degrees about --axis through --pivot")(
+      "translate", po::value(&e.translate), "move the range by X,Y,Z")(
+      "axis", po::value(&e.axis), "the axis X,Y,Z of --bend and --rotate (default: the normal of the skeleton's frame at the hinge)")(
+      "pivot", po::value(&e.pivot), "--rotate: a point X,Y,Z of the axis (default: the hinge node)")(
+      "allow-self-intersection", po::bool_switch(&allow), "write OUT even when the deformed mesh self-intersects")(
+      "json", po::value(&json_path), "write the report (skeleton, edit, verdicts) here")(
+      "png", po::value(&png), "write a picture of the deformed mesh, the patch tinted, the edited skeleton in blue");
+  if (!files_in_out.parse("deform", "IN OUT [--segment M --patch ID | --patch-at V] [edit options]\n\n"
+                          "Skeleton-driven deformation (thesis Section 5.1). The skeleton of a cone patch joins the\n"
+                          "barycenters of the images of concentric circles of its disk map; that of a cylinder the\n"
+                          "barycenters of the sections t = const of its annulus map. Every vertex of the patch is\n"
+                          "coded relative to the skeleton (R = Sigma + D N) and decoded after the edit: --scale,\n"
+                          "--bend, --rotate, --translate, applied in that order to the nodes of --range. The hinge\n"
+                          "of the range is its node next to the nodes that stay (B when A is 0 and B is not the\n"
+                          "last node, A otherwise). Vertices outside the patch do not move; without an edit OUT\n"
+                          "has IN's points bit for bit. A body patch (three or more boundaries) is refused.\n\n"
+                          "Self-intersection: the thesis's envelope test (sections as spheres about the skeleton)\n"
+                          "and the exact test of the deformed triangles are both reported. When the exact test finds\n"
+                          "a new self-intersection, no file is written and the exit status is 2, unless\n"
+                          "--allow-self-intersection. Prints the report as JSON.",
+                          args, options))
+    return success;
+  check_outputs({{"OUT", files_in_out.output}, {"--json", json_path}, {"--png", png, "png"}}, {files_in_out.input});
+  if (patch >= 0 && patch_at >= 0)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch and --patch-at: give one of them");
+  if (method == "none" && (patch > 0 || !direction.empty()))
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch, --direction: only with --segment (without it IN is patch 0)");
+
+  Mesh input;
+  read_input_mesh(files_in_out.input, input);
+  const Patches patches = segment(input, method, direction);
+  std::size_t id = 0;
+  Mesh::Vertex_index at = Mesh::null_vertex();
+  if (patch_at >= 0)
+    std::tie(at, id) = patch_at_vertex(input, patches, std::size_t(patch_at));
+  else if (method != "none" && patch < 0)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch or --patch-at: needed with --segment " + method +
+                                                                 "; the segmentation has " + patch_list(patches));
+  else if (patch >= 0)
+    id = std::size_t(patch);
+  if (method != "none" && id >= patches.kinds.size())
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch " + std::to_string(id) + ": the segmentation has " +
+                                                                 patch_list(patches));
+  if (method != "none" && patches.kinds[id] == SMA::Patch_kind::body)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch " + std::to_string(id) +
+                                                                 ": a body (three or more boundaries); a skeleton needs a cone or a "
+                                                                 "cylinder: " + patch_list(patches));
+  SMA::Skeleton_options skeleton_options;
+  skeleton_options.nodes = std::size_t(nodes);
+  if (center >= 0)
+    skeleton_options.center_vertex = std::size_t(center);
+  else if (at != Mesh::null_vertex() && is_cone(patches, id) && inner_vertex_of(patches, at, id))
+    skeleton_options.center_vertex = std::size_t(at); // the circles around the vertex picked
+  SMA::Patch_skeleton<Kernel> skeleton;
+  try {
+    skeleton = SMA::compute_patch_skeleton(patches.mesh, CGAL::make_property_map(patches.face_patch), id, skeleton_options);
+  } catch (const SMA::Invalid_input& x) {
+    rethrow_for_cli(x, "compute_patch_skeleton", method == "none", id);
+  }
+  json edit_report;
+  const auto edit = make_edit(e, std::size_t(nodes), edit_report);
+  const auto deformation = SMA::deform_patch(patches.mesh, skeleton, edit);
+  const auto exact = SMA::exact_self_intersection_test(patches.mesh, deformation.points);
+  const bool refused = exact.self_intersects && !allow;
+
+  json report = {{"input", files_in_out.input},
+                 {"output", files_in_out.output},
+                 {"segment", method},
+                 {"patch", id},
+                 {"kind", SMA::patch_kind_name(skeleton.kind)},
+                 {"patch_faces", skeleton.patch_faces},
+                 {"patch_vertices", skeleton.codes.size()},
+                 {"vertices", patches.mesh.number_of_vertices()},
+                 {"faces", patches.mesh.number_of_faces()},
+                 {"skeleton", {{"nodes", points_json(skeleton.nodes)},
+                               {"levels", skeleton.levels},
+                               {"min_radius", skeleton.min_radius},
+                               {"max_radius", skeleton.max_radius},
+                               {"interpolated_nodes", skeleton.interpolated_nodes}}},
+                 {"edit", edit_report},
+                 {"edited_nodes", points_json(deformation.nodes)},
+                 {"moved_vertices", deformation.moved_vertices},
+                 {"max_displacement", deformation.max_displacement},
+                 {"envelope", {{"self_intersects", deformation.envelope.self_intersects},
+                               {"checked_pairs", deformation.envelope.checked_pairs},
+                               {"colliding_pairs", deformation.envelope.colliding_pairs},
+                               {"closest_nodes", {deformation.envelope.first_node, deformation.envelope.second_node}},
+                               {"clearance", deformation.envelope.clearance}}},
+                 {"exact", {{"self_intersects", exact.self_intersects},
+                            {"input_pairs", exact.input_pairs},
+                            {"new_pairs", exact.new_pairs}}},
+                 {"written", !refused}};
+  if (refused) {
+    print_json(report);
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "the deformed mesh self-intersects (" + std::to_string(exact.new_pairs) +
+                                 " new pairs of intersecting faces); no file written (--allow-self-intersection writes it)");
+  }
+  Mesh deformed = patches.mesh;
+  for (auto v : deformed.vertices())
+    deformed.point(v) = deformation.points[std::size_t(v)];
+  Output_files files; // committed together: a failure leaves none of them
+  if (!write_mesh_as(mesh_extension(files_in_out.output), files.add(files_in_out.output), files_in_out.output, deformed))
+    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "OUT '" + files_in_out.output + "': the mesh writer failed");
+  if (!json_path.empty())
+    files.add(json_path) << report.dump(2) << "\n";
+  if (!png.empty()) {
+    const auto bytes = SMA::IO::encode_png(picture(deformed, patches.face_patch, id, deformation.nodes));
+    files.add(png).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  }
+  files.commit();
+  print_json(report);
+  return success;
 }
 
 } // namespace sma

@@ -58,15 +58,6 @@ SMA::Segmentation_method method_of(const std::string& name)
                            "--method '" + name + "' is none of reeb, adaptive, plumber, persistence, curvature");
 }
 
-const char* kind_name(SMA::Patch_kind kind)
-{
-  switch (kind) {
-    case SMA::Patch_kind::cone: return "cone";
-    case SMA::Patch_kind::cylinder: return "cylinder";
-    default: return "body";
-  }
-}
-
 json report_of(const Segmentation& s)
 {
   std::vector<std::size_t> faces(s.patch_kind.size(), 0);
@@ -80,7 +71,7 @@ json report_of(const Segmentation& s)
   std::size_t count[3] = {0, 0, 0};
   for (std::size_t p = 0; p < s.patch_kind.size(); ++p) {
     ++count[int(s.patch_kind[p])];
-    patches.push_back({{"id", p}, {"kind", kind_name(s.patch_kind[p])}, {"boundaries", s.patch_boundaries[p]},
+    patches.push_back({{"id", p}, {"kind", SMA::patch_kind_name(s.patch_kind[p])}, {"boundaries", s.patch_boundaries[p]},
                        {"faces", faces[p]}, {"area", area[p]}});
   }
   return {{"patches", patches.size()}, {"cones", count[0]}, {"cylinders", count[1]}, {"bodies", count[2]},

@@ -38,6 +38,16 @@ enum class Patch_kind {
   body      ///< three or more boundary curves
 };
 
+/// The name of a patch kind as reports write it: "cone", "cylinder" or "body".
+inline const char* patch_kind_name(Patch_kind kind)
+{
+  switch (kind) {
+    case Patch_kind::cone: return "cone";
+    case Patch_kind::cylinder: return "cylinder";
+    default: return "body";
+  }
+}
+
 /// How `segment_into_zero_genus_patches()` segments.
 enum class Segmentation_method {
   reeb,        ///< the extended Reeb graph of a scalar field (Section 4.6.1)
