@@ -583,6 +583,127 @@ BOOST_AUTO_TEST_CASE(reader_triangulates_pentagons_and_larger_polygons)
   BOOST_TEST(SMA::topology_summary(corner).boundaries.empty());
 }
 
+// Non-convex polygons, polygons with corners on their sides (straight angles) and non-planar
+// ones are cut into triangles of positive area exactly (ear clipping in a projection checked to
+// be simple), never by CGAL's constrained Delaunay triangulation, whose assertions fired on them
+// (test/fuzz/regressions/fuzz_read_obj/).
+BOOST_AUTO_TEST_CASE(reader_triangulates_non_convex_polygons_exactly)
+{
+  struct Case
+  {
+    const char* name;
+    std::string content;
+    std::size_t faces;
+    double area;
+  };
+  const std::vector<Case> cases = {
+      // an L of six corners
+      {"l_shape.off", "OFF\n6 1 0\n0 0 0\n2 0 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n6 0 1 2 3 4 5\n", 4, 3.0},
+      // a five-pointed star, clockwise in the file
+      {"star.off",
+       "OFF\n10 1 0\n0 3 0\n1 1 0\n3 1 0\n1.5 -0.5 0\n2 -3 0\n0 -1.5 0\n-2 -3 0\n-1.5 -0.5 0\n-3 1 0\n"
+       "-1 1 0\n10 0 9 8 7 6 5 4 3 2 1\n",
+       8, 14.5},
+      // an arrow head: the corner 3 is reflex
+      {"dart.obj", "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 1 0.5 0\nv 0 2 0\nf 1 2 3 4 5\n", 3, 2.5},
+      // three corners on one side: no triangle of zero area may be made
+      {"straight_angles.off", "OFF\n6 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n3 1 0\n0 1 0\n6 0 1 2 3 4 5\n", 4, 3.0},
+      // a quadrilateral that is not planar (its projection on z = 0 is a square)
+      {"skew.off", "OFF\n4 1 0\n0 0 0\n1 0 1\n1 1 0\n0 1 1\n4 0 1 2 3\n", 2, -1},
+      // not planar, and no projection on a coordinate plane is simple (corners 4 and 5 project on
+      // one point of z = 0): a fan of triangles of positive area (CGAL's triangulation allocated
+      // 2 GB on it)
+      {"spike.obj", "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\nv 1 1 0\nv 1 1 1\nf 1 2 3 4 5 6\n", 4, -1},
+  };
+  for (const auto& c : cases) {
+    BOOST_TEST_CONTEXT(c.name)
+    {
+      sma_test::write_text_file(c.name, c.content);
+      Surface_mesh mesh;
+      const auto report = SMA::IO::read_surface_mesh(c.name, mesh);
+      BOOST_TEST(report.triangulated_polygons == 1u);
+      BOOST_TEST(num_faces(mesh) == c.faces);
+      if (c.area > 0)
+        BOOST_TEST(CGAL::Polygon_mesh_processing::area(mesh) == c.area, boost::test_tools::tolerance(1e-12));
+      for (auto f : faces(mesh)) {
+        const auto h = halfedge(f, mesh);
+        BOOST_TEST(!CGAL::collinear(mesh.point(source(h, mesh)), mesh.point(target(h, mesh)),
+                                    mesh.point(target(next(h, mesh), mesh))));
+      }
+      const auto summary = SMA::topology_summary(mesh);
+      BOOST_TEST(summary.euler_characteristic == 1);
+      BOOST_TEST(summary.boundaries.size() == 1u);
+    }
+  }
+}
+
+// Polygons that no triangulation of positive area can cut are refused with a reason that names
+// the polygon, as are OFF headers that CGAL's reader would misread (an int overflow of its edge
+// count, a '#' right after the keyword that it does not read as a comment).
+BOOST_AUTO_TEST_CASE(reader_refuses_what_it_cannot_read_with_a_reason)
+{
+  struct Case
+  {
+    const char* name;
+    std::string content;
+    SMA::Error_kind kind;
+    const char* text;
+  };
+  std::string binary_edges("OFF BINARY\n", 11);
+  for (unsigned char byte : {0, 0, 0, 3, 0, 0, 0, 1, 0x40, 0, 0, 0})
+    binary_edges += char(byte);
+  binary_edges += std::string(9 * 4 + 5 * 4, '\0');
+  const std::vector<Case> cases = {
+      // a corner on a side that is not its own (CGAL's triangulation allocated 2 GB on it)
+      {"corner_on_a_side.obj", "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 1 0 0\nv 0 2 0\nf 1 2 3 4 5\n",
+       SMA::Error_kind::invalid_polygon, "polygon 0 cannot be triangulated: it is not simple"},
+      {"bow_tie.off", "OFF\n4 1 0\n0 0 0\n1 1 0\n1 0 0\n0 1 0\n4 0 1 2 3\n", SMA::Error_kind::invalid_polygon,
+       "polygon 0 cannot be triangulated: it is not simple: its side from vertex 0 to vertex 1 and its side from "
+       "vertex 2 to vertex 3 intersect"},
+      {"fold_back.obj", "v 0 0 0\nv 2 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4 5\n", SMA::Error_kind::invalid_polygon,
+       "polygon 0 cannot be triangulated: it is not simple: its side from vertex 0 to vertex 1 and its side from "
+       "vertex 1 to vertex 2 overlap"},
+      {"edge_count_overflow.off", "OFF\n3 1 1073741824\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       SMA::Error_kind::unreadable_file, "edge count ' 1073741824' is not one integer from 0 to 2^30 - 1"},
+      {"edge_count_missing.off", "OFF\n3 1\n2000000000 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", SMA::Error_kind::unreadable_file,
+       "takes the next number, '2000000000', as the edge count"},
+      {"binary_edge_count.off", binary_edges, SMA::Error_kind::unreadable_file,
+       "binary OFF header's edge count 1073741824 is not an integer from 0 to 2^30 - 1"},
+      {"keyword_hash.off", "STOFF#8 2 0\n3 1 0\n0 0 0 0 0\n1 0 0 0 0\n0 1 0 0 0\n3 0 1 2\n",
+       SMA::Error_kind::unreadable_file, "the OFF keyword 'STOFF' is followed by '#8'"},
+      // CGAL 5.5 reads the texture coordinates of a file without colours at an uninitialised index
+      {"textures_without_colours.off", "STOFF\n3 1 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n",
+       SMA::Error_kind::unreadable_file, "texture coordinates but no colours (STOFF) are not supported"},
+      // one fraction makes the three values fractions: 200 * 255 does not fit a byte
+      {"face_colour_fraction.off", "COFF\n3 1 0\n0 0 0 1 1 1\n1 0 0 1 1 1\n0 1 0 1 1 1\n3 0 1 2 0.5 200 100\n",
+       SMA::Error_kind::invalid_polygon, "face 0's colour value 200 is not a fraction from 0 to 1"},
+      // a property of no PLY type: CGAL's reader would loop over 2e9 vertices of unknown size
+      {"unknown_property_type.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty ft x\n"
+                                    "end_header\n",
+       SMA::Error_kind::unreadable_file, "in the PLY header's line 'property ft ...', 'ft' is not a PLY type"},
+      // no end_header: CGAL's reader takes the whole file as the header and loops over 2e9 vertices
+      {"no_end_header.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\n",
+       SMA::Error_kind::unreadable_file, "the PLY header has no 'end_header' line"},
+      // once a face has a colour, CGAL's scanner reads one for every face
+      {"face_colour_missing.off",
+       "COFF\n4 2 0\n0 0 0 1 1 1\n1 0 0 1 1 1\n0 1 0 1 1 1\n1 1 0 1 1 1\n3 0 1 2 255 0 0\n3 1 3 2\n",
+       SMA::Error_kind::invalid_polygon, "face 1 has no colour, but an earlier face has one"},
+  };
+  for (const auto& c : cases) {
+    BOOST_TEST_CONTEXT(c.name)
+    {
+      sma_test::write_text_file(c.name, c.content);
+      Surface_mesh mesh;
+      BOOST_CHECK_EXCEPTION(SMA::IO::read_surface_mesh(c.name, mesh), SMA::Invalid_input,
+                            [&](const SMA::Invalid_input& e) {
+                              BOOST_TEST_MESSAGE(e.what());
+                              return e.kind() == c.kind && message_contains(c.text)(e) &&
+                                     message_contains(c.name)(e);
+                            });
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(reader_rejects_broken_files_with_their_reason)
 {
   struct Case

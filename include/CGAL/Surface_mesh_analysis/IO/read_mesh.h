@@ -23,18 +23,23 @@ namespace IO {
 /// maps), checks it, and triangulates its polygons. The file is read as a polygon soup with
 /// CGAL's readers (`CGAL::IO::read_polygon_soup`), checked with `check_polygon_soup()` so that
 /// problems a halfedge mesh cannot represent are named with the indices of the file, its
-/// polygons triangulated (`CGAL::Polygon_mesh_processing::triangulate_faces()`), made into a
+/// polygons triangulated exactly (ear clipping in a projection on a coordinate plane checked to be
+/// a simple polygon, with CGAL's exact predicates; a non-planar polygon without such a projection
+/// as a fan of triangles of positive area; see IO/internal/polygon_triangulation.h), made into a
 /// mesh, and checked with `check_surface_mesh()`. Everything before the copy into `tm` is
 /// independent of the mesh type, and compiled once in `CGAL::Surface_mesh_analysis_compiled`
 /// when that library is linked: a translation unit that reads a mesh then does not instantiate
-/// CGAL's readers or `triangulate_faces()` itself.
+/// CGAL's readers itself.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map
 /// \returns what was read and what was changed (polygons triangulated)
 /// \throws Invalid_input of kind `unreadable_file` when the file is missing, empty, of an unknown
 ///         format, truncated or malformed; of the kind of the first problem of the soup or mesh
 ///         otherwise (empty, invalid polygon, non-finite, non-manifold, not orientable,
-///         inconsistent orientation). The message starts with the path.
+///         inconsistent orientation); `invalid_polygon` naming the polygon when a polygon cannot
+///         be triangulated (a planar one whose sides cross or overlap, one of more than 10000
+///         corners, one whose triangles would repeat an edge of another face). The message starts
+///         with the path.
 template <class TriangleMesh>
 Read_report read_surface_mesh(const std::string& path, TriangleMesh& tm)
 {

@@ -66,8 +66,22 @@ public:
       else
         break;
     }
-    const std::size_t start = pos_;
+    const std::size_t start = word_start_ = pos_;
     while (!at_end() && !is_blank(s_[pos_]) && !(comments && s_[pos_] == '#'))
+      ++pos_;
+    return s_.substr(start, pos_ - start);
+  }
+
+  /// The first word of an OFF file as CGAL's header reader takes it: after blanks and comment
+  /// lines, the bytes up to the next blank, a '#' among them included (CGAL's reader reads the
+  /// keyword as a run of letters and digits and swallows the byte after it, so that a '#' right
+  /// after the keyword starts no comment).
+  std::string first_word()
+  {
+    token(true); // nothing but blanks and comments before the word: an empty token
+    pos_ = word_start_;
+    const std::size_t start = pos_;
+    while (!at_end() && !is_blank(s_[pos_]))
       ++pos_;
     return s_.substr(start, pos_ - start);
   }
@@ -101,11 +115,21 @@ public:
     return false;
   }
 
+  Byte_cursor(const Byte_cursor&) = default;
+  /// Takes the position of a copy of this cursor (over the same bytes).
+  Byte_cursor& operator=(const Byte_cursor& other)
+  {
+    pos_ = other.pos_;
+    word_start_ = other.word_start_;
+    return *this;
+  }
+
 private:
   static bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
   const std::string& s_;
   std::size_t pos_ = 0;
+  std::size_t word_start_ = 0; // where the last token() started
 };
 
 /// `text` as a count: a non-negative integer that fits 64 bits; false otherwise.
@@ -235,8 +259,10 @@ inline std::string binary_off_problem(Byte_cursor& in)
   };
   if (in.remaining() < 12)
     return "the binary OFF file ends inside its counts";
-  const std::uint64_t vertices = be32(), faces = be32();
-  be32(); // edges, unused
+  const std::uint64_t vertices = be32(), faces = be32(), edges = be32();
+  if (edges >= (std::uint64_t(1) << 30)) // CGAL's reader doubles it in an int (File_header_OFF)
+    return "the binary OFF header's edge count " + std::to_string(edges) +
+           " is not an integer from 0 to 2^30 - 1 (a negative count reads as one above 2^31)";
   const long double needed = 12.0L * vertices + 8.0L * faces;
   if (needed > in.remaining())
     return too_few_bytes("the binary OFF header announces " + std::to_string(vertices) + " vertices and " +
@@ -327,28 +353,31 @@ inline std::string off_vertex_token_problem(std::uint64_t v, std::string_view ba
          (non_finite ? "a non-finite number" : "which is not a number");
 }
 
-/// The colour tokens of a face line, as CGAL's reader converts them: a token with a '.' is a
-/// fraction (in [0, 1]), any other an integer (in [0, 255]; one value is a colour-map index).
+/// The colour values of a face line, as CGAL's scanner converts them (File_scanner_OFF::scan_color,
+/// as for a vertex): each token must be a number the stream operator reads whole, and the values
+/// must pass off_color_problem() (a fraction among them makes all three fractions).
 inline std::string off_face_color_problem(const std::string& where, const std::vector<std::string_view>& tokens)
 {
+  std::vector<double> values;
   for (std::string_view token : tokens) {
-    const std::string text(token);
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    const bool fraction = text.find('.') != std::string::npos;
-    const bool parsed = end != text.c_str();
-    if (parsed && (fraction ? value >= 0 && value <= 1 : value >= 0 && value <= 255))
-      continue;
-    return where + "'s colour value '" + text + "' is not " +
-           (fraction ? "a fraction from 0 to 1" : "an integer from 0 to 255");
+    std::istringstream in{std::string(token)};
+    in.imbue(std::locale::classic());
+    double value = 0;
+    if (!(in >> value) || in.peek() != std::istringstream::traits_type::eof())
+      return where + "'s colour value '" + std::string(token) + "' is not a number";
+    values.push_back(value);
   }
-  return std::string();
+  return off_color_problem(where, values);
 }
 
 /// A face line: a vertex count, that many indices of existing vertices, and 0, 1, 3 or 4
 /// colour values (one face per line, as CGAL's reader then reads its colour to the line's end).
+///
+/// CGAL's scanner (File_scanner_OFF::scan_facet) of a file with colours (keyword C) reads the
+/// colours of every face once one face has some: `colored_faces` says whether one had, and a face
+/// without colours after it is refused (its colour would be read past the numbers of its line).
 inline std::string off_face_problem(const std::vector<std::string_view>& tokens, std::uint64_t f,
-                                    std::uint64_t vertices, std::size_t remaining_bytes)
+                                    std::uint64_t vertices, std::size_t remaining_bytes, bool& colored_faces)
 {
   std::uint64_t count = 0;
   const std::string where = "face " + std::to_string(f);
@@ -369,7 +398,34 @@ inline std::string off_face_problem(const std::vector<std::string_view>& tokens,
   const std::size_t colors = tokens.size() - 1 - std::size_t(count);
   if (colors == 2 || colors > 4)
     return where + " has " + std::to_string(colors) + " values after its indices; a colour has 1, 3 or 4";
+  if (colors == 0 && colored_faces)
+    return where + " has no colour, but an earlier face has one: in a file with colours, either every face "
+           "has a colour or none";
+  colored_faces = colored_faces || colors > 0;
   return off_face_color_problem(where, std::vector<std::string_view>(tokens.begin() + 1 + long(count), tokens.end()));
+}
+
+/// An OFF header line without an edge count: CGAL's reader then reads the next word of the file
+/// (`in >> int`, blanks and line ends skipped, comments not) as the edge count and doubles it, and
+/// its scanner goes on from the byte after that number. Moves `in` as CGAL's reader does when
+/// the word is a count, and refuses a number that is not one from 0 to 2^30 - 1 (an int overflow
+/// when doubled, a negative count, or a number whose fraction CGAL would read as a vertex). A
+/// word that is no number is left: CGAL's reader fails on it.
+inline std::string off_missing_edge_count_problem(Byte_cursor& in)
+{
+  Byte_cursor ahead = in;
+  const std::string word = ahead.token(false);
+  const std::size_t sign = (!word.empty() && (word[0] == '-' || word[0] == '+')) ? 1 : 0;
+  if (word.size() <= sign || !std::isdigit(static_cast<unsigned char>(word[sign])))
+    return std::string();
+  std::uint64_t edges = 0;
+  if (sign == 0 && parse_count(word, edges) && edges < (std::uint64_t(1) << 30)) {
+    in = ahead;
+    return std::string();
+  }
+  return "the OFF header has no edge count after its vertex and face counts, so CGAL's reader takes the next "
+         "number, '" + word + "', as the edge count, which is not an integer from 0 to 2^30 - 1; write the edge "
+         "count (0 will do) on the header line";
 }
 
 /// The first problem of the counts of the ASCII or binary OFF file in `bytes`, or "" (`kind` is
@@ -379,7 +435,7 @@ inline std::string off_face_problem(const std::vector<std::string_view>& tokens,
 inline std::string off_count_problem(const std::string& bytes, Error_kind& kind)
 {
   Byte_cursor in(bytes);
-  std::string first = in.token(true);
+  std::string first = in.first_word();
   std::size_t alnum = 0; // CGAL's keyword is the run of letters and digits
   while (alnum < first.size() && std::isalnum(static_cast<unsigned char>(first[alnum])))
     ++alnum;
@@ -390,6 +446,10 @@ inline std::string off_count_problem(const std::string& bytes, Error_kind& kind)
                : "unknown OFF keyword '" + first + "' (known: [ST][C][N][4][n]OFF)";
   if (alnum != first.size())
     return "the OFF keyword '" + first.substr(0, alnum) + "' is followed by '" + first.substr(alnum) + "'";
+  if (k.textures && !k.colors) // File_scanner_OFF::scan_texture indexes with its colour count
+    return "files with texture coordinates but no colours (" + k.text + ") are not supported: CGAL's reader "
+           "reads their texture coordinates at an undefined position; remove the ST of the keyword and the two "
+           "texture coordinates of each vertex";
   std::string next = in.token(true);
   if (next == "BINARY") {
     if (k.text != "OFF")
@@ -411,12 +471,16 @@ inline std::string off_count_problem(const std::string& bytes, Error_kind& kind)
   if (!parse_count(next, vertices) || !parse_count(face_text, faces))
     return "the vertex and face counts of the OFF header ('" + next + " " + face_text +
            "') are not two non-negative integers";
-  std::string rest = in.line(); // the edge count, ignored by readers but read by CGAL's as an int
+  // The edge count, ignored by readers but read by CGAL's as an int and doubled (File_header_OFF):
+  // from 2^30 on, that is an int overflow.
+  std::string rest = in.line();
   if (strip_comment(rest)) {
     std::vector<std::string_view> tokens;
     split_tokens(rest, tokens);
-    if (tokens.size() != 1 || !parse_count(tokens[0], edges) || edges > (std::uint64_t(1) << 30))
-      return "the OFF header's edge count '" + rest + "' is not one integer from 0 to 2^30";
+    if (tokens.size() != 1 || !parse_count(tokens[0], edges) || edges >= (std::uint64_t(1) << 30))
+      return "the OFF header's edge count '" + rest + "' is not one integer from 0 to 2^30 - 1";
+  } else if (const std::string problem = off_missing_edge_count_problem(in); !problem.empty()) {
+    return problem;
   }
   if (vertices > (std::uint64_t(1) << 31) || faces > (std::uint64_t(1) << 31))
     return "the OFF header announces " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
@@ -450,9 +514,11 @@ inline std::string off_count_problem(const std::string& bytes, Error_kind& kind)
   }
   if (v < vertices)
     return "the file ends after " + std::to_string(v) + " of its " + std::to_string(vertices) + " vertices";
+  bool colored_faces = false;
   for (std::uint64_t f = 0; f < faces && in.next_meaningful_line(line); ++f) {
     split_tokens(line, tokens);
-    const std::string problem = off_face_problem(tokens, f, vertices, in.remaining());
+    const std::string problem = off_face_problem(tokens, f, vertices, in.remaining(), colored_faces);
+    colored_faces = colored_faces && k.colors; // CGAL's scanner reads face colours only with keyword C
     if (!problem.empty()) {
       kind = Error_kind::invalid_polygon;
       return problem;
@@ -488,7 +554,7 @@ inline std::size_t ply_type_size(const std::string& type)
   for (const char* t : {"int", "int32", "uint", "uint32", "float", "float32"})
     if (type == t)
       return 4;
-  for (const char* t : {"double", "float64", "int64", "uint64"})
+  for (const char* t : {"double", "float64"}) // no int64: CGAL's reader skips such a property
     if (type == t)
       return 8;
   return 0;
@@ -502,14 +568,23 @@ inline bool read_ply_header(Byte_cursor& in, std::string& format, std::vector<Pl
 {
   if (in.line().compare(0, 3, "ply") != 0)
     return false;
-  while (!in.at_end()) {
+  // As CGAL's reader (PLY_reader::init): the second line gives the format whatever its first
+  // word, and a header that the file's end cuts before 'end_header' is taken as a whole header.
+  for (std::size_t number = 2; !in.at_end(); ++number) {
     std::istringstream words(in.line());
     std::string word;
     words >> word;
+    if (number == 2) {
+      std::string version;
+      if (!(words >> format >> version) ||
+          (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian"))
+        return false; // CGAL's reader refuses it
+      continue;
+    }
     if (word == "end_header")
       return !format.empty();
     if (word == "format") {
-      words >> format;
+      // not the second line: CGAL's reader ignores it
     } else if (word == "element") {
       Ply_element element;
       std::string count;
@@ -527,19 +602,29 @@ inline bool read_ply_header(Byte_cursor& in, std::string& format, std::vector<Pl
       std::string type, count_type, item_type;
       words >> type;
       Ply_property property;
+      // A type that is not one of PLY's leaves the size of an instance unknown: CGAL's reader
+      // then still loops over the announced instances, reading nothing (2e9 of them take minutes).
+      const std::string types = " is not a PLY type (char, uchar, short, ushort, int, uint, float, double, "
+                                "int8, uint8, int16, uint16, int32, uint32, float32, float64)";
       if (type == "list") {
         words >> count_type >> item_type;
         property.list = true;
         property.count_size = ply_type_size(count_type);
         property.size = ply_type_size(item_type);
-        if (property.count_size == 0 || property.size == 0)
+        if (property.count_size == 0 || property.size == 0) {
+          problem = "in the PLY header's line 'property list " + count_type + " " + item_type + " ...', '" +
+                    (property.count_size == 0 ? count_type : item_type) + "'" + types;
           return false;
+        }
       } else if ((property.size = ply_type_size(type)) == 0) {
+        problem = "in the PLY header's line 'property " + type + " ...', '" + type + "'" + types;
         return false;
       }
       elements.back().properties.push_back(property);
     }
   }
+  problem = "the PLY header has no 'end_header' line (CGAL's reader would take the whole file as its header "
+            "and read its elements from nothing)";
   return false;
 }
 

@@ -9,18 +9,15 @@
 
 #include <CGAL/Surface_mesh_analysis/IO/internal/file_checks.h>
 #include <CGAL/Surface_mesh_analysis/IO/internal/off_diagnosis.h>
+#include <CGAL/Surface_mesh_analysis/IO/internal/polygon_triangulation.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/compiled/read_triangle_soup.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/Euler_operations.h>
-#include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
@@ -158,111 +155,6 @@ inline void read_soup(const std::string& path, const std::string& format,
   throw Invalid_input(kind, "cannot read '" + path + "' as " + format + ": " + reason);
 }
 
-// The mesh in which the polygons of a soup are triangulated.
-using Polygon_mesh = Surface_mesh<Epick::Point_3>;
-
-// Splits face f into a fan from the first of its vertices none of whose diagonals is an edge of
-// the mesh already (a diagonal that is would make that edge non-manifold). False when no vertex
-// of f has that property.
-inline bool fan_triangulate(Polygon_mesh& mesh, Polygon_mesh::Face_index f)
-{
-  std::vector<Polygon_mesh::Halfedge_index> around;
-  for (auto h : halfedges_around_face(mesh.halfedge(f), mesh))
-    around.push_back(h);
-  const std::size_t n = around.size();
-  for (std::size_t s = 0; s < n; ++s) {
-    const auto apex = mesh.target(around[s]);
-    bool free_diagonals = true;
-    for (std::size_t k = 2; k + 1 < n && free_diagonals; ++k)
-      free_diagonals = !halfedge(apex, mesh.target(around[(s + k) % n]), mesh).second;
-    if (!free_diagonals)
-      continue;
-    // each split cuts the triangle (apex, v_{s+k-1}, v_{s+k}) off the face of around[s]
-    for (std::size_t k = 2; k + 1 < n; ++k)
-      Euler::split_face(around[s], around[(s + k) % n], mesh);
-    return true;
-  }
-  return false;
-}
-
-// The polygons of a checked soup as triangles: CGAL's triangulate_faces on a Surface_mesh of the
-// soup, whose removed elements are then collected so that the triangles' indices are contiguous.
-// A polygon whose projection on its plane is not simple (a strongly non-planar one, such as the
-// faces of a dual mesh) defeats the 2D constrained Delaunay triangulation; it is then
-// triangulated as a hole is filled (minimal area in 3D), which needs no projection, and when
-// that fails too (the filling would repeat an edge), by a fan.
-// Whether the corners of face f, projected along the axis its (Newell) normal is closest to, are
-// strictly convex in their order: then a fan is its triangulation, and CGAL's, which can fail on
-// a projection of coincident points, is not needed.
-inline bool is_strictly_convex(const Polygon_mesh& mesh, Polygon_mesh::Face_index f)
-{
-  std::vector<Epick::Point_3> p;
-  for (auto v : vertices_around_face(mesh.halfedge(f), mesh))
-    p.push_back(mesh.point(v));
-  const std::size_t n = p.size();
-  double normal[3] = {0, 0, 0};
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& a = p[i];
-    const auto& b = p[(i + 1) % n];
-    normal[0] += (a.y() - b.y()) * (a.z() + b.z());
-    normal[1] += (a.z() - b.z()) * (a.x() + b.x());
-    normal[2] += (a.x() - b.x()) * (a.y() + b.y());
-  }
-  int drop = 0;
-  for (int axis = 1; axis < 3; ++axis)
-    if (std::abs(normal[axis]) > std::abs(normal[drop]))
-      drop = axis;
-  auto projected = [&](std::size_t i) {
-    const auto& q = p[i % n];
-    return Epick::Point_2(drop == 0 ? q.y() : q.x(), drop == 2 ? q.y() : q.z());
-  };
-  CGAL::Orientation turn = CGAL::COLLINEAR;
-  for (std::size_t i = 0; i < n; ++i) {
-    const CGAL::Orientation o = CGAL::orientation(projected(i), projected(i + 1), projected(i + 2));
-    if (o == CGAL::COLLINEAR || (turn != CGAL::COLLINEAR && o != turn))
-      return false;
-    turn = o;
-  }
-  // the turns agree: convex if the boundary winds once (the angles sum to 2 pi, not a multiple)
-  double winding = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto a = projected(i), b = projected(i + 1), c = projected(i + 2);
-    winding += std::atan2(CGAL::to_double((b.x() - a.x()) * (c.y() - b.y()) - (b.y() - a.y()) * (c.x() - b.x())),
-                          CGAL::to_double((b.x() - a.x()) * (c.x() - b.x()) + (b.y() - a.y()) * (c.y() - b.y())));
-  }
-  return std::abs(winding) < 3 * CGAL_PI; // 2 pi for a convex polygon, 4 pi or more for a star
-}
-
-inline bool triangulate_polygons(Polygon_mesh& mesh)
-{
-  std::vector<Polygon_mesh::Face_index> convex;
-  for (auto f : mesh.faces())
-    if (mesh.degree(f) > 3 && is_strictly_convex(mesh, f))
-      convex.push_back(f);
-  for (auto f : convex)
-    if (!fan_triangulate(mesh, f))
-      return false;
-  // CGAL's triangulation runs on a copy: when it fails, it can leave a face whose halfedges no
-  // longer form a cycle, and the fans below need the polygons as they were.
-  Silenced_cerr silence; // CGAL's warnings (in builds with its checks) are not the user's concern
-  for (const bool cdt : {true, false}) {
-    Polygon_mesh attempt = mesh;
-    if (Polygon_mesh_processing::triangulate_faces(
-            attempt, parameters::use_2d_constrained_delaunay_triangulation(cdt))) {
-      mesh = std::move(attempt);
-      return true;
-    }
-  }
-  std::vector<Polygon_mesh::Face_index> polygons;
-  for (auto f : mesh.faces())
-    if (mesh.degree(f) > 3)
-      polygons.push_back(f);
-  for (auto f : polygons)
-    if (!fan_triangulate(mesh, f))
-      return false;
-  return true;
-}
-
 // Refuses a polygon of more than three corners that no triangulation can make of triangles of
 // positive area: two corners at the same point, or all corners on one line (exact predicates).
 inline void check_polygon_is_not_degenerate(const std::string& path, const std::vector<Epick::Point_3>& points,
@@ -286,40 +178,39 @@ inline void check_polygon_is_not_degenerate(const std::string& path, const std::
                                                        std::to_string(index) + " lie on one line");
 }
 
+// The polygons of a checked soup as triangles, cut exactly by IO::internal::triangulate_polygon()
+// (ear clipping in a projection checked to be simple; polygon_triangulation.h), or refused with
+// a reason that names the polygon. CGAL's triangulate_faces() is not used: its constrained
+// Delaunay triangulation asserts on faces whose projection is not simple.
 inline Triangle_soup triangulated_soup(const std::string& path,
                                  const std::vector<Epick::Point_3>& points,
                                  const std::vector<std::vector<std::size_t>>& polygons)
 {
-  Polygon_mesh mesh;
-  Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-  if (!triangulate_polygons(mesh))
-    throw Invalid_input(Error_kind::not_triangle_mesh,
-                        path + ": a polygonal face could not be triangulated");
-  mesh.collect_garbage();
-  // What a fan or a hole filling made must still be a valid soup before it becomes a mesh.
-  std::vector<Epick::Point_3> triangle_points(mesh.points().begin(), mesh.points().end());
-  std::vector<std::vector<std::size_t>> triangles;
-  for (auto f : mesh.faces()) {
-    triangles.emplace_back();
-    for (auto v : vertices_around_face(mesh.halfedge(f), mesh))
-      triangles.back().push_back(std::size_t(v));
+  std::vector<std::array<std::size_t, 3>> triangles;
+  IO::internal::Soup_edges edges(polygons);
+  for (std::size_t p = 0; p < polygons.size(); ++p) {
+    const auto& polygon = polygons[p];
+    if (polygon.size() == 3) {
+      triangles.push_back({polygon[0], polygon[1], polygon[2]});
+      continue;
+    }
+    try {
+      IO::internal::triangulate_polygon(points, polygon, p, edges, triangles);
+    } catch (const Invalid_input& e) {
+      throw e.prefixed(path + ": ");
+    }
   }
+  // The diagonals can still join two faces badly (a diagonal of two polygons, a pinched vertex).
   try {
-    check_polygon_soup(triangle_points, triangles);
+    check_polygon_soup(points, triangles);
   } catch (const Invalid_input& e) {
     throw e.prefixed(path + ": after triangulating its polygons: ");
   }
   Triangle_soup soup;
-  soup.points.reserve(mesh.number_of_vertices());
-  for (auto v : mesh.vertices()) {
-    const auto& p = mesh.point(v);
+  soup.points.reserve(points.size());
+  for (const auto& p : points)
     soup.add_point({p.x(), p.y(), p.z()});
-  }
-  soup.triangles.reserve(mesh.number_of_faces());
-  for (auto f : mesh.faces()) {
-    const auto h = mesh.halfedge(f);
-    soup.add_triangle(mesh.source(h), mesh.target(h), mesh.target(mesh.next(h)));
-  }
+  soup.triangles = std::move(triangles);
   return soup;
 }
 
