@@ -18,6 +18,12 @@ option(SMA_BUILD_EXAMPLES "Build the examples (run as tests)" ON)
 option(SMA_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(SMA_BUILD_CLI "Build the sma command-line tool" ON)
 option(SMA_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SMA_UNITY_BUILD
+  "Compile sma's commands and each test family as a few combined translation units: a full build does the shared template work once (scripts/test turns it on)"
+  OFF)
+option(SMA_PRECOMPILED_HEADERS
+  "Compile CGAL's kernel, Surface_mesh and Eigen's sparse module once for all our units (scripts/test turns it on)"
+  OFF)
 option(SMA_BUILD_COMPILED_LIBRARY
   "Build CGAL::Surface_mesh_analysis_compiled (the mesh-independent kernels compiled once) and link our own targets with it"
   ON)
@@ -92,6 +98,13 @@ if(SMA_BUILD_COMPILED_LIBRARY)
   target_link_libraries(sma_build_settings INTERFACE CGAL::Surface_mesh_analysis_compiled)
 else()
   target_link_libraries(sma_build_settings INTERFACE CGAL::Surface_mesh_analysis)
+endif()
+
+if(SMA_PRECOMPILED_HEADERS)
+  include(cmake/precompiled_headers.cmake)
+else()
+  function(sma_use_precompiled_headers target)
+  endfunction()
 endif()
 
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework program_options)

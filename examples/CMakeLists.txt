@@ -2,6 +2,7 @@
 function(sma_add_example name source)
   add_executable(example_${name} ${source})
   target_link_libraries(example_${name} PRIVATE sma_build_settings)
+  sma_use_precompiled_headers(example_${name})
   add_test(NAME example_${name} COMMAND example_${name} ${ARGN}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(example_${name} PROPERTIES

@@ -377,8 +377,7 @@ int run_deform(const Arguments& args)
   for (auto v : deformed.vertices())
     deformed.point(v) = deformation.points[std::size_t(v)];
   Output_files files; // committed together: a failure leaves none of them
-  if (!write_mesh_as(mesh_extension(files_in_out.output), files.add(files_in_out.output), files_in_out.output, deformed))
-    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "OUT '" + files_in_out.output + "': the mesh writer failed");
+  add_mesh_file(files, files_in_out.output, "OUT", deformed);
   if (!json_path.empty())
     files.add(json_path) << report.dump(2) << "\n";
   if (!png.empty()) {

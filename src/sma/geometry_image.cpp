@@ -95,8 +95,8 @@ int run_geometry_image(const Arguments& args)
   write_png_bytes(files, output, SMA::encode_geometry_image_png(gim));
   if (!normals.empty())
     write_png_bytes(files, normals, SMA::encode_geometry_image_png(gim, true));
-  if (!mesh_path.empty() && !write_mesh_as(mesh_extension(mesh_path), files.add(mesh_path), mesh_path, rebuilt))
-    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "--mesh '" + mesh_path + "': the mesh writer failed");
+  if (!mesh_path.empty())
+    add_mesh_file(files, mesh_path, "--mesh", rebuilt);
   if (!json_path.empty())
     files.add(json_path) << report.dump(2) << "\n";
   files.commit();

@@ -125,6 +125,17 @@ bool write_mesh_as(const std::string& extension, std::ostream& out, const std::s
   return CGAL::IO::write_GOCAD(out, name.c_str(), mesh, np);
 }
 
+/// Adds `path`, holding `mesh` in the format of its extension (see `write_mesh_as()`), to
+/// `files`; `what` names the file in the message (an option, "OUT").
+/// \throws Invalid_input (`unreadable_file`) when CGAL's writer fails
+template <class PolygonMesh>
+void add_mesh_file(Output_files& files, const std::string& path, const std::string& what, const PolygonMesh& mesh)
+{
+  if (!write_mesh_as(mesh_extension(path), files.add(path), path, mesh))
+    throw CGAL::Surface_mesh_analysis::Invalid_input(CGAL::Surface_mesh_analysis::Error_kind::unreadable_file,
+                                                     what + " '" + path + "': the mesh writer failed");
+}
+
 /// Writes `mesh` to `path` through an IO::Output_file, in the format of its extension (see
 /// `write_mesh_as()`). An unknown extension is refused before anything is written.
 /// \throws Invalid_input: `bad_parameter` for an unknown extension, `unreadable_file` when the

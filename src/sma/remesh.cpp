@@ -154,8 +154,7 @@ int run_remesh(const Arguments& args)
   else
     report["r"] = regular;
   Output_files files; // committed together: a failure leaves none of them
-  if (!write_mesh_as(mesh_extension(output), files.add(output), output, result.mesh))
-    throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "'" + output + "': the mesh writer failed");
+  add_mesh_file(files, output, "OUT", result.mesh);
   if (!json_path.empty())
     files.add(json_path) << report.dump(2) << "\n";
   files.commit();

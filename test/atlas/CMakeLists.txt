@@ -1,5 +1,5 @@
 # Tests of atlas.h (graph-based atlas, thesis Section 4.7.2) and of `sma atlas`.
-sma_add_test(atlas test_atlas.cpp)
+sma_add_test(atlas test_atlas.cpp FAMILY shapes)
 
 # The command line: CGAL's cow segmented by two methods, every output written; bad options and
 # an output over the input refused with a message naming the option.

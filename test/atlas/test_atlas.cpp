@@ -2,7 +2,6 @@
 // iso-contours of the height into bands, each connected band a patch; every property of the
 // atlas is checked by an independent computation on its outputs.
 
-#define BOOST_TEST_MODULE atlas
 #include <boost/test/unit_test.hpp>
 
 #include "test_data.h"
@@ -29,6 +28,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(atlas)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -481,3 +482,5 @@ BOOST_AUTO_TEST_CASE(input_not_modified)
     same = same && before.point(v) == s.mesh.point(v);
   BOOST_CHECK(same);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,4 +1,4 @@
-sma_add_test(bubbles test_bubbles.cpp)
+sma_add_test(bubbles test_bubbles.cpp FAMILY shapes)
 
 # The command-line tool: labels and a query on a small real mesh; bad input gives exit status 2.
 if(TARGET sma)

@@ -1,7 +1,6 @@
 // Tests of sphere_intersection.h and blowing_bubbles.h (thesis, Chapter 2, Sections 2.3–2.5):
 // analytic answers on generated surfaces and an exact brute-force reference on integer meshes.
 
-#define BOOST_TEST_MODULE bubbles
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Surface_mesh_analysis/blowing_bubbles.h>
@@ -24,6 +23,8 @@
 #include <random>
 #include <set>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(bubbles)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -1179,3 +1180,5 @@ BOOST_AUTO_TEST_CASE(subset_of_centers_equals_the_full_run)
   BOOST_CHECK_GT(part.faces_visited, 0u);
   BOOST_CHECK_LT(part.faces_visited, full.faces_visited);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,9 +1,18 @@
 # Runs the sma executable as a user would and checks its exit status, stdout and stderr.
 if(TARGET sma)
-  sma_add_test(cli test_cli.cpp)
+  # The two slowest groups of cases (labels in test_cli.cpp) run as tests of their own, so that
+  # ctest -j runs them beside the rest.
+  sma_add_test(cli test_cli.cpp ARGS --run_test=!@bad_input_matrix --run_test=!@write_failures)
   target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
+  foreach(group bad_input_matrix write_failures)
+    add_test(NAME cli_${group} COMMAND test_cli --run_test=@${group} --log_level=test_suite
+      --report_level=short)
+    set_tests_properties(cli_${group} PROPERTIES LABELS unit
+      ENVIRONMENT "CGAL_DATA_DIR=${SMA_DATA_DIR}")
+  endforeach()
   # The tests find sma through the environment: a path compiled in would differ between clones.
-  set_property(TEST cli APPEND PROPERTY ENVIRONMENT "SMA_EXECUTABLE=$<TARGET_FILE:sma>")
+  set_property(TEST cli cli_bad_input_matrix cli_write_failures APPEND PROPERTY ENVIRONMENT
+    "SMA_EXECUTABLE=$<TARGET_FILE:sma>")
 
   # sma analyze: report.json and index.html checked against computations of the Python script
   # (topology from the OFF file, radii, exact UV orientations, PNG decoding); the browser test

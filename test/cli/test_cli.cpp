@@ -585,7 +585,7 @@ std::string out_extension(const std::string& command)
 
 } // namespace
 
-BOOST_AUTO_TEST_CASE(a_full_disk_is_exit_2_with_the_reason_and_no_file)
+BOOST_AUTO_TEST_CASE(a_full_disk_is_exit_2_with_the_reason_and_no_file, *boost::unit_test::label("write_failures"))
 {
   const Output_inputs inputs;
   fresh_directory("cli_full");
@@ -625,7 +625,7 @@ BOOST_AUTO_TEST_CASE(a_report_on_a_full_stdout_is_exit_2_with_the_reason)
   }
 }
 
-BOOST_AUTO_TEST_CASE(a_missing_folder_is_exit_2_and_no_file)
+BOOST_AUTO_TEST_CASE(a_missing_folder_is_exit_2_and_no_file, *boost::unit_test::label("write_failures"))
 {
   const Output_inputs inputs;
   fresh_directory("cli_other");
@@ -639,7 +639,7 @@ BOOST_AUTO_TEST_CASE(a_missing_folder_is_exit_2_and_no_file)
   }
 }
 
-BOOST_AUTO_TEST_CASE(a_write_failing_midway_leaves_no_temporary_file)
+BOOST_AUTO_TEST_CASE(a_write_failing_midway_leaves_no_temporary_file, *boost::unit_test::label("write_failures"))
 {
   // A file size limit of 512 bytes (SIGXFSZ ignored: write(2) fails with EFBIG) makes every
   // output fail after its temporary file was created and partly written.
@@ -929,7 +929,7 @@ const std::vector<std::string>& reading_commands()
 
 } // namespace
 
-BOOST_AUTO_TEST_CASE(every_command_refuses_every_bad_input_in_one_line_and_writes_nothing)
+BOOST_AUTO_TEST_CASE(every_command_refuses_every_bad_input_in_one_line_and_writes_nothing, *boost::unit_test::label("bad_input_matrix"))
 {
   fresh_directory("cli_bad");
   fresh_directory("cli_bad_out");

@@ -1,5 +1,5 @@
 # Tests of skeleton_deformation.h (thesis Section 5.1) and of `sma deform`.
-sma_add_test(deformation test_deformation.cpp)
+sma_add_test(deformation test_deformation.cpp FAMILY applications)
 
 # The command line (the JSON report's keys are in alphabetical order): the cow's leg (the patch of
 # its lowest vertex, 901, in the Reeb segmentation of the height) turned and written; a generated tube given back unchanged without an edit, and

@@ -4,7 +4,6 @@
 // scalings), the envelope and exact self-intersection verdicts on bends, CGAL's cow and elephant
 // deformed through their segmentation, and bad input with its messages.
 
-#define BOOST_TEST_MODULE deformation
 #include <boost/test/unit_test.hpp>
 
 #include "test_data.h"
@@ -25,6 +24,8 @@
 #include <functional>
 #include <string>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(deformation)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -452,3 +453,5 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused_with_a_message)
   BOOST_CHECK(contains(bad_parameter_message([&] { SMA::exact_self_intersection_test(tube, few); }),
                        "3 deformed points for a mesh of"));
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,5 @@
-sma_add_test(duality test_duality.cpp)
-sma_add_test(duality_exact test_duality_exact.cpp)
+sma_add_test(duality test_duality.cpp FAMILY duality)
+sma_add_test(duality_exact test_duality_exact.cpp FAMILY duality)
 
 # The dual of cow.off (polygons up to strongly non-planar ones) is read back by every command:
 # its polygons are triangulated (the CDT, then hole filling, then a fan), genus 0 kept.

@@ -2,7 +2,6 @@
 // identities of Proposition 3, the linear and least-squares reconstructions, and the three
 // smoothers, against invariants, analytic values and independent computations.
 
-#define BOOST_TEST_MODULE duality
 #include <boost/test/unit_test.hpp>
 
 #include "duality_test_utils.h"
@@ -20,6 +19,8 @@
 #include <limits>
 #include <map>
 #include <random>
+
+BOOST_AUTO_TEST_SUITE(duality)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -886,5 +887,7 @@ BOOST_AUTO_TEST_CASE(parameters_out_of_range_are_rejected)
   Mesh empty;
   check_throws(SMA::Error_kind::empty_mesh, [&] { SMA::dual_laplacian_smoothing(empty); });
 }
+
+BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE_END()

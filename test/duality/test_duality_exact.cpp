@@ -2,7 +2,6 @@
 // rationals), the identities of Proposition 3 hold exactly and a mesh reconstructed from its dual
 // is equal to the original, point by point (==), on CGAL's meshes and generated surfaces.
 
-#define BOOST_TEST_MODULE duality_exact
 #include <boost/test/unit_test.hpp>
 
 #include "duality_test_utils.h"
@@ -15,6 +14,8 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/subdivision_method_3.h>
+
+BOOST_AUTO_TEST_SUITE(duality_exact)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using namespace sma_test;
@@ -452,3 +453,5 @@ BOOST_AUTO_TEST_CASE(symbolic_start_falls_back_to_big_integers)
   BOOST_TEST(exact == 1u);
 #endif
 }
+
+BOOST_AUTO_TEST_SUITE_END()

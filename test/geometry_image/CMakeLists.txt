@@ -1,5 +1,4 @@
-sma_add_test(geometry_image test_geometry_image.cpp)
-target_include_directories(test_geometry_image PRIVATE ${PROJECT_SOURCE_DIR}/test/render)
+sma_add_test(geometry_image test_geometry_image.cpp FAMILY applications)
 
 # The command line: a genus-2 mesh resampled (the disk domain) with every output; a bad size.
 if(TARGET sma)

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE geometry_image
 #include <boost/test/unit_test.hpp>
 
 #include "png_decoder.h"
@@ -18,6 +17,8 @@
 #include <CGAL/bounding_box.h>
 
 #include <cmath>
+
+BOOST_AUTO_TEST_SUITE(geometry_image)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -156,3 +157,5 @@ BOOST_AUTO_TEST_CASE(bad_sizes_and_several_components_are_refused)
            std::string(e.what()).find("2 connected components") != std::string::npos;
   });
 }
+
+BOOST_AUTO_TEST_SUITE_END()

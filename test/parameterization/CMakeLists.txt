@@ -1,8 +1,9 @@
-sma_add_test(parameterization test_disk_parameterization.cpp test_patch_parameterization.cpp)
-sma_add_test(sparse_solvers test_sparse_solvers.cpp)
-sma_add_test(cut_graph test_cut_graph.cpp)
-sma_add_test(reeb_meridians test_reeb_meridians.cpp)
-sma_add_test(polygonal_schema test_polygonal_schema.cpp)
+sma_add_test(disk_parameterization test_disk_parameterization.cpp FAMILY parameterization)
+sma_add_test(patch_parameterization test_patch_parameterization.cpp FAMILY parameterization)
+sma_add_test(sparse_solvers test_sparse_solvers.cpp FAMILY parameterization)
+sma_add_test(cut_graph test_cut_graph.cpp FAMILY parameterization)
+sma_add_test(reeb_meridians test_reeb_meridians.cpp FAMILY parameterization)
+sma_add_test(polygonal_schema test_polygonal_schema.cpp FAMILY parameterization)
 
 # The command line: a disk, a patch with four boundaries, and a torus that must be refused.
 if(TARGET sma)

@@ -2,7 +2,6 @@
 // component cut into exactly one disk, certified bijective UVs per corner, seams whose two sides
 // are the same 3D edge, on generated surfaces of known genus and on CGAL's meshes.
 
-#define BOOST_TEST_MODULE cut_graph
 #include <boost/test/unit_test.hpp>
 
 #include "../common/test_data.h"
@@ -26,6 +25,8 @@
 #include <numeric>
 #include <set>
 #include <string>
+
+BOOST_AUTO_TEST_SUITE(cut_graph)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -581,3 +582,5 @@ BOOST_AUTO_TEST_CASE(uvs_and_seams_written_onto_the_users_mesh_for_seam_mesh)
   }
   BOOST_TEST(refused);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -2,7 +2,6 @@
 // reproduction property (Prop. 10), equality with CGAL's parameterizers on the same border,
 // exact bijectivity certification, analytic distortion values, and the error policy.
 
-#define BOOST_TEST_MODULE parameterization
 #include <boost/test/unit_test.hpp>
 
 #include "param_test_meshes.h"
@@ -26,6 +25,8 @@
 #include <random>
 #include <string>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(disk_parameterization)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 namespace SMP = CGAL::Surface_mesh_parameterization;
@@ -699,3 +700,5 @@ BOOST_AUTO_TEST_CASE(square_corners_keep_every_interior_edge_off_the_sides)
   BOOST_TEST(SMA::parameterize_disk(ears, uv, options).certification.bijective);
   BOOST_TEST(not_positive_faces(ears, uv) == 0u);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

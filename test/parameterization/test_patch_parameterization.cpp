@@ -22,6 +22,8 @@
 #include <map>
 #include <string>
 
+BOOST_AUTO_TEST_SUITE(patch_parameterization)
+
 namespace SMA = CGAL::Surface_mesh_analysis;
 namespace SMP = CGAL::Surface_mesh_parameterization;
 namespace P = CGAL::Surface_mesh_analysis::internal::parameterization;
@@ -504,3 +506,5 @@ BOOST_AUTO_TEST_CASE(straight_links_fall_back_to_shortest_paths_on_lion)
     }
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -3,7 +3,6 @@
 // from cut square grids on a torus, and at random; every topology is recomputed here from the
 // edge cycle by an independent count (vertex classes of corners, boundary circles as components
 // of the border edges), and canonical words are checked against the pattern of (4.31).
-#define BOOST_TEST_MODULE polygonal_schema
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Surface_mesh_analysis/polygonal_schema.h>
@@ -18,6 +17,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(polygonal_schema)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using Twins = std::vector<std::size_t>;
@@ -736,3 +737,5 @@ BOOST_AUTO_TEST_CASE(word_names)
   BOOST_TEST(w.substr(0, 10) == "a a^-1 b b");
   BOOST_TEST(w.find("z z^-1 a1 a1^-1 b1 b1^-1 B1") != std::string::npos, w);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

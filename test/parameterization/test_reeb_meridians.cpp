@@ -7,7 +7,6 @@
 // Surface_mesh_topology shows independently that every meridian is non-contractible. Fields with
 // ties and plateaus give valid meridians or an honest shortfall; bad input throws Invalid_input.
 
-#define BOOST_TEST_MODULE reeb_meridians
 #include <boost/test/unit_test.hpp>
 
 #include "test_data.h"
@@ -33,6 +32,8 @@
 #include <random>
 #include <string>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(reeb_meridians)
 
 namespace {
 
@@ -559,3 +560,5 @@ BOOST_AUTO_TEST_CASE(exact_constructions)
   BOOST_TEST(counts[0] == 2u);
   BOOST_TEST(counts[1] == 2u);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

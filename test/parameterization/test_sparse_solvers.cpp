@@ -4,7 +4,6 @@
 // does not converge; the progress callbacks of parameterize_disk and parameterize_patch; the
 // iterative solve of the harmonic fields (scalar_fields.h).
 
-#define BOOST_TEST_MODULE sparse_solvers
 #include <boost/test/unit_test.hpp>
 
 #include "param_test_meshes.h"
@@ -27,6 +26,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(sparse_solvers)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 namespace SOL = CGAL::Surface_mesh_analysis::internal::solvers;
@@ -508,3 +509,5 @@ BOOST_AUTO_TEST_CASE(iterative_harmonic_field_equals_the_factorised_one)
   }
   BOOST_TEST(worst < 1e-10);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,1 +1,1 @@
-sma_add_test(plumber test_plumber.cpp)
+sma_add_test(plumber test_plumber.cpp FAMILY shapes)

@@ -3,7 +3,6 @@
 // torus, a sphere without tube, strict against non-strict mode), legs and trunks of real meshes,
 // the invariants of every segmentation, and bad input.
 
-#define BOOST_TEST_MODULE plumber
 #include <boost/test/unit_test.hpp>
 
 #include "../common/test_data.h"
@@ -26,6 +25,8 @@
 #include <random>
 #include <set>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(plumber)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -484,3 +485,5 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused)
   Mesh empty;
   BOOST_CHECK_THROW(SMA::plumber_segmentation(empty, {0.5}), SMA::Invalid_input);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,1 +1,1 @@
-sma_add_test(progress test_progress.cpp)
+sma_add_test(progress test_progress.cpp FAMILY basics)

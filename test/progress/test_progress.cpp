@@ -1,13 +1,14 @@
 // The progress reporter shared by the long operations: fractions increase and end at 1, a
 // `false` reply cancels with Operation_cancelled, and concurrent reporting stays consistent.
 
-#define BOOST_TEST_MODULE progress
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Surface_mesh_analysis/progress.h>
 
 #include <thread>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(progress)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 
@@ -106,3 +107,5 @@ BOOST_AUTO_TEST_CASE(concurrent_advances_report_in_order)
   BOOST_REQUIRE(!recorder.fractions.empty());
   BOOST_TEST(recorder.fractions.back() == 1.0);  // the last unit reaches the total
 }
+
+BOOST_AUTO_TEST_SUITE_END()

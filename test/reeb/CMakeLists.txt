@@ -1,6 +1,6 @@
-sma_add_test(isocontours test_isocontours.cpp)
-sma_add_test(scalar_fields test_scalar_fields.cpp)
-sma_add_test(reeb_graph test_reeb_graph.cpp)
+sma_add_test(isocontours test_isocontours.cpp FAMILY fields)
+sma_add_test(scalar_fields test_scalar_fields.cpp FAMILY fields)
+sma_add_test(reeb_graph test_reeb_graph.cpp FAMILY fields)
 
 # The command-line tool on a real mesh: the Reeb graph of eight.off has two cycles, by slicing
 # and exactly; bad input gives one line on stderr (exit status 2, checked by test/cli for all commands).

@@ -4,7 +4,6 @@
 // each input triangle. Adversarial fields: many vertices at α, plateaus, saddles at α, α at the
 // minimum and the maximum. Run with Epick and with Epeck (exact constructions).
 
-#define BOOST_TEST_MODULE isocontours
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Surface_mesh_analysis/isocontours.h>
@@ -21,6 +20,8 @@
 #include <set>
 #include <string>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(isocontours)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -498,3 +499,5 @@ BOOST_AUTO_TEST_CASE(bad_input)
     for (auto v : m.vertices())
       BOOST_TEST(f[v] != l);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

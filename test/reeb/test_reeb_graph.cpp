@@ -4,7 +4,6 @@
 // and the extended Reeb graph by slicing (item 3) agree on the critical counts and cycles when
 // the slicing separates the critical values.
 
-#define BOOST_TEST_MODULE reeb_graph
 #include <boost/test/unit_test.hpp>
 
 #include "reeb_test_utils.h"
@@ -28,6 +27,8 @@
 #include <tuple>
 #include <utility>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(reeb_graph)
 
 namespace {
 
@@ -655,3 +656,5 @@ BOOST_AUTO_TEST_CASE(progress_of_contours_and_extended_reeb_graph)
     BOOST_TEST(er.graph.cycle_count() == 2);
   });
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -4,7 +4,6 @@
 // maximum principle, the breadth-first characterisation of the topological distance, gradients
 // of linear fields; bad input.
 
-#define BOOST_TEST_MODULE scalar_fields
 #include <boost/test/unit_test.hpp>
 
 #include "reeb_test_utils.h"
@@ -15,6 +14,8 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(scalar_fields)
 
 namespace {
 
@@ -246,3 +247,5 @@ BOOST_AUTO_TEST_CASE(gradients_of_linear_fields)
   BOOST_TEST((kind_of([&] { SMA::geodesic_distance_field(s, {}, f); }) == SMA::Error_kind::bad_parameter));
   BOOST_TEST((kind_of([&] { SMA::integral_geodesic_field(s, 0, f); }) == SMA::Error_kind::bad_parameter));
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,5 @@
 # Tests of remeshing.h (regular and adaptive remeshing, thesis Section 5.2) and of `sma remesh`.
-sma_add_test(remeshing test_remeshing.cpp)
+sma_add_test(remeshing test_remeshing.cpp FAMILY applications)
 
 # The command line: CGAL's mushroom (a disk) regularly, eight.off (genus 2, closed) adaptively, both
 # written and reported watertight; bad options refused with a message naming the option.

@@ -1,6 +1,5 @@
 // Tests of remeshing.h (thesis Section 5.2): regular and adaptive remeshing through the
 // parameterization, seams stitched, bad parameters refused.
-#define BOOST_TEST_MODULE remeshing
 #include <boost/test/unit_test.hpp>
 
 #include "test_data.h"
@@ -19,6 +18,8 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(remeshing)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -235,3 +236,5 @@ BOOST_AUTO_TEST_CASE(cgal_meshes_are_remeshed)
     BOOST_TEST(adaptive.nearest_located <= adaptive.mesh.number_of_vertices() / 100, name);
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE png
 #include <boost/test/unit_test.hpp>
 
 #include "png_decoder.h"
@@ -16,6 +15,8 @@
 
 #ifdef SMA_TEST_HAVE_ZLIB
 #include <zlib.h>
+
+BOOST_AUTO_TEST_SUITE(png)
 #endif
 
 namespace SMA = CGAL::Surface_mesh_analysis;
@@ -194,3 +195,5 @@ BOOST_AUTO_TEST_CASE(bad_images_and_paths_are_rejected)
   check_throws_kind([] { SMA::IO::write_png("/no/such/folder/x.png", Image(2, 2)); },
                     SMA::Error_kind::unreadable_file, "/no/such/folder/x.png");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

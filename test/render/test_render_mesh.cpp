@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE render_mesh
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Surface_mesh_analysis/IO/render_mesh.h>
@@ -18,6 +17,8 @@
 #include <set>
 #include <string>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(render_mesh)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -789,3 +790,5 @@ BOOST_AUTO_TEST_CASE(bad_texture_options_are_rejected)
     }
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,6 +1,6 @@
 # Tests of segmentation.h: invariants computed independently from the face sets, known answers
 # of the Reeb method, the 0-genus stop criterion, bad input.
-sma_add_test(segmentation test_segmentation.cpp)
+sma_add_test(segmentation test_segmentation.cpp FAMILY shapes)
 
 # The command-line tool: a Reeb segmentation of eight.off (genus 2: χ = −2 = cones − Σ (b − 2),
 # at least one body), a persistence segmentation, bad input (one line, exit status 2).

@@ -4,7 +4,6 @@
 // and known answers derived from the methods: a sphere with a height field gives two cones,
 // the bodies of a torus or a genus-2 surface account for the saddles of the PL Reeb graph.
 
-#define BOOST_TEST_MODULE segmentation
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Surface_mesh_analysis/reeb_graph.h>
@@ -22,6 +21,8 @@
 #include <numeric>
 #include <set>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(segmentation)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -419,3 +420,5 @@ BOOST_AUTO_TEST_CASE(bad_input)
   SMA::segment_into_zero_genus_patches(m);
   BOOST_CHECK_EQUAL(m.number_of_faces(), faces);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,6 +1,5 @@
 # Tests of shape_graph.h: known answers on hand-made segmentations of generated surfaces.
-sma_add_test(shape_graph test_shape_graph.cpp)
-target_link_libraries(test_shape_graph PRIVATE nlohmann_json::nlohmann_json)
+sma_add_test(shape_graph test_shape_graph.cpp FAMILY shapes)
 
 # The command-line tool: sma field --gradient (known answer on a generated disk); sma plumber on a
 # sphere (no tubular feature at any scale: one body, no arc) and its bad inputs (exit 2, one line).
@@ -42,4 +41,4 @@ if(TARGET sma)
 endif()
 
 # On real Plumber segmentations of generated bodies with tubes (depends on plumber.h).
-sma_add_test(shape_graph_plumber test_shape_graph_plumber.cpp)
+sma_add_test(shape_graph_plumber test_shape_graph_plumber.cpp FAMILY shapes)

@@ -3,7 +3,6 @@
 // apex, a sphere with six protrusion-like zones), independent computations of the node labels
 // (prismatoid volumes, polygon perimeters and areas, cone heights), and the writers read back.
 
-#define BOOST_TEST_MODULE shape_graph
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Surface_mesh_analysis/shape_graph.h>
@@ -25,6 +24,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(shape_graph)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -406,3 +407,5 @@ BOOST_AUTO_TEST_CASE(bad_input)
     s.faces.clear();
   BOOST_CHECK_EQUAL(SMA::shape_graph(c.tm, r).arcs.size(), 1u);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

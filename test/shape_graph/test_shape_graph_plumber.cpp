@@ -2,7 +2,6 @@
 // test_surfaces.h, whose answers are known by construction: a body with three arms (three
 // T-junction tubes ending in caps) and a pot (one handle: an H-junction).
 
-#define BOOST_TEST_MODULE shape_graph_plumber
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Surface_mesh_analysis/plumber.h>
@@ -13,6 +12,8 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(shape_graph_plumber)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -61,3 +62,5 @@ BOOST_AUTO_TEST_CASE(pot_handle)
     else
       BOOST_CHECK_EQUAL(n.holes, 2u); // the body: a sphere with the handle's two feet cut off
 }
+
+BOOST_AUTO_TEST_SUITE_END()

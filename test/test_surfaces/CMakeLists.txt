@@ -1,1 +1,1 @@
-sma_add_test(test_surfaces test_test_surfaces.cpp)
+sma_add_test(test_surfaces test_test_surfaces.cpp FAMILY basics)

@@ -4,7 +4,6 @@
 // computed from the shapes' formulas (never from the generators' own output); then the
 // rejection of every kind of bad parameter.
 
-#define BOOST_TEST_MODULE test_surfaces
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Surface_mesh_analysis/test_surfaces.h>
@@ -25,6 +24,8 @@
 #include <limits>
 #include <string>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(test_surfaces)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -716,3 +717,5 @@ BOOST_AUTO_TEST_CASE(suggested_resolution_works)
   SMA::make_sphere_with_holes(tm, 40, suggested);
   check_surface(tm, {2 - 40, 0, 40}, 20.);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

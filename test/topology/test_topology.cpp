@@ -2,7 +2,6 @@
 // against an independent computation on the raw polygon soup, every entry check, every soup
 // check, and the reader's handling of broken files.
 
-#define BOOST_TEST_MODULE topology
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
@@ -31,6 +30,8 @@
 #include <set>
 #include <string>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(topology)
 
 namespace SMA = CGAL::Surface_mesh_analysis;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -1000,3 +1001,5 @@ BOOST_AUTO_TEST_CASE(diagnosis_of_valid_meshes_finds_no_problem)
     }
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

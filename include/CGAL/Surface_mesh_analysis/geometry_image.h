@@ -349,20 +349,12 @@ auto geometry_image(const TriangleMesh& tm, const Geometry_image_options& option
   if (components != 1)
     internal::throw_input_error(Error_kind::wrong_topology, "geometry_image: the mesh has ", components,
                                 " connected components; a geometry image holds one (split the mesh first)");
-  Global_parameterization_options global = options.parameterization;
-  global.map.border = Border_shape::square;
   Geometry_image<GT> gim;
   gim.size = options.size;
-  try {
-    gim.parameterization = parameterize_surface(tm, global, np);
-  } catch (const Invalid_input& e) {
-    if (e.kind() != Error_kind::bad_parameter)
-      throw; // the mesh itself is refused: the disk would be too
-    gim.square_failure = e.reason();
+  gim.parameterization =
+      internal::parameterize_on_square_else_circle(tm, options.parameterization, np, gim.square_failure);
+  if (!gim.square_failure.empty())
     gim.domain = Geometry_image_domain::disk;
-    global.map.border = Border_shape::circle;
-    gim.parameterization = parameterize_surface(tm, global, np);
-  }
   const auto& r = gim.parameterization;
   if (!r.bijective)
     internal::throw_input_error(Error_kind::bad_parameter, "geometry_image: the map onto the ",

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -600,6 +601,28 @@ parameterize_in_convex_hull(const TriangleMesh& tm, VertexPointMap output,
 }
 
 /// @}
+
+namespace internal {
+
+/// `parameterize_surface()` onto the square and, when no square border fits (its refusal is a
+/// `bad_parameter`, kept in `square_failure`), onto the circle; other refusals are thrown.
+template <class TriangleMesh, class NamedParameters>
+auto parameterize_on_square_else_circle(const TriangleMesh& tm, Global_parameterization_options options,
+                                        const NamedParameters& np, std::string& square_failure)
+{
+  options.map.border = Border_shape::square;
+  try {
+    return parameterize_surface(tm, options, np);
+  } catch (const Invalid_input& e) {
+    if (e.kind() != Error_kind::bad_parameter)
+      throw; // the mesh itself is refused: the circle would be too
+    square_failure = e.reason();
+  }
+  options.map.border = Border_shape::circle;
+  return parameterize_surface(tm, options, np);
+}
+
+} // namespace internal
 
 } // namespace Surface_mesh_analysis
 } // namespace CGAL

@@ -165,18 +165,10 @@ template <class TriangleMesh, class NamedParameters, class Result>
 void parameterize(const TriangleMesh& tm, const Remeshing_options& options, const NamedParameters& np,
                   Result& result)
 {
-  Global_parameterization_options global = options.parameterization;
-  global.map.border = Border_shape::square;
-  try {
-    result.parameterization = parameterize_surface(tm, global, np);
-  } catch (const Invalid_input& e) {
-    if (e.kind() != Error_kind::bad_parameter)
-      throw; // the mesh itself is refused: the circle would be too
-    result.square_failure = e.reason();
+  result.parameterization =
+      internal::parameterize_on_square_else_circle(tm, options.parameterization, np, result.square_failure);
+  if (!result.square_failure.empty())
     result.domain = Remeshing_domain::circle;
-    global.map.border = Border_shape::circle;
-    result.parameterization = parameterize_surface(tm, global, np);
-  }
 }
 
 /// The remesh of the conforming faces of `r`, with their charts and UVs and their errors.
