@@ -38,6 +38,9 @@ const std::map<std::string, std::function<void(Mesh&, const Surface_request&)>>&
       {"cylinder", [=](Mesh& m, const Surface_request& r) { SMA::make_cylinder(m, res(r, 16)); }},
       {"sphere-holes", [=](Mesh& m, const Surface_request& r) { SMA::make_sphere_with_holes(m, r.holes, res(r, 8)); }},
       {"pants", [=](Mesh& m, const Surface_request& r) { SMA::make_sphere_with_holes(m, 3, res(r, 8)); }},
+      {"genus-holes", [=](Mesh& m, const Surface_request& r) {
+         SMA::make_genus_surface_with_holes(m, r.genus, r.holes, res(r, 16));
+       }},
       {"torus-holes", [=](Mesh& m, const Surface_request& r) { SMA::make_torus_with_holes(m, r.holes, res(r, 24)); }},
       {"cone", [=](Mesh& m, const Surface_request& r) {
          SMA::make_cone(m, r.half_apex_degrees * CGAL_PI / 180, res(r, 8));
@@ -66,9 +69,9 @@ int run_generate(const Arguments& args)
       ("out,o", po::value(&r.output)->required(), "mesh file to write (.off, .obj, .ply, .stl)")
       ("resolution,n", bounded_integer(&r.resolution, 0, 100000, "resolution")->default_value(0),
        "subdivisions (0: the surface's default; larger is finer; at most 10 million faces)")
-      ("genus,g", bounded_integer(&r.genus, 1, 1000, "genus")->default_value(r.genus), "genus, for 'genus', 1 to 1000")
+      ("genus,g", bounded_integer(&r.genus, 1, 1000, "genus")->default_value(r.genus), "genus, for 'genus' and 'genus-holes', 1 to 1000")
       ("holes,k", bounded_integer(&r.holes, 0, 100000, "holes")->default_value(r.holes),
-       "number of holes, for 'sphere-holes' and 'torus-holes'")
+       "number of holes, for 'sphere-holes', 'torus-holes' and 'genus-holes'")
       ("angle", po::value(&r.half_apex_degrees)->default_value(r.half_apex_degrees),
        "half apex angle of the cone in degrees, in (0, 90)");
   po::positional_options_description positional;

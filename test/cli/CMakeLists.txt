@@ -10,6 +10,11 @@ if(TARGET sma)
     set_tests_properties(cli_${group} PROPERTIES LABELS unit
       ENVIRONMENT "CGAL_DATA_DIR=${SMA_DATA_DIR}")
   endforeach()
+  # Each in a folder of its own: their cases write files of the same names.
+  foreach(test cli cli_bad_input_matrix cli_write_failures)
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${test}_run)
+    set_tests_properties(${test} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${test}_run)
+  endforeach()
   # The tests find sma through the environment: a path compiled in would differ between clones.
   set_property(TEST cli cli_bad_input_matrix cli_write_failures APPEND PROPERTY ENVIRONMENT
     "SMA_EXECUTABLE=$<TARGET_FILE:sma>")

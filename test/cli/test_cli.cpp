@@ -205,7 +205,8 @@ BOOST_AUTO_TEST_CASE(generate_writes_surfaces_of_the_asked_topology)
     std::size_t boundaries;
   };
   for (const Case& c : {Case{"genus --genus 3", 3, 0}, Case{"pants", 0, 3}, Case{"torus-holes --holes 2", 1, 2},
-                        Case{"cone --angle 20", 0, 1}, Case{"sphere -n 4", 0, 0}, Case{"cylinder", 0, 2}}) {
+                        Case{"cone --angle 20", 0, 1}, Case{"sphere -n 4", 0, 0}, Case{"cylinder", 0, 2},
+                        Case{"genus-holes --genus 2 --holes 2", 2, 2}}) {
     BOOST_TEST_CONTEXT(c.arguments)
     {
       const Run_result r = run_sma("generate " + c.arguments + " --out cli_generated.off");

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <set>
 #include <vector>
 
 BOOST_AUTO_TEST_SUITE(test_surfaces)
@@ -289,6 +290,36 @@ BOOST_AUTO_TEST_CASE(genus_polyhedron_and_large_genus)
     check_genus_surface<Polyhedron>(g, 12);
   check_genus_surface<Surface_mesh>(11, 6);
   check_genus_surface<Surface_mesh>(2, 40);
+}
+
+// ====================================================================== genus g with holes
+
+BOOST_AUTO_TEST_CASE(genus_surfaces_with_holes)
+{
+  for (int g : {1, 2, 3})
+    for (int k : {1, 2, 3}) {
+      BOOST_TEST_CONTEXT("genus " << g << ", " << k << " holes")
+      {
+        Surface_mesh tm, closed;
+        SMA::make_genus_surface_with_holes(tm, g, k, 16);
+        SMA::make_genus_surface(closed, g, 16);
+        check_surface(tm, {2 - 2 * g - k, g, std::size_t(k)}, 20.);
+        const auto kept = all_points(closed);
+        const std::set<Point> of_closed(kept.begin(), kept.end());
+        for (const Point& p : all_points(tm)) // the holes only remove
+          BOOST_TEST(of_closed.count(p) == 1u);
+        BOOST_TEST(num_faces(tm) < num_faces(closed));
+      }
+    }
+  Polyhedron p;
+  SMA::make_genus_surface_with_holes(p, 2, 2, 12);
+  check_surface(p, {-4, 2, 2u}, 20.);
+  Surface_mesh tm;
+  BOOST_CHECK_EXCEPTION(SMA::make_genus_surface_with_holes(tm, 2, 0, 16), SMA::Invalid_input,
+                        bad_parameter_mentioning("make_genus_surface_with_holes", "holes"));
+  BOOST_CHECK_EXCEPTION(SMA::make_genus_surface_with_holes(tm, 1, 500, 8), SMA::Invalid_input,
+                        bad_parameter_mentioning("make_genus_surface_with_holes", "higher resolution"));
+  BOOST_CHECK_EXCEPTION(SMA::make_genus_surface_with_holes(tm, 0, 1, 16), SMA::Invalid_input, is_bad_parameter);
 }
 
 // ====================================================================== disk

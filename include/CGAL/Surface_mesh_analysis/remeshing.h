@@ -104,8 +104,8 @@ struct Remeshing_result
   /// The UVs of those three vertices on the face's chart (`face_uv[f][k]` is the UV of
   /// `face_vertices[f][k]`), in `parameterization`'s UV space: the domain triangle of the face.
   std::vector<std::array<typename Kernel::Point_2, 3>> face_uv;
-  /// The number of vertices and faces of S^0.
-  std::size_t base_vertices = 0, base_faces = 0;
+  std::size_t base_vertices = 0; ///< the number of vertices of S^0
+  std::size_t base_faces = 0;    ///< the number of faces of S^0
   /// The deepest subdivision level of a face (r for a regular remesh).
   int levels = 0;
   /// The largest E(t) over the faces (the distance from an input vertex to the plane of the remesh
@@ -130,7 +130,8 @@ struct Remeshing_result
 /// Shape statistics of a triangle mesh: what a remesh is judged by.
 struct Mesh_quality
 {
-  std::size_t vertices = 0, faces = 0; ///< counts
+  std::size_t vertices = 0;            ///< vertex count
+  std::size_t faces = 0;               ///< face count
   std::size_t border_edges = 0;        ///< edges with one face
   std::size_t boundaries = 0;          ///< boundary cycles
   long genus = 0;                      ///< sum of the components' genera

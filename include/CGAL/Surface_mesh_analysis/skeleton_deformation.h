@@ -116,9 +116,10 @@ struct Patch_skeleton
   std::vector<typename Kernel::Vector_3> normals;   ///< unit normal (parallel transport along Σ)
   std::vector<typename Kernel::Vector_3> binormals; ///< tangent × normal
   std::vector<double> section_lengths;     ///< length of each section (0 for a cone's first node)
-  /// Envelope radii (end of Section 5.1.2): the smallest and largest distance from each node to
-  /// its section.
-  std::vector<double> min_radius, max_radius;
+  /// Envelope radii (end of Section 5.1.2): the smallest distance from each node to its section.
+  std::vector<double> min_radius;
+  /// The largest distance from each node to its section.
+  std::vector<double> max_radius;
   /// Inner sections no face crosses (a circle inside the triangle around the centre): their
   /// nodes are interpolated by level between the nearest sections that exist.
   std::size_t interpolated_nodes = 0;
@@ -483,7 +484,8 @@ struct Envelope_verdict
   bool self_intersects = false;  ///< some pair of sections collides
   std::size_t checked_pairs = 0; ///< pairs whose maximum envelopes were apart before the edit
   std::size_t colliding_pairs = 0; ///< of which collide after it
-  std::size_t first_node = 0, second_node = 0; ///< the checked pair of smallest clearance
+  std::size_t first_node = 0;  ///< the checked pair of smallest clearance: its first node
+  std::size_t second_node = 0; ///< and its second node
   /// The smallest distance between the minimum envelopes of a checked pair after the edit
   /// (negative: they overlap); 0 when no pair is checked.
   double clearance = 0;

@@ -38,6 +38,7 @@
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/compiled/test_surface_soups.h>
 #include <CGAL/Surface_mesh_analysis/internal/test_surfaces/body_with_tubes.h>
+#include <CGAL/Surface_mesh_analysis/internal/test_surfaces/punched_holes.h>
 #include <CGAL/Surface_mesh_analysis/internal/triangle_soup.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -229,6 +230,28 @@ void make_torus_with_holes(TriangleMesh& tm, int holes, int resolution = 24, dou
                            double r = 0.4, const NamedParameters& np = parameters::default_values())
 {
   internal::fill_mesh(internal::compiled::checked_torus_with_holes_soup(holes, resolution, R, r), tm, np);
+}
+
+/// Fills `tm` with the surface of `make_genus_surface(tm, genus, resolution)` with k = `holes`
+/// holes punched into its top face (z = 0.3): genus g with k boundaries, χ = 2 − 2g − k. Each
+/// hole removes a vertex of the top face and its neighbours, with their triangles; the k
+/// vertices are chosen far apart (farthest-point sampling in edge hops), so a hole is about
+/// four edges across and its boundary has about twelve edges. The topology is checked by
+/// counting (one manifold surface, k boundary cycles, the Euler characteristic), not assumed.
+///
+/// \param genus g ≥ 1
+/// \param holes k ≥ 1, limited by the resolution
+/// \param resolution n ≥ 6, as in `make_genus_surface()`
+/// \throws Invalid_input (`bad_parameter`) as `make_genus_surface()`, when k < 1, or when the
+///         holes do not fit apart at that resolution (the message says so)
+/// \note O(g n² log n) time, O(g n²) memory.
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+void make_genus_surface_with_holes(TriangleMesh& tm, int genus, int holes, int resolution = 16,
+                                   const NamedParameters& np = parameters::default_values())
+{
+  internal::Triangle_soup soup = internal::compiled::checked_genus_surface_soup(genus, resolution);
+  internal::test_surfaces::punch_holes("make_genus_surface_with_holes", soup, genus, holes, resolution);
+  internal::fill_mesh(soup, tm, np);
 }
 
 /// Fills `tm` with the open circular cone of apex (0, 0, L cos α), axis the z axis, half-apex

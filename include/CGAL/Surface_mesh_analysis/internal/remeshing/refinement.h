@@ -23,7 +23,8 @@
 // edge lies on one straight side of the domain.
 
 #include <CGAL/Surface_mesh_analysis/internal/remeshing/base_domain.h>
-#include <CGAL/Surface_mesh_analysis/geometry_image.h>
+#include <CGAL/Surface_mesh_analysis/global_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/internal/parameterization/uv_locator.h>
 
 #include <algorithm>
 #include <array>
@@ -93,14 +94,6 @@ struct Remesh_face
   std::size_t leaf = 0;
 };
 
-inline bool closed_triangle_contains(const std::array<Uv, 3>& t, const Uv& q)
-{
-  for (int k = 0; k < 3; ++k)
-    if (CGAL::orientation(t[std::size_t(k)], t[std::size_t((k + 1) % 3)], q) == CGAL::RIGHT_TURN)
-      return false;
-  return true;
-}
-
 /// The disk vertices in a bucket grid of their UVs, to find those inside a domain triangle.
 class Uv_point_grid
 {
@@ -126,7 +119,7 @@ public:
     for (std::size_t y = cell(lo[1], 1); y <= cell(hi[1], 1); ++y)
       for (std::size_t x = cell(lo[0], 0); x <= cell(hi[0], 0); ++x)
         for (std::size_t i : bucket_[x + cells_ * y])
-          if (closed_triangle_contains(t, s_.uv[i]))
+          if (parameterization::Uv_locator<Uv_kernel>::contains(t, s_.uv[i]))
             f(i);
   }
 
@@ -379,7 +372,7 @@ private:
       std::tie(t, q) = locator_.nearest(q);
       ++nearest_located_;
     }
-    const auto w = geometry_image::barycentric(locator_.triangle(t), q);
+    const auto w = parameterization::barycentric(locator_.triangle(t), q);
     Xyz x{{0, 0, 0}};
     for (std::size_t k = 0; k < 3; ++k)
       for (std::size_t c = 0; c < 3; ++c)
@@ -425,7 +418,7 @@ private:
 
   const Source& s_;
   Base_domain d_;
-  geometry_image::Uv_locator<Uv_kernel> locator_;
+  parameterization::Uv_locator<Uv_kernel> locator_;
   Uv_point_grid grid_;
   std::vector<std::vector<double>> edge_arc_;
   std::vector<Red_triangle> leaves_;
