@@ -638,23 +638,43 @@ BOOST_AUTO_TEST_CASE(reader_triangulates_non_convex_polygons_exactly)
   }
 }
 
+/// A file the reader must refuse: its name, content, and the kind and a fragment of the reason.
+struct Refused_file
+{
+  const char* name;
+  std::string content;
+  SMA::Error_kind kind;
+  const char* text;
+};
+
+/// Writes each file and checks that reading it throws its kind, with its text and its name.
+void expect_refused(const std::vector<Refused_file>& cases)
+{
+  for (const auto& c : cases) {
+    BOOST_TEST_CONTEXT(c.name)
+    {
+      sma_test::write_text_file(c.name, c.content);
+      Surface_mesh mesh;
+      BOOST_CHECK_EXCEPTION(SMA::IO::read_surface_mesh(c.name, mesh), SMA::Invalid_input,
+                            [&](const SMA::Invalid_input& e) {
+                              BOOST_TEST_MESSAGE(e.what());
+                              return e.kind() == c.kind && message_contains(c.text)(e) &&
+                                     message_contains(c.name)(e);
+                            });
+    }
+  }
+}
+
 // Polygons that no triangulation of positive area can cut are refused with a reason that names
 // the polygon, as are OFF headers that CGAL's reader would misread (an int overflow of its edge
 // count, a '#' right after the keyword that it does not read as a comment).
 BOOST_AUTO_TEST_CASE(reader_refuses_what_it_cannot_read_with_a_reason)
 {
-  struct Case
-  {
-    const char* name;
-    std::string content;
-    SMA::Error_kind kind;
-    const char* text;
-  };
   std::string binary_edges("OFF BINARY\n", 11);
   for (unsigned char byte : {0, 0, 0, 3, 0, 0, 0, 1, 0x40, 0, 0, 0})
     binary_edges += char(byte);
   binary_edges += std::string(9 * 4 + 5 * 4, '\0');
-  const std::vector<Case> cases = {
+  const std::vector<Refused_file> cases = {
       // a corner on a side that is not its own (CGAL's triangulation allocated 2 GB on it)
       {"corner_on_a_side.obj", "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 1 0 0\nv 0 2 0\nf 1 2 3 4 5\n",
        SMA::Error_kind::invalid_polygon, "polygon 0 cannot be triangulated: it is not simple"},
@@ -690,32 +710,13 @@ BOOST_AUTO_TEST_CASE(reader_refuses_what_it_cannot_read_with_a_reason)
        "COFF\n4 2 0\n0 0 0 1 1 1\n1 0 0 1 1 1\n0 1 0 1 1 1\n1 1 0 1 1 1\n3 0 1 2 255 0 0\n3 1 3 2\n",
        SMA::Error_kind::invalid_polygon, "face 1 has no colour, but an earlier face has one"},
   };
-  for (const auto& c : cases) {
-    BOOST_TEST_CONTEXT(c.name)
-    {
-      sma_test::write_text_file(c.name, c.content);
-      Surface_mesh mesh;
-      BOOST_CHECK_EXCEPTION(SMA::IO::read_surface_mesh(c.name, mesh), SMA::Invalid_input,
-                            [&](const SMA::Invalid_input& e) {
-                              BOOST_TEST_MESSAGE(e.what());
-                              return e.kind() == c.kind && message_contains(c.text)(e) &&
-                                     message_contains(c.name)(e);
-                            });
-    }
-  }
+  expect_refused(cases);
 }
 
 BOOST_AUTO_TEST_CASE(reader_rejects_broken_files_with_their_reason)
 {
-  struct Case
-  {
-    const char* name;
-    std::string content;
-    SMA::Error_kind kind;
-    const char* text;
-  };
   const std::string triangle_header = "OFF\n3 1 0\n";
-  const std::vector<Case> cases = {
+  const std::vector<Refused_file> cases = {
       {"empty.off", "", SMA::Error_kind::unreadable_file, "the file is empty"},
       {"garbage.off", std::string("\x01\xff\x13garbage\x00\x7f", 12), SMA::Error_kind::unreadable_file,
        "does not start with an OFF header"},
@@ -736,18 +737,7 @@ BOOST_AUTO_TEST_CASE(reader_rejects_broken_files_with_their_reason)
       {"no_faces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", SMA::Error_kind::empty_mesh, "no face"},
       {"unknown.xyz", "1 2 3\n", SMA::Error_kind::unreadable_file, "unknown format 'xyz'"},
   };
-  for (const auto& c : cases) {
-    BOOST_TEST_CONTEXT(c.name)
-    {
-      sma_test::write_text_file(c.name, c.content);
-      Surface_mesh mesh;
-      BOOST_CHECK_EXCEPTION(SMA::IO::read_surface_mesh(c.name, mesh), SMA::Invalid_input,
-                            [&](const SMA::Invalid_input& e) {
-                              return e.kind() == c.kind && message_contains(c.text)(e) &&
-                                     message_contains(c.name)(e);
-                            });
-    }
-  }
+  expect_refused(cases);
   Surface_mesh mesh;
   BOOST_CHECK_EXCEPTION(SMA::IO::read_surface_mesh("does/not/exist.off", mesh), SMA::Invalid_input,
                         message_contains("cannot open 'does/not/exist.off'"));
