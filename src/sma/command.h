@@ -77,6 +77,7 @@ int run_atlas(const Arguments& args);
 int run_geometry_image(const Arguments& args);
 int run_deform(const Arguments& args);
 int run_remesh(const Arguments& args);
+int run_domain_field(const Arguments& args);
 int run_bubbles(const Arguments& args);
 int run_query(const Arguments& args);
 int run_analyze(const Arguments& args);

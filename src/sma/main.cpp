@@ -46,6 +46,8 @@ const std::vector<Command>& commands()
        run_deform},
       {"remesh", "remesh a surface through its parameterization, regular or adaptive (Section 5.2)",
        run_remesh},
+      {"domain-field", "a scalar field seen on the parameter domain (2.5D): critical points, contour SVG, JSON",
+       run_domain_field},
   };
   return all;
 }

@@ -1,0 +1,1 @@
+# Tests of the 2.5D analysis (domain_field.h): being built.
