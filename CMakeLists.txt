@@ -107,8 +107,20 @@ else()
   endfunction()
 endif()
 
-find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework program_options)
-find_package(nlohmann_json 3 REQUIRED)
+# Only what is built needs its dependency: the library itself needs none of these.
+set(sma_boost_components)
+if(SMA_BUILD_TESTS)
+  list(APPEND sma_boost_components unit_test_framework)
+endif()
+if(SMA_BUILD_CLI)
+  list(APPEND sma_boost_components program_options)
+endif()
+if(sma_boost_components)
+  find_package(Boost 1.74 REQUIRED COMPONENTS ${sma_boost_components})
+endif()
+if(SMA_BUILD_TESTS OR SMA_BUILD_CLI)
+  find_package(nlohmann_json 3 REQUIRED)
+endif()
 
 set(SMA_DATA_DIR "${PROJECT_SOURCE_DIR}/data" CACHE PATH "Folder holding CGAL's data set (meshes/...)")
 

@@ -1,4 +1,4 @@
-# Benchmarks (DESIGN.md §7): each program times ours and a peer on the same inputs in the same
+# Benchmarks (doc/pages/developer.md: Tests): each program times ours and a peer on the same inputs in the same
 # run and prints one row per case (case, size, ours_ms, peer_ms, ratio). scripts/bench builds
 # them in Release and runs them all; CTest runs them once on tiny inputs (bench_smoke).
 

@@ -1,4 +1,4 @@
-// The little the benchmarks share (DESIGN.md §7): command-line settings, a best-of-N
+// The little the benchmarks share (doc/pages/developer.md: Tests): command-line settings, a best-of-N
 // steady_clock timer, the path of CGAL's meshes, and the table every benchmark prints, one row
 // per case: case, size, ours_ms, peer_ms, ratio (= ours / peer: below 1, ours is faster).
 // Nothing here judges a time: benchmarks report, they never fail on speed.

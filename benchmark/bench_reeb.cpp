@@ -1,4 +1,4 @@
-// Chapter 3 costs, in one run (DESIGN.md §7):
+// Chapter 3 costs, in one run (doc/pages/developer.md: Tests):
 // 1. inserting 64 iso-contours (insert_isocontours) on armadillo.off and on spheres from 10K to
 //    1M faces; there is no peer in CGAL 5.5 (refine_mesh_at_isolevel came in 6.0), so the peer
 //    is the cost floor of producing a mesh of that size: one copy of the input mesh. The row

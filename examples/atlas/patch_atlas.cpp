@@ -118,7 +118,11 @@ int main(int argc, char** argv)
   const auto patch = slice_into_bands(mesh, bands);
   SMA::Atlas<K> atlas;
   try {
-    atlas = SMA::parameterize_atlas(mesh, patch);
+    //! [parameterize_atlas]
+    SMA::Atlas_options options; // options.patch: the weights, border and links of every chart
+    options.patch.map.weights = SMA::Weight_type::shape_preserving;
+    atlas = SMA::parameterize_atlas(mesh, patch, options);
+    //! [parameterize_atlas]
   } catch (const SMA::Invalid_input& e) { // a band of genus > 0: the mesh needs a real segmentation
     std::printf("%s\n", e.what());
     return 1;
@@ -132,9 +136,11 @@ int main(int argc, char** argv)
   }
   std::printf("%zu charts, %zu faces, %zu shared boundaries; the whole map %s\n", atlas.charts.size(),
               std::size_t(atlas.mesh.number_of_faces()), atlas.adjacency.size(), atlas.bijective ? "is injective" : "FOLDS");
-  SMA::IO::Output_file obj("atlas.obj");
-  SMA::write_atlas_obj(obj.stream(), atlas);
+  //! [write_atlas_obj]
+  SMA::IO::Output_file obj("atlas.obj"); // complete or absent, never partial
+  SMA::write_atlas_obj(obj.stream(), atlas); // v, vt per corner side, g chart_<id>
   obj.commit();
+  //! [write_atlas_obj]
   SMA::IO::write_png("atlas.png", textured_picture(atlas));
   SMA::IO::write_png("atlas_layout.png", layout_picture(atlas));
   return atlas.bijective ? 0 : 1;

@@ -1,4 +1,4 @@
-// sma analyze IN --out DIR [--fast]: the whole pipeline on one mesh (DESIGN.md §1, last row):
+// sma analyze IN --out DIR [--fast]: the whole pipeline on one mesh:
 // checks and topology, multi-scale bubbles, (segmentation: issue 18), harmonic field and its
 // Reeb graph, cut graph, global and patch parameterizations. Each stage is timed and may fail
 // on its own; DIR receives index.html (analyze_page.h), report.json, pictures, OBJ and PLYs,

@@ -1,5 +1,5 @@
 // sma contours FILE --field KIND --levels N --out refined.ply: inserts N iso-contours of a scalar
-// field into the mesh (exactly, DESIGN.md §4) and writes the refined mesh; prints the contours.
+// field into the mesh (exactly, doc/pages/developer.md: Exactness) and writes the refined mesh; prints the contours.
 
 #include "command.h"
 #include "json_output.h"

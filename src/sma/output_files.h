@@ -1,4 +1,4 @@
-// How the commands write their files (DESIGN.md §5, Outputs): each through an
+// How the commands write their files (doc/pages/developer.md: Outputs): each through an
 // IO::Output_file (temporary file, checked, renamed), all the files of a command committed
 // together, and never over an input.
 

@@ -307,7 +307,7 @@ BOOST_AUTO_TEST_CASE(param_writes_uvs_of_disks_and_of_surfaces_of_any_genus)
 }
 
 // ---------------------------------------------------------------------------------------------
-// Outputs never lose data (DESIGN.md §5, Outputs): every file written by sma is complete or
+// Outputs never lose data (doc/pages/developer.md: Outputs): every file written by sma is complete or
 // absent, and its doubles read back bit for bit.
 
 namespace {

@@ -3,6 +3,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/progress.h>
 
 #include <thread>
@@ -106,6 +107,27 @@ BOOST_AUTO_TEST_CASE(concurrent_advances_report_in_order)
   BOOST_TEST(non_decreasing(recorder.fractions));
   BOOST_REQUIRE(!recorder.fractions.empty());
   BOOST_TEST(recorder.fractions.back() == 1.0);  // the last unit reaches the total
+}
+
+// Every exception of the package is caught as one base class, with its message intact.
+BOOST_AUTO_TEST_CASE(package_exceptions_share_one_base)
+{
+  Recorder recorder;
+  recorder.cancel_at = 0.0;
+  SMA::internal::Progress_reporter reporter(recorder.callback(), 10, "cancelled operation", 10);
+  const auto message_caught_as_base = [](const auto& throwing) {
+    try {
+      throwing();
+    } catch (const SMA::Exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("nothing thrown");
+  };
+  BOOST_TEST(message_caught_as_base([&] { reporter.advance(); }).find("cancelled operation") == 0);
+  BOOST_TEST(message_caught_as_base([] {
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "a reason", "an API hint");
+  }) == "a reason; an API hint");
+  BOOST_TEST(message_caught_as_base([] { throw SMA::Internal_error("an invariant"); }) == "an invariant");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

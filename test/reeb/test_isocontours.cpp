@@ -1,4 +1,4 @@
-// Exact iso-contour insertion (isocontours.h), DESIGN.md §4: every face on one side, f exactly α
+// Exact iso-contour insertion (isocontours.h), doc/pages/developer.md: Exactness: every face on one side, f exactly α
 // on new vertices, no degenerate face (exact collinearity), contours are consistent chains that
 // never cross, and the refined mesh has the counts of an independent brute-force clipping of
 // each input triangle. Adversarial fields: many vertices at α, plateaus, saddles at α, α at the

@@ -43,7 +43,7 @@ using Polygons = std::vector<std::vector<std::size_t>>;
 
 namespace {
 
-/// Known topology of CGAL's meshes (computed outside this package; see DESIGN.md §6).
+/// Known topology of CGAL's meshes (computed outside this package; see doc/pages/developer.md: Tests).
 struct Known_topology
 {
   const char* file;

@@ -5,9 +5,11 @@
 #define CGAL_SURFACE_MESH_ANALYSIS_INVALID_INPUT_H
 
 /// \file Invalid_input.h
-/// The one exception type of the package and the enum that classifies it.
+/// The exception of an input that does not meet a function's preconditions, and the enum that
+/// classifies it.
 
-#include <stdexcept>
+#include <CGAL/Surface_mesh_analysis/Exception.h>
+
 #include <string>
 
 namespace CGAL {
@@ -55,12 +57,12 @@ inline const char* to_string(Error_kind kind)
 /// The exception every public function of the package throws when its input does not meet its
 /// preconditions. `what()` is a sentence a person understands: what was found, where (element
 /// index), and what the function needed.
-class Invalid_input : public std::invalid_argument
+class Invalid_input : public Exception
 {
 public:
   /// Builds the exception from its kind and its message.
   Invalid_input(Error_kind kind, const std::string& message)
-    : std::invalid_argument(message), kind_(kind), reason_(message)
+    : Exception(message), kind_(kind), reason_(message)
   {}
 
   /// Builds the exception from its kind, the reason, and advice that names this package's C++
@@ -68,7 +70,7 @@ public:
   /// program that does not expose the C++ API to its users (such as `sma`) shows `reason()`
   /// and its own advice instead.
   Invalid_input(Error_kind kind, const std::string& reason, const std::string& api_hint)
-    : std::invalid_argument(api_hint.empty() ? reason : reason + "; " + api_hint),
+    : Exception(api_hint.empty() ? reason : reason + "; " + api_hint),
       kind_(kind), reason_(reason), api_hint_(api_hint)
   {}
 

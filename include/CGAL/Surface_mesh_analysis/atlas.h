@@ -14,6 +14,7 @@
 /// the input face of every face, the adjacency of the charts (the arcs of the shape graph), and
 /// the exact certification of every chart on its final packed coordinates.
 
+#include <CGAL/Surface_mesh_analysis/Exception.h>
 #include <CGAL/Surface_mesh_analysis/distortion.h>
 #include <CGAL/Surface_mesh_analysis/global_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/internal/atlas/assembly.h>
@@ -217,7 +218,7 @@ void assemble_atlas(const std::vector<Chart_work<K>>& works, const std::vector<c
         vs.push_back(welded[c][std::size_t(v)]);
       const auto g = mesh.add_face(vs);
       if (g == Mesh::null_face())
-        throw std::runtime_error("parameterize_atlas: the charts could not be glued back");
+        throw Internal_error("parameterize_atlas: the charts could not be glued back");
       atlas.face_chart.push_back(c);
       atlas.face_origin.push_back(patches[c].face_origin[r.origin[f]]);
       for (auto h : CGAL::halfedges_around_face(r.mesh.halfedge(f), r.mesh)) {

@@ -363,11 +363,8 @@ classify_centers(const TriangleMesh& tm, const std::vector<double>& radii,
 /// \note O(Σ_p (F_n(p) + n + Σ_i C_i(p))): per vertex, the faces inside its largest ball and
 ///       the faces crossed by each sphere (`Bubble_classification::faces_visited` and
 ///       `faces_crossed` count them); O(V²) in the worst case (a ball containing the mesh, as
-///       with the automatic radii, whose largest is half the diagonal). Measured on armadillo.off
-///       and bunny00.off with 10 automatic radii, 1 and 2 threads: 1.4 to 1.7 times (processor
-///       time; 1.5 for the full runs) a bare breadth-first search over the faces of each largest
-///       ball, depending on the machine's load (`benchmark/bench_bubbles.cpp`, documentation
-///       page).
+///       with the automatic radii, whose largest is half the diagonal). Measured costs: the
+///       bubbles documentation page.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh,
           class NamedParameters = parameters::Default_named_parameters>
 Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vector<double>& radii,

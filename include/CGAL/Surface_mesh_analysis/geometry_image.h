@@ -217,8 +217,15 @@ inline std::uint16_t quantize(double t)
 /// \param tm one connected orientable manifold triangle mesh, any genus, any number of
 ///        boundaries (not modified)
 /// \param options the size n, the cut and the map
-/// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
-///        (as `parameterize_surface()`)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \returns the samples, their decoding box and the parameterization
 /// \throws Invalid_input the kinds of `parameterize_surface()`; `wrong_topology` when `tm` has
 ///         several connected components (an image holds one chart); `bad_parameter` when

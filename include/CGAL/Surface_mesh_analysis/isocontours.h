@@ -14,7 +14,7 @@
 /// the map must be writable and must grow with the mesh (the property maps of
 /// `CGAL::Surface_mesh` and CGAL's dynamic property maps do).
 ///
-/// **Exactness and ties (DESIGN.md §4, simulation of simplicity).** Every side decision compares
+/// **Exactness and ties (\ref developer_exactness, simulation of simplicity).** Every side decision compares
 /// the stored doubles `f(v)` and `α` exactly. A vertex with `f(v) == α` counts as *above* α: the
 /// contour is the boundary between {f < α} and {f ≥ α} of the perturbed field. Hence
 /// - an edge is split exactly when f(low) < α < f(high), at one new vertex whose field value is
@@ -322,7 +322,7 @@ Isocontour<TriangleMesh> isocontour_curves(const TriangleMesh& tm, const VertexS
 
 /// `n` iso-values spread uniformly over the open range (min f, max f), each strictly between
 /// two values the field takes at vertices, as the slicing of the extended Reeb graph needs
-/// (DESIGN.md §4: "where we choose α ourselves, we choose it strictly between vertex values").
+/// (where we choose α ourselves, we choose it strictly between vertex values: \ref developer_exactness).
 /// Level k is min + k (max − min)/(n + 1), k = 1 … n; when it equals a vertex value it is moved
 /// to the middle of that value and the next larger one. Levels that cannot be placed (no double
 /// strictly between two consecutive values) and duplicates are dropped, so fewer than `n` may be

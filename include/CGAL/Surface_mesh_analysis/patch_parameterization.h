@@ -19,6 +19,7 @@
 /// `CGAL::Seam_mesh` wants, so that any CGAL parameterizer (ARAP, LSCM, orbifold Tutte) can run
 /// on the same cut.
 
+#include <CGAL/Surface_mesh_analysis/Exception.h>
 #include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/distortion.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/cut_mesh.h>
@@ -195,7 +196,7 @@ std::size_t split_chords(Refined_mesh<K>& r, const Cut_mesh<K>& d,
   for (const auto& [a, b] : ends) {
     const auto h = r.mesh.halfedge(a, b);
     if (h == Mesh::null_halfedge() || r.mesh.is_border(r.mesh.edge(h)))
-      throw std::runtime_error("parameterize_patch: a border chord is not an interior edge");
+      throw Internal_error("parameterize_patch: a border chord is not an interior edge");
     split_edge_at(r, h, typename K::FT(0.5));
   }
   return ends.size();
@@ -282,7 +283,7 @@ std::string straight_link(Refined_mesh<K>& r, const Cut_mesh<K>& d, const std::v
     for (auto h : path)
       link.push_back(r.mesh.target(h));
     uv_length = choice.length;
-  } catch (const std::runtime_error& e) {
+  } catch (const Internal_error& e) {
     r = std::move(saved);
     rebind_properties(r);
     link_vertices = saved_links;
@@ -361,7 +362,7 @@ dijkstra_step(const Refined_mesh<K>& r, const Cut_mesh<K>& d,
       r, sources, [&](Rvertex v) { return on_hole[std::size_t(v)] != 0; },
       [&](Rvertex v) { return on_cut[std::size_t(v)] == 0; }, weight);
   if (link.size() < 2)
-    throw std::runtime_error("parameterize_patch: no Dijkstra link found");
+    throw Internal_error("parameterize_patch: no Dijkstra link found");
   return link;
 }
 
@@ -558,7 +559,7 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
   internal::Progress_reporter progress(options.progress, summary.boundaries.size(), caller);
   for (std::size_t step = 0;; ++step) {
     if (step > max_steps)
-      throw std::runtime_error("parameterize_patch: the cut does not reduce the boundaries");
+      throw Internal_error("parameterize_patch: the cut does not reduce the boundaries");
     P::Cut_mesh<K> d;
     std::vector<std::vector<Rhalfedge>> loops;
     std::size_t douter = 0;
@@ -580,7 +581,7 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
         }
       }
       if (douter == dsum.boundaries.size() || dsum.genus != 0 || dsum.components.size() != 1)
-        throw std::runtime_error("parameterize_patch: the cut surface lost its outer boundary");
+        throw Internal_error("parameterize_patch: the cut surface lost its outer boundary");
       uv.assign(d.mesh.number_of_vertices(), P::Uv{0., 0.});
       std::vector<Rhalfedge> chords;
       if (P::place_border(d.mesh, get(CGAL::vertex_point, d.mesh), get(CGAL::vertex_index, d.mesh),
@@ -588,7 +589,7 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
                           loops[douter], options.map, uv, caller, &chords))
         break;
       if (attempt > 0)
-        throw std::runtime_error("parameterize_patch: border chords remain after their split");
+        throw Internal_error("parameterize_patch: border chords remain after their split");
       result.split_chords += P::split_chords(r, d, chords);
     }
     const Mesh& D = d.mesh;

@@ -369,7 +369,7 @@ plumber_segmentation(const TriangleMesh& tm, const std::vector<double>& radii,
 }
 
 /// Writes the segment index of every face of a Plumber segmentation of `tm` into a face
-/// property map (DESIGN §3: per-element results in property maps).
+/// property map (per-element results in property maps: \ref developer_calling).
 ///
 /// \tparam FaceSegmentMap a model of `WritablePropertyMap` with `face_descriptor` as key type and
 ///         `std::size_t` as value type

@@ -13,6 +13,8 @@
 /// and leaves its input untouched (outputs may be partially written, as documented by each
 /// function). An empty callback costs one branch per reported step.
 
+#include <CGAL/Surface_mesh_analysis/Exception.h>
+
 #include <atomic>
 #include <cstddef>
 #include <functional>
@@ -28,12 +30,12 @@ namespace Surface_mesh_analysis {
 using Progress_callback = std::function<bool(double fraction)>;
 
 /// Thrown by a long operation whose progress callback returned `false`.
-class Operation_cancelled : public std::runtime_error
+class Operation_cancelled : public Exception
 {
 public:
   /// Builds the exception for the operation named `operation`.
   explicit Operation_cancelled(const std::string& operation)
-    : std::runtime_error(operation + ": cancelled by the progress callback")
+    : Exception(operation + ": cancelled by the progress callback")
   {}
 };
 

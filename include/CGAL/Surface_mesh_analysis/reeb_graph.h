@@ -291,7 +291,7 @@ Pl_reeb_input pl_reeb_input(const TM& tm, const VertexScalarMap& field, const VI
 /// \tparam VertexScalarMap readable vertex property map with `double` values
 /// \param np optional `vertex_point_map`, `vertex_index_map`
 /// \throws Invalid_input: the kinds of `check_surface_mesh()`; `bad_parameter` for a NaN or
-///         infinite value. (`std::logic_error` would signal an internal inconsistency.)
+///         infinite value. (`Internal_error` would signal an internal inconsistency.)
 /// \note O((n + m) log m) amortized for m edges: union-find over edge pieces between critical
 ///       levels when there are at most 8m (edge, critical level) crossings, otherwise a sweep
 ///       with a link-cut tree (see `internal/reeb/pl_reeb_graph.h`); the mesh is not modified.
@@ -312,7 +312,7 @@ Reeb_graph<TriangleMesh> pl_reeb_graph(const TriangleMesh& tm, const VertexScala
   const internal::reeb::Pl_reeb_input in = internal::reeb::pl_reeb_input(tm, field, vim, by_index, value);
   const auto out = internal::compiled::compute_pl_reeb_graph(in);
   if (out.anomalies != 0) // never seen; a bug, not bad input: say so rather than answer wrongly
-    throw std::logic_error("pl_reeb_graph: internal error: " + std::to_string(out.anomalies) +
+    throw Internal_error("pl_reeb_graph: internal error: " + std::to_string(out.anomalies) +
                            " arcs without exactly one end below and one above");
 
   // nodes, arcs; then merge the nodes of degree 2

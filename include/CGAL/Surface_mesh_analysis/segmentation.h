@@ -267,19 +267,19 @@ void start(const TM& tm, const Segmentation_options& o, const NP& np, const std:
 }
 
 /// Verifies the invariants (every face in one patch; every patch connected, pinch-free, 0-genus
-/// with ≥ 1 boundary) and fills the result; a failure is a bug, reported as `std::logic_error`.
+/// with ≥ 1 boundary) and fills the result; a failure is a bug, reported as `Internal_error`.
 template <class K>
 Zero_genus_segmentation<K> finish(State<K>& s, const std::string& caller)
 {
   split_components(s);
   for (auto v : s.mesh.vertices())
     if (is_pinch(s.mesh, v, s.labels()))
-      throw std::logic_error(caller + ": internal error: a patch pinches at vertex " + std::to_string(std::size_t(v)));
+      throw Internal_error(caller + ": internal error: a patch pinches at vertex " + std::to_string(std::size_t(v)));
   const auto counts = patch_counts(s.mesh, s.labels(), s.patch_count);
   Zero_genus_segmentation<K> out;
   for (std::size_t p = 0; p < counts.size(); ++p) {
     if (!counts[p].zero_genus_with_boundary())
-      throw std::logic_error(caller + ": internal error: patch " + std::to_string(p) + " has chi " +
+      throw Internal_error(caller + ": internal error: patch " + std::to_string(p) + " has chi " +
                              std::to_string(counts[p].euler()) + " and " + std::to_string(counts[p].boundaries) +
                              " boundaries");
     const std::size_t b = counts[p].boundaries;
@@ -431,7 +431,7 @@ void faces_from_vertex_patches(const TM& tm, const std::vector<std::size_t>& ver
 /// \throws Invalid_input of the kinds of `check_surface_mesh()` (`not_triangle_mesh`,
 ///         `non_manifold_vertex`, `degenerate_face`, ...); `bad_parameter` for bad options.
 ///         (A non-orientable surface cannot be a halfedge mesh: readers refuse it with
-///         `not_orientable`.) `std::logic_error` would signal a bug (an invariant failed).
+///         `not_orientable`.) `Internal_error` would signal a bug (an invariant failed).
 /// \note O(n) per round of the stop criterion plus one extended Reeb graph per split patch.
 template <class TriangleMesh, class FacePatchMap, class NamedParameters = parameters::Default_named_parameters>
 Zero_genus_segmentation<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>

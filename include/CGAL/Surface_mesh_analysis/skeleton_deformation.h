@@ -21,7 +21,7 @@
 /// Exactness: decoding without an edit gives back every input point bit for bit (the edit is
 /// applied as a displacement that is exactly zero when nothing is edited), and vertices outside
 /// the patch are never moved. The sections are iso-contours of the patch's level function with
-/// the tie rule of DESIGN.md §4 (a vertex at the level counts as above it); no epsilon decides
+/// the tie rule of \ref developer_exactness (a vertex at the level counts as above it); no epsilon decides
 /// which faces a section crosses.
 ///
 /// Not implemented: the split of body patches (three or more boundaries) into Voronoi-like

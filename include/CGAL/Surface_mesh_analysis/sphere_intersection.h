@@ -34,11 +34,7 @@
 /// neighbours) and C_i the faces crossed by the i-th sphere, instead of n full traversals. The
 /// mesh is copied once into flat 32-bit arrays, and the per-center scratch is reused (one word
 /// per vertex, edge and face, invalidated by a growing base), so a center costs nothing
-/// proportional to the mesh outside U(p, R_n). Measured (`benchmark/bench_bubbles.cpp`, see the
-/// bubbles documentation page): with 10 automatic radii on armadillo.off and bunny00.off, 1.4 to
-/// 1.7 times (processor time, depending on the machine's load; 1.5 for the full runs) a bare
-/// breadth-first search that visits each face of U(p, R_n) once with the same exact inside test,
-/// the cost floor of any method.
+/// proportional to the mesh outside U(p, R_n) (measured costs: the bubbles documentation page).
 ///
 /// **Meshes with boundary.** A curve that reaches a border edge ends there: it is reported as an
 /// open curve (`Sphere_curve::closed` false), and the pieces of the mesh border inside the ball

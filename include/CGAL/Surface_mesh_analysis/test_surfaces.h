@@ -7,7 +7,7 @@
 /// \file test_surfaces.h
 /// Generators of triangle meshes with known topology and geometry: sphere, torus, closed surface
 /// of any genus, disk, cylinder, sphere with k holes, torus with k holes, cone. They are the
-/// known answers of the package's tests (DESIGN.md §6) and a quick source of inputs for users.
+/// known answers of the package's tests (\ref developer_tests) and a quick source of inputs for users.
 ///
 /// Every generator
 /// - is a function template on a model of `MutableFaceGraph` (for example `CGAL::Surface_mesh`

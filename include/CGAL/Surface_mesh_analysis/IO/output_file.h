@@ -5,7 +5,7 @@
 #define CGAL_SURFACE_MESH_ANALYSIS_IO_OUTPUT_FILE_H
 
 /// \file output_file.h
-/// Writing a file so that a failure never leaves a partial one behind (DESIGN.md §5, Outputs):
+/// Writing a file so that a failure never leaves a partial one behind (\ref developer_outputs):
 /// `Output_file` writes to a temporary file in the directory of the target and renames it onto
 /// the target only once everything was written and closed without error. `same_file()` and
 /// `check_output_is_not_input()` refuse an output that would overwrite an input.

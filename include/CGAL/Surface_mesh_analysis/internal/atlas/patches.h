@@ -11,6 +11,7 @@
 // a patch that touches itself at a vertex (a contour through a vertex) becomes a manifold mesh,
 // and its invariants are those topology.h computes for it ("as if the vertex were split").
 
+#include <CGAL/Surface_mesh_analysis/Exception.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -105,7 +106,7 @@ std::vector<Patch_mesh<Point>> split_patches(const TriangleMesh& tm, const std::
       corners.push_back(vertex_of_fan[root]);
     }
     if (patch.mesh.add_face(corners) == Mesh::null_face())
-      throw std::runtime_error("parameterize_atlas: a patch face could not be copied");
+      throw Internal_error("parameterize_atlas: a patch face could not be copied");
     patch.face_origin.push_back(i);
   }
   return patches;

@@ -7,7 +7,7 @@
 // The sphere–mesh intersection of the thesis, Section 2.4 ("Algorithm and implementation
 // details", the traversal with the queue Q and the function `intersection`) and Section 2.3.1
 // (γ(p, R) = boundary of the component of M ∩ B(p, R) containing p), rewritten so that every
-// combinatorial decision is an exact predicate of the kernel (DESIGN.md §4) and all radii of a
+// combinatorial decision is an exact predicate of the kernel (doc/pages/developer.md: Exactness) and all radii of a
 // center are handled in one traversal:
 //
 // 1. index of a vertex v = the smallest i with |v − c|² < R_i² (compare_squared_distance, exact),
@@ -59,15 +59,11 @@
 //   over the R_i² without data-dependent branches, four fixed steps up to 15 radii) and
 //   certified by the filter's margin against its two neighbours, the kernel deciding only when
 //   d² is within rounding of one of them;
-// - the loops over a face's three corners are unrolled (it removed 13 % of the instructions of
-//   a center, callgrind on armadillo); a face inside the ball of its entry index (most faces)
+// - the loops over a face's three corners are unrolled; a face inside the ball of its entry index (most faces)
 //   takes a short path (its neighbours get the same key, no arcs), the crossed faces' path is
 //   kept out of line so that the short one is inlined in the loop;
 // - the traversal waits on memory more than on arithmetic, so the data of the faces about to be
-//   popped are prefetched in two stages (see `prefetch_distance`). Tried, measured without gain,
-//   and left out: copying the arrays' addresses and the base into locals of the loop, or storing
-//   the base wider than a word so that the compiler need not reload it (same instruction count);
-//   a count of the R_i² ≤ d² over all radii instead of the binary search (more instructions);
+//   popped are prefetched in two stages (see `prefetch_distance`);
 // - an edge's index is the smaller of its ends' unless the center projects strictly inside the
 //   edge (two exact angle signs, filtered in double like the inside test), the only case where
 //   the segment test is needed.

@@ -35,7 +35,7 @@
 // and open (border to border) at others, because the PL graph merges the border critical points
 // of degree 2 into the arcs: open ones are refused and the next level of the arc is tried.
 //
-// Exactness (DESIGN.md §4). Every level is chosen strictly between two values the field takes at
+// Exactness (doc/pages/developer.md: Exactness). Every level is chosen strictly between two values the field takes at
 // vertices of the current mesh (input vertices and the vertices of the meridians already
 // inserted), so contours never touch a vertex, insertion creates no zero-length edge and no
 // zero-area face, and meridians at different levels are disjoint. Sides are comparisons of

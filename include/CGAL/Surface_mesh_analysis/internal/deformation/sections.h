@@ -7,7 +7,7 @@
 // The sections sigma_j of a patch and their barycenters b_j (thesis Section 5.1): sigma_j is the
 // iso-contour {g = j / (n - 1)} of the patch's level function g (g = |phi - c| / R for a cone,
 // g = t for a cylinder), extended linearly over the triangles. The contour is that of the
-// simulation of simplicity of DESIGN.md section 4: a vertex with g == alpha counts as above
+// simulation of simplicity (doc/pages/developer.md: Exactness): a vertex with g == alpha counts as above
 // alpha, so a face is crossed exactly when min g < alpha <= max g, and no epsilon decides
 // anything. b_j is the length-weighted barycenter of the contour's segments; the envelope radii
 // of the thesis's self-intersection test (end of Section 5.1.2) are the smallest and largest

@@ -20,6 +20,7 @@
 // oriented UV triangles (decided exactly). No epsilon anywhere: with integer or dyadic data and
 // Epick every decision is exact, and with Epeck the constructions are exact too.
 
+#include <CGAL/Surface_mesh_analysis/Exception.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/cut_mesh.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -204,7 +205,7 @@ insert_uv_segment(Refined_mesh<K>& r, const Walk_end<K>& p, const Walk_end<K>& q
     const vertex_descriptor w = R.target(xw);
     halfedge_descriptor step = R.halfedge(from, w);
     if (step == Mesh::null_halfedge() || R.is_border(step))
-      throw std::runtime_error("insert_uv_segment: lost the split edge");
+      throw Internal_error("insert_uv_segment: lost the split edge");
     path.push_back(step);
     return xw;
   };
@@ -229,7 +230,7 @@ insert_uv_segment(Refined_mesh<K>& r, const Walk_end<K>& p, const Walk_end<K>& q
   auto bend_to = [&](vertex_descriptor from, vertex_descriptor end, halfedge_descriptor s) {
     const halfedge_descriptor step = R.halfedge(from, end);
     if (step == Mesh::null_halfedge() || R.is_border(step))
-      throw std::runtime_error("insert_uv_segment: lost the bend vertex");
+      throw Internal_error("insert_uv_segment: lost the bend vertex");
     path.push_back(step);
     v = end;
     pv = end == R.source(s) ? r.corner_uv[R.prev(s)] : r.corner_uv[s];
@@ -241,7 +242,7 @@ insert_uv_segment(Refined_mesh<K>& r, const Walk_end<K>& p, const Walk_end<K>& q
   const std::size_t max_steps = 4 * R.number_of_faces() + 16;
   for (std::size_t step = 0;; ++step) {
     if (step > max_steps)
-      throw std::runtime_error("insert_uv_segment: the walk does not reach its end");
+      throw Internal_error("insert_uv_segment: the walk does not reach its end");
     if (at_crossing == Mesh::null_halfedge()) {
       if (v == q.v && pv == uq)
         break;
@@ -280,14 +281,14 @@ insert_uv_segment(Refined_mesh<K>& r, const Walk_end<K>& p, const Walk_end<K>& q
         }
       }
       if (!moved)
-        throw std::runtime_error("insert_uv_segment: no face contains the segment's direction");
+        throw Internal_error("insert_uv_segment: no face contains the segment's direction");
       continue;
     }
     // At a crossing vertex w of the former edge (x, y): at_crossing = x -> w, and after the
     // split, opposite(at_crossing) = w -> x lies in the face ahead (w, x, d).
     const halfedge_descriptor wx = R.opposite(at_crossing);
     if (R.is_border(wx))
-      throw std::runtime_error("insert_uv_segment: the segment leaves the domain");
+      throw Internal_error("insert_uv_segment: the segment leaves the domain");
     const halfedge_descriptor xd = R.next(wx);   // x -> d
     const halfedge_descriptor dw = R.next(xd);   // d -> w (the split diagonal)
     const vertex_descriptor x = R.target(wx), d = R.target(xd);
@@ -322,7 +323,7 @@ insert_uv_segment(Refined_mesh<K>& r, const Walk_end<K>& p, const Walk_end<K>& q
     v = R.target(at_crossing);
     pv = r.corner_uv[at_crossing];
     if (v == q.v)
-      throw std::runtime_error("insert_uv_segment: inconsistent crossing");
+      throw Internal_error("insert_uv_segment: inconsistent crossing");
   }
   for (auto h : path)
     r.seam[R.edge(h)] = true;

@@ -7,7 +7,7 @@
 // Insertion of iso-contours of a piecewise-linear field as constraints of the triangulation:
 // thesis Section 3.2.1 ("a slicing strategy that traces the iso-contours of f on M while
 // inserting them in the mesh as constraints", after [Bia04]), with the exactness policy of
-// DESIGN.md §4 (simulation of simplicity: a vertex with f(v) == alpha counts as above alpha).
+// doc/pages/developer.md: Exactness (simulation of simplicity: a vertex with f(v) == alpha counts as above alpha).
 //
 // CGAL 5.5 has no iso-contour insertion (refine_mesh_at_isolevel first shipped in CGAL 6.0), so
 // it is written here with the Euler operations split_edge and split_face.

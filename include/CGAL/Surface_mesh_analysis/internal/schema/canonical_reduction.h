@@ -27,6 +27,7 @@
 // Border arcs are kept as letters of the word throughout: a cut-and-paste only cuts at corners,
 // so an arc travels with its corner. Complexity O(s^3) for s sides; cut graphs give O(g + b) sides.
 
+#include <CGAL/Surface_mesh_analysis/Exception.h>
 #include <CGAL/Surface_mesh_analysis/internal/schema/gluing_topology.h>
 #include <CGAL/Surface_mesh_analysis/internal/schema/schema_word.h>
 
@@ -171,7 +172,7 @@ private:
   void note(Reduction_step_kind kind, const std::string& description)
   {
     if (budget_-- == 0)
-      throw std::logic_error("canonical_schema: the reduction does not terminate");
+      throw Internal_error("canonical_schema: the reduction does not terminate");
     record_(kind, description, w_);
   }
 
@@ -259,7 +260,7 @@ private:
       ++p;
     const std::vector<std::size_t> partner = partner_positions(w_);
     if (p == n || partner[0] == p || partner[p] < p)
-      throw std::logic_error("canonical_schema: no side to paste along at a vertex of two corners");
+      throw Internal_error("canonical_schema: no side to paste along at a vertex of two corners");
     const std::size_t q = partner[p];
     const Letter c = fresh_side();
     w_ = join({{c}, slice(w_, p + 1, q), {flipped(c)}, {w_[0]}, slice(w_, 1, p), slice(w_, q + 1, n)});
@@ -320,7 +321,7 @@ private:
         cancel_fold_at((k + n - 1) % n);
         return;
       }
-    throw std::logic_error("canonical_schema: a vertex of one corner is not the tip of a fold");
+    throw Internal_error("canonical_schema: a vertex of one corner is not the tip of a fold");
   }
 
   // A glued side that ends at P and starts at another vertex still in work, v0 if possible.
@@ -338,7 +339,7 @@ private:
         found = i;
     }
     if (found == n)
-      throw std::logic_error("canonical_schema: a vertex in work has no side from another one");
+      throw Internal_error("canonical_schema: a vertex in work has no side from another one");
     return found;
   }
 
@@ -352,7 +353,7 @@ private:
         return;
       const std::size_t i = static_cast<std::size_t>(free_side - in_unit.begin());
       if (w_[i].border)
-        throw std::logic_error("canonical_schema: a border arc outside a group after gathering");
+        throw Internal_error("canonical_schema: a border arc outside a group after gathering");
       make_handle(i);
     }
   }
@@ -368,7 +369,7 @@ private:
     while (j < k && (w_[j].border || partner[j] < k))
       ++j;
     if (j == k)
-      throw std::logic_error("canonical_schema: a pair interlocked with no other one on one vertex");
+      throw Internal_error("canonical_schema: a pair interlocked with no other one on one vertex");
     const std::size_t bj = partner[j];
     const Letter a = w_[0];
     const Word X = slice(w_, 1, j), Y = slice(w_, j + 1, k), Z = slice(w_, k + 1, bj),
@@ -410,7 +411,7 @@ private:
     for (std::size_t pos = 0; pos < n;) {
       const std::size_t length = unit_length(w_, partner, pos);
       if (length == 0)
-        throw std::logic_error("canonical_schema: the units do not tile the word");
+        throw Internal_error("canonical_schema: the units do not tile the word");
       const std::size_t next = pos + length;
       if (length == 3 && next < n && unit_length(w_, partner, next) == 4) {
         const Letter alpha = w_[pos + 1];

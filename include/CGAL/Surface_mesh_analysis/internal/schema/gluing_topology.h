@@ -14,6 +14,7 @@
 //  - genus = (2 - chi - b) / 2 (the surface is orientable since every pair is glued in opposite
 //    directions).
 
+#include <CGAL/Surface_mesh_analysis/Exception.h>
 #include <CGAL/Surface_mesh_analysis/internal/schema/schema_word.h>
 
 #include <cstddef>
@@ -83,7 +84,7 @@ inline std::size_t next_border_arc(const Word& w, const std::vector<std::size_t>
       return corner;
     corner = (partner[corner] + 1) % n;
   }
-  throw std::logic_error("next_border_arc: the corners around a vertex form no path");
+  throw Internal_error("next_border_arc: the corners around a vertex form no path");
 }
 
 /// Counts and invariants of the glued surface.
@@ -122,7 +123,7 @@ inline Gluing_topology gluing_topology(const Word& w)
       static_cast<long>(t.vertices) - static_cast<long>(t.edges) + 1;
   const long twice_genus = 2 - t.euler_characteristic - static_cast<long>(t.boundaries);
   if (twice_genus < 0 || twice_genus % 2 != 0)
-    throw std::logic_error("gluing_topology: 2 - chi - b is not a non-negative even number");
+    throw Internal_error("gluing_topology: 2 - chi - b is not a non-negative even number");
   t.genus = static_cast<std::size_t>(twice_genus / 2);
   return t;
 }

@@ -14,7 +14,7 @@
 // have the same mean (a cone, or a patch between two contours of one level), that value is the
 // boundary itself, so ᾱ is taken half way to the value of f in the patch farthest from it; ᾱ is
 // then moved, when it equals a vertex value of the patch, half way to the next larger one
-// (DESIGN.md §4: our own levels lie strictly between vertex values).
+// (doc/pages/developer.md: Exactness: our own levels lie strictly between vertex values).
 //
 // The contour is inserted into the whole refined mesh with the field f on the patch's vertices
 // and ᾱ itself on every other vertex: an edge with an end at ᾱ is never split, so only the

@@ -22,6 +22,7 @@
 //  - `stop_criterion()`: Section 4.6.3, the Euler test on every patch; a patch of genus > 0 or
 //    without boundary is split by `reeb_split()` of a field restricted to it.
 
+#include <CGAL/Surface_mesh_analysis/Exception.h>
 #include <CGAL/Surface_mesh_analysis/internal/segmentation/patch_topology.h>
 #include <CGAL/Surface_mesh_analysis/isocontours.h>
 #include <CGAL/Surface_mesh_analysis/reeb_graph.h>
@@ -456,7 +457,7 @@ void refine_star(State<K>& s, typename State<K>::vertex_descriptor v, std::size_
     for (int k = 1; k <= 40 && has_flat_face(s, sp.mid); ++k)
       m.point(sp.mid) = point_on<K>(m.point(sp.far), m.point(v), 0.5 + std::ldexp(1.0, -k - 1) * ((k % 2) ? 1 : -1));
     if (has_flat_face(s, sp.mid))
-      throw std::logic_error("segmentation: internal error: a star refinement made a flat triangle");
+      throw Internal_error("segmentation: internal error: a star refinement made a flat triangle");
   }
 }
 

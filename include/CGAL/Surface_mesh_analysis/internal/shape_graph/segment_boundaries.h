@@ -9,6 +9,7 @@
 // a tube's two boundaries tell an H-junction from a T-junction). Purely combinatorial: a face
 // is in a segment or not, an edge is glued to a neighbour or lies on the mesh border.
 
+#include <CGAL/Surface_mesh_analysis/Exception.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -80,12 +81,12 @@ std::vector<Segment_loop<TriangleMesh>> segment_loops(const TriangleMesh& tm, co
       halfedge_descriptor g = next(h, tm);
       for (std::size_t turn = 0; !bounds(g); ++turn) { // turn around target(h) inside the segment
         if (turn > limit)
-          throw std::logic_error("shape_graph: internal error: a segment boundary does not close");
+          throw Internal_error("shape_graph: internal error: a segment boundary does not close");
         g = next(opposite(g, tm), tm);
       }
       h = g;
       if (loop.halfedges.size() > limit)
-        throw std::logic_error("shape_graph: internal error: a segment boundary does not close");
+        throw Internal_error("shape_graph: internal error: a segment boundary does not close");
     } while (h != h0);
     loops.push_back(std::move(loop));
   }
