@@ -131,8 +131,8 @@ SMA::Bubble_classification ours(const Mesh& mesh, const Centers& centers, const 
 {
   const auto np = CGAL::parameters::default_values();
   if (threads == 1)
-    return SMA::internal::bubbles::classify_centers<CGAL::Sequential_tag>(mesh, radii, centers, {}, np);
-  return SMA::internal::bubbles::classify_centers<CGAL::Parallel_tag>(mesh, radii, centers, {}, np);
+    return SMA::classify_centers<CGAL::Sequential_tag>(mesh, radii, centers, {}, np);
+  return SMA::classify_centers<CGAL::Parallel_tag>(mesh, radii, centers, {}, np);
 }
 
 // Wall-clock and processor time of one run (the processor time of all threads: on a loaded

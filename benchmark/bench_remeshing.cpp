@@ -1,4 +1,5 @@
-// Remeshing through the parameterization (remeshing.h, thesis Section 5.2) against CGAL 5.5's
+// Remeshing through the parameterization (remeshing.h, thesis Section 5.2), one chart per component
+// or the charts of an atlas (rows "atlas"), against CGAL 5.5's
 // Polygon_mesh_processing::isotropic_remeshing on the same meshes at about the same vertex count
 // (the peer's target edge length is chosen from the area and our vertex count, then corrected
 // once by the square root of the count ratio). One row per case and measure: time (ours_ms,
@@ -75,20 +76,25 @@ struct Case
   Mesh mesh;
   bool adaptive;
   double parameter; // r or epsilon / diagonal
+  SMA::Remeshing_charts charts = SMA::Remeshing_charts::automatic;
 };
 
 void run_case(const Case& c, const sma_bench::Settings& settings, const sma_bench::Table& table)
 {
   const double diag = diagonal(c.mesh);
+  SMA::Remeshing_options options;
+  options.charts = c.charts;
   const auto ours = sma_bench::best_of(settings.repetitions, [&] {
-    return c.adaptive ? SMA::adaptive_remesh(c.mesh, c.parameter * diag) : SMA::regular_remesh(c.mesh, int(c.parameter));
+    return c.adaptive ? SMA::adaptive_remesh(c.mesh, c.parameter * diag, options)
+                      : SMA::regular_remesh(c.mesh, int(c.parameter), options);
   });
   const std::size_t target = ours.result.mesh.number_of_vertices();
   double length = edge_length_for(c.mesh, target);
   length *= std::sqrt(double(isotropic(c.mesh, length).number_of_vertices()) / double(target));
   const auto peer = sma_bench::best_of(settings.repetitions, [&] { return isotropic(c.mesh, length); });
   const SMA::Mesh_quality q_ours = SMA::mesh_quality(ours.result.mesh), q_peer = SMA::mesh_quality(peer.result);
-  const std::string name = c.name + (c.adaptive ? " adaptive" : " r=" + std::to_string(int(c.parameter)));
+  const std::string name = c.name + (ours.result.charts == SMA::Remeshing_charts::atlas ? " atlas" : "") +
+                           (c.adaptive ? " adaptive" : " r=" + std::to_string(int(c.parameter)));
   table.row(name + " time", target, ours.best_ms, peer.best_ms);
   table.row(name + " vertices", target, double(target), double(peer.result.number_of_vertices()));
   table.row(name + " hausdorff*1e3", target, 1e3 * hausdorff(c.mesh, ours.result.mesh) / diag,
@@ -106,18 +112,26 @@ int main(int argc, char** argv)
   sma_bench::Table table("bench_remeshing: remeshing through the parameterization (ours) vs "
                          "PMP::isotropic_remeshing, 3 iterations (peer); rows: time, Hausdorff/diag, min angle, valence 6");
   std::vector<Case> cases;
+  const auto atlas = SMA::Remeshing_charts::atlas;
   if (settings.smoke) {
-    Mesh disk, torus;
+    Mesh disk, torus, sphere;
     SMA::make_disk(disk, 4);
     SMA::make_torus(torus, 8);
+    SMA::make_sphere(sphere, 4);
     cases.push_back({"disk", disk, false, 2});
     cases.push_back({"torus", torus, true, 0.01});
+    cases.push_back({"torus", torus, false, 2, atlas});
+    cases.push_back({"sphere", sphere, true, 0.01}); // closed, genus 0: an atlas
   } else {
-    for (const char* name : {"mushroom.off", "lion-head.off", "eight.off"}) {
+    for (const char* name : {"mushroom.off", "lion-head.off", "eight.off", "cow.off"}) {
       Mesh m;
       SMA::IO::read_surface_mesh(sma_bench::mesh_path(name), m);
-      cases.push_back({name, m, false, 4});
+      cases.push_back({name, m, false, 4}); // cow.off, closed and of genus 0: through an atlas
       cases.push_back({name, m, true, 0.001});
+      if (std::string(name) != "cow.off") { // the atlas of the segmentation, its borders shared
+        cases.push_back({name, m, false, 4, atlas});
+        cases.push_back({name, m, true, 0.001, atlas});
+      }
     }
   }
   for (const Case& c : cases)

@@ -28,7 +28,7 @@ struct Variant
   SMA::Global_parameterization_options options;
 };
 
-std::vector<double> height(const Mesh& m, std::array<double, 3> direction)
+std::vector<double> height(const Mesh& m, const K::Vector_3& direction)
 {
   std::vector<double> f(m.number_of_vertices());
   SMA::height_field(m, direction, CGAL::make_property_map(f));

@@ -6,6 +6,8 @@
 //   elephant-wireframe.png elephant.off, flat shading with the wireframe overlaid
 //   mushroom-checkerboard.png mushroom.off, a disk, parameterized onto the unit circle
 //                         (shape-preserving weights) and textured with a checkerboard
+//   rendering_legend.png  mech-holes-shark.png with a legend of its boundary cycles
+//   rendering_legend_scale.png bunny-height.png with the colour scale of the height
 //
 // Usage: example_render_doc_images MESH_DIR [OUTPUT_DIR]
 // Regenerate the committed pictures with
@@ -30,6 +32,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace SMA = CGAL::Surface_mesh_analysis;
@@ -80,18 +83,51 @@ bool color_components(const Mesh& mesh, Options& options)
   return count == 2 && has_genus(mesh, 2, 0);
 }
 
-bool color_by_height(const Mesh& mesh, Options& options)
+/// The lowest and highest y of the vertices.
+std::pair<double, double> height_range(const Mesh& mesh)
 {
   double low = std::numeric_limits<double>::infinity(), high = -low;
   for (auto v : vertices(mesh)) {
     low = (std::min)(low, mesh.point(v).y());
     high = (std::max)(high, mesh.point(v).y());
   }
-  options.vertex_color = [&mesh, low, high](Mesh::Vertex_index v) {
+  return {low, high};
+}
+
+bool color_by_height(const Mesh& mesh, Options& options)
+{
+  const auto [low, high] = height_range(mesh);
+  options.vertex_color = [&mesh, low = low, high = high](Mesh::Vertex_index v) {
     return SMA::IO::scalar_color(mesh.point(v).y(), low, high);
   };
   options.ambient = 0.45; // the colours carry the information; keep the shading gentle
   return has_genus(mesh, 0, 0);
+}
+
+bool height_with_color_scale(const Mesh& mesh, Options& options)
+{
+  const auto [low, high] = height_range(mesh);
+  options.color_scale.color_map = SMA::IO::viridis; // the map of scalar_color()
+  options.color_scale.min_value = low;
+  options.color_scale.max_value = high;
+  options.color_scale.title = "height (y)";
+  return color_by_height(mesh, options);
+}
+
+bool boundaries_with_legend(const Mesh& mesh, Options& options)
+{
+  if (!highlight_boundaries(mesh, options))
+    return false;
+  //! [legend]
+  const auto boundaries = SMA::topology_summary(mesh).boundaries;
+  options.legend.title = "boundary cycles";
+  options.legend.corner = SMA::IO::Corner::top_right;
+  for (std::size_t i = 0; i < boundaries.size(); ++i) {
+    const std::string edges = std::to_string(boundaries[i].halfedges.size());
+    options.legend.entries.push_back({options.polylines[i].color, "cycle " + std::to_string(i) + ": " + edges + " edges"});
+  }
+  //! [legend]
+  return true;
 }
 
 bool show_wireframe(const Mesh& mesh, Options& options)
@@ -174,6 +210,8 @@ int main(int argc, char** argv)
       {"bunny00.off", "bunny-height.png", 20, 10, y_up, color_by_height},
       {"elephant.off", "elephant-wireframe.png", 30, 10, y_up, show_wireframe},
       {"mushroom.off", "mushroom-checkerboard.png", 210, 25, y_up, show_checkerboard},
+      {"mech-holes-shark.off", "rendering_legend.png", 230, 20, y_up, boundaries_with_legend},
+      {"bunny00.off", "rendering_legend_scale.png", 20, 10, y_up, height_with_color_scale},
   };
   bool all_good = true;
   try {

@@ -289,10 +289,14 @@ SMA::IO::Image layout_picture(const Uv_map& m)
                                         m.uv[std::size_t(b)], m.uv[std::size_t(c)]);
     stretch[std::size_t(f)] = std::isfinite(d.stretch_L2) ? d.stretch_L2 * scale : 3;
   }
-  auto options = picture_options(600, 600);
+  auto options = picture_options(600, 720); // room below the square layout for the colour scale
   options.camera.azimuth_degrees = 0;
   options.camera.elevation_degrees = 0;
   options.ambient = 1;
+  options.color_scale.color_map = SMA::IO::viridis; // the map of scalar_color()
+  options.color_scale.min_value = 1;
+  options.color_scale.max_value = 3;
+  options.color_scale.title = "normalised L2 stretch (3 and more: yellow)";
   options.wireframe = m.disk.number_of_faces() < 20000;
   options.wireframe_color = {90, 90, 90};
   options.wireframe_width = 0.5;
@@ -479,8 +483,7 @@ void bubbles_stage(Analysis& a, Stage& s)
                                : std::vector<Mesh::Vertex_index>(a.mesh.vertices().begin(), a.mesh.vertices().end());
   SMA::Bubble_options options;
   options.progress = a.progress.callback();
-  const auto c = SMA::internal::bubbles::classify_centers<CGAL::Parallel_if_available_tag>(
-      a.mesh, radii, centres, options, CGAL::parameters::default_values());
+  const auto c = SMA::classify_centers<CGAL::Parallel_if_available_tag>(a.mesh, radii, centres, options);
   const auto nearest = nearest_centre(a.mesh, centres);
 
   s.results = {{"radii", radii},

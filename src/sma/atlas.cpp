@@ -3,6 +3,7 @@
 // cut open and parameterized (Section 4.7), and the charts are packed into the unit square; OBJ
 // with per-corner texture coordinates and one group per chart, SVG layout, PNG picture, JSON.
 
+#include "atlas_options.h"
 #include "command.h"
 #include "input_mesh.h"
 #include "json_output.h"
@@ -113,6 +114,23 @@ std::vector<double> chart_values(const SMA::Atlas<Kernel>& atlas)
   return values;
 }
 
+/// The legend of the picture: the charts by kind, and the colour of the seams.
+SMA::IO::Legend atlas_picture_legend(const SMA::Atlas<Kernel>& atlas)
+{
+  std::map<SMA::Patch_kind, std::size_t> kinds;
+  for (const auto& chart : atlas.charts)
+    ++kinds[chart.kind];
+  SMA::IO::Legend legend;
+  legend.title = std::to_string(atlas.charts.size()) + (atlas.charts.size() == 1 ? " chart:" : " charts:");
+  for (const auto& [kind, n] : kinds) {
+    const std::string name = SMA::patch_kind_name(kind);
+    legend.title += (legend.title.back() == ':' ? " " : ", ") + std::to_string(n) + " " +
+                    (n == 1 ? name : kind == SMA::Patch_kind::body ? "bodies" : name + "s");
+  }
+  legend.entries.push_back({SMA::IO::Highlighted_polyline().color, "seams (chart boundaries, links)"});
+  return legend;
+}
+
 /// The mesh textured with a checkerboard through the charts' corner UVs, the seams drawn.
 SMA::IO::Image atlas_picture(const SMA::Atlas<Kernel>& atlas)
 {
@@ -121,6 +139,7 @@ SMA::IO::Image atlas_picture(const SMA::Atlas<Kernel>& atlas)
   options.height = 600;
   options.surface_texture = SMA::IO::checkerboard_texture(atlas.mesh, CGAL::make_property_map(atlas.corner_uv), 48);
   options.polylines = seam_polylines(atlas);
+  options.legend = atlas_picture_legend(atlas);
   return SMA::IO::render_mesh(atlas.mesh, options);
 }
 
@@ -130,21 +149,15 @@ int run_atlas(const Arguments& args)
 {
   namespace po = boost::program_options;
   po::options_description options("options");
-  std::string input, output, method, weights = "shape-preserving", border = "circle", link = "bifurcations", radii,
-                                     svg, png, json_path;
+  std::string input, output, weights = "shape-preserving", svg, png, json_path;
+  Atlas_request request; // --method, --border, --link, --radii (shared with sma remesh --atlas)
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
       "output", po::value(&output)->required(), "OBJ file: texture coordinates per corner, one group per chart")(
-      "method", po::value(&method)->required(),
-      "reeb | adaptive | plumber | persistence | curvature: how the mesh is segmented into 0-genus "
-      "patches (thesis Section 4.6)")(
       "weights", po::value(&weights),
       "uniform | inverse-distance | shape-preserving | mean-value | harmonic | conformal (default "
-      "shape-preserving)")("border", po::value(&border), "circle | square: the domain of each chart (default circle)")(
-      "link", po::value(&link),
-      "bifurcations | no-bifurcations | dijkstra: how the boundaries of a patch are joined (default bifurcations)")(
-      "radii", po::value(&radii),
-      "persistence, curvature: the radii of the bubbles, comma separated, increasing (default: 8 radii from "
-      "the shortest edge to half the bounding-box diagonal)")(
+      "shape-preserving)");
+  add_atlas_options(options, request, true);
+  options.add_options()(
       "svg", po::value(&svg), "write the UV layout of all charts, faces coloured by chart, links in red")(
       "png", po::value(&png), "write a picture of the mesh textured with a checkerboard through the charts")(
       "json", po::value(&json_path), "write the report (per chart: kind, boundaries, faces, distortion, certified)");
@@ -163,31 +176,13 @@ int run_atlas(const Arguments& args)
     return success;
   check_outputs({{"OUT", output, "obj"}, {"--svg", svg, "svg"}, {"--json", json_path}, {"--png", png, "png"}}, {input});
 
-  SMA::Segmentation_options segmentation_options;
-  segmentation_options.method = parse_choice<SMA::Segmentation_method>("method", method,
-                                                                 {{"reeb", SMA::Segmentation_method::reeb},
-                                                                  {"adaptive", SMA::Segmentation_method::adaptive},
-                                                                  {"plumber", SMA::Segmentation_method::plumber},
-                                                                  {"persistence", SMA::Segmentation_method::persistence},
-                                                                  {"curvature", SMA::Segmentation_method::curvature}});
-  SMA::Atlas_options atlas_options;
-  atlas_options.patch.map.weights = parse_weights(weights);
-  atlas_options.patch.map.border = parse_choice<SMA::Border_shape>(
-      "border", border, {{"circle", SMA::Border_shape::circle}, {"square", SMA::Border_shape::square}});
-  enum Link { bifurcations, no_bifurcations, dijkstra };
-  const Link link_choice = parse_choice<Link>(
-      "link", link, {{"bifurcations", bifurcations}, {"no-bifurcations", no_bifurcations}, {"dijkstra", dijkstra}});
-  atlas_options.patch.mode = link_choice == no_bifurcations ? SMA::Link_mode::no_bifurcations : SMA::Link_mode::bifurcations;
-  atlas_options.patch.method = link_choice == dijkstra ? SMA::Link_method::dijkstra : SMA::Link_method::straight_segment;
+  const std::string &method = request.method, &border = request.border, &link = request.link;
+  SMA::Atlas_options atlas_options = atlas_chart_options(request, parse_weights(weights));
 
   Mesh mesh;
   read_input_mesh(input, mesh);
   const auto start = std::chrono::steady_clock::now();
-  if (segmentation_options.method == SMA::Segmentation_method::persistence ||
-      segmentation_options.method == SMA::Segmentation_method::curvature)
-    segmentation_options.radii = radii.empty() ? SMA::automatic_radii(mesh, 8) : parse_number_list(radii, "radii", 0, max_scales);
-  else if (!radii.empty())
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--radii: only --method persistence and curvature blow bubbles");
+  SMA::Segmentation_options segmentation_options = atlas_segmentation_options(request, mesh);
   segmentation_options.progress = progress_bar("atlas: segmentation");
   const auto segmentation = SMA::segment_into_zero_genus_patches(mesh, segmentation_options);
   atlas_options.progress = progress_bar("atlas: charts");
@@ -230,15 +225,16 @@ int run_atlas(const Arguments& args)
     svg_options.draw_edges = atlas.disks.number_of_faces() < 50000;
     svg_options.value_min = 0;
     svg_options.value_max = 1;
+    svg_options.color_scale = false; // the values only spread the charts' colours
     svg_options.title = std::to_string(atlas.charts.size()) + " charts, " + SMA::to_string(atlas_options.patch.map.weights);
     SMA::IO::write_svg_layout(files.add(svg), atlas.disks, CGAL::make_property_map(atlas.disk_uv), chart_values(atlas),
                               link_segments(atlas), svg_options);
   }
   if (!json_path.empty())
-    files.add(json_path) << report.dump(2) << "\n";
+    files.add_json(json_path, report);
   if (!png.empty()) {
     const auto bytes = SMA::IO::encode_png(atlas_picture(atlas));
-    files.add(png).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    files.add_bytes(png, bytes);
   }
   files.commit();
   print_json(report);

@@ -203,11 +203,11 @@ int run_query(const Arguments& args)
   const std::vector<double>& radii = loaded->radii;
   const auto query = SMA::parse_bubble_query(text, radii.size()); // before the long computation
   const auto c = classify(mesh, radii, request);
-  const auto matched = SMA::query_vertices(query, c);
+  const auto matched = SMA::query_vertices(mesh, query, c);
   if (!output.empty()) {
     std::vector<std::array<unsigned char, 3>> colors(mesh.number_of_vertices(), {200, 200, 200});
-    for (std::size_t v : matched)
-      colors[v] = {230, 25, 25};
+    for (Mesh::Vertex_index v : matched)
+      colors[std::size_t(v)] = {230, 25, 25};
     Output_files files;
     write_ply(files.add(output), mesh, colors);
     files.commit();

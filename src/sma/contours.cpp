@@ -49,7 +49,7 @@ int run_contours(const Arguments& args)
   const std::size_t faces_before = mesh.number_of_faces();
   SMA::Isocontour_options<Mesh> iso_options;
   iso_options.progress = progress_bar("contours");
-  const auto result = SMA::insert_isocontours(mesh, f, levels, CGAL::parameters::default_values(), iso_options);
+  const auto result = SMA::insert_isocontours(mesh, f, levels, iso_options);
   nlohmann::json contours = nlohmann::json::array();
   std::size_t new_vertices = 0;
   for (const auto& c : result.contours) {

@@ -144,10 +144,10 @@ int run_cut(const Arguments& args)
   if (!obj_path.empty())
     write_cut_obj(files.add(obj_path), cut);
   if (!json_path.empty())
-    files.add(json_path) << report.dump(2) << "\n";
+    files.add_json(json_path, report);
   if (!png_path.empty()) {
     const auto png = SMA::IO::encode_png(cut_picture(cut));
-    files.add(png_path).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    files.add_bytes(png_path, png);
   }
   files.commit();
   print_json(report);

@@ -1,7 +1,8 @@
-// sma deform IN OUT [--segment M --patch ID | --patch-at V] [--nodes N] [--range A:B]
-// [--scale S] [--bend DEG] [--rotate DEG] [--translate X,Y,Z] [--axis X,Y,Z] [--pivot X,Y,Z]
-// [--json J] [--png P] [--allow-self-intersection]: skeleton-driven deformation of a cone or
-// cylinder patch (thesis Section 5.1), with the envelope and exact self-intersection verdicts.
+// sma deform IN OUT [--segment M --patch ID | --patch-at V] [--sub K] [--small-body F] [--nodes N]
+// [--range A:B] [--scale S] [--bend DEG] [--rotate DEG] [--translate X,Y,Z] [--axis X,Y,Z]
+// [--pivot X,Y,Z] [--json J] [--png P] [--allow-self-intersection]: skeleton-driven deformation
+// of a cone or cylinder patch, or of a sub-patch of a body split by nearest boundary (thesis
+// Section 5.1), with the envelope and exact self-intersection verdicts.
 
 #include "command.h"
 #include "input_mesh.h"
@@ -84,9 +85,8 @@ Patches segment(const Mesh& input, const std::string& method, const std::string&
   return p;
 }
 
-/// The vertex of the segmented mesh at the point of input vertex `v`, and its patch (that of a
-/// face around it).
-std::pair<Mesh::Vertex_index, std::size_t> patch_at_vertex(const Mesh& input, const Patches& p, std::size_t v)
+/// The vertex of the segmented mesh at the point of input vertex `v`, and a face around it.
+std::pair<Mesh::Vertex_index, Mesh::Face_index> patch_at_vertex(const Mesh& input, const Patches& p, std::size_t v)
 {
   if (v >= input.number_of_vertices())
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch-at " + std::to_string(v) + ": IN has " +
@@ -96,36 +96,78 @@ std::pair<Mesh::Vertex_index, std::size_t> patch_at_vertex(const Mesh& input, co
     if (p.mesh.point(w) == point)
       for (auto h : CGAL::halfedges_around_target(p.mesh.halfedge(w), p.mesh))
         if (!p.mesh.is_border(h))
-          return {w, p.face_patch[std::size_t(p.mesh.face(h))]};
+          return {w, p.mesh.face(h)};
   throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch-at " + std::to_string(v) + ": the vertex has no face");
 }
 
-/// True when `w` is an inner vertex of patch `id` (all its faces in the patch, not on a border).
-bool inner_vertex_of(const Patches& p, Mesh::Vertex_index w, std::size_t id)
+/// True when `w` is an inner vertex of patch `id` of `face_patch` (all its faces in the patch,
+/// not on a border).
+bool inner_vertex_of(const Mesh& mesh, const std::vector<std::size_t>& face_patch, Mesh::Vertex_index w, std::size_t id)
 {
-  for (auto h : CGAL::halfedges_around_target(p.mesh.halfedge(w), p.mesh))
-    if (p.mesh.is_border(h) || p.face_patch[std::size_t(p.mesh.face(h))] != id)
+  for (auto h : CGAL::halfedges_around_target(mesh.halfedge(w), mesh))
+    if (mesh.is_border(h) || face_patch[std::size_t(mesh.face(h))] != id)
       return false;
   return true;
 }
 
-/// Whether patch `id` has one boundary (a cone), counted on the whole mesh when unsegmented.
-bool is_cone(const Patches& p, std::size_t id)
+/// The kind of patch `id`, counted on the whole mesh when unsegmented (a mesh that is no body,
+/// cone or cylinder counts as a cone: the skeleton then says what it is).
+SMA::Patch_kind kind_of(const Patches& p, std::size_t id)
 {
-  return p.kinds.empty() ? SMA::topology_summary(p.mesh).boundaries.size() == 1 : p.kinds[id] == SMA::Patch_kind::cone;
+  if (!p.kinds.empty())
+    return p.kinds[id];
+  const auto summary = SMA::topology_summary(p.mesh);
+  const std::size_t b = summary.boundaries.size();
+  return b >= 3 && summary.genus == 0 ? SMA::Patch_kind::body : b == 2 ? SMA::Patch_kind::cylinder : SMA::Patch_kind::cone;
 }
 
-/// The cone and cylinder patches, for the message that asks for --patch.
+/// The sub-patches of a split, by kind, for the messages and the report.
+std::string deform_sub_patch_list(const SMA::Body_split<Kernel>& split)
+{
+  std::string list[3];
+  for (std::size_t k = 0; k < split.kinds.size(); ++k) {
+    std::string& l = list[int(split.kinds[k])];
+    l += (l.empty() ? "" : ", ") + std::to_string(k);
+  }
+  return std::to_string(split.kinds.size()) + " sub-patches; cones: " + (list[0].empty() ? "none" : list[0]) +
+         "; cylinders: " + (list[1].empty() ? "none" : list[1]) + "; small bodies: " + (list[2].empty() ? "none" : list[2]);
+}
+
+json deform_split_json(const SMA::Body_split<Kernel>& split, std::size_t sub)
+{
+  json kinds = json::array(), originals = json::array(), levels = json::array(), nodes = json::array();
+  for (std::size_t k = 0; k < split.kinds.size(); ++k) {
+    kinds.push_back(SMA::patch_kind_name(split.kinds[k]));
+    originals.push_back(split.original_boundaries[k]);
+    levels.push_back(split.body_nodes[split.sub_patch_node[k]].level);
+  }
+  for (const auto& n : split.body_nodes)
+    nodes.push_back({{"point", point_json(n.point)}, {"level", n.level}, {"faces", n.faces},
+                     {"parent", n.parent == SMA::no_sub_patch ? json(nullptr) : json(n.parent)}});
+  return {{"body_boundaries", split.boundaries.size()},
+          {"sub_patches", split.kinds.size()},
+          {"sub", sub},
+          {"kinds", kinds},
+          {"faces", split.sub_patch_faces},
+          {"boundaries", split.sub_patch_boundaries},
+          {"original_boundaries", originals},
+          {"levels", levels},
+          {"body_nodes", nodes},
+          {"split_curves", split.split_curves.size()},
+          {"pinch_repairs", split.pinch_repairs}};
+}
+
+/// The patches by kind, for the message that asks for --patch.
 std::string patch_list(const Patches& p)
 {
-  std::string cones, cylinders;
+  std::string list[3];
   for (std::size_t i = 0; i < p.kinds.size(); ++i) {
-    std::string& list = p.kinds[i] == SMA::Patch_kind::cone ? cones : cylinders;
-    if (p.kinds[i] != SMA::Patch_kind::body)
-      list += (list.empty() ? "" : ", ") + std::to_string(i);
+    std::string& l = list[int(p.kinds[i])];
+    l += (l.empty() ? "" : ", ") + std::to_string(i);
   }
-  return std::to_string(p.kinds.size()) + " patches; cones: " + (cones.empty() ? "none" : cones) +
-         "; cylinders: " + (cylinders.empty() ? "none" : cylinders);
+  return std::to_string(p.kinds.size()) + " patches; cones: " + (list[0].empty() ? "none" : list[0]) +
+         "; cylinders: " + (list[1].empty() ? "none" : list[1]) + "; bodies (with --sub): " +
+         (list[2].empty() ? "none" : list[2]);
 }
 
 Kernel::Vector_3 vector_option(const std::string& text, const std::string& option)
@@ -208,13 +250,15 @@ SMA::Skeleton_edit<Kernel> make_edit(const Edit_options& e, std::size_t nodes, j
 
 /// `e` (from the library, its reason starting with the C++ function's name and the patch) with
 /// the reason in the terms of the command's options.
-[[noreturn]] void rethrow_for_cli(const SMA::Invalid_input& e, const std::string& function, bool whole_mesh, std::size_t id)
+[[noreturn]] void rethrow_for_cli(const SMA::Invalid_input& e, const std::string& function, bool whole_mesh, std::size_t id,
+                                  const std::string& option_label = std::string())
 {
   std::string reason = e.reason();
   for (const std::string& prefix : {function + ": ", "patch " + std::to_string(id) + ": "})
     if (reason.compare(0, prefix.size(), prefix) == 0)
       reason = reason.substr(prefix.size());
   const std::string option = reason.compare(0, 17, "the centre vertex") == 0 ? "--center-vertex: "
+                             : !option_label.empty()                          ? option_label
                              : whole_mesh                                     ? "IN: "
                                                                               : "--patch " + std::to_string(id) + ": ";
   const bool wrong_kind = reason.find("a skeleton needs") != std::string::npos;
@@ -224,15 +268,45 @@ SMA::Skeleton_edit<Kernel> make_edit(const Edit_options& e, std::size_t nodes, j
                                                                   : ""));
 }
 
-/// The deformed mesh, the patch tinted, the edited skeleton drawn.
+/// The split of patch `id` when it is a body (three or more boundaries), else nothing; `--sub`
+/// on a patch that is not a body is refused.
+std::optional<SMA::Body_split<Kernel>> deform_split_if_body(const Patches& p, std::size_t id, bool whole_mesh,
+                                                            double small_body, bool sub_given)
+{
+  if (kind_of(p, id) != SMA::Patch_kind::body) {
+    if (sub_given)
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, std::string("--sub: only for a body patch (three or more boundaries); ") +
+                                                                   (whole_mesh ? "IN" : "patch " + std::to_string(id)) + " is a " +
+                                                                   SMA::patch_kind_name(kind_of(p, id)));
+    return std::nullopt;
+  }
+  if (!(small_body >= 0 && small_body <= 1))
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--small-body: expected a fraction in [0, 1]");
+  SMA::Body_split_options options;
+  options.small_body_fraction = small_body;
+  try {
+    return SMA::split_body_patch(p.mesh, CGAL::make_property_map(p.face_patch), id, options);
+  } catch (const SMA::Invalid_input& x) {
+    rethrow_for_cli(x, "split_body_patch", whole_mesh, id);
+  }
+}
+
+/// The deformed mesh, the patch tinted (and, when `face_patch` is the split of a body, its other
+/// sub-patches in pale categorical colours), the edited skeleton drawn.
 SMA::IO::Image picture(const Mesh& mesh, const std::vector<std::size_t>& face_patch, std::size_t patch,
-                       const std::vector<Kernel::Point_3>& nodes)
+                       const std::vector<Kernel::Point_3>& nodes, bool sub_patches)
 {
   SMA::IO::Render_options<Mesh> options;
   options.width = 800;
   options.height = 600;
   options.face_color = [&](Mesh::Face_index f) {
-    return face_patch[std::size_t(f)] == patch ? SMA::IO::Rgb{235, 170, 90} : SMA::IO::Rgb{200, 200, 205};
+    if (face_patch[std::size_t(f)] == patch)
+      return SMA::IO::Rgb{235, 170, 90};
+    if (sub_patches && face_patch[std::size_t(f)] != SMA::no_sub_patch) { // pale: the deformed one stands out
+      const auto c = SMA::IO::categorical_color(face_patch[std::size_t(f)]);
+      return SMA::IO::Rgb{std::uint8_t((c.r + 255) / 2), std::uint8_t((c.g + 255) / 2), std::uint8_t((c.b + 255) / 2)};
+    }
+    return SMA::IO::Rgb{200, 200, 205};
   };
   SMA::IO::Highlighted_polyline line;
   for (const auto& p : nodes)
@@ -253,7 +327,8 @@ int run_deform(const Arguments& args)
   In_out_files files_in_out("mesh file (OFF, OBJ, PLY, STL)",
                             "the deformed mesh (OFF, OBJ, PLY, STL; 17 digits or binary: doubles read back bit for bit)");
   std::string method = "none", direction, json_path, png;
-  long long patch = -1, patch_at = -1, center = -1;
+  long long patch = -1, patch_at = -1, center = -1, sub = -1;
+  double small_body = SMA::Body_split_options().small_body_fraction;
   long long nodes = 16;
   Edit_options e;
   bool allow = false;
@@ -267,6 +342,13 @@ int run_deform(const Arguments& args)
       "patch-at", bounded_integer<long long>(&patch_at, 0, 1000000000, "patch-at"),
       "the patch containing vertex V of IN (instead of --patch); for a cone, also the centre of the circles "
       "(unless --center-vertex, or V is on the patch's boundary)")(
+      "sub", bounded_integer<long long>(&sub, 0, 1000000000, "sub"),
+      "a body patch (three or more boundaries) is split into sub-patches by nearest boundary: deform "
+      "sub-patch K of the split (a cone or cylinder; numbered as the report's \"split\" lists them). With "
+      "--patch-at V, default the sub-patch of V")(
+      "small-body", po::value(&small_body)->default_value(small_body),
+      "the split of a body: a sub-patch with three or more boundaries and less than this fraction of the "
+      "body's area, in [0, 1], is a small body, kept; a larger one is split again")(
       "nodes", bounded_integer<long long>(&nodes, 2, 100000, "nodes")->default_value(nodes),
       "nodes of the skeleton, 2 to 100000, whatever the mesh's size")(
       "center-vertex", bounded_integer<long long>(&center, 0, 1000000000, "center-vertex"),
@@ -290,7 +372,11 @@ int run_deform(const Arguments& args)
                           "--bend, --rotate, --translate, applied in that order to the nodes of --range. The hinge\n"
                           "of the range is its node next to the nodes that stay (B when A is 0 and B is not the\n"
                           "last node, A otherwise). Vertices outside the patch do not move; without an edit OUT\n"
-                          "has IN's points bit for bit. A body patch (three or more boundaries) is refused.\n\n"
+                          "has IN's points bit for bit.\n\n"
+                          "A body patch (three or more boundaries) is split into Voronoi-like sub-patches: every face goes\n"
+                          "to the boundary nearest to it on the surface (borders along mesh edges), recursively until only\n"
+                          "cones, cylinders and small bodies (--small-body) remain; --sub K deforms sub-patch K, and the\n"
+                          "report's \"split\" lists the sub-patches (kinds, faces, the body's boundary each one holds).\n\n"
                           "Self-intersection: the thesis's envelope test (sections as spheres about the skeleton)\n"
                           "and the exact test of the deformed triangles are both reported. When the exact test finds\n"
                           "a new self-intersection, no file is written and the exit status is 2, unless\n"
@@ -308,9 +394,11 @@ int run_deform(const Arguments& args)
   const Patches patches = segment(input, method, direction);
   std::size_t id = 0;
   Mesh::Vertex_index at = Mesh::null_vertex();
-  if (patch_at >= 0)
-    std::tie(at, id) = patch_at_vertex(input, patches, std::size_t(patch_at));
-  else if (method != "none" && patch < 0)
+  Mesh::Face_index at_face;
+  if (patch_at >= 0) {
+    std::tie(at, at_face) = patch_at_vertex(input, patches, std::size_t(patch_at));
+    id = patches.face_patch[std::size_t(at_face)];
+  } else if (method != "none" && patch < 0)
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch or --patch-at: needed with --segment " + method +
                                                                  "; the segmentation has " + patch_list(patches));
   else if (patch >= 0)
@@ -318,21 +406,38 @@ int run_deform(const Arguments& args)
   if (method != "none" && id >= patches.kinds.size())
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch " + std::to_string(id) + ": the segmentation has " +
                                                                  patch_list(patches));
-  if (method != "none" && patches.kinds[id] == SMA::Patch_kind::body)
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch " + std::to_string(id) +
-                                                                 ": a body (three or more boundaries); a skeleton needs a cone or a "
-                                                                 "cylinder: " + patch_list(patches));
+  const std::optional<SMA::Body_split<Kernel>> split =
+      deform_split_if_body(patches, id, method == "none", small_body, sub >= 0);
+  std::size_t sub_id = SMA::no_sub_patch;
+  if (split) {
+    const std::string where = (method == "none" ? std::string("IN") : "--patch " + std::to_string(id)) + " is a body (" +
+                              std::to_string(split->boundaries.size()) + " boundaries), split by nearest boundary into " +
+                              deform_sub_patch_list(*split);
+    sub_id = sub >= 0 ? std::size_t(sub) : at != Mesh::null_vertex() ? split->face_sub_patch[std::size_t(at_face)] : SMA::no_sub_patch;
+    if (sub_id == SMA::no_sub_patch)
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--sub: needed: " + where + "; choose one with --sub K");
+    if (sub_id >= split->kinds.size())
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--sub " + std::to_string(sub_id) + ": " + where);
+    if (split->kinds[sub_id] == SMA::Patch_kind::body)
+      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--sub " + std::to_string(sub_id) +
+                                                                   ": a small body has no skeletal line; " + where);
+  }
+  // the skeleton's patch: `id` of the segmentation, or sub-patch `sub_id` of the body's split
+  const std::vector<std::size_t>& skeleton_map = split ? split->face_sub_patch : patches.face_patch;
+  const std::size_t skeleton_id = split ? sub_id : id;
   SMA::Skeleton_options skeleton_options;
   skeleton_options.nodes = std::size_t(nodes);
   if (center >= 0)
     skeleton_options.center_vertex = std::size_t(center);
-  else if (at != Mesh::null_vertex() && is_cone(patches, id) && inner_vertex_of(patches, at, id))
+  else if (at != Mesh::null_vertex() && (split ? split->kinds[sub_id] : kind_of(patches, id)) == SMA::Patch_kind::cone &&
+           inner_vertex_of(patches.mesh, skeleton_map, at, skeleton_id))
     skeleton_options.center_vertex = std::size_t(at); // the circles around the vertex picked
   SMA::Patch_skeleton<Kernel> skeleton;
   try {
-    skeleton = SMA::compute_patch_skeleton(patches.mesh, CGAL::make_property_map(patches.face_patch), id, skeleton_options);
+    skeleton = SMA::compute_patch_skeleton(patches.mesh, CGAL::make_property_map(skeleton_map), skeleton_id, skeleton_options);
   } catch (const SMA::Invalid_input& x) {
-    rethrow_for_cli(x, "compute_patch_skeleton", method == "none", id);
+    rethrow_for_cli(x, "compute_patch_skeleton", method == "none", skeleton_id,
+                    split ? "--sub " + std::to_string(sub_id) + ": " : std::string());
   }
   json edit_report;
   const auto edit = make_edit(e, std::size_t(nodes), edit_report);
@@ -344,6 +449,7 @@ int run_deform(const Arguments& args)
                  {"output", files_in_out.output},
                  {"segment", method},
                  {"patch", id},
+                 {"split", split ? deform_split_json(*split, sub_id) : json(nullptr)},
                  {"kind", SMA::patch_kind_name(skeleton.kind)},
                  {"patch_faces", skeleton.patch_faces},
                  {"patch_vertices", skeleton.codes.size()},
@@ -379,10 +485,10 @@ int run_deform(const Arguments& args)
   Output_files files; // committed together: a failure leaves none of them
   add_mesh_file(files, files_in_out.output, "OUT", deformed);
   if (!json_path.empty())
-    files.add(json_path) << report.dump(2) << "\n";
+    files.add_json(json_path, report);
   if (!png.empty()) {
-    const auto bytes = SMA::IO::encode_png(picture(deformed, patches.face_patch, id, deformation.nodes));
-    files.add(png).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    const auto bytes = SMA::IO::encode_png(picture(deformed, skeleton_map, skeleton_id, deformation.nodes, bool(split)));
+    files.add_bytes(png, bytes);
   }
   files.commit();
   print_json(report);

@@ -5,6 +5,7 @@
 #include "json_output.h"
 #include "mesh_output.h"
 
+#include <CGAL/Surface_mesh_analysis/IO/read_polygon_soup.h>
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/duality.h>
 
@@ -91,7 +92,7 @@ int run_dual(const Arguments& args)
                    {"faces", mesh.number_of_faces()},
                    {"euler_characteristic", primal.euler_characteristic}}}};
   if (exact) {
-    if (SMA::internal::compiled::lower_case_extension(files.output) != "off")
+    if (SMA::IO::lower_case_extension(files.output) != "off")
       throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                                "--exact writes rational coordinates, which only OFF can hold: '" +
                                    files.output + "' is not .off");

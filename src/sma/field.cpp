@@ -74,7 +74,8 @@ std::vector<double> compute_field(const Mesh& mesh, const Field_request& request
   auto values = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
   const std::string& kind = request.kind;
   if (kind == "height") {
-    SMA::height_field(mesh, parse_vector(request.direction, "direction"), values);
+    const std::array<double, 3> d = parse_vector(request.direction, "direction");
+    SMA::height_field(mesh, Kernel::Vector_3(d[0], d[1], d[2]), values);
   } else if (kind == "pca-height") {
     const auto d = SMA::pca_height_field(mesh, values, request.weighted);
     note = "direction " + round_trip_text(d.direction[0]) + "," + round_trip_text(d.direction[1]) + "," +

@@ -37,11 +37,6 @@ double farthest_input_vertex(const Mesh& input, const Mesh& rebuilt)
   return farthest;
 }
 
-void write_png_bytes(Output_files& files, const std::string& path, const std::vector<std::uint8_t>& bytes)
-{
-  files.add(path).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-}
-
 } // namespace
 
 int run_geometry_image(const Arguments& args)
@@ -92,13 +87,13 @@ int run_geometry_image(const Arguments& args)
                  {"distortion", distortion_json(chart.distortion)},
                  {"farthest_input_vertex_from_image", farthest_input_vertex(mesh, rebuilt)}};
   Output_files files; // committed together: a failure leaves none of them
-  write_png_bytes(files, output, SMA::encode_geometry_image_png(gim));
+  files.add_bytes(output, SMA::encode_geometry_image_png(gim));
   if (!normals.empty())
-    write_png_bytes(files, normals, SMA::encode_geometry_image_png(gim, true));
+    files.add_bytes(normals, SMA::encode_geometry_image_png(gim, true));
   if (!mesh_path.empty())
     add_mesh_file(files, mesh_path, "--mesh", rebuilt);
   if (!json_path.empty())
-    files.add(json_path) << report.dump(2) << "\n";
+    files.add_json(json_path, report);
   files.commit();
   print_json(report);
   return success;

@@ -4,6 +4,7 @@
 #include "command.h"
 #include "json_output.h"
 
+#include <CGAL/Surface_mesh_analysis/IO/read_polygon_soup.h>
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/soup_diagnosis.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
@@ -106,7 +107,7 @@ json finite_bbox_json(const Points& points)
   CGAL::Bbox_3 box;
   bool any = false;
   for (const auto& p : points)
-    if (SMA::internal::is_finite_point(p)) {
+    if (std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z())) {
       box += p.bbox();
       any = true;
     }
@@ -149,7 +150,7 @@ json lenient_info_json(const std::string& path)
   Points points;
   Polygons polygons;
   // A file that cannot be parsed still throws, as without --lenient.
-  SMA::internal::compiled::read_polygon_soup(path, format, points, polygons);
+  format = SMA::IO::read_polygon_soup(path, points, polygons);
   const SMA::Soup_diagnosis d = SMA::diagnose_polygon_soup(points, polygons);
   json info;
   std::string refusal;

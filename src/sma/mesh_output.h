@@ -8,9 +8,9 @@
 #include "command.h"
 #include "output_files.h"
 
+#include <CGAL/Surface_mesh_analysis/IO/read_polygon_soup.h>
 #include <CGAL/Surface_mesh_analysis/IO/output_file.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
-#include <CGAL/Surface_mesh_analysis/internal/compiled/read_triangle_soup.h>
 
 #include <CGAL/Gmpq.h>
 #include <CGAL/Simple_cartesian.h>
@@ -40,7 +40,7 @@ using Rational_mesh = CGAL::Surface_mesh<Rational_kernel::Point_3>;
 inline std::string mesh_extension(const std::string& path)
 {
   namespace SMA = CGAL::Surface_mesh_analysis;
-  const std::string extension = SMA::internal::compiled::lower_case_extension(path);
+  const std::string extension = SMA::IO::lower_case_extension(path);
   for (const char* known : {"off", "obj", "ply", "stl", "ts"})
     if (extension == known)
       return extension;

@@ -7,12 +7,13 @@
 
 #include "command.h"
 
+#include <CGAL/Surface_mesh_analysis/IO/read_polygon_soup.h>
 #include <CGAL/Surface_mesh_analysis/IO/output_file.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
-#include <CGAL/Surface_mesh_analysis/internal/compiled/read_triangle_soup.h>
 
 #include <CGAL/Surface_mesh/IO/PLY.h>
 
+#include <cstdint>
 #include <limits>
 #include <list>
 #include <ostream>
@@ -59,7 +60,7 @@ inline void check_outputs(const std::vector<Output_path>& outputs, const std::ve
   for (const Output_path& output : outputs) {
     if (output.path.empty() || output.extension.empty())
       continue;
-    const std::string extension = SMA::internal::compiled::lower_case_extension(output.path);
+    const std::string extension = SMA::IO::lower_case_extension(output.path);
     if (!extension.empty() && extension != output.extension)
       throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                                output.option + " '" + output.path + "': this file is written as " +
@@ -87,6 +88,19 @@ public:
   /// A new file that will become `path` at `commit()`; write its contents to the stream.
   /// \throws Invalid_input when it cannot be created (see IO::Output_file)
   std::ostream& add(const std::string& path) { return files_.emplace_back(path).stream(); }
+
+  /// A new file holding `bytes` (an encoded PNG), written at `commit()`.
+  void add_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes)
+  {
+    add(path).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  }
+
+  /// A new file holding `report` as indented JSON (doubles round-trip), written at `commit()`.
+  template <class Json>
+  void add_json(const std::string& path, const Json& report)
+  {
+    add(path) << report.dump(2) << "\n";
+  }
 
   /// Closes and checks every file, then renames them onto their paths: a write that fails
   /// (a full disk) leaves none of them.

@@ -456,15 +456,16 @@ int run_param(const Arguments& args)
     svg_options.title = std::string(SMA::to_string(map.weights)) + ", faces coloured by L2 stretch" +
                         (cut.segments.empty() ? "" : ", glued sides of the cut in one colour");
     svg_options.highlighted_colors = cut.colors;
+    svg_options.value_name = "normalised L2 stretch";
     svg_options.boundary_width = cut.segments.empty() ? svg_options.boundary_width : 2.5;
     SMA::IO::write_svg_layout(files.add(svg), disk, uv_pm, face_stretch(disk, uv_pm, distortion), cut.segments,
                               svg_options);
   }
   if (!json_path.empty())
-    files.add(json_path) << report.dump(2) << "\n";
+    files.add_json(json_path, report);
   if (!png.empty()) {
     const auto bytes = SMA::IO::encode_png(picture);
-    files.add(png).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    files.add_bytes(png, bytes);
   }
   files.commit();
   print_json(report);

@@ -138,8 +138,9 @@ int run_plumber(const Arguments& args)
     SMA::IO::Render_options<Mesh> render;
     render.width = r.width;
     render.height = r.height;
+    render.legend = SMA::shape_graph_legend(graph);
     const auto bytes = SMA::IO::encode_png(SMA::render_shape_graph(mesh, result, graph, render));
-    files.add(r.png).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    files.add_bytes(r.png, bytes);
   }
   files.commit();
   print_json({{"file", r.input},

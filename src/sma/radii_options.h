@@ -51,7 +51,11 @@ inline std::vector<double> radii_of(const Mesh& mesh, const Radii_request& r)
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "give exactly one of --radii, --auto N, --fractions");
   if (!r.radii.empty()) {
     const auto radii = parse_number_list(r.radii, "radii", 0, max_scales);
-    SMA::internal::bubbles::check_radii(radii, "--radii");
+    try {
+      SMA::check_radii(radii);
+    } catch (const SMA::Invalid_input& e) {
+      throw e.prefixed("--radii: ");
+    }
     return radii;
   }
   if (r.automatic != 0)

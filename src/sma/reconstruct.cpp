@@ -7,6 +7,7 @@
 #include "mesh_output.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
+#include <CGAL/Surface_mesh_analysis/IO/read_polygon_soup.h>
 #include <CGAL/Surface_mesh_analysis/duality.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
@@ -27,71 +28,6 @@ namespace {
 namespace SMA = CGAL::Surface_mesh_analysis;
 using nlohmann::json;
 using Polygons = std::vector<std::vector<std::size_t>>;
-
-[[noreturn]] void unreadable(const std::string& path, const std::string& why)
-{
-  throw SMA::Invalid_input(SMA::Error_kind::unreadable_file, "cannot read '" + path + "': " + why);
-}
-
-/// One coordinate of an exact OFF: "n/d", an integer, or a decimal (taken as the nearest double,
-/// exactly).
-CGAL::Gmpq parse_rational(const std::string& token, const std::string& path)
-{
-  try {
-    if (token.find_first_of(".eE") != std::string::npos) {
-      std::size_t used = 0;
-      const double x = std::stod(token, &used);
-      if (used != token.size() || !std::isfinite(x))
-        unreadable(path, "bad coordinate '" + token + "'");
-      return CGAL::Gmpq(x);
-    }
-    if (token.find_first_not_of("+-0123456789/") != std::string::npos || token.find('/') == 0)
-      unreadable(path, "bad coordinate '" + token + "'");
-    return CGAL::Gmpq(token[0] == '+' ? token.substr(1) : token);
-  } catch (const std::invalid_argument&) {
-    unreadable(path, "bad coordinate '" + token + "'");
-  } catch (const std::out_of_range&) {
-    unreadable(path, "coordinate out of range '" + token + "'");
-  }
-}
-
-/// Reads an OFF file whose coordinates may be exact rationals n/d (written by sma dual --exact).
-void read_rational_off(const std::string& path, std::vector<Rational_kernel::Point_3>& points,
-                       Polygons& polygons)
-{
-  SMA::internal::compiled::check_readable(path);
-  std::ifstream in(path);
-  std::stringstream text;
-  std::string line;
-  while (std::getline(in, line))
-    text << line.substr(0, line.find('#')) << "\n";
-  std::string token;
-  if (!(text >> token) || token != "OFF")
-    unreadable(path, "--exact needs an OFF file starting with 'OFF'");
-  long nv = -1, nf = -1, ne = -1;
-  if (!(text >> nv >> nf >> ne) || nv < 0 || nf < 0)
-    unreadable(path, "bad OFF header");
-  for (long i = 0; i < nv; ++i) {
-    std::string x, y, z;
-    if (!(text >> x >> y >> z))
-      unreadable(path, "truncated: " + std::to_string(i) + " of " + std::to_string(nv) + " points");
-    points.emplace_back(parse_rational(x, path), parse_rational(y, path), parse_rational(z, path));
-  }
-  for (long i = 0; i < nf; ++i) {
-    long k = 0;
-    if (!(text >> k) || k < 0)
-      unreadable(path, "truncated or bad polygon " + std::to_string(i));
-    std::vector<std::size_t> polygon;
-    for (long j = 0; j < k; ++j) {
-      long index = 0;
-      if (!(text >> index) || index < 0)
-        unreadable(path, "truncated or bad polygon " + std::to_string(i));
-      polygon.push_back(std::size_t(index));
-    }
-    polygons.push_back(polygon);
-    std::getline(text, line); // colours, if any
-  }
-}
 
 template <class PolygonMesh, class Point>
 void soup_to_mesh(const std::vector<Point>& points, const Polygons& polygons, PolygonMesh& mesh,
@@ -153,7 +89,7 @@ int run_reconstruct(const Arguments& args)
   if (exact) {
     std::vector<Rational_kernel::Point_3> points;
     Polygons polygons;
-    read_rational_off(files.input, points, polygons);
+    SMA::IO::read_rational_off(files.input, points, polygons);
     Rational_mesh dual, primal;
     soup_to_mesh(points, polygons, dual, files.input);
     const auto result = SMA::reconstruct_from_dual(dual, primal);
@@ -167,8 +103,7 @@ int run_reconstruct(const Arguments& args)
   } else {
     std::vector<Kernel::Point_3> points;
     Polygons polygons;
-    std::string format;
-    SMA::internal::compiled::read_polygon_soup(files.input, format, points, polygons);
+    SMA::IO::read_polygon_soup(files.input, points, polygons);
     Mesh dual;
     soup_to_mesh(points, polygons, dual, files.input);
     report = report_json(SMA::reconstruct_from_dual(dual, out).report);

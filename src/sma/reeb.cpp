@@ -222,10 +222,10 @@ int run_reeb(const Arguments& args)
     ro.vertex_color = [&](Mesh::Vertex_index v) { return SMA::IO::scalar_color(f[v], lo, hi); };
     const auto picture = reeb_picture(mesh, ro, curves, graph);
     const auto png = SMA::IO::encode_png(picture);
-    files.add(png_path).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    files.add_bytes(png_path, png);
   }
   if (!json_path.empty())
-    files.add(json_path) << report.dump(2) << "\n";
+    files.add_json(json_path, report);
   files.commit();
   if (json_path.empty())
     print_json(report);

@@ -95,6 +95,20 @@ void write_patches_ply(std::ostream& out, Segmentation& s)
   s.mesh.remove_property_map(patch);
 }
 
+/// The legend of the --png picture: one line per patch (its colour, id and kind), at most 16.
+SMA::IO::Legend segment_picture_legend(const Segmentation& s)
+{
+  constexpr std::size_t shown = 16;
+  const std::size_t n = s.patch_kind.size();
+  SMA::IO::Legend legend;
+  legend.title = std::to_string(n) + (n == 1 ? " patch" : " patches") +
+                 (n > shown ? " (the first " + std::to_string(shown) + ")" : "");
+  for (std::size_t p = 0; p < (std::min)(n, shown); ++p)
+    legend.entries.push_back(
+        {SMA::IO::categorical_color(p), std::to_string(p) + " " + SMA::patch_kind_name(s.patch_kind[p])});
+  return legend;
+}
+
 /// `--method` names both the segmentation method and, among the field options of field.cpp, the
 /// geodesic method (heat | exact): the two sets of values are disjoint, so a `--method` whose
 /// value is not heat or exact is taken out of `args` here (and checked by `method_of()`), the
@@ -208,11 +222,12 @@ int run_segment(const Arguments& all_args)
   if (!r.png.empty()) {
     SMA::IO::Render_options<Mesh> ro;
     ro.face_color = [&](Mesh::Face_index f) { return SMA::IO::categorical_color(s.face_patch[std::size_t(f)]); };
+    ro.legend = segment_picture_legend(s);
     const auto png = SMA::IO::encode_png(SMA::IO::render_mesh(s.mesh, ro));
-    files.add(r.png).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    files.add_bytes(r.png, png);
   }
   if (!r.json_path.empty())
-    files.add(r.json_path) << report.dump(2) << "\n";
+    files.add_json(r.json_path, report);
   files.commit();
   if (r.json_path.empty())
     print_json(report);

@@ -1,4 +1,5 @@
 sma_add_test(bubbles test_bubbles.cpp FAMILY shapes)
+sma_add_test(bubbles_polyhedron test_bubbles_polyhedron.cpp FAMILY shapes)
 
 # The command-line tool: labels and a query on a small real mesh; bad input gives exit status 2.
 if(TARGET sma)

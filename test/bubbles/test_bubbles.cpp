@@ -1163,7 +1163,7 @@ BOOST_AUTO_TEST_CASE(subset_of_centers_equals_the_full_run)
   std::vector<vertex_descriptor> centers;
   for (std::size_t k = 0; k < tm.number_of_vertices(); k += 7)
     centers.push_back(vertex_descriptor(static_cast<Mesh::size_type>(k)));
-  const auto part = SMA::internal::bubbles::classify_centers<CGAL::Sequential_tag>(
+  const auto part = SMA::classify_centers<CGAL::Sequential_tag>(
       tm, radii, centers, SMA::Bubble_options(), CGAL::parameters::default_values());
   BOOST_REQUIRE_EQUAL(part.measures.size(), full.measures.size());
   std::size_t compared = 0;

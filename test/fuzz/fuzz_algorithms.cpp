@@ -106,7 +106,7 @@ bool compute_field(const Mesh& tm, Field field)
 {
   if (attempt([&] { SMA::harmonic_field_between_far_vertices(tm, field); }))
     return true;
-  return attempt([&] { SMA::height_field(tm, {{1.0, 0.3, 0.1}}, field); });
+  return attempt([&] { SMA::height_field(tm, {1.0, 0.3, 0.1}, field); });
 }
 
 void run_reeb_graph(const Mesh& tm, const Summary& s, Field field)
@@ -145,9 +145,9 @@ void run_isocontours(const Mesh& tm, const Summary& s, std::size_t vertex_pick)
   for (double level : levels)
     fuzz_check(SMA::is_isocontour_inserted(work, field, level), "every level is inserted");
   try {
-    SMA::check_surface_mesh(work, "fuzz: after insert_isocontours");
+    SMA::check_surface_mesh(work);
   } catch (const SMA::Invalid_input& e) {
-    std::fprintf(stderr, "%s\n", e.what());
+    std::fprintf(stderr, "fuzz: after insert_isocontours: %s\n", e.what());
     fuzz_check(false, "the mesh stays a valid surface after iso-contour insertion");
   }
 }

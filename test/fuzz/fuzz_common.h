@@ -90,7 +90,7 @@ inline bool read_input(const std::uint8_t* data, std::size_t size, const std::st
   }
   fuzz_check(!faces(mesh).empty(), "an accepted mesh has a face");
   try {
-    SMA::check_surface_mesh(mesh, "fuzz");
+    SMA::check_surface_mesh(mesh);
   } catch (const SMA::Invalid_input& e) {
     std::fprintf(stderr, "fuzz: accepted mesh fails check_surface_mesh: %s\n", e.what());
     std::abort();

@@ -190,7 +190,7 @@ BOOST_AUTO_TEST_CASE(generated_surfaces_are_closed_manifold)
     closed.allow_degenerate_faces = false;
     closed.require_closed = true;
     closed.require_connected = true;
-    SMA::check_surface_mesh(*tm, "test", closed);
+    SMA::check_surface_mesh(*tm, closed);
     BOOST_CHECK(CGAL::Polygon_mesh_processing::is_outward_oriented(*tm));
   }
   BOOST_CHECK_EQUAL(SMA::euler_characteristic(arms), 2);

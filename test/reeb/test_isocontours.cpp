@@ -293,8 +293,9 @@ void run_case(const Mesh_of<K>& input, const std::vector<double>& values, double
   for (auto v : m.vertices())
     f[v] = values[std::size_t(v)];
   std::vector<std::pair<typename M::Face_index, typename M::Face_index>> origins;
-  const auto contour = SMA::insert_isocontour(m, f, alpha, CGAL::parameters::default_values(),
-                                              SMA::Isocontour_options<M>(), &origins);
+  auto inserted = SMA::insert_isocontours(m, f, std::vector<double>{alpha});
+  origins = std::move(inserted.new_faces);
+  const auto contour = std::move(inserted.contours.front());
   BOOST_TEST(contour.value == alpha);
   check_contour(input, values, m, f, alpha, contour, name);
   // every new face lists an input face; with exact constructions its points lie in its plane
@@ -399,7 +400,7 @@ BOOST_AUTO_TEST_CASE(many_levels_on_a_torus)
     }
   SMA::Isocontour_options<M> options;
   options.on_new_vertex = SMA::interpolate_on_split<M>(g);
-  const auto result = SMA::insert_isocontours(m, f, levels, CGAL::parameters::default_values(), options);
+  const auto result = SMA::insert_isocontours(m, f, levels, options);
   BOOST_TEST(result.contours.size() == levels.size());
   BOOST_TEST(CGAL::is_valid_polygon_mesh(m));
   BOOST_TEST(SMA::genus(m) == 1);
@@ -468,7 +469,7 @@ BOOST_AUTO_TEST_CASE(bad_input)
   BOOST_TEST(low.curves.empty());
   BOOST_TEST(m.number_of_faces() == 80u);
   // wrong size vector field
-  BOOST_TEST((kind_of([&] { SMA::check_scalar_field(m, std::vector<double>(3, 0.0), "test"); }) ==
+  BOOST_TEST((kind_of([&] { SMA::check_scalar_field(m, std::vector<double>(3, 0.0)); }) ==
               SMA::Error_kind::bad_parameter));
   // a quad: not a triangle mesh
   M q;

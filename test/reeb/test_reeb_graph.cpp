@@ -641,8 +641,7 @@ BOOST_AUTO_TEST_CASE(progress_of_contours_and_extended_reeb_graph)
     SMA::height_field(m, {0.31, 0.17, 1.0}, f);
     SMA::Isocontour_options<Mesh> options;
     options.progress = callback;
-    SMA::insert_isocontours(m, f, SMA::levels_between_vertex_values(m, f, 8), CGAL::parameters::default_values(),
-                            options);
+    SMA::insert_isocontours(m, f, SMA::levels_between_vertex_values(m, f, 8), options);
   });
   reeb_test::check_progress([](SMA::Progress_callback callback) {
     Mesh m;

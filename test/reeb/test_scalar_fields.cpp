@@ -45,7 +45,7 @@ BOOST_AUTO_TEST_CASE(height_distance_and_pca)
     BOOST_TEST(f[v] == 3 * s.point(v).z());
   // barycenter of the icosphere is the origin (symmetry) and every vertex is at distance 2
   const auto c = SMA::vertex_barycenter(s);
-  for (double x : c)
+  for (double x : {c.x(), c.y(), c.z()})
     BOOST_TEST(std::abs(x) < 1e-12);
   SMA::distance_field(s, c, f);
   for (auto v : s.vertices())

@@ -2,7 +2,8 @@
 sma_add_test(remeshing test_remeshing.cpp FAMILY applications)
 
 # The command line: CGAL's mushroom (a disk) regularly, eight.off (genus 2, closed) adaptively, both
-# written and reported watertight; bad options refused with a message naming the option.
+# written and reported watertight; cow.off (closed, genus 0) and mushroom.off with --atlas through
+# an atlas; bad options refused with a message naming the option.
 if(TARGET sma)
   add_test(NAME remesh_cli_regular
     COMMAND sma remesh "${SMA_DATA_DIR}/meshes/mushroom.off" remesh_mushroom.off --regular 3
@@ -43,10 +44,23 @@ if(TARGET sma)
     PASS_REGULAR_EXPRESSION "--adaptive: 'nan' is not a finite decimal number")
 endif()
 if(TARGET sma)
-  # a closed sphere: refused with the reason, in words that name no C++ function
-  add_test(NAME remesh_cli_sphere
-    COMMAND sma remesh "${SMA_DATA_DIR}/meshes/icosahedron.off" remesh_bad.off --regular 2
+  # a closed surface of genus 0 (cow.off): remeshed through the atlas of its segmentation, closed,
+  # genus 0, watertight
+  add_test(NAME remesh_cli_closed_genus_0
+    COMMAND sma remesh "${SMA_DATA_DIR}/meshes/cow.off" remesh_cow.off --regular 2 --json remesh_cow.json
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(remesh_cli_sphere PROPERTIES LABELS "unit;cli"
-    PASS_REGULAR_EXPRESSION "sma remesh: the cut of the surface ends at a vertex")
+  set_tests_properties(remesh_cli_closed_genus_0 PROPERTIES LABELS "unit;cli"
+    PASS_REGULAR_EXPRESSION "\"chart_kind\": \"atlas\".*\"genus\": 0,.*\"border_edges\": 0,.*\"genus\": 0,.*\"watertight\": true")
+  # --atlas on a mesh with a boundary: the charts of its segmentation, their borders shared
+  add_test(NAME remesh_cli_atlas
+    COMMAND sma remesh "${SMA_DATA_DIR}/meshes/mushroom.off" remesh_mushroom_atlas.off --adaptive 0.01 --atlas
+            --json remesh_mushroom_atlas.json
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(remesh_cli_atlas PROPERTIES LABELS "unit;cli"
+    PASS_REGULAR_EXPRESSION "\"border_samples\": [1-9][0-9]*,.*\"chart_kind\": \"atlas\",.*\"watertight\": true")
+  add_test(NAME remesh_cli_method_without_atlas
+    COMMAND sma remesh "${SMA_DATA_DIR}/meshes/mushroom.off" remesh_bad.off --regular 2 --method plumber
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(remesh_cli_method_without_atlas PROPERTIES LABELS "unit;cli"
+    PASS_REGULAR_EXPRESSION "--method chooses how the charts of --atlas are made: add --atlas")
 endif()

@@ -17,6 +17,8 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 #include <vector>
 
 BOOST_AUTO_TEST_SUITE(remeshing)
@@ -59,10 +61,12 @@ void check_conforming(const Result& r, std::size_t boundaries, long genus)
 /// exact containment): the largest of them.
 double largest_sample_error(const Result& r)
 {
-  const auto& p = r.parameterization;
+  const bool atlas = r.charts == SMA::Remeshing_charts::atlas;
+  const Mesh& disks = atlas ? r.atlas.disks : r.parameterization.disks;
+  const std::vector<K::Point_2>& disk_uv = atlas ? r.atlas.disk_uv : r.parameterization.disk_uv;
   double largest = 0;
-  for (auto v : p.disks.vertices()) {
-    const K::Point_2& q = p.disk_uv[std::size_t(v)];
+  for (auto v : disks.vertices()) {
+    const K::Point_2& q = disk_uv[std::size_t(v)];
     for (std::size_t f = 0; f < r.face_uv.size(); ++f) {
       const auto& t = r.face_uv[f];
       if (CGAL::orientation(t[0], t[1], q) == CGAL::RIGHT_TURN || CGAL::orientation(t[1], t[2], q) == CGAL::RIGHT_TURN ||
@@ -72,7 +76,7 @@ double largest_sample_error(const Result& r)
       const K::Plane_3 plane(r.mesh.point(Mesh::Vertex_index(Mesh::size_type(fv[0]))),
                              r.mesh.point(Mesh::Vertex_index(Mesh::size_type(fv[1]))),
                              r.mesh.point(Mesh::Vertex_index(Mesh::size_type(fv[2]))));
-      largest = std::max(largest, std::sqrt(CGAL::squared_distance(plane, p.disks.point(v))));
+      largest = std::max(largest, std::sqrt(CGAL::squared_distance(plane, disks.point(v))));
     }
   }
   return largest;
@@ -101,6 +105,63 @@ Mesh bumpy_disk()
     m.point(v) = K::Point_3(p.x(), p.y(), 0.4 * std::exp(-8 * ((p.x() - 0.3) * (p.x() - 0.3) + p.y() * p.y())));
   }
   return m;
+}
+
+/// The vertices of a remesh on the borders between charts, found from the charts of their faces
+/// (independently of the remesh's own count), and those of them with valence 6.
+struct Border_census
+{
+  std::size_t vertices = 0, regular = 0;
+};
+
+Border_census chart_border_census(const Result& r)
+{
+  Border_census census;
+  for (auto v : r.mesh.vertices()) {
+    std::set<std::size_t> charts;
+    for (auto f : r.mesh.faces_around_target(r.mesh.halfedge(v)))
+      if (f != Mesh::null_face())
+        charts.insert(r.face_chart[std::size_t(f)]);
+    if (charts.size() < 2)
+      continue;
+    ++census.vertices;
+    if (r.mesh.degree(v) == 6)
+      ++census.regular;
+  }
+  return census;
+}
+
+/// The remesh of an atlas: watertight with the input's boundaries and genus (check_conforming),
+/// χ kept, every vertex on the input, one chart per patch with faces, the border samples shared
+/// (one vertex each, counted independently) and, for a regular remesh, mostly of valence 6.
+void check_atlas_remesh(const Mesh& input, const Result& r, bool regular)
+{
+  const auto summary = SMA::topology_summary(input);
+  BOOST_TEST((r.charts == SMA::Remeshing_charts::atlas));
+  check_conforming(r, summary.boundaries.size(), summary.genus);
+  check_on_surface(input, r);
+  const SMA::Mesh_quality q = SMA::mesh_quality(r.mesh);
+  BOOST_TEST(long(q.vertices + q.faces) - long(r.mesh.number_of_edges()) == summary.euler_characteristic);
+  if (summary.boundaries.empty())
+    BOOST_TEST(q.border_edges == 0u); // no border vertex duplicated: no slit along a chart border
+  BOOST_TEST(std::set<std::size_t>(r.face_chart.begin(), r.face_chart.end()).size() == r.atlas.charts.size());
+  const Border_census census = chart_border_census(r);
+  BOOST_TEST(census.vertices == r.chart_border_vertices);
+  BOOST_TEST(census.vertices > 0u);
+  if (regular)
+    BOOST_TEST(4 * census.regular >= 3 * census.vertices, census.regular << " of " << census.vertices);
+}
+
+template <class F>
+void check_refused(F f, SMA::Error_kind kind, const std::string& words)
+{
+  try {
+    f();
+    BOOST_ERROR("no exception; expected: " + words);
+  } catch (const SMA::Invalid_input& e) {
+    BOOST_TEST((e.kind() == kind), e.what());
+    BOOST_TEST(std::string(e.what()).find(words) != std::string::npos, e.what());
+  }
 }
 
 template <class F>
@@ -186,15 +247,18 @@ BOOST_AUTO_TEST_CASE(closed_surfaces_are_stitched_along_their_seams)
   }
 }
 
-BOOST_AUTO_TEST_CASE(a_closed_genus_0_surface_is_refused)
+BOOST_AUTO_TEST_CASE(a_closed_genus_0_surface_is_refused_with_one_chart_per_component)
 {
   Mesh sphere;
   SMA::make_sphere(sphere, 4);
+  SMA::Remeshing_options options;
+  options.charts = SMA::Remeshing_charts::components;
   try {
-    SMA::regular_remesh(sphere, 2);
+    SMA::regular_remesh(sphere, 2, options);
     BOOST_ERROR("no exception");
   } catch (const SMA::Invalid_input& e) {
     BOOST_TEST((e.kind() == SMA::Error_kind::wrong_topology));
+    BOOST_TEST(std::string(e.what()).find("atlas") != std::string::npos, e.what());
   }
 }
 
@@ -235,6 +299,76 @@ BOOST_AUTO_TEST_CASE(cgal_meshes_are_remeshed)
     check_conforming(adaptive, summary.boundaries.size(), summary.genus);
     BOOST_TEST(adaptive.nearest_located <= adaptive.mesh.number_of_vertices() / 100, name);
   }
+}
+
+BOOST_AUTO_TEST_CASE(atlas_remesh_of_a_closed_genus_2_surface_is_watertight)
+{
+  Mesh two_holes;
+  SMA::make_genus_surface(two_holes, 2, 8);
+  const auto segmentation = SMA::segment_into_zero_genus_patches(two_holes);
+  BOOST_TEST(segmentation.patch_kind.size() >= 2u);
+  const auto patches = CGAL::make_property_map(segmentation.face_patch);
+  const Result regular = SMA::regular_remesh_atlas(segmentation.mesh, patches, 2);
+  BOOST_TEST(regular.atlas.charts.size() == segmentation.patch_kind.size());
+  check_atlas_remesh(two_holes, regular, true);
+  // adaptive: a border edge split on one side is split on the other (no slit), E <= epsilon
+  const Result adaptive = SMA::adaptive_remesh_atlas(segmentation.mesh, patches, 0.01);
+  check_atlas_remesh(two_holes, adaptive, false);
+  BOOST_TEST(adaptive.converged);
+  BOOST_TEST(largest_sample_error(adaptive) <= 0.01 * (1 + 1e-9));
+  // the option runs the segmentation itself: the same charts
+  SMA::Remeshing_options options;
+  options.charts = SMA::Remeshing_charts::atlas;
+  const Result through_option = SMA::regular_remesh(two_holes, 2, options);
+  BOOST_TEST(through_option.mesh.number_of_vertices() == regular.mesh.number_of_vertices());
+  BOOST_TEST(through_option.segmentation.face_patch == segmentation.face_patch);
+}
+
+BOOST_AUTO_TEST_CASE(closed_genus_0_surfaces_are_remeshed_through_an_atlas)
+{
+  Mesh sphere;
+  SMA::make_sphere(sphere, 4);
+  const Result regular = SMA::regular_remesh(sphere, 3); // the default charts: an atlas
+  check_atlas_remesh(sphere, regular, true);
+  BOOST_TEST(regular.atlas.charts.size() >= 2u);
+  const Result adaptive = SMA::adaptive_remesh(sphere, 0.01);
+  check_atlas_remesh(sphere, adaptive, false);
+  BOOST_TEST(largest_sample_error(adaptive) <= 0.01 * (1 + 1e-9));
+  Mesh cow;
+  SMA::IO::read_surface_mesh(sma_test::data_path("cow.off"), cow);
+  check_atlas_remesh(cow, SMA::regular_remesh(cow, 2), true);
+}
+
+BOOST_AUTO_TEST_CASE(a_cgal_mesh_with_a_boundary_is_remeshed_through_its_atlas)
+{
+  Mesh mushroom;
+  SMA::IO::read_surface_mesh(sma_test::data_path("mushroom.off"), mushroom);
+  SMA::Remeshing_options options;
+  options.charts = SMA::Remeshing_charts::atlas;
+  const Result regular = SMA::regular_remesh(mushroom, 2, options);
+  BOOST_TEST(regular.atlas.charts.size() >= 2u);
+  check_atlas_remesh(mushroom, regular, true); // one boundary: a duplicated vertex would add one
+}
+
+BOOST_AUTO_TEST_CASE(bad_atlas_input_is_refused)
+{
+  Mesh torus, disk;
+  SMA::make_torus(torus, 8);
+  SMA::make_disk(disk, 4);
+  const std::vector<std::size_t> one_patch(torus.number_of_faces(), 0);
+  check_refused([&] { SMA::regular_remesh_atlas(torus, CGAL::make_property_map(one_patch), 2); },
+                SMA::Error_kind::wrong_topology, "genus 1");
+  const std::vector<std::size_t> unused(disk.number_of_faces(), 1);
+  check_refused([&] { SMA::regular_remesh_atlas(disk, CGAL::make_property_map(unused), 2); },
+                SMA::Error_kind::bad_parameter, "no face has patch id 0");
+  const std::vector<std::size_t> whole(disk.number_of_faces(), 0);
+  const auto patches = CGAL::make_property_map(whole);
+  check_bad_parameter([&] { SMA::regular_remesh_atlas(disk, patches, 0); }, "must be in [1, 12]");
+  check_bad_parameter([&] { SMA::adaptive_remesh_atlas(disk, patches, -1.0); }, "finite positive");
+  // one patch, a disk: the atlas remesh of a disk is its regular remesh on the circle
+  const Result one = SMA::regular_remesh_atlas(disk, patches, 2);
+  check_conforming(one, 1, 0);
+  BOOST_TEST(one.chart_border_vertices == 0u);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

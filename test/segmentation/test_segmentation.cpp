@@ -162,7 +162,7 @@ std::size_t pl_saddles(const Mesh& m, std::array<double, 3> d, std::size_t& extr
 {
   Mesh copy = m;
   auto f = copy.add_property_map<Mesh::Vertex_index, double>("v:h", 0).first;
-  SMA::height_field(copy, d, f);
+  SMA::height_field(copy, K::Vector_3(d[0], d[1], d[2]), f);
   const auto g = SMA::pl_reeb_graph(copy, f);
   extrema = g.count(SMA::Reeb_node_kind::minimum) + g.count(SMA::Reeb_node_kind::maximum);
   std::size_t saddles = 0;

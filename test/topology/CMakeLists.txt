@@ -1,4 +1,5 @@
 sma_add_test(topology test_topology.cpp FAMILY basics)
+sma_add_test(read_polygon_soup test_read_polygon_soup.cpp FAMILY basics)
 
 # `sma info --lenient` reports on files that `sma info` refuses; the small broken files are
 # written here, at configure time. (PASS_REGULAR_EXPRESSION replaces the exit-status check: the

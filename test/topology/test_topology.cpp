@@ -291,9 +291,11 @@ BOOST_AUTO_TEST_CASE(disjoint_pieces_are_separate_components)
   BOOST_REQUIRE(s.boundaries.size() == 1u);
   BOOST_TEST(s.boundaries[0].component == 1u);
   BOOST_TEST(s.euler_characteristic == 3);
-  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(mesh, "f", SMA::Surface_requirements{true, true, false}),
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(mesh, SMA::Surface_requirements{true, true, false}),
+                        SMA::Invalid_input, message_contains("the mesh has 2 connected components"));
+  BOOST_CHECK_EXCEPTION(SMA::internal::check_surface_mesh(mesh, "f", SMA::Surface_requirements{true, true, false}),
                         SMA::Invalid_input, message_contains("f: the mesh has 2 connected components"));
-  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(mesh, "g", SMA::Surface_requirements{true, false, true}),
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(mesh, SMA::Surface_requirements{true, false, true}),
                         SMA::Invalid_input, has_kind(SMA::Error_kind::wrong_topology));
 }
 
@@ -303,10 +305,10 @@ BOOST_AUTO_TEST_CASE(surface_mesh_with_removed_elements_is_rejected_until_collec
   SMA::IO::read_surface_mesh(sma_test::data_path("cow.off"), mesh);
   CGAL::Euler::remove_face(mesh.halfedge(*mesh.faces().begin()), mesh);
   BOOST_REQUIRE(mesh.has_garbage());
-  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(mesh, "f"), SMA::Invalid_input,
-                        message_contains("f: the Surface_mesh has removed elements not yet collected"));
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(mesh), SMA::Invalid_input,
+                        message_contains("the Surface_mesh has removed elements not yet collected"));
   mesh.collect_garbage();
-  BOOST_CHECK_NO_THROW(SMA::check_surface_mesh(mesh, "f"));
+  BOOST_CHECK_NO_THROW(SMA::check_surface_mesh(mesh));
 }
 
 BOOST_AUTO_TEST_CASE(bow_tie_vertex_is_non_manifold)
@@ -400,7 +402,7 @@ BOOST_AUTO_TEST_CASE(fused_walk_also_rejects_every_non_triangle_face)
       BOOST_REQUIRE(SMA::internal::face_degree(quad, copy) == 4u);
       BOOST_TEST(SMA::internal::is_quickly_seen_manifold(copy));        // still manifold
       BOOST_TEST(!SMA::internal::is_quickly_seen_manifold<true>(copy)); // not all triangles
-      BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(copy, ""), SMA::Invalid_input,
+      BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(copy), SMA::Invalid_input,
                             message_contains("not a triangle mesh: face " +
                                              std::to_string(std::size_t(quad)) + " has 4"));
       Surface_mesh::Halfedge_index inside;
@@ -422,24 +424,24 @@ BOOST_AUTO_TEST_CASE(entry_checks_name_the_element)
   CGAL::make_quad(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), quad);
   BOOST_CHECK_EXCEPTION(SMA::check_triangle_mesh(quad), SMA::Invalid_input,
                         message_contains("not a triangle mesh: face 0 has 4 vertices"));
-  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(quad, "dual_mesh"), SMA::Invalid_input,
+  BOOST_CHECK_EXCEPTION(SMA::internal::check_surface_mesh(quad, "dual_mesh"), SMA::Invalid_input,
                         message_contains("dual_mesh: not a triangle mesh: face 0 has 4 vertices"));
   BOOST_TEST(!SMA::topology_summary(quad).is_triangle_mesh());
 
   Surface_mesh empty;
-  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(empty, ""), SMA::Invalid_input,
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(empty), SMA::Invalid_input,
                         has_kind(SMA::Error_kind::empty_mesh));
 
   Surface_mesh with_nan;
   CGAL::make_triangle(Point(0, 0, 0), Point(1, 0, 0), Point(0, std::nan(""), 0), with_nan);
-  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(with_nan, ""), SMA::Invalid_input,
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(with_nan), SMA::Invalid_input,
                         message_contains("non-finite coordinates: vertex 2 has y"));
 
   Surface_mesh flat;
   CGAL::make_triangle(Point(0, 0, 0), Point(1, 1, 1), Point(2, 2, 2), flat);
   BOOST_TEST(SMA::topology_summary(flat).degenerate_faces.size() == 1u);
-  BOOST_CHECK_NO_THROW(SMA::check_surface_mesh(flat, ""));
-  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(flat, "", SMA::Surface_requirements{false, false, false}),
+  BOOST_CHECK_NO_THROW(SMA::check_surface_mesh(flat));
+  BOOST_CHECK_EXCEPTION(SMA::check_surface_mesh(flat, SMA::Surface_requirements{false, false, false}),
                         SMA::Invalid_input, message_contains("degenerate face: face 0 has zero area"));
 
   Surface_mesh with_isolated;

@@ -24,6 +24,7 @@ class Exception : public std::runtime_error
 {
 public:
   /// Builds the exception with its message, returned by `what()`.
+  /// \param message the message
   explicit Exception(const std::string& message) : std::runtime_error(message) {}
 };
 
@@ -34,6 +35,7 @@ class Internal_error : public Exception
 {
 public:
   /// Builds the exception with the name of the failed invariant.
+  /// \param message the name of the invariant
   explicit Internal_error(const std::string& message) : Exception(message) {}
 };
 

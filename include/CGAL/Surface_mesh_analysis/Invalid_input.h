@@ -34,6 +34,9 @@ enum class Error_kind {
 };
 
 /// A short stable name of an `Error_kind`, such as `"non_manifold_edge"` (used in JSON reports).
+/// \ingroup PkgSmaTopology
+/// \param kind the kind
+/// \returns the name
 inline const char* to_string(Error_kind kind)
 {
   switch (kind) {
@@ -61,6 +64,8 @@ class Invalid_input : public Exception
 {
 public:
   /// Builds the exception from its kind and its message.
+  /// \param kind the kind of the problem
+  /// \param message what was wrong
   Invalid_input(Error_kind kind, const std::string& message)
     : Exception(message), kind_(kind), reason_(message)
   {}
@@ -69,22 +74,27 @@ public:
   /// API (another function or a parameter to use). `what()` is `reason + "; " + api_hint`; a
   /// program that does not expose the C++ API to its users (such as `sma`) shows `reason()`
   /// and its own advice instead.
+  /// \param kind the kind of the problem
+  /// \param reason what was wrong
+  /// \param api_hint the advice, or an empty string
   Invalid_input(Error_kind kind, const std::string& reason, const std::string& api_hint)
     : Exception(api_hint.empty() ? reason : reason + "; " + api_hint),
       kind_(kind), reason_(reason), api_hint_(api_hint)
   {}
 
-  /// The class of the problem.
+  /// \returns the class of the problem
   Error_kind kind() const noexcept { return kind_; }
 
-  /// What was wrong, without advice naming the C++ API.
+  /// \returns what was wrong, without advice naming the C++ API
   const std::string& reason() const noexcept { return reason_; }
 
-  /// Advice naming the C++ API, or an empty string.
+  /// \returns advice naming the C++ API, or an empty string
   const std::string& api_hint() const noexcept { return api_hint_; }
 
   /// The same problem with `prefix` (such as the caller's name or a file's path) before its
   /// reason, its kind and advice kept: what a function rethrows with its context.
+  /// \param prefix the text put before the reason
+  /// \returns the prefixed exception
   Invalid_input prefixed(const std::string& prefix) const
   {
     return Invalid_input(kind_, prefix + reason_, api_hint_);

@@ -283,21 +283,33 @@ void assemble_atlas(const std::vector<Chart_work<K>>& works, const std::vector<c
 /// A patch that touches itself at a vertex only is parameterized as if that vertex were split
 /// (as `topology_summary()` counts it); in `mesh` the vertex is one again.
 ///
+/// \ingroup PkgSmaSegmentation
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam FacePatchMap a readable face property map of `tm` with integer values (the patch id)
+/// \smaTParamNP
 /// \param tm an orientable manifold triangle mesh (not modified), any genus, closed or not; no
 ///        zero-area face unless `options.patch.map.weights` is `Weight_type::uniform`
 /// \param face_patch the patch of every face, in [0, k), every id used; every patch connected
 ///        (through edges), of genus 0, with at least one boundary (as
 ///        `segment_into_zero_genus_patches()` makes them)
 /// \param options the map of each patch, the gap between packed charts, progress
-/// \param np an optional sequence of named parameters among:
-/// | name | description | type | default |
-/// |---|---|---|---|
-/// | `vertex_point_map` | the points of `tm` | readable vertex -> `Point_3` map | `get(CGAL::vertex_point, tm)` |
-/// | `geom_traits` | the kernel of the points; it is the kernel of the result | a CGAL kernel | the kernel of the points |
-/// | `vertex_index_map` | vertex indices, 0 to `num_vertices(tm)` - 1 | readable vertex -> `std::size_t` map | the mesh's, or initialized |
-/// | `face_index_map` | face indices, 0 to `num_faces(tm)` - 1; `Atlas::face_origin` holds them | readable face -> `std::size_t` map | the mesh's, or initialized |
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \smaParamVertexIndex
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{an index of the faces of `tm` in [0\, `num_faces(tm)`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///     \cgalParamExtra{`Atlas::face_origin` holds these indices}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 ///
 /// \returns the glued refined mesh with its corner UVs, the charts, their adjacency and their
 ///          certification; `Atlas::bijective` is false (and the charts say which) when a map
@@ -392,6 +404,10 @@ parameterize_atlas(const TriangleMesh& tm, FacePatchMap face_patch, const Atlas_
 /// group `g chart_<id>` (`f v/vt`), so that a vertex on a seam has one texture coordinate per
 /// side. Coordinates are written with 17 significant digits (they read back bit for bit).
 ///
+/// \ingroup PkgSmaSegmentation
+/// \tparam Kernel the kernel of the atlas
+/// \param out the output stream
+/// \param atlas the atlas
 /// \complexity O(n)
 /// \throws nothing (stream errors are the stream's)
 template <class Kernel>

@@ -69,8 +69,21 @@ namespace Surface_mesh_analysis {
 /// The thesis's automatic radii (Section 2.3.1): n values uniformly spaced from R_min = the
 /// length of the shortest edge to R_max = half the diagonal of the bounding box, both included.
 ///
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
 /// \param n the number of radii, n ≥ 2
-/// \param np optional `vertex_point_map`, `geom_traits`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the n radii, increasing
 /// \throws Invalid_input as `check_surface_mesh()`; (`bad_parameter`) when n < 2, or when the
 ///         shortest edge is not shorter than half the diagonal (the interval would be empty), or
 ///         has zero length
@@ -79,7 +92,7 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 std::vector<double> automatic_radii(const TriangleMesh& tm, int n,
                                     const NamedParameters& np = parameters::default_values())
 {
-  check_surface_mesh(tm, "automatic_radii", Surface_requirements(), np);
+  internal::check_surface_mesh(tm, "automatic_radii", Surface_requirements(), np);
   if (n < 2)
     internal::throw_input_error(Error_kind::bad_parameter, "automatic_radii: n = ", n,
                                 "; at least 2 radii are needed (R_min and R_max)");
@@ -97,7 +110,21 @@ std::vector<double> automatic_radii(const TriangleMesh& tm, int n,
 
 /// Radii given as fractions of the diagonal of the bounding box of `tm`: R_i = f_i · diagonal.
 ///
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
 /// \param fractions finite, positive, strictly increasing
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the radii, one per fraction
 /// \throws Invalid_input as `check_surface_mesh()`; (`bad_parameter`) when `fractions` is empty,
 ///         a fraction is not finite and positive, or they are not strictly increasing
 /// \note O(V).
@@ -105,7 +132,7 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 std::vector<double> diagonal_fraction_radii(const TriangleMesh& tm, const std::vector<double>& fractions,
                                             const NamedParameters& np = parameters::default_values())
 {
-  check_surface_mesh(tm, "diagonal_fraction_radii", Surface_requirements(), np);
+  internal::check_surface_mesh(tm, "diagonal_fraction_radii", Surface_requirements(), np);
   internal::bubbles::check_radii(fractions, "diagonal_fraction_radii");
   const double d = internal::bubbles::bounding_box_diagonal(tm, np);
   std::vector<double> radii;
@@ -136,13 +163,19 @@ enum class Bubble_label {
   none    ///< '.': no curve (the ball contains the whole connected component of the vertex) (white)
 };
 
-/// The letter of a label in Table 2.1 ('T', 'P', …, 'H'; '.' for `none`).
+/// The letter of a label in Table 2.1.
+/// \ingroup PkgSmaBubbles
+/// \param label the label
+/// \returns 'T', 'P', …, 'H'; '.' for `none`
 inline char label_letter(Bubble_label label)
 {
   return "TPMDBLWJFSH."[static_cast<int>(label)];
 }
 
-/// The feature name of a label ("tip", "pit", …, "hollow", "none").
+/// The feature name of a label.
+/// \ingroup PkgSmaBubbles
+/// \param label the label
+/// \returns "tip", "pit", …, "hollow", "none"
 inline const char* label_name(Bubble_label label)
 {
   static const char* names[] = {"tip",   "pit",   "mount",  "dip",   "blend",  "limb",
@@ -150,7 +183,10 @@ inline const char* label_name(Bubble_label label)
   return names[static_cast<int>(label)];
 }
 
-/// The colour of a label in Table 2.1, as 8-bit RGB (`none`: white).
+/// The colour of a label in Table 2.1.
+/// \ingroup PkgSmaBubbles
+/// \param label the label
+/// \returns 8-bit RGB (`none`: white)
 inline std::array<unsigned char, 3> label_color(Bubble_label label)
 {
   static const unsigned char colors[12][3] = {
@@ -180,9 +216,13 @@ struct Bubble_measure
 
 /// The label of the center `p` of `intersection` (Table 2.1, Sections 2.3.1–2.3.4).
 ///
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh the mesh type of the intersection
+/// \tparam GeomTraits the kernel of the intersection
 /// \param intersection γ(p, R) as computed by `sphere_intersections()`
 /// \param p the center of the sphere
 /// \param thresholds T_s, T_b, T_c
+/// \returns the label and the measures of `p`
 /// \throws nothing
 /// \note O(number of curves · log).
 template <class TriangleMesh, class GeomTraits>
@@ -246,6 +286,9 @@ struct Bubble_classification
   std::size_t faces_crossed = 0;
 
   /// The measure of vertex index `v` at scale `i`.
+  /// \param v a vertex index, in [0, `vertex_count`)
+  /// \param i a scale, in [0, `radii.size()`)
+  /// \returns the measure
   /// \throws Invalid_input (`bad_parameter`) when `v` ≥ `vertex_count` or `i` ≥ `radii.size()`
   const Bubble_measure& at(std::size_t v, std::size_t i) const
   {
@@ -284,10 +327,9 @@ classify_centers(const TriangleMesh& tm, const std::vector<double>& radii,
                  const Bubble_options& options, const NamedParameters& np)
 {
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  check_surface_mesh(tm, "classify_vertices", Surface_requirements(), np);
+  internal::check_surface_mesh(tm, "classify_vertices", Surface_requirements(), np);
   check_radii(radii, "classify_vertices");
-  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
-                                          get_const_property_map(CGAL::vertex_point, tm));
+  auto vpm = internal::vertex_point_map(tm, np);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
 
   Bubble_classification out;
@@ -354,9 +396,22 @@ classify_centers(const TriangleMesh& tm, const std::vector<double>& radii,
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
 ///         `CGAL::Parallel_if_available_tag`
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
 /// \param radii finite, positive, strictly increasing (see `automatic_radii()`)
 /// \param options thresholds, arc length measure and progress callback
-/// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the measures of every vertex at every radius
 /// \throws Invalid_input as `check_surface_mesh()` (not a triangle mesh, non-manifold, …);
 ///         (`bad_parameter`) for bad radii, as `sphere_intersections()`
 /// \throws Operation_cancelled when `options.progress` returns false (nothing is returned)
@@ -376,18 +431,60 @@ Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vecto
   return internal::bubbles::classify_centers<ConcurrencyTag>(tm, radii, all, options, np);
 }
 
+/// `classify_vertices()` on the vertices `centers` only, for a sampled analysis of a large mesh:
+/// the other vertices keep the default `Bubble_measure` (label `none`, no component) and count
+/// no visited face. Each center's measures are those `classify_vertices()` gives it.
+///
+/// \tparam ConcurrencyTag as for `classify_vertices()`
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
+/// \param radii finite, positive, strictly increasing
+/// \param centers vertices of `tm`
+/// \param options thresholds, arc length measure and progress callback (the fraction of the
+///        centers done)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the measures, those of the vertices not in `centers` left at their default
+/// \pre every center is a vertex of `tm`
+/// \throws as `classify_vertices()`
+/// \note O(Σ over the centers of the work of one center, see `classify_vertices()`).
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh,
+          class NamedParameters = parameters::Default_named_parameters>
+Bubble_classification
+classify_centers(const TriangleMesh& tm, const std::vector<double>& radii,
+                 const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& centers,
+                 const Bubble_options& options = Bubble_options(),
+                 const NamedParameters& np = parameters::default_values())
+{
+  return internal::bubbles::classify_centers<ConcurrencyTag>(tm, radii, centers, options, np);
+}
+
 namespace internal {
 namespace bubbles {
-// Throws unless `scale` is a scale of `c` and `c` has `vertices` vertices.
+// Throws unless `c` has `vertices` vertices and one measure per vertex and scale.
+inline void check_classification(const Bubble_classification& c, std::size_t vertices, const char* caller)
+{
+  if (c.vertex_count != vertices || c.measures.size() != c.vertex_count * c.radii.size())
+    throw_input_error(Error_kind::bad_parameter, caller, ": the classification has ", c.vertex_count,
+                      " vertices, the mesh ", vertices);
+}
+// Throws unless `scale` is a scale of `c`, and as check_classification().
 inline void check_scale(const Bubble_classification& c, std::size_t scale, std::size_t vertices,
                         const char* caller)
 {
   if (scale >= c.radii.size())
     throw_input_error(Error_kind::bad_parameter, caller, ": scale index ", scale, " is out of range (",
                       c.radii.size(), " scales)");
-  if (c.vertex_count != vertices || c.measures.size() != c.vertex_count * c.radii.size())
-    throw_input_error(Error_kind::bad_parameter, caller, ": the classification has ", c.vertex_count,
-                      " vertices, the mesh ", vertices);
+  check_classification(c, vertices, caller);
 }
 } // namespace bubbles
 } // namespace internal
@@ -395,8 +492,20 @@ inline void check_scale(const Bubble_classification& c, std::size_t scale, std::
 /// Writes the measures of scale `scale` into a vertex property map (label, L/R, l2/l1 and
 /// component count per vertex).
 ///
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
 /// \tparam VertexMeasureMap a writable property map from vertex descriptors to `Bubble_measure`
+/// \param tm the triangle mesh
 /// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \param scale the index of the radius in `classification.radii`
+/// \param measures the output map
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when `scale` ≥ the number of radii, or the
 ///         classification has not as many vertices as `tm`
 /// \note O(V).
@@ -405,10 +514,51 @@ template <class TriangleMesh, class VertexMeasureMap,
 void write_scale(const TriangleMesh& tm, const Bubble_classification& classification, std::size_t scale,
                  VertexMeasureMap measures, const NamedParameters& np = parameters::default_values())
 {
+  static_assert(std::is_convertible<Bubble_measure,
+                                    typename boost::property_traits<VertexMeasureMap>::value_type>::value,
+                "write_scale: the output must be a writable vertex property map with Bubble_measure values");
   internal::bubbles::check_scale(classification, scale, num_vertices(tm), "write_scale");
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   for (auto v : vertices(tm))
     put(measures, v, classification.at(get(vim, v), scale));
+}
+
+/// Writes the label of every vertex at scale `scale` into a vertex property map: the labels by
+/// vertex descriptor, for any mesh (`CGAL::Polyhedron_3` included, whose vertex indices CGAL's
+/// `get_initialized_vertex_index_map()` provides).
+///
+/// \tparam VertexLabelMap a writable property map from vertex descriptors to `Bubble_label`
+///         (for example `CGAL::dynamic_vertex_property_t<Bubble_label>`)
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \param scale the index of the radius in `classification.radii`
+/// \param labels the output map
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the vertex index given to `classify_vertices()`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one\, otherwise one is built}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws Invalid_input (`bad_parameter`) as `write_scale()`
+/// \note O(V).
+template <class TriangleMesh, class VertexLabelMap,
+          class NamedParameters = parameters::Default_named_parameters>
+void write_labels(const TriangleMesh& tm, const Bubble_classification& classification, std::size_t scale,
+                  VertexLabelMap labels, const NamedParameters& np = parameters::default_values())
+{
+  static_assert(std::is_convertible<Bubble_label, typename boost::property_traits<VertexLabelMap>::value_type>::value,
+                "write_labels: the output must be a writable vertex property map with Bubble_label values");
+  internal::bubbles::check_scale(classification, scale, num_vertices(tm), "write_labels");
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  for (auto v : vertices(tm))
+    put(labels, v, classification.at(get(vim, v), scale).label);
 }
 
 /// @}
@@ -474,6 +624,7 @@ struct Bubble_query
 /// Blanks are free; keywords and labels are case-insensitive. There is no NOT: the thesis's
 /// language has none.
 ///
+/// \ingroup PkgSmaBubbles
 /// \param text the query
 /// \param scales the number of scales of the classification it will be applied to (≥ 1)
 /// \returns the query as a tree; a single vector gives one node
@@ -518,7 +669,12 @@ inline void check_query_and_classification(const Bubble_query& query, const Bubb
 } // namespace internal
 
 /// Whether vertex index `v` matches `query` (see `parse_bubble_query()` for the meaning).
+/// \ingroup PkgSmaBubbles
 ///
+/// \param query the query
+/// \param classification the output of `classify_vertices()`
+/// \param v a vertex index
+/// \returns true when the vertex matches
 /// \throws Invalid_input (`bad_parameter`) when a vector of the query has not one entry per
 ///         scale of the classification, the query is not a tree as `Bubble_query` describes,
 ///         or `v` ≥ `classification.vertex_count`
@@ -536,6 +692,10 @@ inline bool matches(const Bubble_query& query, const Bubble_classification& clas
 }
 
 /// The vertex indices that match `query`, in increasing order.
+/// \ingroup PkgSmaBubbles
+/// \param query the query
+/// \param classification the output of `classify_vertices()`
+/// \returns the matching vertex indices
 /// \throws Invalid_input as `matches()`
 /// \note O(V · size of the query).
 inline std::vector<std::size_t> query_vertices(const Bubble_query& query,
@@ -549,6 +709,45 @@ inline std::vector<std::size_t> query_vertices(const Bubble_query& query,
     if (internal::bubbles::evaluate_query(
             query, [&](std::size_t i) { return classification.measures[v * n + i].label; }, scratch))
       out.push_back(v);
+  return out;
+}
+
+/// The vertices of `tm` that match `query`, in the order of `vertices(tm)`: the descriptor form of
+/// `query_vertices()`, for any mesh (`CGAL::Polyhedron_3` included).
+///
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param query the query
+/// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the matching vertices
+/// \throws Invalid_input as `matches()`, and (`bad_parameter`) when the classification has not
+///         as many vertices as `tm`
+/// \note O(V · size of the query).
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>
+query_vertices(const TriangleMesh& tm, const Bubble_query& query, const Bubble_classification& classification,
+               const NamedParameters& np = parameters::default_values())
+{
+  internal::bubbles::check_query_and_classification(query, classification, "query_vertices");
+  internal::bubbles::check_classification(classification, num_vertices(tm), "query_vertices");
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const std::size_t n = classification.radii.size();
+  std::vector<char> scratch;
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> out;
+  for (auto v : vertices(tm)) {
+    const std::size_t i = get(vim, v);
+    if (internal::bubbles::evaluate_query(
+            query, [&](std::size_t k) { return classification.measures[i * n + k].label; }, scratch))
+      out.push_back(v);
+  }
   return out;
 }
 
@@ -581,12 +780,6 @@ enum class Persistence_class {
 
 namespace internal {
 namespace bubbles {
-inline void check_classification(const Bubble_classification& c, std::size_t vertices, const char* caller)
-{
-  if (c.vertex_count != vertices || c.measures.size() != c.vertex_count * c.radii.size())
-    throw_input_error(Error_kind::bad_parameter, caller, ": the classification has ", c.vertex_count,
-                      " vertices, the mesh ", vertices);
-}
 template <class Classes>
 Bubble_patches finish(Grown_patches g, const Classes& classes)
 {
@@ -604,8 +797,19 @@ Bubble_patches finish(Grown_patches g, const Classes& classes)
 
 /// Region growing into connected patches of uniform label at scale `scale` (Section 2.5).
 ///
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the triangle mesh
 /// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
-/// \param np optional `vertex_index_map`
+/// \param scale the index of the radius in `classification.radii`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the patches
 /// \throws Invalid_input (`bad_parameter`) when `scale` is out of range or the classification
 ///         does not match the mesh's vertex count
 /// \note O(V + E) (plus sorting the adjacency pairs).
@@ -623,6 +827,11 @@ Bubble_patches label_patches(const TriangleMesh& tm, const Bubble_classification
 
 /// The class of vertex index `v` in the persistence voting (Section 2.5): one, two or many
 /// curves at a fraction of the scales at least `threshold`, transition otherwise.
+/// \ingroup PkgSmaBubbles
+/// \param classification the output of `classify_vertices()`
+/// \param v a vertex index
+/// \param threshold the fraction of the scales, in (0.5, 1]
+/// \returns the class
 /// \throws Invalid_input (`bad_parameter`) when `v` is out of range or `threshold` is not in (0.5, 1]
 /// \note O(number of scales).
 inline Persistence_class persistence_class(const Bubble_classification& classification, std::size_t v,
@@ -646,7 +855,20 @@ inline Persistence_class persistence_class(const Bubble_classification& classifi
 
 /// The persistence voting segmentation (Section 2.5): patches of vertices of the same
 /// `persistence_class()` (75 % of the scales by default, as in the thesis).
+/// \ingroup PkgSmaBubbles
 ///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \param threshold the fraction of the scales, in (0.5, 1]
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the patches
 /// \throws Invalid_input (`bad_parameter`) when `threshold` is not in (0.5, 1] or the
 ///         classification does not match the mesh
 /// \note O(V · number of scales + E).
@@ -698,7 +920,8 @@ struct Refined_persistence_class
   /// The mean descriptor (mean L for `one`, mean l2/l1 for `two`, 0 otherwise).
   double descriptor = 0;
 
-  /// Same class, level and status (the descriptor is not compared).
+  /// \param other another class
+  /// \returns true for the same class, level and status (the descriptor is not compared)
   bool same_class(const Refined_persistence_class& other) const
   {
     return persistence == other.persistence && level == other.level && convex_or_full == other.convex_or_full;
@@ -722,6 +945,11 @@ inline std::size_t level_of(double value, const std::vector<double>& breaks)
 } // namespace internal
 
 /// The refined persistence class of vertex index `v` (see `Persistence_refinement`).
+/// \ingroup PkgSmaBubbles
+/// \param classification the output of `classify_vertices()`
+/// \param v a vertex index
+/// \param refinement the threshold and the breakpoints of the descriptors
+/// \returns the refined class
 /// \throws Invalid_input (`bad_parameter`) when `v` is out of range, the threshold is not in
 ///         (0.5, 1] or a list of breakpoints is not finite and strictly increasing
 /// \note O(number of scales + number of breakpoints).
@@ -773,7 +1001,20 @@ struct Refined_persistence_patches
 /// Figure 2.18(b)): region growing over mesh edges whose ends have the same refined class
 /// (persistence class, descriptor level and status). With no breakpoints and no status split,
 /// the patches are those of `persistence_patches()`.
+/// \ingroup PkgSmaBubbles
 ///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \param refinement the threshold and the breakpoints of the descriptors
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the patches
 /// \throws Invalid_input (`bad_parameter`) as `refined_persistence_class()`, or when the
 ///         classification does not match the mesh
 /// \note O(V · (number of scales + breakpoints) + E).
@@ -810,7 +1051,21 @@ Refined_persistence_patches refined_persistence_patches(const TriangleMesh& tm,
 /// The curvature segmentation of Section 2.6: region growing that joins the two ends p, q of a
 /// mesh edge when |L(p, R_i) − L(q, R_i)| ≤ `epsilon` (L = length/R at scale `scale`); a patch is
 /// a connected component of such edges, so values may drift along a patch by more than ε.
+/// \ingroup PkgSmaBubbles
 ///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \param scale the index of the radius in `classification.radii`
+/// \param epsilon the largest difference of L across a joined edge, ≥ 0
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the patches
 /// \throws Invalid_input (`bad_parameter`) when `scale` is out of range, `epsilon` is negative
 ///         or not finite, or the classification does not match the mesh
 /// \note O(V + E).

@@ -15,6 +15,7 @@
 /// keeps the orientation of the faces (anticlockwise faces stay anticlockwise in UV).
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/property_map_checks.h>
 #include <CGAL/Surface_mesh_analysis/progress.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
@@ -41,7 +42,10 @@ enum class Weight_type {
   conformal         ///< alpha * (harmonic) + beta * (area/chi-energy mu_ij) weights, (4.27)
 };
 
-/// A short stable name of a weight family ("shape-preserving", ...), as the CLI spells it.
+/// A short stable name of a weight family, as the CLI spells it.
+/// \ingroup PkgSmaParameterization
+/// \param w the weight family
+/// \returns "shape-preserving", ...
 inline const char* to_string(Weight_type w)
 {
   switch (w) {
@@ -280,9 +284,23 @@ certify_checked_mesh(const TriangleMesh& tm, VertexUVMap uv,
 /// not cross or touch themselves or each other, and exactly one loop is an outer loop (see
 /// internal/parameterization/bijectivity.h for the argument). A closed mesh is never bijective.
 ///
+/// \ingroup PkgSmaParameterization
+/// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam VertexUVMap readable property map, vertex -> `Point_2` of a CGAL kernel `K`; the
 ///         predicates are those of `K` (exact for `Epick` and `Epeck`)
-/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map` (for the boundary loops)
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param uv the UV of every vertex
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the certificate: bijective or not, and the first reason why not
 /// \pre `tm` is a triangle mesh
 /// \complexity O(n + b log b + c), b boundary edges, c pairs of boundary edges whose bounding
 ///         boxes overlap (O(b) for a simple boundary)
@@ -293,11 +311,30 @@ Bijectivity_report<TriangleMesh>
 certify_bijectivity(const TriangleMesh& tm, VertexUVMap uv,
                     const NamedParameters& np = parameters::default_values())
 {
-  check_surface_mesh(tm, "certify_bijectivity", Surface_requirements(), np);
+  static_assert(internal::is_kernel_point_2<internal::map_value_t<VertexUVMap>>::value,
+                "certify_bijectivity: the UV map must be a vertex property map whose value type is the Point_2 of a "
+                "CGAL kernel (e.g. Epick::Point_2), not std::array<double, 2> or a pair");
+  internal::check_surface_mesh(tm, "certify_bijectivity", Surface_requirements(), np);
   return internal::parameterization::certify_checked_mesh(tm, uv, boundary_cycles(tm, np));
 }
 
 /// True when `certify_bijectivity(tm, uv, np).bijective`.
+/// \ingroup PkgSmaParameterization
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexUVMap as for `certify_bijectivity()`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param uv the UV of every vertex
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns whether the map is a bijection
 /// \throws Invalid_input as `certify_bijectivity()`
 template <class TriangleMesh, class VertexUVMap,
           class NamedParameters = parameters::Default_named_parameters>
@@ -482,16 +519,27 @@ void copy_statistics(const Solve_statistics& stats, Report& report)
 /// Theorem 10 guarantees a bijection; harmonic and conformal weights can be negative
 /// (`report.negative_weights`) and then the map may fold, which the certification reports.
 ///
+/// \ingroup PkgSmaParameterization
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam VertexUVMap read-write property map, vertex -> `Point_2` of a CGAL kernel
+/// \smaTParamNP
 /// \param tm the mesh (not modified)
 /// \param uv_map receives the UVs of every vertex; with `Border_shape::given` it holds the border
 ///        UVs on entry
 /// \param options weights, border shape and spacing
-/// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \pre `tm` is a connected manifold triangle mesh of genus 0 with one boundary; every face has
 ///      non-zero area unless `options.weights` is `uniform` (zero-area faces make the geometric
 ///      weights undefined, so they are rejected rather than turned into NaN)
+/// \returns the report: the solver used, the negative weights and the certification of the map
 /// \complexity O(n) to build the system, plus the solve: below the
 ///      `options.iterative_threshold_...` free vertices one sparse factorisation (Cholesky for
 ///      symmetric weights, LU otherwise, about n^1.5 on a mesh), above it an algebraic-multigrid
@@ -508,6 +556,9 @@ parameterize_disk(const TriangleMesh& tm, VertexUVMap uv_map,
                   const Convex_combination_options& options = Convex_combination_options(),
                   const NamedParameters& np = parameters::default_values())
 {
+  static_assert(internal::is_kernel_point_2<internal::map_value_t<VertexUVMap>>::value,
+                "parameterize_disk: the UV map must be a vertex property map whose value type is the Point_2 of a "
+                "CGAL kernel (e.g. Epick::Point_2), not std::array<double, 2> or a pair");
   using Point_2 = typename boost::property_traits<VertexUVMap>::value_type;
   namespace P = internal::parameterization;
   const char* caller = "parameterize_disk";

@@ -47,7 +47,10 @@ enum class Cut_method {
   shortest_loops  ///< greedy shortest system of loops, tree-cotree (Erickson-Whittlesey 2005)
 };
 
-/// A short stable name of a cut method ("reeb", "loops"), as the CLI spells it.
+/// A short stable name of a cut method, as the CLI spells it.
+/// \ingroup PkgSmaCutGraph
+/// \param m the method
+/// \returns "reeb" or "loops"
 inline const char* to_string(Cut_method m)
 {
   return m == Cut_method::reeb_meridians ? "reeb" : "loops";
@@ -619,11 +622,25 @@ void append_cut(Cut_graph<K>& result, const Component_cut<K>& c, const Component
 /// (and its own border), each component becomes one topological disk. See the file's
 /// description for the methods.
 ///
+/// \ingroup PkgSmaCutGraph
 /// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
 /// \param tm an orientable manifold triangle mesh, closed or not, of any genus (not modified)
 /// \param options the method and its parameters
-/// \param np optional `vertex_point_map`, `geom_traits` (its kernel is that of the result),
-///        `vertex_index_map`, `face_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the cut graph
 /// \complexity `shortest_loops`: O(r n log n) for r = `options.loop_roots` roots
 /// \throws Invalid_input the kinds of `check_surface_mesh()`; `bad_parameter` for options out of
 ///         range or a field that is not finite, of the wrong size or constant on a component

@@ -116,6 +116,12 @@ inline double corner_angle_3(const Dvector& a, const Dvector& b)
 
 /// Distortion of the linear map taking the triangle (p0, p1, p2) to (q0, q1, q2). `flipped` is
 /// decided by the exact orientation of (q0, q1, q2) in the kernel of `Point_2`.
+/// \ingroup PkgSmaParameterization
+/// \tparam Point_3 a 3D point type of a CGAL kernel
+/// \tparam Point_2 a 2D point type of a CGAL kernel
+/// \param p0, p1, p2 the 3D triangle
+/// \param q0, q1, q2 its image in the plane
+/// \returns the distortion of the map
 /// \throws nothing; see the zero-area policy of this file
 template <class Point_3, class Point_2>
 Face_distortion face_distortion(const Point_3& p0, const Point_3& p1, const Point_3& p2,
@@ -180,9 +186,23 @@ Face_distortion face_distortion(const Point_3& p0, const Point_3& p1, const Poin
 /// Measures the distortion of the parameterization `uv` of `tm`, writes each face's
 /// `Face_distortion` to `face_map` and returns the global summary.
 ///
+/// \ingroup PkgSmaParameterization
+/// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam VertexUVMap readable property map, vertex -> `Point_2` of a CGAL kernel
 /// \tparam FaceDistortionMap writable property map, face -> `Face_distortion`
-/// \param np optional `vertex_point_map`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param uv the UV of every vertex
+/// \param face_map receives the distortion of every face
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the global summary
 /// \pre `tm` is a triangle mesh; the UVs are finite (NaN UVs are a caller error: the summary
 ///      would hold NaN)
 /// \complexity O(n)
@@ -194,7 +214,7 @@ Distortion_summary measure_distortion(const TriangleMesh& tm, VertexUVMap uv,
                                       FaceDistortionMap face_map,
                                       const NamedParameters& np = parameters::default_values())
 {
-  check_surface_mesh(tm, "measure_distortion", Surface_requirements(), np);
+  internal::check_surface_mesh(tm, "measure_distortion", Surface_requirements(), np);
   auto vpm = internal::vertex_point_map(tm, np);
   Distortion_summary s;
   std::vector<Face_distortion> all;
@@ -254,6 +274,21 @@ Distortion_summary measure_distortion(const TriangleMesh& tm, VertexUVMap uv,
 }
 
 /// The global summary of `measure_distortion()` without the per-face values.
+/// \ingroup PkgSmaParameterization
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexUVMap readable property map, vertex -> `Point_2` of a CGAL kernel
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param uv the UV of every vertex
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the global summary
 /// \throws Invalid_input as `measure_distortion()`
 template <class TriangleMesh, class VertexUVMap,
           class NamedParameters = parameters::Default_named_parameters>

@@ -86,8 +86,29 @@ struct Dual_correspondence
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam PolygonMesh a model of `MutableFaceGraph` whose points are constructible from the
 ///         traits' `Point_3` (the same kernel)
-/// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map` of `tm`
-/// \param np_dual optional `vertex_point_map` of `dual`
+/// \ingroup PkgSmaDuality
+/// \tparam NamedParameters a sequence of named parameters for `tm`
+/// \tparam DualNamedParameters a sequence of named parameters for `dual`
+/// \param tm the primal triangle mesh (not modified)
+/// \param dual the output dual mesh
+/// \param np an optional sequence of named parameters for `tm` among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+/// \param np_dual an optional sequence of named parameters for `dual` among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of `dual`\, written}
+///     \cgalParamType{a model of `WritablePropertyMap` from the vertices of `dual` to its point type}
+///     \cgalParamDefault{`get(CGAL::vertex_point\, dual)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \pre `tm` is a non-empty manifold triangle mesh with finite coordinates (checked)
 /// \throws Invalid_input (`empty_mesh`, `not_triangle_mesh`, `non_finite_coordinates`,
 ///         `non_manifold_vertex`, `non_manifold_edge`, `isolated_vertex`) when `tm` is not such a
@@ -103,14 +124,12 @@ dual_mesh(const TriangleMesh& tm, PolygonMesh& dual,
           const NamedParameters& np = parameters::default_values(),
           const DualNamedParameters& np_dual = parameters::default_values())
 {
-  check_surface_mesh(tm, "dual_mesh", Surface_requirements(), np);
+  internal::check_surface_mesh(tm, "dual_mesh", Surface_requirements(), np);
   auto vpm = internal::vertex_point_map(tm, np);
   const auto gt = internal::geom_traits<TriangleMesh>(np);
   auto fim = CGAL::get_initialized_face_index_map(tm, np);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  auto dual_vpm = parameters::choose_parameter(
-      parameters::get_parameter(np_dual, internal_np::vertex_point),
-      get_property_map(CGAL::vertex_point, dual));
+  auto dual_vpm = internal::writable_vertex_point_map(dual, np_dual);
   Dual_correspondence<TriangleMesh, PolygonMesh> result;
   internal::duality::build_barycentric_dual(tm, dual, vpm, dual_vpm, gt, fim, vim,
                                             result.dual_vertex, result.dual_face,
@@ -132,7 +151,10 @@ struct Dual_statistics
 };
 
 /// The degree statistics of a polygon mesh, typically a dual built by `dual_mesh()`.
+/// \ingroup PkgSmaDuality
 /// \tparam PolygonMesh a model of `FaceListGraph`
+/// \param dual the polygon mesh
+/// \returns the statistics
 /// \throws nothing
 /// \note O(n) time.
 template <class PolygonMesh>
@@ -161,7 +183,20 @@ Dual_statistics dual_statistics(const PolygonMesh& dual)
 }
 
 /// The barycenters of the faces of `tm`, by face index (exact with an exact constructions kernel).
-/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map`
+/// \ingroup PkgSmaDuality
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the barycenters, indexed by the `face_index_map`
 /// \pre `tm` is a non-empty manifold triangle mesh with finite coordinates (checked)
 /// \throws Invalid_input as `dual_mesh()`
 /// \note O(n_F).
@@ -169,7 +204,7 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 std::vector<typename GetGeomTraits<TriangleMesh, NamedParameters>::type::Point_3>
 face_barycenters(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
-  check_surface_mesh(tm, "face_barycenters", Surface_requirements(), np);
+  internal::check_surface_mesh(tm, "face_barycenters", Surface_requirements(), np);
   auto vpm = internal::vertex_point_map(tm, np);
   const auto gt = internal::geom_traits<TriangleMesh>(np);
   auto fim = CGAL::get_initialized_face_index_map(tm, np);
@@ -200,7 +235,20 @@ struct One_ring_residual
 /// The residuals of the identities (1.1) (even valence) and (1.2) (odd valence) of Proposition 3
 /// at every interior vertex of `tm`, in vertex order; border vertices are skipped.
 ///
-/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map`
+/// \ingroup PkgSmaDuality
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the residuals, one per interior vertex
 /// \pre `tm` is a non-empty manifold triangle mesh with finite coordinates (checked)
 /// \throws Invalid_input as `dual_mesh()`
 /// \note O(n_F) time: each face's barycenter is computed once.
@@ -350,8 +398,23 @@ Reconstruction_report run_linear_reconstruction(const TriangleMesh& tm, const Ba
 /// `barycenters` are those of a mesh with this connectivity, its points are recovered with `==`,
 /// whatever the size of the symbolic start's coefficients.
 ///
+/// \ingroup PkgSmaDuality
+/// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam BarycenterMap a readable property map from the faces of `tm` to the traits' `Point_3`
-/// \param np optional `vertex_point_map` (written), `geom_traits`, `vertex_index_map`, `face_index_map`
+/// \smaTParamNP
+/// \param tm the triangle mesh whose points are set
+/// \param barycenters the barycenter of every face
+/// \param options the validation tolerance and the start noise
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns what the reconstruction found
 /// \pre `tm` is a non-empty manifold triangle mesh (checked; its coordinates are not read)
 /// \throws Invalid_input `wrong_topology` when a component's barycenters do not determine its
 ///         vertices (no edge of two interior odd-valence vertices and fewer than two independent
@@ -372,8 +435,7 @@ reconstruct_geometry_from_barycenters(TriangleMesh& tm, const BarycenterMap& bar
 {
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   internal::duality::check_connectivity(tm, np, "reconstruct_geometry_from_barycenters");
-  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
-                                          get_property_map(CGAL::vertex_point, tm));
+  auto vpm = internal::writable_vertex_point_map(tm, np);
   auto fim = CGAL::get_initialized_face_index_map(tm, np);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   using Point = typename boost::property_traits<decltype(vpm)>::value_type;
@@ -416,16 +478,23 @@ class Linear_reconstruction_plan
 
 public:
   /// Checks `tm` and plans the reconstruction of its points.
-  /// \param np optional `vertex_point_map` (written by the calls), `geom_traits`,
-  ///        `vertex_index_map`, `face_index_map`
+  /// \param tm the triangle mesh whose points the calls set
+  /// \param np an optional sequence of named parameters among the ones listed below
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \smaParamVertexPointOut
+  ///   \smaParamGeomTraits
+  ///   \smaParamVertexIndex
+  ///   \smaParamFaceIndex
+  /// \cgalNamedParamsEnd
+  ///
   /// \throws Invalid_input as the entry checks of `reconstruct_geometry_from_barycenters()`: an
   ///         empty, non-triangle or non-manifold mesh, one with isolated vertices, a
   ///         `Surface_mesh` with removed elements not yet collected
   /// \note O(n_F) time and memory (24 bytes of connectivity and about 16 of steps per face).
   explicit Linear_reconstruction_plan(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
     : tm_(tm),
-      vpm_(parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
-                                        get_property_map(CGAL::vertex_point, tm))),
+      vpm_(internal::writable_vertex_point_map(tm, np)),
       fim_(CGAL::get_initialized_face_index_map(tm, np)), vim_(CGAL::get_initialized_vertex_index_map(tm, np))
   {
     internal::duality::check_connectivity(tm, np, caller);
@@ -438,13 +507,16 @@ public:
     plan_ = internal::duality::make_reconstruction_plan(flat, num_vertices(tm));
   }
 
-  /// true when every connected component has an edge of two interior odd-valence vertices, so
-  /// that the calls run the precomputed steps
+  /// \returns true when every connected component has an edge of two interior odd-valence
+  /// vertices, so that the calls run the precomputed steps
   bool is_planned() const { return plan_.complete(); }
 
   /// Sets the points of the mesh from `barycenters`, as `reconstruct_geometry_from_barycenters()`
   /// with the same options; the points are left unchanged when it throws.
   /// \tparam BarycenterMap a readable property map from the faces to the traits' `Point_3`
+  /// \param barycenters the barycenter of every face
+  /// \param options the validation tolerance and the start noise
+  /// \returns what the reconstruction found
   /// \throws Invalid_input as `reconstruct_geometry_from_barycenters()` (a residual beyond the
   ///         tolerance, a non-finite barycenter, bad options), and `bad_parameter` when the
   ///         number of vertices or faces of the mesh has changed since the construction
@@ -492,6 +564,151 @@ struct Dual_reconstruction
   Reconstruction_report report;                                 ///< what the algorithm did
 };
 
+namespace internal {
+namespace duality {
+
+// The entry checks of reconstruct_from_dual() on the dual's combinatorics: faces, no removed
+// element, no border, three faces at every vertex, at least three sides per face.
+template <class PolygonMesh, class VertexIndexMap, class FaceIndexMap>
+void check_dual_combinatorics(const PolygonMesh& dual, const VertexIndexMap& dual_vim,
+                              const FaceIndexMap& dual_fim, const char* caller)
+{
+  if (faces(dual).empty())
+    throw_input_error(Error_kind::empty_mesh, caller, ": the dual has no face");
+  try {
+    check_no_removed_elements(dual);
+  } catch (const Invalid_input& e) {
+    throw e.prefixed(std::string(caller) + ": the dual: ");
+  }
+  for (auto h : halfedges(dual))
+    if (is_border(h, dual))
+      throw_input_error(
+          Error_kind::wrong_topology, caller, ": the dual has a border edge (dual vertices ",
+          get(dual_vim, source(h, dual)), ", ", get(dual_vim, target(h, dual)), "): it is not the dual "
+          "of a closed triangle mesh; the dual of a mesh with boundary has no face for the border "
+          "vertices, so their fans are lost: use reconstruct_geometry_from_barycenters with the "
+          "primal connectivity");
+  for (auto v : vertices(dual)) {
+    std::size_t k = 0;
+    if (halfedge(v, dual) != boost::graph_traits<PolygonMesh>::null_halfedge())
+      for (auto h : CGAL::halfedges_around_target(halfedge(v, dual), dual)) {
+        (void)h;
+        ++k;
+      }
+    if (k != 3)
+      throw_input_error(Error_kind::wrong_topology, caller, ": dual vertex ", get(dual_vim, v), " has ", k,
+                        " incident dual faces; every vertex of the dual of a triangle mesh has 3 (one per "
+                        "corner of its triangle)");
+  }
+  for (auto f : faces(dual)) {
+    const std::size_t k = face_degree(f, dual);
+    if (k < 3)
+      throw_input_error(Error_kind::wrong_topology, caller, ": dual face ", get(dual_fim, f), " has ", k,
+                        " sides; a dual face has as many sides as the valence of its primal vertex, at least 3");
+  }
+}
+
+// (1.1) on the even dual faces, before anything is built: the alternating sum of their points is
+// 0 (exactly with an exact number type, within the tolerance of the options otherwise); also
+// rejects non-finite points.
+template <class GT, class PolygonMesh, class VertexPointMap, class VertexIndexMap, class FaceIndexMap>
+void check_even_dual_faces(const PolygonMesh& dual, const VertexPointMap& dual_vpm, const VertexIndexMap& dual_vim,
+                           const FaceIndexMap& dual_fim, const Reconstruction_options& options, const char* caller)
+{
+  using Vector = typename GT::Vector_3;
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (auto v : vertices(dual))
+    for (int k = 0; k < 3; ++k) {
+      const double x = CGAL::to_double(get(dual_vpm, v)[k]);
+      if (!std::isfinite(x))
+        throw_input_error(Error_kind::non_finite_coordinates, caller, ": dual vertex ", get(dual_vim, v),
+                          " has a non-finite coordinate");
+      lo[k] = (std::min)(lo[k], x);
+      hi[k] = (std::max)(hi[k], x);
+    }
+  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  constexpr bool exact = is_exact_number_type<typename GT::FT>();
+  const bool validate = options.validate && options.start_noise == 0;
+  for (auto f : faces(dual)) {
+    if (!validate || face_degree(f, dual) % 2 != 0)
+      continue;
+    Vector sum = CGAL::NULL_VECTOR;
+    bool plus = false;
+    for (auto v : CGAL::vertices_around_face(halfedge(f, dual), dual)) {
+      sum = plus ? sum + (get(dual_vpm, v) - CGAL::ORIGIN) : sum - (get(dual_vpm, v) - CGAL::ORIGIN);
+      plus = !plus;
+    }
+    const bool bad = exact ? sum != CGAL::NULL_VECTOR
+                           : !(std::sqrt(CGAL::to_double(sum.squared_length())) <=
+                               options.relative_tolerance * diagonal);
+    if (bad)
+      throw_input_error(Error_kind::bad_parameter, caller, ": the points of dual face ", get(dual_fim, f), " (",
+                        face_degree(f, dual), " sides) violate (1.1): |Σ (−1)^i b_i| = ",
+                        std::sqrt(CGAL::to_double(sum.squared_length())),
+                        exact ? " (exact arithmetic: it must be 0)" : "",
+                        "; they are not the barycenters of a triangle mesh");
+  }
+}
+
+// The connectivity of the primal (cleared first): one vertex per dual face, one triangle per dual
+// vertex, recorded in `corr`; throws unless it is a closed manifold triangle mesh whose vertex
+// valences are the sides of the dual faces. Returns the primal face of each dual vertex index.
+template <class PolygonMesh, class TriangleMesh, class VertexIndexMap, class FaceIndexMap>
+std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>
+build_primal_connectivity(const PolygonMesh& dual, const VertexIndexMap& dual_vim, const FaceIndexMap& dual_fim,
+                          TriangleMesh& primal, Dual_correspondence<TriangleMesh, PolygonMesh>& corr,
+                          const char* caller)
+{
+  using Primal_traits = boost::graph_traits<TriangleMesh>;
+  clear(primal);
+  std::vector<typename Primal_traits::vertex_descriptor> vertex_of_dual_face(num_faces(dual));
+  for (auto f : faces(dual)) {
+    const auto v = add_vertex(primal);
+    vertex_of_dual_face[get(dual_fim, f)] = v;
+    corr.dual_face.push_back(f);
+    corr.primal_vertex.push_back(v);
+  }
+  std::vector<typename Primal_traits::vertex_descriptor> triangle;
+  std::vector<typename Primal_traits::face_descriptor> face_of_dual_vertex(num_vertices(dual));
+  for (auto d : vertices(dual)) {
+    triangle.clear();
+    for (auto f : faces_around_counterclockwise(d, dual))
+      triangle.push_back(vertex_of_dual_face[get(dual_fim, f)]);
+    const auto f = CGAL::Euler::add_face(triangle, primal);
+    if (f == Primal_traits::null_face())
+      throw_input_error(Error_kind::wrong_topology, caller, ": inconsistent adjacency: the "
+                        "triangle of dual vertex ", get(dual_vim, d), " cannot be added "
+                        "(its primal edges are already used twice, or it repeats a vertex)");
+    face_of_dual_vertex[get(dual_vim, d)] = f;
+    corr.dual_vertex.push_back(d);
+    corr.primal_face.push_back(f);
+  }
+  try {
+    check_not_empty(primal);
+    check_manifold_triangle_mesh(primal, parameters::default_values());
+    const auto summary = topology_summary(primal);
+    if (!summary.is_closed())
+      throw_input_error(Error_kind::wrong_topology, "the triangles described by the dual have ",
+                        summary.boundaries.size(), " boundaries");
+  } catch (const Invalid_input& e) {
+    throw Invalid_input(Error_kind::wrong_topology,
+                        std::string(caller) + ": inconsistent adjacency: the dual does not describe "
+                        "a closed manifold triangle mesh: " + e.what());
+  }
+  // The faces of the dual around a dual vertex d must be the three vertices of its triangle, and
+  // the sides of a dual face the valence of its vertex: a consistent dual passes by construction.
+  for (auto f : faces(dual))
+    if (face_degree(f, dual) != degree(vertex_of_dual_face[get(dual_fim, f)], primal))
+      throw_input_error(Error_kind::wrong_topology, caller, ": inconsistent adjacency: dual face ",
+                        get(dual_fim, f), " has ", face_degree(f, dual), " sides but its primal vertex has valence ",
+                        degree(vertex_of_dual_face[get(dual_fim, f)], primal));
+  return face_of_dual_vertex;
+}
+
+} // namespace duality
+} // namespace internal
+
 /// Reconstructs into `primal` (cleared first) the triangle mesh whose barycentric dual is `dual`:
 /// its connectivity from the dual's (one primal vertex per dual face, one triangle per dual
 /// vertex, oriented like the dual), then its geometry by `reconstruct_geometry_from_barycenters()`.
@@ -500,8 +717,47 @@ struct Dual_reconstruction
 ///
 /// \tparam PolygonMesh a model of `FaceListGraph`
 /// \tparam TriangleMesh a model of `MutableFaceGraph` with the same point type
-/// \param np_dual optional `vertex_point_map`, `geom_traits` of `dual`
-/// \param np_primal optional `vertex_point_map` of `primal`
+/// \ingroup PkgSmaDuality
+/// \tparam DualNamedParameters a sequence of named parameters for `dual`
+/// \tparam PrimalNamedParameters a sequence of named parameters for `primal`
+/// \param dual the dual mesh (not modified)
+/// \param primal the output triangle mesh
+/// \param options the validation tolerance, as for `reconstruct_geometry_from_barycenters()`
+/// \param np_dual an optional sequence of named parameters for `dual` among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of `dual`\, read}
+///     \cgalParamType{a model of `ReadablePropertyMap` from the vertices of `dual` to its point type}
+///     \cgalParamDefault{`get(CGAL::vertex_point\, dual)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `dual`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{an index of the vertexes of `dual`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one\, otherwise one is built}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{an index of the facees of `dual`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one\, otherwise one is built}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \param np_primal an optional sequence of named parameters for `primal` among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of `primal`\, written}
+///     \cgalParamType{a model of `WritablePropertyMap` from the vertices of `primal` to its point type}
+///     \cgalParamDefault{`get(CGAL::vertex_point\, primal)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the maps between the dual's and the primal's elements, and the reconstruction's report
 /// \pre `dual` is the dual of a closed manifold triangle mesh with at least one interior edge
 ///      whose end points have odd valence, or otherwise determined by its barycenters (checked)
 /// \throws Invalid_input `empty_mesh` for a dual without faces; `wrong_topology` when `dual` is
@@ -524,140 +780,24 @@ reconstruct_from_dual(const PolygonMesh& dual, TriangleMesh& primal,
 {
   using GT = typename GetGeomTraits<PolygonMesh, DualNamedParameters>::type;
   using Vector = typename GT::Vector_3;
-  using Dual_traits = boost::graph_traits<PolygonMesh>;
-  using Primal_traits = boost::graph_traits<TriangleMesh>;
   const char* caller = "reconstruct_from_dual";
   auto dual_vpm = internal::vertex_point_map(dual, np_dual);
   auto dual_vim = CGAL::get_initialized_vertex_index_map(dual, np_dual);
   auto dual_fim = CGAL::get_initialized_face_index_map(dual, np_dual);
-  auto primal_vpm = parameters::choose_parameter(
-      parameters::get_parameter(np_primal, internal_np::vertex_point),
-      get_property_map(CGAL::vertex_point, primal));
+  auto primal_vpm = internal::writable_vertex_point_map(primal, np_primal);
   using Primal_point = typename boost::property_traits<decltype(primal_vpm)>::value_type;
   static_assert(std::is_same<Primal_point, typename GT::Point_3>::value,
                 "reconstruct_from_dual: the primal and the dual must have the same point type");
 
-  if (faces(dual).empty())
-    internal::throw_input_error(Error_kind::empty_mesh, caller, ": the dual has no face");
-  try {
-    check_no_removed_elements(dual);
-  } catch (const Invalid_input& e) {
-    throw e.prefixed(std::string(caller) + ": the dual: ");
-  }
-  for (auto h : halfedges(dual))
-    if (is_border(h, dual))
-      internal::throw_input_error(
-          Error_kind::wrong_topology, caller, ": the dual has a border edge (dual vertices ",
-          get(dual_vim, source(h, dual)), ", ", get(dual_vim, target(h, dual)), "): it is not the dual "
-          "of a closed triangle mesh; the dual of a mesh with boundary has no face for the border "
-          "vertices, so their fans are lost: use reconstruct_geometry_from_barycenters with the "
-          "primal connectivity");
-  for (auto v : vertices(dual)) {
-    std::size_t k = 0;
-    if (halfedge(v, dual) != Dual_traits::null_halfedge())
-      for (auto h : CGAL::halfedges_around_target(halfedge(v, dual), dual)) {
-        (void)h;
-        ++k;
-      }
-    if (k != 3)
-      internal::throw_input_error(Error_kind::wrong_topology, caller, ": dual vertex ",
-                                  get(dual_vim, v), " has ", k, " incident dual faces; every vertex "
-                                  "of the dual of a triangle mesh has 3 (one per corner of its triangle)");
-  }
-  for (auto f : faces(dual)) {
-    const std::size_t k = internal::face_degree(f, dual);
-    if (k < 3)
-      internal::throw_input_error(Error_kind::wrong_topology, caller, ": dual face ", get(dual_fim, f),
-                                  " has ", k, " sides; a dual face has as many sides as the valence "
-                                  "of its primal vertex, at least 3");
-  }
-
-  // (1.1) on the even dual faces, before anything is built
-  {
-    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-    for (auto v : vertices(dual))
-      for (int k = 0; k < 3; ++k) {
-        const double x = CGAL::to_double(get(dual_vpm, v)[k]);
-        if (!std::isfinite(x))
-          internal::throw_input_error(Error_kind::non_finite_coordinates, caller, ": dual vertex ",
-                                      get(dual_vim, v), " has a non-finite coordinate");
-        lo[k] = (std::min)(lo[k], x);
-        hi[k] = (std::max)(hi[k], x);
-      }
-    const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                      (hi[2] - lo[2]) * (hi[2] - lo[2]));
-    constexpr bool exact = internal::duality::is_exact_number_type<typename GT::FT>();
-    const bool validate = options.validate && options.start_noise == 0;
-    for (auto f : faces(dual)) {
-      if (!validate || internal::face_degree(f, dual) % 2 != 0)
-        continue;
-      Vector sum = CGAL::NULL_VECTOR;
-      bool plus = false;
-      for (auto v : CGAL::vertices_around_face(halfedge(f, dual), dual)) {
-        sum = plus ? sum + (get(dual_vpm, v) - CGAL::ORIGIN) : sum - (get(dual_vpm, v) - CGAL::ORIGIN);
-        plus = !plus;
-      }
-      const bool bad = exact ? sum != CGAL::NULL_VECTOR
-                             : !(std::sqrt(CGAL::to_double(sum.squared_length())) <=
-                                 options.relative_tolerance * diagonal);
-      if (bad)
-        internal::throw_input_error(Error_kind::bad_parameter, caller, ": the points of dual face ",
-                                    get(dual_fim, f), " (", internal::face_degree(f, dual),
-                                    " sides) violate (1.1): |Σ (−1)^i b_i| = ",
-                                    std::sqrt(CGAL::to_double(sum.squared_length())),
-                                    exact ? " (exact arithmetic: it must be 0)" : "",
-                                    "; they are not the barycenters of a triangle mesh");
-    }
-  }
-
-  // connectivity: one primal vertex per dual face, one triangle per dual vertex
+  internal::duality::check_dual_combinatorics(dual, dual_vim, dual_fim, caller);
+  internal::duality::check_even_dual_faces<GT>(dual, dual_vpm, dual_vim, dual_fim, options, caller);
   Dual_reconstruction<TriangleMesh, PolygonMesh> result;
-  auto& corr = result.correspondence;
-  clear(primal);
-  std::vector<typename Primal_traits::vertex_descriptor> vertex_of_dual_face(num_faces(dual));
-  for (auto f : faces(dual)) {
-    const auto v = add_vertex(primal);
-    vertex_of_dual_face[get(dual_fim, f)] = v;
-    corr.dual_face.push_back(f);
-    corr.primal_vertex.push_back(v);
-  }
-  std::vector<typename Primal_traits::vertex_descriptor> triangle;
-  std::vector<typename Primal_traits::face_descriptor> face_of_dual_vertex(num_vertices(dual));
-  for (auto d : vertices(dual)) {
-    triangle.clear();
-    for (auto f : internal::duality::faces_around_counterclockwise(d, dual))
-      triangle.push_back(vertex_of_dual_face[get(dual_fim, f)]);
-    const auto f = CGAL::Euler::add_face(triangle, primal);
-    if (f == Primal_traits::null_face())
-      internal::throw_input_error(Error_kind::wrong_topology, caller, ": inconsistent adjacency: the "
-                                  "triangle of dual vertex ", get(dual_vim, d), " cannot be added "
-                                  "(its primal edges are already used twice, or it repeats a vertex)");
-    face_of_dual_vertex[get(dual_vim, d)] = f;
-    corr.dual_vertex.push_back(d);
-    corr.primal_face.push_back(f);
-  }
-  try {
-    check_not_empty(primal);
-    internal::check_manifold_triangle_mesh(primal, parameters::default_values());
-    const auto summary = topology_summary(primal);
-    if (!summary.is_closed())
-      internal::throw_input_error(Error_kind::wrong_topology, "the triangles described by the dual "
-                                  "have ", summary.boundaries.size(), " boundaries");
-  } catch (const Invalid_input& e) {
-    throw Invalid_input(Error_kind::wrong_topology,
-                        std::string(caller) + ": inconsistent adjacency: the dual does not describe "
-                        "a closed manifold triangle mesh: " + e.what());
-  }
+  const auto face_of_dual_vertex =
+      internal::duality::build_primal_connectivity(dual, dual_vim, dual_fim, primal, result.correspondence, caller);
+
+  // geometry: the points of the dual are the barycenters of the primal's faces
   auto pvim = CGAL::get_initialized_vertex_index_map(primal);
   auto pfim = CGAL::get_initialized_face_index_map(primal);
-  // The faces of the dual around a dual vertex d must be the three vertices of its triangle, and
-  // the sides of a dual face the valence of its vertex: a consistent dual passes by construction.
-  for (auto f : faces(dual))
-    if (internal::face_degree(f, dual) != degree(vertex_of_dual_face[get(dual_fim, f)], primal))
-      internal::throw_input_error(Error_kind::wrong_topology, caller, ": inconsistent adjacency: dual "
-                                  "face ", get(dual_fim, f), " has ", internal::face_degree(f, dual),
-                                  " sides but its primal vertex has valence ",
-                                  degree(vertex_of_dual_face[get(dual_fim, f)], primal));
   std::vector<typename GT::Point_3> b(num_faces(primal));
   for (auto d : vertices(dual))
     b[get(pfim, face_of_dual_vertex[get(dual_vim, d)])] = get(dual_vpm, d);
@@ -685,8 +825,21 @@ struct Least_squares_report
 /// not those of a mesh (smoothed, rounded, noisy), returning the closest mesh in the least-squares
 /// sense.
 ///
+/// \ingroup PkgSmaDuality
+/// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam BarycenterMap a readable property map from the faces of `tm` to 3D points
-/// \param np optional `vertex_point_map` (written), `vertex_index_map`, `face_index_map`
+/// \smaTParamNP
+/// \param tm the triangle mesh whose points are set
+/// \param barycenters the barycenter of every face
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns what the solve found
 /// \pre `tm` is a non-empty manifold triangle mesh (checked; its coordinates are not read)
 /// \throws Invalid_input `wrong_topology` when N_FVᵀ N_FV is singular (the barycenters do not
 ///         determine the vertices, for example every valence even); `bad_parameter` for a
@@ -699,8 +852,7 @@ Least_squares_report least_squares_reconstruction(TriangleMesh& tm, const Baryce
                                                   const NamedParameters& np = parameters::default_values())
 {
   internal::duality::check_connectivity(tm, np, "least_squares_reconstruction");
-  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
-                                          get_property_map(CGAL::vertex_point, tm));
+  auto vpm = internal::writable_vertex_point_map(tm, np);
   using Point = typename boost::property_traits<decltype(vpm)>::value_type;
   auto fim = CGAL::get_initialized_face_index_map(tm, np);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
@@ -733,7 +885,34 @@ struct Mesh_deviation
 /// d_v and d_n between `a` and `b`, two triangle meshes with the same connectivity (vertex i of
 /// `a` is vertex i of `b`, face i of `a` is face i of `b`), in double precision. A zero-area face
 /// has the null normal.
-/// \param np_a, np_b optional `vertex_point_map`, `vertex_index_map`, `face_index_map`
+/// \ingroup PkgSmaDuality
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam NamedParametersA a sequence of named parameters for `a`
+/// \tparam NamedParametersB a sequence of named parameters for `b`
+/// \param a the first mesh
+/// \param b the second mesh
+/// \param np_a an optional sequence of named parameters for `a` among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of `a`\, read}
+///     \cgalParamType{a model of `ReadablePropertyMap` from the vertices of `a` to its point type}
+///     \cgalParamDefault{`get(CGAL::vertex_point\, a)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{an index of the vertexes of `a`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one\, otherwise one is built}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{an index of the facees of `a`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one\, otherwise one is built}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \param np_b the same named parameters for `b`
+/// \returns the error vectors
+/// \pre `a` and `b` have the same connectivity: the same faces on the same vertex indices (only the counts are checked)
 /// \throws Invalid_input `bad_parameter` when the vertex or face counts differ
 /// \note O(n_V + n_F).
 template <class TriangleMesh, class NamedParametersA = parameters::Default_named_parameters,

@@ -213,7 +213,10 @@ inline std::uint16_t quantize(double t)
 /// The geometry image of `tm`: its cut graph opens it into one disk, mapped onto the unit
 /// square by a convex-combination map, and sampled on an n × n grid (see the file's description).
 ///
+/// \ingroup PkgSmaApplications
+///
 /// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
 /// \param tm one connected orientable manifold triangle mesh, any genus, any number of
 ///        boundaries (not modified)
 /// \param options the size n, the cut and the map
@@ -276,6 +279,10 @@ auto geometry_image(const TriangleMesh& tm, const Geometry_image_options& option
 /// split along the cell's shorter 3D diagonal, oriented as the square (counter-clockwise in UV).
 /// Samples are not merged: the vertices on the square's border that are copies of one cut point
 /// stay apart, so the mesh is a disk.
+/// \ingroup PkgSmaApplications
+/// \tparam Kernel the kernel of the geometry image
+/// \param gim the geometry image
+/// \returns the mesh
 /// \throws nothing
 template <class Kernel>
 CGAL::Surface_mesh<typename Kernel::Point_3> geometry_image_mesh(const Geometry_image<Kernel>& gim)
@@ -309,6 +316,11 @@ CGAL::Surface_mesh<typename Kernel::Point_3> geometry_image_mesh(const Geometry_
 
 /// The PNG of a geometry image: 16 bits per channel, RGB = the positions quantized in the
 /// decoding box (`offset`, `scale`), or, with `normals`, the normals mapped from [−1, 1].
+/// \ingroup PkgSmaApplications
+/// \tparam Kernel the kernel of the geometry image
+/// \param gim the geometry image
+/// \param normals whether the normals are written instead of the positions
+/// \returns the bytes of the PNG file
 /// \throws nothing but `std::bad_alloc`
 template <class Kernel>
 std::vector<std::uint8_t> encode_geometry_image_png(const Geometry_image<Kernel>& gim, bool normals = false)

@@ -15,6 +15,7 @@
 /// (packed) coordinates.
 
 #include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/internal/property_map_checks.h>
 #include <CGAL/Surface_mesh_analysis/cut_graph.h>
 #include <CGAL/Surface_mesh_analysis/distortion.h>
 #include <CGAL/Surface_mesh_analysis/polygonal_schema.h>
@@ -351,12 +352,25 @@ inline bool boxes_disjoint(const std::array<double, 4>& a, const std::array<doub
 /// boundaries: cut into a disk (`compute_cut_graph()` with `options.cut`), convex-combination
 /// map of the disk (`parameterize_disk()` with `options.map`), charts packed into [0, 1]^2.
 ///
+/// \ingroup PkgSmaCutGraph
 /// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
 /// \param tm an orientable manifold triangle mesh (not modified); no zero-area face unless
 ///        `options.map.weights` is `Weight_type::uniform`
 /// \param options cut, map and packing options
-/// \param np optional `vertex_point_map`, `geom_traits` (its kernel is that of the result),
-///        `vertex_index_map`, `face_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \returns the cut graph, the UV of every corner, the charts and their certification
 /// \complexity the cut graph, then one sparse solve per component (see `parameterize_disk()`)
 /// \throws Invalid_input the kinds of `compute_cut_graph()` and `parameterize_disk()`;
@@ -431,9 +445,30 @@ parameterize_surface(const TriangleMesh& tm,
 /// `seam_vertices`. Only the cuts that create no vertex can be written onto `tm`:
 /// `options.cut.method` must be `Cut_method::shortest_loops`.
 ///
+/// \ingroup PkgSmaCutGraph
+/// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam HalfedgeUVMap writable halfedge property map of `tm`, value type the kernel's `Point_2`
 /// \tparam SeamEdgeMap writable edge property map of `tm`, value type `bool` (set to true on the cut)
 /// \tparam SeamVertexMap writable vertex property map of `tm`, value type `bool`
+/// \smaTParamNP
+/// \param tm an orientable manifold triangle mesh (not modified)
+/// \param uv_map receives the UV of every face corner
+/// \param seam_edges receives true on the cut edges
+/// \param seam_vertices receives true on the vertices of the cut
+/// \param options as for `parameterize_surface()`, with `Cut_method::shortest_loops`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \returns the result of `parameterize_surface(tm, options, np)`, whose mesh has the vertices of
 ///          `tm` (see `Cut_graph::vertex_origin`)
 /// \throws Invalid_input as `parameterize_surface()`; `bad_parameter` for the Reeb method
@@ -445,6 +480,13 @@ parameterize_surface(const TriangleMesh& tm, HalfedgeUVMap uv_map, SeamEdgeMap s
                      const Global_parameterization_options& options = Global_parameterization_options(),
                      const NamedParameters& np = parameters::default_values())
 {
+  static_assert(internal::is_kernel_point_2<internal::map_value_t<HalfedgeUVMap>>::value,
+                "parameterize_surface: the UV map must be a halfedge property map whose value type is the "
+                "Point_2 of a CGAL kernel (e.g. Epick::Point_2), not std::array<double, 2> or a pair");
+  static_assert(std::is_convertible<bool, internal::map_value_t<SeamEdgeMap>>::value,
+                "parameterize_surface: the seam edge map must be a writable edge property map of bool");
+  static_assert(std::is_convertible<bool, internal::map_value_t<SeamVertexMap>>::value,
+                "parameterize_surface: the seam vertex map must be a writable vertex property map of bool");
   using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   using Mesh = typename Surface_parameterization<K>::Mesh;
   if (options.cut.method != Cut_method::shortest_loops)
@@ -516,13 +558,23 @@ std::size_t count_outside(const std::vector<Point>& points, const Hull& hull)
 /// weights of `options.weights`. With positive weights, every output point lies in the hull
 /// (the proof of Prop. 17); the mesh is its own image exactly when it is convex.
 ///
+/// \ingroup PkgSmaCutGraph
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam VertexPointMap writable vertex property map whose value type is the kernel's `Point_3`
+/// \smaTParamNP
 /// \param tm a manifold triangle mesh, any genus, boundaries allowed, every component with at
 ///        least one hull vertex (not modified); no zero-area face unless uniform weights
 /// \param output receives the embedded position of every vertex
 /// \param options the weights (`border`, `spacing`, `polygon` are not used)
-/// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \returns the counts, with the exact checks of the output: points outside the hull,
 ///          degenerate triangles
 /// \complexity the convex hull (O(n log n)), two sparse solves, and O(n h) for the inside test

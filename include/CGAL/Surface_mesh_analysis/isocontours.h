@@ -35,6 +35,7 @@
 /// (`Exact_predicates_exact_constructions_kernel` gives exact points).
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/property_map_checks.h>
 #include <CGAL/Surface_mesh_analysis/progress.h>
 #include <CGAL/Surface_mesh_analysis/internal/reeb/contour_insertion.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
@@ -48,6 +49,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -121,6 +123,11 @@ struct Isocontour_options
 
 /// A callback for `Isocontour_options::on_new_vertex` that sets `map[v] = (1 − t) map[a] +
 /// t map[b]` for a vertex property map whose values support `+` and multiplication by a double.
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh the mesh type of the options
+/// \tparam VertexMap a read-write vertex property map
+/// \param map the map to interpolate (copied into the callback)
+/// \returns the callback
 template <class TriangleMesh, class VertexMap>
 std::function<void(typename boost::graph_traits<TriangleMesh>::vertex_descriptor,
                    typename boost::graph_traits<TriangleMesh>::vertex_descriptor,
@@ -132,45 +139,131 @@ interpolate_on_split(VertexMap map)
   };
 }
 
-/// \name Scalar field checks
-/// @{
+namespace internal {
 
-/// Throws `Invalid_input` (`bad_parameter`) naming the first vertex whose value in `field` is
-/// NaN or infinite. The message starts with `caller`. O(n).
+// `check_scalar_field()` whose message starts with `caller`.
 template <class TriangleMesh, class VertexScalarMap,
           class NamedParameters = parameters::Default_named_parameters>
-void check_scalar_field(const TriangleMesh& tm, const VertexScalarMap& field,
-                        const std::string& caller,
+void check_scalar_field(const TriangleMesh& tm, const VertexScalarMap& field, const std::string& caller,
                         const NamedParameters& np = parameters::default_values())
 {
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   for (auto v : vertices(tm)) {
     const double value = get(field, v);
     if (!std::isfinite(value))
-      internal::throw_input_error(Error_kind::bad_parameter, caller, ": the scalar field is ",
-                                  value, " at vertex ", get(vim, v), "; a finite value is needed");
+      throw_input_error(Error_kind::bad_parameter, caller, ": the scalar field is ", value, " at vertex ",
+                        get(vim, v), "; a finite value is needed");
   }
+}
+
+// `check_scalar_field()` of a vector indexed by the `vertex_index_map`, message starting with `caller`.
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+void check_scalar_field(const TriangleMesh& tm, const std::vector<double>& values, const std::string& caller,
+                        const NamedParameters& np = parameters::default_values())
+{
+  if (values.size() != num_vertices(tm))
+    throw_input_error(Error_kind::bad_parameter, caller, ": the scalar field has ", values.size(),
+                      " values for ", num_vertices(tm), " vertices");
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  for (auto v : vertices(tm))
+    if (!std::isfinite(values[get(vim, v)]))
+      throw_input_error(Error_kind::bad_parameter, caller, ": the scalar field is ", values[get(vim, v)],
+                        " at vertex ", get(vim, v), "; a finite value is needed");
+}
+
+} // namespace internal
+
+/// \name Scalar field checks
+/// @{
+
+/// Throws `Invalid_input` (`bad_parameter`) naming the first vertex whose value in `field` is
+/// NaN or infinite. O(n).
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `VertexListGraph`
+/// \tparam VertexScalarMap a readable vertex property map with `double` values
+/// \smaTParamNP
+/// \param tm the mesh
+/// \param field the scalar field
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
+template <class TriangleMesh, class VertexScalarMap,
+          class NamedParameters = parameters::Default_named_parameters>
+void check_scalar_field(const TriangleMesh& tm, const VertexScalarMap& field,
+                        const NamedParameters& np = parameters::default_values())
+{
+  internal::check_scalar_field(tm, field, "check_scalar_field", np);
 }
 
 /// Throws `Invalid_input` (`bad_parameter`) when `values` (indexed by the `vertex_index_map`)
 /// does not have one value per vertex, or a value is NaN or infinite. O(n).
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `VertexListGraph`
+/// \smaTParamNP
+/// \param tm the mesh
+/// \param values the values of the field, indexed by the `vertex_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 void check_scalar_field(const TriangleMesh& tm, const std::vector<double>& values,
-                        const std::string& caller,
                         const NamedParameters& np = parameters::default_values())
 {
-  if (values.size() != num_vertices(tm))
-    internal::throw_input_error(Error_kind::bad_parameter, caller, ": the scalar field has ",
-                                values.size(), " values for ", num_vertices(tm), " vertices");
-  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  for (auto v : vertices(tm))
-    if (!std::isfinite(values[get(vim, v)]))
-      internal::throw_input_error(Error_kind::bad_parameter, caller, ": the scalar field is ",
-                                  values[get(vim, v)], " at vertex ", get(vim, v),
-                                  "; a finite value is needed");
+  internal::check_scalar_field(tm, values, "check_scalar_field", np);
 }
 
 /// @}
+
+namespace internal {
+namespace reeb {
+
+// Throws unless every level is finite and no two are equal.
+inline void check_levels(const std::vector<double>& levels, const std::string& caller)
+{
+  for (double level : levels)
+    if (!std::isfinite(level))
+      throw_input_error(Error_kind::bad_parameter, caller, ": the level ", level, " is not finite");
+  std::vector<double> sorted = levels;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+    if (sorted[i] == sorted[i - 1])
+      throw_input_error(Error_kind::bad_parameter, caller, ": the level ", sorted[i],
+                        " is given twice; levels must be distinct");
+}
+
+// `insert_isocontours()` after its entry checks: composite functions that insert levels round
+// after round check the mesh once and call this.
+template <class TriangleMesh, class VertexScalarMap, class NamedParameters>
+Isocontour_insertion<TriangleMesh>
+insert_isocontours_unchecked(TriangleMesh& tm, VertexScalarMap field, const std::vector<double>& levels,
+                             const Isocontour_options<TriangleMesh>& options, const NamedParameters& np,
+                             const std::string& caller)
+{
+  auto vpm = internal::writable_vertex_point_map(tm, np);
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  GT gt = parameters::choose_parameter<GT>(parameters::get_parameter(np, internal_np::geom_traits));
+
+  Isocontour_insertion<TriangleMesh> result;
+  Contour_inserter<TriangleMesh, VertexScalarMap, decltype(vpm), GT, Isocontour_insertion<TriangleMesh>>
+      inserter(tm, field, vpm, gt, options.on_new_vertex);
+  Progress_reporter reporter(options.progress, levels.size(), caller);
+  const std::function<bool(double)> each_level = [&](double) {
+    reporter.advance();
+    return true;
+  };
+  inserter.run(levels, result, options.progress ? each_level : std::function<bool(double)>());
+  reporter.finish();
+  return result;
+}
+
+} // namespace reeb
+} // namespace internal
 
 /// \name Iso-contour insertion
 /// @{
@@ -186,9 +279,18 @@ void check_scalar_field(const TriangleMesh& tm, const std::vector<double>& value
 /// \param field the scalar field; finite at every vertex
 /// \param levels the iso-values, finite and pairwise distinct, in any order; a level outside the
 ///        range of the field inserts nothing and gives an empty contour
-/// \param np optional `vertex_point_map` (read-write), `geom_traits`, `vertex_index_map`,
-///        `face_index_map`
+/// \ingroup PkgSmaFieldsReeb
+/// \smaTParamNP
 /// \param options callbacks for new vertices and progress
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointWritable
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \returns the contours in the order of `levels`, and the origin of every new face
 ///
 /// \pre none beyond the checks listed under "throws"
@@ -203,60 +305,50 @@ template <class TriangleMesh, class VertexScalarMap,
           class NamedParameters = parameters::Default_named_parameters>
 Isocontour_insertion<TriangleMesh>
 insert_isocontours(TriangleMesh& tm, VertexScalarMap field, const std::vector<double>& levels,
-                   const NamedParameters& np = parameters::default_values(),
-                   const Isocontour_options<TriangleMesh>& options = Isocontour_options<TriangleMesh>())
+                   const Isocontour_options<TriangleMesh>& options = Isocontour_options<TriangleMesh>(),
+                   const NamedParameters& np = parameters::default_values())
 {
+  static_assert(internal::reads_double<VertexScalarMap> && internal::writes_double<VertexScalarMap>,
+                "insert_isocontours: the scalar field must be a read-write vertex property map with double values");
   const std::string caller = "insert_isocontours";
   Surface_requirements requirements;
   requirements.allow_degenerate_faces = false;
-  check_surface_mesh(tm, caller, requirements, np);
-  check_scalar_field(tm, field, caller, np);
-  std::vector<double> sorted = levels;
-  for (double level : levels)
-    if (!std::isfinite(level))
-      internal::throw_input_error(Error_kind::bad_parameter, caller, ": the level ", level,
-                                  " is not finite");
-  std::sort(sorted.begin(), sorted.end());
-  for (std::size_t i = 1; i < sorted.size(); ++i)
-    if (sorted[i] == sorted[i - 1])
-      internal::throw_input_error(Error_kind::bad_parameter, caller, ": the level ", sorted[i],
-                                  " is given twice; levels must be distinct");
-
-  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
-                                          get_property_map(CGAL::vertex_point, tm));
-  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  GT gt = parameters::choose_parameter<GT>(parameters::get_parameter(np, internal_np::geom_traits));
-
-  Isocontour_insertion<TriangleMesh> result;
-  internal::reeb::Contour_inserter<TriangleMesh, VertexScalarMap, decltype(vpm), GT,
-                                   Isocontour_insertion<TriangleMesh>>
-      inserter(tm, field, vpm, gt, options.on_new_vertex);
-  internal::Progress_reporter reporter(options.progress, levels.size(), caller);
-  const std::function<bool(double)> each_level = [&](double) {
-    reporter.advance();
-    return true;
-  };
-  inserter.run(levels, result, options.progress ? each_level : std::function<bool(double)>());
-  reporter.finish();
-  return result;
+  internal::check_surface_mesh(tm, caller, requirements, np);
+  internal::check_scalar_field(tm, field, caller, np);
+  internal::reeb::check_levels(levels, caller);
+  return internal::reeb::insert_isocontours_unchecked(tm, field, levels, options, np, caller);
 }
 
-/// Inserts the one iso-contour f = `alpha`; see `insert_isocontours()`. The origin of new faces
-/// is reported through `new_faces` when it is not null.
+/// Inserts the one iso-contour f = `alpha`; see `insert_isocontours()` (which also reports the
+/// origin of the new faces).
+/// \ingroup PkgSmaFieldsReeb
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph`
+/// \tparam VertexScalarMap as for `insert_isocontours()`
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh with finite coordinates and no zero-area face
+/// \param field the scalar field; finite at every vertex
+/// \param alpha the iso-value, finite
+/// \param options callbacks for new vertices and progress
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointWritable
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the contour
 /// \throws as `insert_isocontours()`
 template <class TriangleMesh, class VertexScalarMap,
           class NamedParameters = parameters::Default_named_parameters>
 Isocontour<TriangleMesh>
 insert_isocontour(TriangleMesh& tm, VertexScalarMap field, double alpha,
-                  const NamedParameters& np = parameters::default_values(),
                   const Isocontour_options<TriangleMesh>& options = Isocontour_options<TriangleMesh>(),
-                  std::vector<std::pair<typename boost::graph_traits<TriangleMesh>::face_descriptor,
-                                        typename boost::graph_traits<TriangleMesh>::face_descriptor>>*
-                      new_faces = nullptr)
+                  const NamedParameters& np = parameters::default_values())
 {
-  auto result = insert_isocontours(tm, field, std::vector<double>{alpha}, np, options);
-  if (new_faces)
-    *new_faces = std::move(result.new_faces);
+  auto result = insert_isocontours(tm, field, std::vector<double>{alpha}, options, np);
   return std::move(result.contours.front());
 }
 
@@ -267,6 +359,15 @@ insert_isocontour(TriangleMesh& tm, VertexScalarMap field, double alpha,
 
 /// The side of the face `f` with respect to α once the contour of α is in the mesh: true when
 /// it is below (one of its vertices has f < α). O(1).
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceGraph`
+/// \tparam VertexScalarMap a readable vertex property map with `double` values
+/// \param f a face of `tm`
+/// \param tm the mesh
+/// \param field the scalar field
+/// \param alpha the iso-value
+/// \returns true when `f` is below α
+/// \pre the contour of α is inserted (`is_isocontour_inserted()`)
 template <class TriangleMesh, class VertexScalarMap>
 bool is_below_isovalue(typename boost::graph_traits<TriangleMesh>::face_descriptor f,
                        const TriangleMesh& tm, const VertexScalarMap& field, double alpha)
@@ -276,6 +377,13 @@ bool is_below_isovalue(typename boost::graph_traits<TriangleMesh>::face_descript
 
 /// True when every face of `tm` lies on one side of α (all its vertices ≤ α or all ≥ α), that
 /// is, when the contour of α is made of edges of the mesh. O(n).
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexScalarMap a readable vertex property map with `double` values
+/// \param tm the mesh
+/// \param field the scalar field
+/// \param alpha the iso-value
+/// \returns true when the contour of α is inserted
 template <class TriangleMesh, class VertexScalarMap>
 bool is_isocontour_inserted(const TriangleMesh& tm, const VertexScalarMap& field, double alpha)
 {
@@ -294,6 +402,22 @@ bool is_isocontour_inserted(const TriangleMesh& tm, const VertexScalarMap& field
 
 /// The curves of the iso-contour f = α of a mesh where it is already inserted
 /// (`is_isocontour_inserted()`), traced with the rules of the file comment. O(n).
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \tparam VertexScalarMap a readable vertex property map with `double` values
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh
+/// \param field the scalar field
+/// \param alpha the iso-value
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the curves of the contour
 /// \throws Invalid_input (`bad_parameter`) when the contour of α is not made of edges, or the
 ///         field is not finite; the kinds of `check_surface_mesh()` for a bad mesh
 template <class TriangleMesh, class VertexScalarMap,
@@ -303,8 +427,8 @@ Isocontour<TriangleMesh> isocontour_curves(const TriangleMesh& tm, const VertexS
                                            const NamedParameters& np = parameters::default_values())
 {
   const std::string caller = "isocontour_curves";
-  check_surface_mesh(tm, caller, Surface_requirements(), np);
-  check_scalar_field(tm, field, caller, np);
+  internal::check_surface_mesh(tm, caller, Surface_requirements(), np);
+  internal::check_scalar_field(tm, field, caller, np);
   if (!is_isocontour_inserted(tm, field, alpha))
     internal::throw_input_error(Error_kind::bad_parameter, caller, ": the contour of ", alpha,
                                 " crosses faces; insert it first with insert_isocontours");
@@ -327,6 +451,13 @@ Isocontour<TriangleMesh> isocontour_curves(const TriangleMesh& tm, const VertexS
 /// to the middle of that value and the next larger one. Levels that cannot be placed (no double
 /// strictly between two consecutive values) and duplicates are dropped, so fewer than `n` may be
 /// returned; the result is sorted. O(n_V log n_V).
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `VertexListGraph`
+/// \tparam VertexScalarMap a readable vertex property map with `double` values
+/// \param tm the mesh
+/// \param field the scalar field
+/// \param n the number of levels wanted, ≥ 0
+/// \returns the levels, sorted
 /// \throws Invalid_input (`bad_parameter`) when n < 0 or the field is not finite
 template <class TriangleMesh, class VertexScalarMap>
 std::vector<double> levels_between_vertex_values(const TriangleMesh& tm,
@@ -336,7 +467,7 @@ std::vector<double> levels_between_vertex_values(const TriangleMesh& tm,
     internal::throw_input_error(Error_kind::bad_parameter,
                                 "levels_between_vertex_values: the number of levels is ", n,
                                 "; it must be at least 0");
-  check_scalar_field(tm, field, "levels_between_vertex_values");
+  internal::check_scalar_field(tm, field, "levels_between_vertex_values");
   std::vector<double> values;
   for (auto v : vertices(tm))
     values.push_back(get(field, v));

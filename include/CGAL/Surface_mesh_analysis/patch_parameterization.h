@@ -375,10 +375,24 @@ dijkstra_step(const Refined_mesh<K>& r, const Cut_mesh<K>& d,
 /// neighbours. With positive weights the inner boundaries come out convex
 /// (`report.non_convex_inner_boundaries`, decided exactly, is 0).
 ///
+/// \ingroup PkgSmaParameterization
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexUVMap read-write property map, vertex -> `Point_2` of a CGAL kernel
+/// \smaTParamNP
+/// \param tm the mesh (not modified)
 /// \param outer a border halfedge of the outer boundary; `null_halfedge()` for the longest one
 /// \param uv_map receives the UV of every vertex
 /// \param options as for `parameterize_disk()`; `Border_shape::given` reads the outer UVs
-/// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the report of the map, with the convexity of the inner boundaries
 /// \pre `tm` connected, genus 0, at least one boundary; no zero-area face unless uniform weights
 /// \complexity O(n) plus one sparse factorisation plus the certification
 /// \throws Invalid_input `wrong_topology` (genus and boundaries found, and the function to use),
@@ -458,10 +472,26 @@ Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
 /// placement does that, as at the ends of the links, those edges are split at their midpoints
 /// (`Patch_parameterization::split_chords`), which does not change the surface.
 ///
+/// \ingroup PkgSmaParameterization
 /// \tparam TriangleMesh a model of `FaceListGraph`
-/// \param np optional `vertex_point_map`, `geom_traits` (its kernel is that of the outputs),
-///        `vertex_index_map`, `face_index_map`
+/// \smaTParamNP
+/// \param tm the mesh (not modified)
+/// \param options the weights, the domain, the links and the progress callback
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \pre `tm` connected, genus 0, k >= 1 boundaries; no zero-area face unless uniform weights
+/// \returns the disk mesh cut open, the UV of its vertices, the steps and their links
 /// \complexity k steps, each O(n) to rebuild the cut surface plus one sparse factorisation; the
 ///        segment search is O(|outer| |inner|) per step, the walk O(faces crossed), Dijkstra
 ///        O(n log n)

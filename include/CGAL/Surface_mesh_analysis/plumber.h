@@ -272,7 +272,7 @@ plumber(const TriangleMesh& tm, const std::vector<double>& radii, const Plumber_
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const char* caller = "plumber_segmentation";
-  check_surface_mesh(tm, caller, Surface_requirements(), np);
+  internal::check_surface_mesh(tm, caller, Surface_requirements(), np);
   bubbles::check_radii(radii, caller);
   check_factors(options);
   const double epsilon = resolve_epsilon(tm, radii, options, np);
@@ -300,7 +300,7 @@ plumber(const TriangleMesh& tm, const std::vector<double>& radii, const Plumber_
     timings->classification_ms = clock() - t0;
 
   // 2. Tubes, fine to coarse, on the tracer's flat copy of the mesh.
-  auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, tm));
+  auto vpm = internal::vertex_point_map(tm, np);
   const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   auto fim = CGAL::get_initialized_face_index_map(tm, np);
@@ -327,7 +327,9 @@ plumber(const TriangleMesh& tm, const std::vector<double>& radii, const Plumber_
 ///
 /// \tparam ConcurrencyTag the vertex classification's (`CGAL::Sequential_tag`,
 ///         `CGAL::Parallel_tag` with TBB); the result is the same for every tag
+/// \ingroup PkgSmaSegmentation
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \smaTParamNP
 /// \param tm a manifold triangle mesh, closed or not, any number of components
 /// \param radii the scales R_1 < … < R_n: finite, positive, strictly increasing (for example
 ///        `automatic_radii()`); a tube is found at the first scale whose sphere goes around it,
@@ -335,15 +337,26 @@ plumber(const TriangleMesh& tm, const std::vector<double>& radii, const Plumber_
 /// \param options strict mode, ε, length limits
 /// \param np an optional sequence of named parameters among the ones listed below
 ///
-/// Named parameters of `np`:
-/// | name | description | type | default |
-/// |---|---|---|---|
-/// | `vertex_point_map` | the points of the vertices | a `ReadablePropertyMap` from `vertex_descriptor` to `%Point_3` | `get(CGAL::vertex_point, tm)` |
-/// | `geom_traits` | the kernel | a model of `Kernel` | deduced from the point type |
-/// | `vertex_index_map` | an index in [0, `num_vertices(tm)`) per vertex | a `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t` | the mesh's internal map, or one made on the fly |
-/// | `face_index_map` | an index in [0, `num_faces(tm)`) per face; the result's face indices are these | a `ReadablePropertyMap` from `face_descriptor` to `std::size_t` | the mesh's internal map, or one made on the fly |
-/// | `callback` | progress: called with the fraction done (the classification is the first 90 %); returning `false` cancels | a callable convertible to `Progress_callback`, `bool(double)` | none |
-///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \smaParamVertexIndex
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{an index of the faces of `tm` in [0\, `num_faces(tm)`)\, also the face indices of the result}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{callback}
+///     \cgalParamDescription{called with the fraction of the work done\, in [0\, 1]; returning `false` stops the computation\, which throws `Operation_cancelled`}
+///     \cgalParamType{a `Progress_callback`\, i.e. `std::function<bool(double)>`}
+///     \cgalParamDefault{none: no report\, no cancellation}
+///     \cgalParamExtra{the classification of the vertices is the first 90 % of the work}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 ///
 /// \returns every face in exactly one segment; tubes (with their caps after them) in the order
 ///          found, then bodies; a mesh without tube at any scale gives one body per component
@@ -371,10 +384,25 @@ plumber_segmentation(const TriangleMesh& tm, const std::vector<double>& radii,
 /// Writes the segment index of every face of a Plumber segmentation of `tm` into a face
 /// property map (per-element results in property maps: \ref developer_calling).
 ///
+/// \ingroup PkgSmaSegmentation
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam GeomTraits the kernel of the result
 /// \tparam FaceSegmentMap a model of `WritablePropertyMap` with `face_descriptor` as key type and
 ///         `std::size_t` as value type
+/// \smaTParamNP
+/// \param tm the triangle mesh
 /// \param result the output of `plumber_segmentation()` on `tm` with the same `face_index_map`
-/// \param np optional `face_index_map`
+/// \param face_segment receives the segment index of every face
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{the face index given to `plumber_segmentation()`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one\, otherwise one is built}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when `result` has not one entry per face of `tm`
 /// \note O(F).
 template <class TriangleMesh, class GeomTraits, class FaceSegmentMap,

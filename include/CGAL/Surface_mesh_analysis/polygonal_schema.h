@@ -87,8 +87,8 @@ struct Polygonal_schema
   /// Number of boundary circles: the cycles of border arcs chained end to start after gluing.
   std::size_t boundaries = 0;
 
-  /// The word of the schema, such as "a b a^-1 b^-1" or "a B1 a^-1 b B2 b^-1" (see the file's
-  /// documentation for the names); empty for a schema without sides.
+  /// \returns the word of the schema, such as "a b a^-1 b^-1" or "a B1 a^-1 b B2 b^-1" (see the
+  /// file's documentation for the names); empty for a schema without sides
   std::string word() const;
 };
 
@@ -202,6 +202,10 @@ inline std::string Polygonal_schema::word() const
 /// Gamma_{b-1}^-1, has 3b - 2 sides counted this way (the thesis says 3b, the count when p lies
 /// inside the surface and each boundary has its own path: the canonical form for g = 0, b >= 3).
 ///
+/// \ingroup PkgSmaCutGraph
+/// \param twin the other copy of every edge of the cycle, or `Polygonal_schema::npos`
+/// \returns the schema
+///
 /// Complexity: O(n).
 /// \throws Invalid_input (`bad_parameter`) when `twin` is empty, names an edge that does not
 ///   exist, glues an edge to itself, or is not an involution (`twin[twin[i]] != i`).
@@ -239,6 +243,10 @@ inline Polygonal_schema polygonal_schema(const std::vector<std::size_t>& twin)
 /// Only the labels, directions and border flags of the input sides are read; `first_edge`,
 /// `edge_count` and the topology fields are ignored.
 ///
+/// \ingroup PkgSmaCutGraph
+/// \param schema the schema to reduce
+/// \returns the steps, from the input to the canonical schema
+///
 /// Complexity: O(s^3) for s sides, plus O(s) per step to record it.
 /// \throws Invalid_input (`bad_parameter`) when `schema` has no side, a glued label does not occur
 ///   exactly twice in opposite directions, or a border label occurs twice, is inverted or is also
@@ -266,6 +274,10 @@ inline std::vector<Schema_reduction_step> canonical_schema_reduction(const Polyg
 ///
 /// Example: "a b c d e a^-1 b^-1 c^-1 d^-1 e^-1" (a 10-gon of genus 2 with two vertices) gives
 /// "a b a^-1 b^-1 c d c^-1 d^-1".
+///
+/// \ingroup PkgSmaCutGraph
+/// \param schema the schema
+/// \returns the canonical schema
 ///
 /// Complexity: O(s^3) for s sides.
 /// \throws Invalid_input as `canonical_schema_reduction()`.

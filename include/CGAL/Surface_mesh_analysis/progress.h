@@ -34,6 +34,7 @@ class Operation_cancelled : public Exception
 {
 public:
   /// Builds the exception for the operation named `operation`.
+  /// \param operation the name of the cancelled operation
   explicit Operation_cancelled(const std::string& operation)
     : Exception(operation + ": cancelled by the progress callback")
   {}

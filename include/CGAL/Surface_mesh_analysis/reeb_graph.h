@@ -19,6 +19,8 @@
 /// first Betti number arcs − nodes + components.
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/property_map_checks.h>
+#include <CGAL/Surface_mesh_analysis/internal/point_array.h>
 #include <CGAL/Surface_mesh_analysis/internal/reeb/extended_reeb_graph.h>
 #include <CGAL/Surface_mesh_analysis/internal/compiled/pl_reeb_graph.h>
 #include <CGAL/Surface_mesh_analysis/isocontours.h>
@@ -59,7 +61,10 @@ enum class Reeb_node_kind {
   component ///< a whole connected component that no contour crosses (both a minimum and a maximum)
 };
 
-/// A short stable name: "minimum", "maximum", "saddle", "regular", "component".
+/// A short stable name of a node kind.
+/// \ingroup PkgSmaFieldsReeb
+/// \param kind the kind
+/// \returns "minimum", "maximum", "saddle", "regular" or "component"
 inline const char* to_string(Reeb_node_kind kind)
 {
   switch (kind) {
@@ -89,7 +94,10 @@ enum class Reeb_area_shape {
   handle_like ///< two of its contours are joined beyond the area: the top or bottom of a handle
 };
 
-/// A short stable name: "simple", "degenerate", "handle-like".
+/// A short stable name of an area shape.
+/// \ingroup PkgSmaFieldsReeb
+/// \param shape the shape
+/// \returns "simple", "degenerate" or "handle-like"
 inline const char* to_string(Reeb_area_shape shape)
 {
   switch (shape) {
@@ -147,15 +155,17 @@ struct Reeb_graph
   std::vector<Arc> arcs;        ///< the arcs
   std::size_t components = 0;   ///< connected components of the graph (= of the mesh)
 
-  /// Independent cycles: arcs − nodes + components (the first Betti number).
+  /// \returns the number of independent cycles: arcs − nodes + components (the first Betti number)
   long cycle_count() const { return long(arcs.size()) - long(nodes.size()) + long(components); }
-  /// Number of nodes of a kind.
+  /// \param kind a node kind
+  /// \returns the number of nodes of that kind
   std::size_t count(Reeb_node_kind kind) const
   {
     return std::size_t(std::count_if(nodes.begin(), nodes.end(),
                                      [&](const Node& n) { return n.kind == kind; }));
   }
-  /// Number of arcs at node `i` (below + above).
+  /// \param i a node index
+  /// \returns the number of arcs at node `i` (below + above)
   std::size_t degree(std::size_t i) const
   {
     std::size_t d = 0;
@@ -163,7 +173,7 @@ struct Reeb_graph
       d += (a.lower == i) + (a.upper == i);
     return d;
   }
-  /// The graph as a `boost::adjacency_list` (vertex i = node i, one edge per arc, in order).
+  /// \returns the graph as a `boost::adjacency_list` (vertex i = node i, one edge per arc, in order)
   boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS> to_adjacency_list() const
   {
     boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS> g(nodes.size());
@@ -288,8 +298,22 @@ Pl_reeb_input pl_reeb_input(const TM& tm, const VertexScalarMap& field, const VI
 /// multiplicity m has degree m + 2. Each arc lists the regular vertices it represents and a
 /// polyline through the barycenters of groups of them.
 ///
+/// \ingroup PkgSmaFieldsReeb
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
 /// \tparam VertexScalarMap readable vertex property map with `double` values
-/// \param np optional `vertex_point_map`, `vertex_index_map`
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
+/// \param field the scalar field, finite
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the Reeb graph
 /// \throws Invalid_input: the kinds of `check_surface_mesh()`; `bad_parameter` for a NaN or
 ///         infinite value. (`Internal_error` would signal an internal inconsistency.)
 /// \note O((n + m) log m) amortized for m edges: union-find over edge pieces between critical
@@ -300,10 +324,12 @@ template <class TriangleMesh, class VertexScalarMap,
 Reeb_graph<TriangleMesh> pl_reeb_graph(const TriangleMesh& tm, const VertexScalarMap& field,
                                        const NamedParameters& np = parameters::default_values())
 {
+  static_assert(internal::reads_double<VertexScalarMap>,
+                "pl_reeb_graph: the field must be a readable vertex property map with double values");
   using Traits = boost::graph_traits<TriangleMesh>;
   using vertex_descriptor = typename Traits::vertex_descriptor;
-  check_surface_mesh(tm, "pl_reeb_graph", Surface_requirements(), np);
-  check_scalar_field(tm, field, "pl_reeb_graph", np);
+  internal::check_surface_mesh(tm, "pl_reeb_graph", Surface_requirements(), np);
+  internal::check_scalar_field(tm, field, "pl_reeb_graph", np);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   auto vpm = internal::vertex_point_map(tm, np);
   const std::size_t n = num_vertices(tm);
@@ -317,8 +343,7 @@ Reeb_graph<TriangleMesh> pl_reeb_graph(const TriangleMesh& tm, const VertexScala
 
   // nodes, arcs; then merge the nodes of degree 2
   const auto point_of = [&](std::size_t i) {
-    const auto& p = get(vpm, by_index[i]);
-    return std::array<double, 3>{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    return internal::to_array(get(vpm, by_index[i]));
   };
   const std::size_t k = out.critical.size();
   std::vector<std::size_t> down(k, 0), up(k, 0);
@@ -441,6 +466,7 @@ struct Extended_reeb_graph
   std::size_t regions_with_genus = 0;                  ///< regions still of genus ≥ 1 at the end
   /// The ER graph as a bipartite graph: vertices 0 … R−1 the regions, R … R+C−1 the contours
   /// (connecting points), one edge between each contour and each of its two regions.
+  /// \returns the bipartite graph
   boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> er_graph() const
   {
     boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> g(regions.size() + contours.size());
@@ -482,6 +508,267 @@ struct Extended_reeb_options
 ///         `level_count` < 1 and no level is given; `Operation_cancelled` when
 ///         `options.progress` returns false.
 /// \note O(R (n log n + K)) for R rounds: each round re-labels the regions.
+namespace internal {
+namespace reeb {
+
+// The regions between the contours inserted so far, with their χ and boundary count; returns
+// the regions of genus ≥ 1.
+template <class TriangleMesh>
+std::vector<std::size_t> label_regions(
+    const TriangleMesh& tm, const std::vector<Isocontour<TriangleMesh>>& all_contours,
+    std::unordered_map<typename boost::graph_traits<TriangleMesh>::face_descriptor, std::size_t,
+                       boost::hash<typename boost::graph_traits<TriangleMesh>::face_descriptor>>& region_of,
+    std::vector<std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>>& regions,
+    std::vector<long>& chi, std::vector<std::size_t>& boundaries)
+{
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  std::unordered_set<halfedge_descriptor, boost::hash<halfedge_descriptor>> cuts;
+  for (const auto& c : all_contours)
+    for (const auto& curve : c.curves)
+      cuts.insert(curve.halfedges.begin(), curve.halfedges.end());
+  regions = face_regions(tm, cuts, region_of);
+  chi.assign(regions.size(), 0);
+  boundaries.assign(regions.size(), 0);
+  std::vector<std::size_t> with_genus;
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    region_topology(tm, regions[r], r, region_of, chi[r], boundaries[r]);
+    if ((2 - chi[r] - long(boundaries[r])) / 2 >= 1)
+      with_genus.push_back(r);
+  }
+  return with_genus;
+}
+
+// One new level per region of genus >= 1: between the median of its vertex values and the next
+// value the field takes anywhere (so it never touches a vertex). Sorted, without duplicates.
+template <class TriangleMesh, class VertexScalarMap>
+std::vector<double> refinement_levels(
+    const TriangleMesh& tm, const VertexScalarMap& field,
+    const std::vector<std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>>& regions,
+    const std::vector<std::size_t>& with_genus)
+{
+  std::vector<double> all_values;
+  for (auto v : vertices(tm))
+    all_values.push_back(get(field, v));
+  std::sort(all_values.begin(), all_values.end());
+  all_values.erase(std::unique(all_values.begin(), all_values.end()), all_values.end());
+  std::vector<double> next_levels;
+  for (std::size_t r : with_genus) {
+    std::vector<double> vals;
+    for (auto f : regions[r])
+      for (auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+        vals.push_back(get(field, target(h, tm)));
+    std::sort(vals.begin(), vals.end());
+    vals.erase(std::unique(vals.begin(), vals.end()), vals.end());
+    if (vals.size() < 3)
+      continue; // only contour values: cannot be cut further
+    // from the median outwards, the first value followed by a gap that holds a double
+    const std::size_t mid = (vals.size() - 1) / 2;
+    for (std::size_t step = 0; step <= mid + 1; ++step) {
+      bool placed = false;
+      for (int sign : {+1, -1}) {
+        const long i = long(mid) + sign * long(step);
+        if (i < 1 || i + 1 >= long(vals.size()))
+          continue; // never the region's extreme values (its contour levels)
+        const double m = vals[std::size_t(i)];
+        auto it = std::upper_bound(all_values.begin(), all_values.end(), m);
+        if (it == all_values.end())
+          continue;
+        const double level = m + (*it - m) / 2;
+        if (m < level && level < *it) {
+          next_levels.push_back(level);
+          placed = true;
+          break;
+        }
+      }
+      if (placed)
+        break;
+    }
+  }
+  std::sort(next_levels.begin(), next_levels.end());
+  next_levels.erase(std::unique(next_levels.begin(), next_levels.end()), next_levels.end());
+  return next_levels;
+}
+
+// The sorted levels and the contours of `er`, each with its level index, its two regions and
+// the barycenter of its vertices.
+template <class TriangleMesh, class PointOf, class RegionOf>
+void set_er_contours(const TriangleMesh& tm, const std::vector<Isocontour<TriangleMesh>>& all_contours,
+                     const RegionOf& region_of, const PointOf& point_of, Extended_reeb_graph<TriangleMesh>& er)
+{
+  for (const auto& c : all_contours)
+    er.levels.push_back(c.value);
+  std::sort(er.levels.begin(), er.levels.end());
+  for (const auto& c : all_contours) {
+    const std::size_t level =
+        std::size_t(std::lower_bound(er.levels.begin(), er.levels.end(), c.value) - er.levels.begin());
+    for (const auto& curve : c.curves) {
+      Reeb_contour<TriangleMesh> rc;
+      rc.level = level;
+      rc.curve = curve;
+      rc.below = region_of.at(face(curve.halfedges.front(), tm));
+      rc.above = region_of.at(face(opposite(curve.halfedges.front(), tm), tm));
+      for (auto h : curve.halfedges) {
+        const auto p = point_of(source(h, tm));
+        for (int d = 0; d < 3; ++d)
+          rc.barycenter[std::size_t(d)] += p[std::size_t(d)] / double(curve.halfedges.size());
+      }
+      er.contours.push_back(std::move(rc));
+    }
+  }
+}
+
+// The regions of `er`: faces, topology, area barycenter, mean field value.
+template <class TriangleMesh, class VertexScalarMap, class PointOf>
+void set_er_regions(const TriangleMesh& tm, const VertexScalarMap& field,
+                    const std::vector<std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>>& regions,
+                    const std::vector<long>& chi, const std::vector<std::size_t>& boundaries,
+                    const PointOf& point_of, Extended_reeb_graph<TriangleMesh>& er)
+{
+  er.regions.resize(regions.size());
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    auto& R = er.regions[r];
+    R.faces = regions[r];
+    R.euler_characteristic = chi[r];
+    R.boundary_components = boundaries[r];
+    R.genus = (2 - chi[r] - long(boundaries[r])) / 2;
+    double area = 0, sum = 0;
+    std::size_t count = 0;
+    for (auto f : R.faces) {
+      auto h = halfedge(f, tm);
+      const auto a = point_of(source(h, tm)), b = point_of(target(h, tm)), c = point_of(target(next(h, tm), tm));
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      const double cr[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+      const double A = 0.5 * std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+      for (int d = 0; d < 3; ++d)
+        R.barycenter[std::size_t(d)] += A * (a[std::size_t(d)] + b[std::size_t(d)] + c[std::size_t(d)]) / 3;
+      area += A;
+      for (auto hv : CGAL::halfedges_around_face(h, tm)) {
+        sum += get(field, target(hv, tm));
+        ++count;
+      }
+    }
+    if (area > 0)
+      for (double& x : R.barycenter)
+        x /= area;
+    R.value = count ? sum / double(count) : 0;
+  }
+}
+
+// Links regions and contours, and classifies every region (minimum, maximum, regular, saddle,
+// component) and the shape of the areas with several contours.
+template <class TriangleMesh>
+void classify_er_regions(Extended_reeb_graph<TriangleMesh>& er)
+{
+  for (std::size_t c = 0; c < er.contours.size(); ++c) {
+    er.regions[er.contours[c].below].contours_above.push_back(c);
+    er.regions[er.contours[c].above].contours_below.push_back(c);
+  }
+  for (auto& R : er.regions) {
+    const std::size_t down = R.contours_below.size(), up = R.contours_above.size();
+    if (down == 0 && up == 0)
+      R.kind = Reeb_node_kind::component;
+    else if (down == 0)
+      R.kind = Reeb_node_kind::minimum;
+    else if (up == 0)
+      R.kind = Reeb_node_kind::maximum;
+    else if (down == 1 && up == 1 && R.genus == 0) {
+      const bool closed_below = er.contours[R.contours_below[0]].curve.closed;
+      const bool closed_above = er.contours[R.contours_above[0]].curve.closed;
+      const std::size_t expected = closed_below ? 2 : 1;
+      R.kind = (closed_below == closed_above && R.boundary_components == expected)
+                   ? Reeb_node_kind::regular
+                   : Reeb_node_kind::saddle;
+    } else
+      R.kind = Reeb_node_kind::saddle;
+    R.multiple_contours = (R.kind == Reeb_node_kind::minimum && up >= 2) ||
+                          (R.kind == Reeb_node_kind::maximum && down >= 2);
+  }
+  for (std::size_t r = 0; r < er.regions.size(); ++r)
+    if (er.regions[r].multiple_contours)
+      er.regions[r].shape = area_shape(er, r);
+}
+
+// The merged graph of `er`: one node per critical region, one arc from each critical region
+// upwards through each contour above it, across the chain of regular regions.
+template <class TriangleMesh>
+void merge_regular_regions(Extended_reeb_graph<TriangleMesh>& er)
+{
+  auto& g = er.graph;
+  for (std::size_t r = 0; r < er.regions.size(); ++r) {
+    auto& R = er.regions[r];
+    if (R.kind == Reeb_node_kind::regular)
+      continue;
+    R.node = g.nodes.size();
+    typename Reeb_graph<TriangleMesh>::Node node;
+    node.kind = R.kind;
+    node.value = R.value;
+    node.position = R.barycenter;
+    node.region = r;
+    node.shape = R.shape;
+    g.nodes.push_back(node);
+  }
+  for (std::size_t r = 0; r < er.regions.size(); ++r) {
+    if (er.regions[r].kind == Reeb_node_kind::regular)
+      continue;
+    for (std::size_t c0 : er.regions[r].contours_above) {
+      typename Reeb_graph<TriangleMesh>::Arc arc;
+      arc.lower = er.regions[r].node;
+      arc.polyline.push_back(er.regions[r].barycenter);
+      std::size_t c = c0;
+      for (std::size_t guard = 0; guard <= er.regions.size(); ++guard) {
+        arc.contours.push_back(c);
+        arc.polyline.push_back(er.contours[c].barycenter);
+        const std::size_t next_region = er.contours[c].above;
+        auto& R = er.regions[next_region];
+        if (R.kind != Reeb_node_kind::regular) {
+          arc.upper = R.node;
+          arc.polyline.push_back(R.barycenter);
+          break;
+        }
+        R.arc = g.arcs.size();
+        arc.regions.push_back(next_region);
+        arc.polyline.push_back(R.barycenter);
+        c = R.contours_above.front();
+      }
+      g.arcs.push_back(std::move(arc));
+    }
+  }
+  set_components(g);
+}
+
+} // namespace reeb
+} // namespace internal
+
+/// The extended Reeb graph of `field` (Section 3.2.1). Inserts the contours of the levels into
+/// `tm` (the mesh is modified, `field` is written for the new vertices), labels the regions
+/// between them, computes their χ, boundary count and genus, inserts one more level in the
+/// middle of the vertex values of every region of genus ≥ 1 until none is left (or
+/// `max_refinement_rounds`), classifies the regions and merges chains of regular regions into
+/// arcs. Every level chosen by the function lies strictly between vertex values, so contours
+/// never touch a vertex.
+///
+/// \ingroup PkgSmaFieldsReeb
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph`
+/// \tparam VertexScalarMap read-write vertex property map (double) that grows with the mesh
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh with no zero-area face (modified: the contours are inserted)
+/// \param field the scalar field, finite; written for the new vertices
+/// \param options the levels, the refinement rounds and the progress callback
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointWritable
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the extended Reeb graph
+/// \throws Invalid_input: the kinds of `insert_isocontours()`; `bad_parameter` when
+///         `level_count` < 1 and no level is given; `Operation_cancelled` when
+///         `options.progress` returns false.
+/// \note O(R (n log n + K)) for R rounds: each round re-labels the regions.
 template <class TriangleMesh, class VertexScalarMap,
           class NamedParameters = parameters::Default_named_parameters>
 Extended_reeb_graph<TriangleMesh>
@@ -489,22 +776,22 @@ extended_reeb_graph(TriangleMesh& tm, VertexScalarMap field,
                     const Extended_reeb_options& options = Extended_reeb_options(),
                     const NamedParameters& np = parameters::default_values())
 {
+  static_assert(internal::reads_double<VertexScalarMap> && internal::writes_double<VertexScalarMap>,
+                "extended_reeb_graph: the scalar field must be a read-write vertex property map with double values");
   using Traits = boost::graph_traits<TriangleMesh>;
-  using halfedge_descriptor = typename Traits::halfedge_descriptor;
   using face_descriptor = typename Traits::face_descriptor;
   const std::string caller = "extended_reeb_graph";
   Surface_requirements requirements;
   requirements.allow_degenerate_faces = false;
-  check_surface_mesh(tm, caller, requirements, np);
-  check_scalar_field(tm, field, caller, np);
+  internal::check_surface_mesh(tm, caller, requirements, np);
+  internal::check_scalar_field(tm, field, caller, np);
   if (options.levels.empty() && options.level_count < 1)
     internal::throw_input_error(Error_kind::bad_parameter, caller, ": level_count is ",
                                 options.level_count, "; at least one level is needed");
+  if (!options.levels.empty())
+    internal::reeb::check_levels(options.levels, caller);
   auto vpm = internal::vertex_point_map(tm, np);
-  const auto point_of = [&](typename Traits::vertex_descriptor v) {
-    const auto& p = get(vpm, v);
-    return std::array<double, 3>{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-  };
+  const auto point_of = [&](typename Traits::vertex_descriptor v) { return internal::to_array(get(vpm, v)); };
 
   Extended_reeb_graph<TriangleMesh> er;
   std::vector<double> next_levels =
@@ -535,195 +822,26 @@ extended_reeb_graph(TriangleMesh& tm, VertexScalarMap field,
           report(round_begin + 0.9 * (round_end - round_begin) * x);
           return true;
         };
-      auto inserted = insert_isocontours(tm, field, next_levels, np, iso_options);
+      // the mesh and the field were checked at the entry; insertion keeps them valid
+      auto inserted = internal::reeb::insert_isocontours_unchecked(tm, field, next_levels, iso_options, np, caller);
       for (auto& c : inserted.contours)
         all_contours.push_back(std::move(c));
     }
-    // regions between the contours
-    std::unordered_set<halfedge_descriptor, boost::hash<halfedge_descriptor>> cuts;
-    for (const auto& c : all_contours)
-      for (const auto& curve : c.curves)
-        cuts.insert(curve.halfedges.begin(), curve.halfedges.end());
-    regions = internal::reeb::face_regions(tm, cuts, region_of);
-    chi.assign(regions.size(), 0);
-    boundaries.assign(regions.size(), 0);
-    std::vector<std::size_t> with_genus;
-    for (std::size_t r = 0; r < regions.size(); ++r) {
-      internal::reeb::region_topology(tm, regions[r], r, region_of, chi[r], boundaries[r]);
-      if ((2 - chi[r] - long(boundaries[r])) / 2 >= 1)
-        with_genus.push_back(r);
-    }
+    const std::vector<std::size_t> with_genus =
+        internal::reeb::label_regions(tm, all_contours, region_of, regions, chi, boundaries);
     report(round_end);
     er.refinement_rounds = std::size_t(round);
     er.regions_with_genus = with_genus.size();
     if (with_genus.empty() || round >= options.max_refinement_rounds)
       break;
-    // one new level per region of genus >= 1: between the median of its vertex values and the
-    // next value the field takes anywhere (so it never touches a vertex)
-    std::vector<double> all_values;
-    for (auto v : vertices(tm))
-      all_values.push_back(get(field, v));
-    std::sort(all_values.begin(), all_values.end());
-    all_values.erase(std::unique(all_values.begin(), all_values.end()), all_values.end());
-    next_levels.clear();
-    for (std::size_t r : with_genus) {
-      std::vector<double> vals;
-      for (auto f : regions[r])
-        for (auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-          vals.push_back(get(field, target(h, tm)));
-      std::sort(vals.begin(), vals.end());
-      vals.erase(std::unique(vals.begin(), vals.end()), vals.end());
-      if (vals.size() < 3)
-        continue; // only contour values: cannot be cut further
-      // from the median outwards, the first value followed by a gap that holds a double
-      const std::size_t mid = (vals.size() - 1) / 2;
-      for (std::size_t step = 0; step <= mid + 1; ++step) {
-        bool placed = false;
-        for (int sign : {+1, -1}) {
-          const long i = long(mid) + sign * long(step);
-          if (i < 1 || i + 1 >= long(vals.size()))
-            continue; // never the region's extreme values (its contour levels)
-          const double m = vals[std::size_t(i)];
-          auto it = std::upper_bound(all_values.begin(), all_values.end(), m);
-          if (it == all_values.end())
-            continue;
-          const double level = m + (*it - m) / 2;
-          if (m < level && level < *it) {
-            next_levels.push_back(level);
-            placed = true;
-            break;
-          }
-        }
-        if (placed)
-          break;
-      }
-    }
-    std::sort(next_levels.begin(), next_levels.end());
-    next_levels.erase(std::unique(next_levels.begin(), next_levels.end()), next_levels.end());
+    next_levels = internal::reeb::refinement_levels(tm, field, regions, with_genus);
     if (next_levels.empty())
       break;
   }
-
-  // levels, contours
-  for (const auto& c : all_contours)
-    er.levels.push_back(c.value);
-  std::sort(er.levels.begin(), er.levels.end());
-  for (const auto& c : all_contours) {
-    const std::size_t level =
-        std::size_t(std::lower_bound(er.levels.begin(), er.levels.end(), c.value) - er.levels.begin());
-    for (const auto& curve : c.curves) {
-      Reeb_contour<TriangleMesh> rc;
-      rc.level = level;
-      rc.curve = curve;
-      rc.below = region_of.at(face(curve.halfedges.front(), tm));
-      rc.above = region_of.at(face(opposite(curve.halfedges.front(), tm), tm));
-      for (auto h : curve.halfedges) {
-        const auto p = point_of(source(h, tm));
-        for (int d = 0; d < 3; ++d)
-          rc.barycenter[std::size_t(d)] += p[std::size_t(d)] / double(curve.halfedges.size());
-      }
-      er.contours.push_back(std::move(rc));
-    }
-  }
-  // regions
-  er.regions.resize(regions.size());
-  for (std::size_t r = 0; r < regions.size(); ++r) {
-    auto& R = er.regions[r];
-    R.faces = regions[r];
-    R.euler_characteristic = chi[r];
-    R.boundary_components = boundaries[r];
-    R.genus = (2 - chi[r] - long(boundaries[r])) / 2;
-    double area = 0, sum = 0;
-    std::size_t count = 0;
-    for (auto f : R.faces) {
-      auto h = halfedge(f, tm);
-      const auto a = point_of(source(h, tm)), b = point_of(target(h, tm)), c = point_of(target(next(h, tm), tm));
-      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      const double cr[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-      const double A = 0.5 * std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
-      for (int d = 0; d < 3; ++d)
-        R.barycenter[std::size_t(d)] += A * (a[std::size_t(d)] + b[std::size_t(d)] + c[std::size_t(d)]) / 3;
-      area += A;
-      for (auto hv : CGAL::halfedges_around_face(h, tm)) {
-        sum += get(field, target(hv, tm));
-        ++count;
-      }
-    }
-    if (area > 0)
-      for (double& x : R.barycenter)
-        x /= area;
-    R.value = count ? sum / double(count) : 0;
-  }
-  for (std::size_t c = 0; c < er.contours.size(); ++c) {
-    er.regions[er.contours[c].below].contours_above.push_back(c);
-    er.regions[er.contours[c].above].contours_below.push_back(c);
-  }
-  for (auto& R : er.regions) {
-    const std::size_t down = R.contours_below.size(), up = R.contours_above.size();
-    if (down == 0 && up == 0)
-      R.kind = Reeb_node_kind::component;
-    else if (down == 0)
-      R.kind = Reeb_node_kind::minimum;
-    else if (up == 0)
-      R.kind = Reeb_node_kind::maximum;
-    else if (down == 1 && up == 1 && R.genus == 0) {
-      const bool closed_below = er.contours[R.contours_below[0]].curve.closed;
-      const bool closed_above = er.contours[R.contours_above[0]].curve.closed;
-      const std::size_t expected = closed_below ? 2 : 1;
-      R.kind = (closed_below == closed_above && R.boundary_components == expected)
-                   ? Reeb_node_kind::regular
-                   : Reeb_node_kind::saddle;
-    } else
-      R.kind = Reeb_node_kind::saddle;
-    R.multiple_contours = (R.kind == Reeb_node_kind::minimum && up >= 2) ||
-                          (R.kind == Reeb_node_kind::maximum && down >= 2);
-  }
-  for (std::size_t r = 0; r < er.regions.size(); ++r)
-    if (er.regions[r].multiple_contours)
-      er.regions[r].shape = internal::reeb::area_shape(er, r);
-  // merged graph: nodes = critical regions
-  auto& g = er.graph;
-  for (std::size_t r = 0; r < er.regions.size(); ++r) {
-    auto& R = er.regions[r];
-    if (R.kind == Reeb_node_kind::regular)
-      continue;
-    R.node = g.nodes.size();
-    typename Reeb_graph<TriangleMesh>::Node node;
-    node.kind = R.kind;
-    node.value = R.value;
-    node.position = R.barycenter;
-    node.region = r;
-    node.shape = R.shape;
-    g.nodes.push_back(node);
-  }
-  // arcs: from each critical region upwards through each contour above it, across regular regions
-  for (std::size_t r = 0; r < er.regions.size(); ++r) {
-    if (er.regions[r].kind == Reeb_node_kind::regular)
-      continue;
-    for (std::size_t c0 : er.regions[r].contours_above) {
-      typename Reeb_graph<TriangleMesh>::Arc arc;
-      arc.lower = er.regions[r].node;
-      arc.polyline.push_back(er.regions[r].barycenter);
-      std::size_t c = c0;
-      for (std::size_t guard = 0; guard <= er.regions.size(); ++guard) {
-        arc.contours.push_back(c);
-        arc.polyline.push_back(er.contours[c].barycenter);
-        const std::size_t next_region = er.contours[c].above;
-        auto& R = er.regions[next_region];
-        if (R.kind != Reeb_node_kind::regular) {
-          arc.upper = R.node;
-          arc.polyline.push_back(R.barycenter);
-          break;
-        }
-        R.arc = g.arcs.size();
-        arc.regions.push_back(next_region);
-        arc.polyline.push_back(R.barycenter);
-        c = R.contours_above.front();
-      }
-      g.arcs.push_back(std::move(arc));
-    }
-  }
-  internal::reeb::set_components(g);
+  internal::reeb::set_er_contours(tm, all_contours, region_of, point_of, er);
+  internal::reeb::set_er_regions(tm, field, regions, chi, boundaries, point_of, er);
+  internal::reeb::classify_er_regions(er);
+  internal::reeb::merge_regular_regions(er);
   reporter.finish();
   return er;
 }

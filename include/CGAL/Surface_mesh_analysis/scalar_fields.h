@@ -25,6 +25,8 @@
 ///   deformation that keeps the mesh (the affine-invariance of Section 3.4).
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/point_array.h>
+#include <CGAL/Surface_mesh_analysis/internal/property_map_checks.h>
 #include <CGAL/Surface_mesh_analysis/internal/reeb/harmonic_field.h>
 #include <CGAL/Surface_mesh_analysis/internal/compiled/sparse_solvers.h>
 #include <CGAL/Surface_mesh_analysis/isocontours.h>
@@ -47,6 +49,7 @@
 #include <limits>
 #include <queue>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -60,18 +63,24 @@ template <class TM, class NP>
 std::array<double, 3> point_of(const TM& tm, typename boost::graph_traits<TM>::vertex_descriptor v,
                                const NP& np)
 {
-  auto vpm = internal::vertex_point_map(tm, np);
-  const auto& p = get(vpm, v);
-  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  return to_array(get(internal::vertex_point_map(tm, np), v));
 }
 
-inline void check_finite_vector(const std::array<double, 3>& d, const char* caller, const char* what)
+template <class PointOrVector>
+void check_finite_vector(const PointOrVector& d, const char* caller, const char* what)
 {
-  for (double c : d)
+  for (double c : to_array(d))
     if (!std::isfinite(c))
       internal::throw_input_error(Error_kind::bad_parameter, caller, ": the ", what,
                                   " has a non-finite coordinate");
 }
+
+// CGAL's heat method (intrinsic Delaunay) on the `vertex_point_map` and `geom_traits` of `np`.
+template <class TriangleMesh, class NamedParameters>
+using Heat_distances = CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<
+    TriangleMesh, CGAL::Heat_method_3::Intrinsic_Delaunay,
+    typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type, CGAL::Default,
+    typename GetGeomTraits<TriangleMesh, NamedParameters>::type>;
 
 } // namespace reeb
 } // namespace internal
@@ -80,22 +89,40 @@ inline void check_finite_vector(const std::array<double, 3>& d, const char* call
 /// @{
 
 /// Height along `direction`: f(v) = ⟨p(v), d⟩ (d need not be unit; it is used as given).
-/// \param direction finite, non-zero
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexScalarMap a writable vertex property map with `double` values
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
+/// \param direction finite, non-zero, a `Vector_3` of the `geom_traits`
 /// \param field writable vertex property map (double)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input: the kinds of `check_surface_mesh()`; `bad_parameter` for a zero or
 ///         non-finite direction. O(n).
 template <class TriangleMesh, class VertexScalarMap,
           class NamedParameters = parameters::Default_named_parameters>
-void height_field(const TriangleMesh& tm, const std::array<double, 3>& direction,
+void height_field(const TriangleMesh& tm,
+                  const typename GetGeomTraits<TriangleMesh, NamedParameters>::type::Vector_3& direction,
                   VertexScalarMap field, const NamedParameters& np = parameters::default_values())
 {
-  check_surface_mesh(tm, "height_field", Surface_requirements(), np);
+  static_assert(internal::writes_double<VertexScalarMap>,
+                "height_field: the field must be a writable vertex property map with double values");
+  internal::check_surface_mesh(tm, "height_field", Surface_requirements(), np);
   internal::reeb::check_finite_vector(direction, "height_field", "direction");
-  if (direction[0] == 0 && direction[1] == 0 && direction[2] == 0)
+  const std::array<double, 3> d = internal::to_array(direction);
+  if (d[0] == 0 && d[1] == 0 && d[2] == 0)
     internal::throw_input_error(Error_kind::bad_parameter, "height_field: the direction is zero");
   for (auto v : vertices(tm)) {
     const auto p = internal::reeb::point_of(tm, v, np);
-    put(field, v, p[0] * direction[0] + p[1] * direction[1] + p[2] * direction[2]);
+    put(field, v, p[0] * d[0] + p[1] * d[1] + p[2] * d[2]);
   }
 }
 
@@ -115,13 +142,27 @@ struct Pca_direction
 /// PCA of the unit face normals (Section 3.2.2): the eigenvector of the largest eigenvalue of
 /// A = (1/n_F) Σ n_i n_iᵀ, or of its weighted variant A = Σ w_i n_i n_iᵀ / Σ w_i with the face
 /// areas as weights when `area_weighted` is true. Degenerate faces (no normal) are skipped.
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
+/// \param area_weighted whether the normals are weighted by the face areas
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the direction and the spectrum
 /// \throws Invalid_input: the kinds of `check_surface_mesh()`; `degenerate_face` when every
 ///         face is degenerate. O(n).
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Pca_direction pca_height_direction(const TriangleMesh& tm, bool area_weighted = false,
                                    const NamedParameters& np = parameters::default_values())
 {
-  check_surface_mesh(tm, "pca_height_direction", Surface_requirements(), np);
+  internal::check_surface_mesh(tm, "pca_height_direction", Surface_requirements(), np);
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
   double total = 0;
   for (auto f : faces(tm)) {
@@ -159,6 +200,23 @@ Pca_direction pca_height_direction(const TriangleMesh& tm, bool area_weighted = 
 }
 
 /// Height along the PCA direction of `pca_height_direction()`; returns that direction.
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexScalarMap a writable vertex property map with `double` values
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
+/// \param field writable vertex property map (double)
+/// \param area_weighted as for `pca_height_direction()`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the direction, as `pca_height_direction()`
 /// \throws as `pca_height_direction()`. O(n).
 template <class TriangleMesh, class VertexScalarMap,
           class NamedParameters = parameters::Default_named_parameters>
@@ -166,19 +224,36 @@ Pca_direction pca_height_field(const TriangleMesh& tm, VertexScalarMap field,
                                bool area_weighted = false,
                                const NamedParameters& np = parameters::default_values())
 {
+  static_assert(internal::writes_double<VertexScalarMap>,
+                "pca_height_field: the field must be a writable vertex property map with double values");
+  using Vector_3 = typename GetGeomTraits<TriangleMesh, NamedParameters>::type::Vector_3;
   const Pca_direction d = pca_height_direction(tm, area_weighted, np);
-  height_field(tm, d.direction, field, np);
+  height_field(tm, Vector_3(d.direction[0], d.direction[1], d.direction[2]), field, np);
   return d;
 }
 
 /// The barycenter of the vertices (the mean of their points; "due to its linear dependence on
-/// all the vertices, stable to small perturbations", Section 3.2.2).
+/// all the vertices, stable to small perturbations", Section 3.2.2), computed in doubles.
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns a `Point_3` of the `geom_traits`
 /// \throws the kinds of `check_surface_mesh()`. O(n).
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
-std::array<double, 3> vertex_barycenter(const TriangleMesh& tm,
-                                        const NamedParameters& np = parameters::default_values())
+typename GetGeomTraits<TriangleMesh, NamedParameters>::type::Point_3
+vertex_barycenter(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
-  check_surface_mesh(tm, "vertex_barycenter", Surface_requirements(), np);
+  internal::check_surface_mesh(tm, "vertex_barycenter", Surface_requirements(), np);
   std::array<double, 3> c{{0, 0, 0}};
   std::size_t n = 0;
   for (auto v : vertices(tm)) {
@@ -189,21 +264,41 @@ std::array<double, 3> vertex_barycenter(const TriangleMesh& tm,
   }
   for (double& x : c)
     x /= double(n);
-  return c;
+  return typename GetGeomTraits<TriangleMesh, NamedParameters>::type::Point_3(c[0], c[1], c[2]);
 }
 
-/// Euclidean distance from `center`: f(v) = ‖p(v) − c‖.
+/// Euclidean distance from `center`: f(v) = ‖p(v) − c‖, computed in doubles.
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexScalarMap a writable vertex property map with `double` values
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
+/// \param center a finite `Point_3` of the `geom_traits`
+/// \param field writable vertex property map (double)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \throws the kinds of `check_surface_mesh()`; `bad_parameter` for a non-finite center. O(n).
 template <class TriangleMesh, class VertexScalarMap,
           class NamedParameters = parameters::Default_named_parameters>
-void distance_field(const TriangleMesh& tm, const std::array<double, 3>& center,
+void distance_field(const TriangleMesh& tm,
+                    const typename GetGeomTraits<TriangleMesh, NamedParameters>::type::Point_3& center,
                     VertexScalarMap field, const NamedParameters& np = parameters::default_values())
 {
-  check_surface_mesh(tm, "distance_field", Surface_requirements(), np);
+  static_assert(internal::writes_double<VertexScalarMap>,
+                "distance_field: the field must be a writable vertex property map with double values");
+  internal::check_surface_mesh(tm, "distance_field", Surface_requirements(), np);
   internal::reeb::check_finite_vector(center, "distance_field", "center");
+  const std::array<double, 3> c = internal::to_array(center);
   for (auto v : vertices(tm)) {
     const auto p = internal::reeb::point_of(tm, v, np);
-    const double dx = p[0] - center[0], dy = p[1] - center[1], dz = p[2] - center[2];
+    const double dx = p[0] - c[0], dy = p[1] - c[1], dz = p[2] - c[2];
     put(field, v, std::sqrt(dx * dx + dy * dy + dz * dz));
   }
 }
@@ -222,31 +317,50 @@ enum class Geodesic_method {
 /// Geodesic distance from the set `sources`, by CGAL's `Heat_method_3` (intrinsic Delaunay mode)
 /// or its exact `Surface_mesh_shortest_path`. Negative heat estimates (a rounding artefact near
 /// the sources) are clamped to 0.
-/// \tparam TriangleMesh `CGAL::Surface_mesh` or a model of the concepts both CGAL packages need,
-///         with an internal vertex point map
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh `CGAL::Surface_mesh` or a model of the concepts both CGAL packages need
+/// \tparam VertexScalarMap a writable vertex property map with `double` values
+/// \smaTParamNP
+/// \param tm a connected manifold triangle mesh (not modified)
+/// \param sources the source vertices, at least one
+/// \param field writable vertex property map (double)
+/// \param method heat (approximate) or exact
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamHalfedgeIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \pre the mesh is connected
+/// \pre every source is a vertex of `tm`
 /// \throws Invalid_input: the kinds of `check_surface_mesh()`, `wrong_topology` when the mesh is
 ///         not connected, `bad_parameter` when `sources` is empty.
 /// \note heat: one sparse factorisation and two solves; exact: O(n² log n) worst case.
-template <class TriangleMesh, class VertexScalarMap>
+template <class TriangleMesh, class VertexScalarMap,
+          class NamedParameters = parameters::Default_named_parameters>
 void geodesic_distance_field(
     const TriangleMesh& tm,
     const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& sources,
-    VertexScalarMap field, Geodesic_method method = Geodesic_method::heat)
+    VertexScalarMap field, Geodesic_method method = Geodesic_method::heat,
+    const NamedParameters& np = parameters::default_values())
 {
+  static_assert(internal::writes_double<VertexScalarMap>,
+                "geodesic_distance_field: the field must be a writable vertex property map with double values");
   Surface_requirements req;
   req.require_connected = true;
-  check_surface_mesh(tm, "geodesic_distance_field", req);
+  internal::check_surface_mesh(tm, "geodesic_distance_field", req, np);
   if (sources.empty())
     internal::throw_input_error(Error_kind::bad_parameter,
                                 "geodesic_distance_field: the set of sources is empty");
-  using Point = typename boost::property_traits<
-      typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
-  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using VPM = typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type;
+  const VPM vpm = internal::vertex_point_map(tm, np);
   if (method == Geodesic_method::heat) {
-    CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<TriangleMesh,
-                                                           CGAL::Heat_method_3::Intrinsic_Delaunay>
-        heat(tm);
+    internal::reeb::Heat_distances<TriangleMesh, NamedParameters> heat(tm, vpm);
     for (auto s : sources)
       heat.add_source(s);
     auto distances = get(CGAL::dynamic_vertex_property_t<double>(), tm);
@@ -256,8 +370,13 @@ void geodesic_distance_field(
     for (auto s : sources)
       put(field, s, 0.0);
   } else {
-    using Traits = CGAL::Surface_mesh_shortest_path_traits<K, TriangleMesh>;
-    CGAL::Surface_mesh_shortest_path<Traits> paths(tm);
+    const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+    const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
+    const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+    using Traits = CGAL::Surface_mesh_shortest_path_traits<GT, TriangleMesh>;
+    CGAL::Surface_mesh_shortest_path<Traits, std::decay_t<decltype(vim)>, std::decay_t<decltype(him)>,
+                                     std::decay_t<decltype(fim)>, VPM>
+        paths(tm, vim, him, fim, vpm);
     for (auto s : sources)
       paths.add_source_point(s);
     paths.build_sequence_tree();
@@ -270,21 +389,40 @@ void geodesic_distance_field(
 /// h(x) = Σ_k a_k g(x, s_k) over `base_samples` base vertices s_k spread by farthest-point
 /// sampling (each heat solve reuses one factorisation), a_k the area of the vertices nearest to
 /// s_k (a discrete ∫_M g(x, p) dp), then h_n = (h − min h) / max h as in the thesis.
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexScalarMap a writable vertex property map with `double` values
+/// \smaTParamNP
+/// \param tm a connected manifold triangle mesh (not modified)
 /// \param base_samples b ≥ 1 (the thesis: "in practice, b is less than 150")
+/// \param field writable vertex property map (double)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \pre the mesh is connected
 /// \throws Invalid_input: as `geodesic_distance_field()`; `bad_parameter` when b < 1.
 /// \note O(b) heat solves after one factorisation.
-template <class TriangleMesh, class VertexScalarMap>
-void integral_geodesic_field(const TriangleMesh& tm, int base_samples, VertexScalarMap field)
+template <class TriangleMesh, class VertexScalarMap,
+          class NamedParameters = parameters::Default_named_parameters>
+void integral_geodesic_field(const TriangleMesh& tm, int base_samples, VertexScalarMap field,
+                             const NamedParameters& np = parameters::default_values())
 {
+  static_assert(internal::writes_double<VertexScalarMap>,
+                "integral_geodesic_field: the field must be a writable vertex property map with double values");
   Surface_requirements req;
   req.require_connected = true;
-  check_surface_mesh(tm, "integral_geodesic_field", req);
+  internal::check_surface_mesh(tm, "integral_geodesic_field", req, np);
   if (base_samples < 1)
     internal::throw_input_error(Error_kind::bad_parameter, "integral_geodesic_field: ",
                                 base_samples, " base samples; at least 1 is needed");
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-  auto vim = get(CGAL::vertex_index, tm);
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const std::size_t n = num_vertices(tm);
   // vertex areas (a third of the incident triangles)
   std::vector<double> area(n, 0.0);
@@ -293,7 +431,6 @@ void integral_geodesic_field(const TriangleMesh& tm, int base_samples, VertexSca
     by_index[get(vim, v)] = v;
   for (auto f : faces(tm)) {
     auto h = halfedge(f, tm);
-    const auto np = parameters::default_values();
     const auto a = internal::reeb::point_of(tm, source(h, tm), np);
     const auto b = internal::reeb::point_of(tm, target(h, tm), np);
     const auto c = internal::reeb::point_of(tm, target(next(h, tm), tm), np);
@@ -302,9 +439,7 @@ void integral_geodesic_field(const TriangleMesh& tm, int base_samples, VertexSca
     for (auto hv : CGAL::halfedges_around_face(h, tm))
       area[get(vim, target(hv, tm))] += third;
   }
-  CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<TriangleMesh,
-                                                         CGAL::Heat_method_3::Intrinsic_Delaunay>
-      heat(tm);
+  internal::reeb::Heat_distances<TriangleMesh, NamedParameters> heat(tm, internal::vertex_point_map(tm, np));
   auto distances = get(CGAL::dynamic_vertex_property_t<double>(), tm);
   std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
   std::vector<std::size_t> owner(n, 0);
@@ -352,6 +487,22 @@ void integral_geodesic_field(const TriangleMesh& tm, int base_samples, VertexSca
 
 /// Topological distance (ring index) from `seeds`: the minimum number of edges from a vertex to
 /// a seed (Section 3.3, the function f of Proposition 8). Vertices that no seed reaches get −1.
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexScalarMap a writable vertex property map with `double` values
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
+/// \param seeds the seed vertices, at least one
+/// \param field writable vertex property map (double)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \pre every seed is a vertex of `tm`
 /// \throws Invalid_input: the kinds of `check_surface_mesh()`; `bad_parameter` when `seeds` is
 ///         empty. O(n) (breadth-first search).
 template <class TriangleMesh, class VertexScalarMap,
@@ -361,7 +512,9 @@ void topological_distance_field(
     const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& seeds,
     VertexScalarMap field, const NamedParameters& np = parameters::default_values())
 {
-  check_surface_mesh(tm, "topological_distance_field", Surface_requirements(), np);
+  static_assert(internal::writes_double<VertexScalarMap>,
+                "topological_distance_field: the field must be a writable vertex property map with double values");
+  internal::check_surface_mesh(tm, "topological_distance_field", Surface_requirements(), np);
   if (seeds.empty())
     internal::throw_input_error(Error_kind::bad_parameter,
                                 "topological_distance_field: the set of seeds is empty");
@@ -401,7 +554,23 @@ struct Harmonic_constraint
 /// relative residual of 1e-13 (falling back to the factorisation if that is not reached). With one
 /// minimum and one maximum constraint, f has no other local extremum (discrete maximum
 /// principle, exact for non-obtuse meshes).
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexScalarMap a writable vertex property map with `double` values
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
+/// \param constraints the Dirichlet constraints, at least one per connected component
+/// \param field writable vertex property map (double)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \pre every connected component holds at least one constraint
+/// \pre every constrained vertex is a vertex of `tm`
 /// \throws Invalid_input: the kinds of `check_surface_mesh()`; `bad_parameter` when the
 ///         constraints are empty, a value is not finite, a vertex is constrained twice to
 ///         different values (contradictory), or a component has no constraint.
@@ -412,8 +581,10 @@ void harmonic_field(const TriangleMesh& tm,
                     const std::vector<Harmonic_constraint<TriangleMesh>>& constraints,
                     VertexScalarMap field, const NamedParameters& np = parameters::default_values())
 {
+  static_assert(internal::writes_double<VertexScalarMap>,
+                "harmonic_field: the field must be a writable vertex property map with double values");
   const char* caller = "harmonic_field";
-  check_surface_mesh(tm, caller, Surface_requirements(), np);
+  internal::check_surface_mesh(tm, caller, Surface_requirements(), np);
   if (constraints.empty())
     internal::throw_input_error(Error_kind::bad_parameter, caller,
                                 ": no constraint; a harmonic field needs at least one per component");
@@ -464,6 +635,22 @@ void harmonic_field(const TriangleMesh& tm,
 /// Harmonic field with its minimum (0) and maximum (1) at two far-apart vertices chosen
 /// automatically: a double sweep of Dijkstra's algorithm on the edge graph (the vertex farthest
 /// from an arbitrary vertex, then the vertex farthest from it). Returns the two vertices.
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexScalarMap a writable vertex property map with `double` values
+/// \smaTParamNP
+/// \param tm a connected manifold triangle mesh (not modified)
+/// \param field writable vertex property map (double)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the vertices of the minimum and of the maximum
 /// \pre the mesh is connected
 /// \throws as `harmonic_field()`; `wrong_topology` when the mesh is not connected.
 template <class TriangleMesh, class VertexScalarMap,
@@ -473,9 +660,11 @@ std::pair<typename boost::graph_traits<TriangleMesh>::vertex_descriptor,
 harmonic_field_between_far_vertices(const TriangleMesh& tm, VertexScalarMap field,
                                     const NamedParameters& np = parameters::default_values())
 {
+  static_assert(internal::writes_double<VertexScalarMap>,
+                "harmonic_field_between_far_vertices: the field must be a writable vertex property map with double values");
   Surface_requirements req;
   req.require_connected = true;
-  check_surface_mesh(tm, "harmonic_field_between_far_vertices", req, np);
+  internal::check_surface_mesh(tm, "harmonic_field_between_far_vertices", req, np);
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const std::size_t n = num_vertices(tm);
@@ -526,16 +715,37 @@ harmonic_field_between_far_vertices(const TriangleMesh& tm, VertexScalarMap fiel
 /// rotation by π/2 in the face plane g2 = n × ∇f (the tangent field). Solves the thesis's
 /// 3 × 3 system [x_j − x_i; x_k − x_j; n] g1 = [f_j − f_i; f_k − f_j; 0] in closed form
 /// (g1 = Σ f_i (n × e_i) / 2A, e_i the edge opposite vertex i). A degenerate face gets 0.
+/// \ingroup PkgSmaFieldsReeb
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexScalarMap a readable vertex property map with `double` values
 /// \tparam FaceVectorMap writable face property map whose value type is constructible from three
 ///         doubles (for example the kernel's `Vector_3`)
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
+/// \param field the scalar field, finite
+/// \param gradient the output gradient ∇f per face
+/// \param rotated the output rotated gradient n × ∇f per face
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \throws the kinds of `check_surface_mesh()` and of `check_scalar_field()`. O(n).
 template <class TriangleMesh, class VertexScalarMap, class FaceVectorMap,
           class NamedParameters = parameters::Default_named_parameters>
 void face_gradients(const TriangleMesh& tm, const VertexScalarMap& field, FaceVectorMap gradient,
                     FaceVectorMap rotated, const NamedParameters& np = parameters::default_values())
 {
-  check_surface_mesh(tm, "face_gradients", Surface_requirements(), np);
-  check_scalar_field(tm, field, "face_gradients", np);
+  static_assert(internal::reads_double<VertexScalarMap>,
+                "face_gradients: the field must be a readable vertex property map with double values");
+  static_assert(std::is_constructible<internal::map_value_t<FaceVectorMap>, double, double, double>::value,
+                "face_gradients: the gradient maps must be writable face property maps whose value type is "
+                "constructible from three doubles (the kernel's Vector_3)");
+  internal::check_surface_mesh(tm, "face_gradients", Surface_requirements(), np);
+  internal::check_scalar_field(tm, field, "face_gradients", np);
   using Vector = typename boost::property_traits<FaceVectorMap>::value_type;
   for (auto f : faces(tm)) {
     auto h = halfedge(f, tm);

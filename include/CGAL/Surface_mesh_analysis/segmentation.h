@@ -38,7 +38,10 @@ enum class Patch_kind {
   body      ///< three or more boundary curves
 };
 
-/// The name of a patch kind as reports write it: "cone", "cylinder" or "body".
+/// The name of a patch kind as reports write it.
+/// \ingroup PkgSmaSegmentation
+/// \param kind the kind
+/// \returns "cone", "cylinder" or "body"
 inline const char* patch_kind_name(Patch_kind kind)
 {
   switch (kind) {
@@ -215,7 +218,11 @@ void compute_field(State<K>& s, const Segmentation_options& o, const std::vector
         s.field[v] = x;
       }
       return;
-    case Segmentation_field::height: height_field(m, o.direction, s.field); return;
+    case Segmentation_field::height: {
+      using Vector_3 = typename CGAL::Kernel_traits<typename Mesh::Point>::Kernel::Vector_3;
+      height_field(m, Vector_3(o.direction[0], o.direction[1], o.direction[2]), s.field);
+      return;
+    }
     case Segmentation_field::pca_height: pca_height_field(m, s.field); return;
     case Segmentation_field::barycenter: distance_field(m, vertex_barycenter(m), s.field); return;
     default: break;
@@ -243,7 +250,7 @@ void start(const TM& tm, const Segmentation_options& o, const NP& np, const std:
 {
   Surface_requirements requirements;
   requirements.allow_degenerate_faces = false; // contours are inserted exactly: no flat face
-  check_surface_mesh(tm, caller, requirements, np);
+  internal::check_surface_mesh(tm, caller, requirements, np);
   check_options(o, caller);
   s.level_count = o.level_count;
   s.max_refinement_rounds = o.max_refinement_rounds;
@@ -415,18 +422,35 @@ void faces_from_vertex_patches(const TM& tm, const std::vector<std::size_t>& ver
 /// harmonic field that is 0 on its boundary and 1 at its vertex farthest from it (so that the
 /// contours stay inside the patch and no other patch is refined), until every patch is 0-genus.
 ///
+/// \ingroup PkgSmaSegmentation
+/// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam FacePatchMap a readable face property map with integer values (any; equal values
 ///         mean the same patch)
+/// \smaTParamNP
 /// \param tm a triangle mesh: non-empty, manifold, finite, no zero-area face; not modified
 /// \param initial_patches the partition to make 0-genus
 /// \param options the field of the splits and the options of the extended Reeb graph
-/// \param np named parameters:
-/// | name | description | type | default |
-/// |---|---|---|---|
-/// | `vertex_point_map` | the points of `tm` | readable vertex property map of points | `get(CGAL::vertex_point, tm)` |
-/// | `vertex_index_map` | indices of the vertices (for `options.values`) | readable vertex map to `std::size_t` | an initialized index map |
-/// | `face_index_map` | indices of the faces (for `face_origin`) | readable face map to `std::size_t` | an initialized index map |
-/// | `geom_traits` | the kernel of the result | a CGAL kernel | the kernel of the points |
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{an index of the vertices of `tm` in [0\, `num_vertices(tm)`)\, that of `options.values`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{an index of the faces of `tm` in [0\, `num_faces(tm)`)\, that of `face_origin` in the result}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns the segmentation of the refined copy; `face_origin` refers to `face_index_map`
 /// \throws Invalid_input of the kinds of `check_surface_mesh()` (`not_triangle_mesh`,
 ///         `non_manifold_vertex`, `degenerate_face`, ...); `bad_parameter` for bad options.
@@ -485,9 +509,33 @@ make_zero_genus(const TriangleMesh& tm, FacePatchMap initial_patches,
 /// In every case the result then goes through the stop criterion of `make_zero_genus()`, and
 /// every patch is verified connected, pinch-free and 0-genus with at least one boundary.
 ///
+/// \ingroup PkgSmaSegmentation
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
 /// \param tm a triangle mesh: non-empty, manifold, finite, no zero-area face; not modified
 /// \param options the method and its parameters
-/// \param np named parameters as for `make_zero_genus()`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{an index of the vertices of `tm` in [0\, `num_vertices(tm)`)\, that of `options.values`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{an index of the faces of `tm` in [0\, `num_faces(tm)`)\, that of `face_origin` in the result}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the segmentation of the refined copy; `face_origin` refers to `face_index_map`
 /// \throws Invalid_input as `make_zero_genus()`; `bad_parameter` for bad options (level count,
 ///         radii, thresholds, field values) and the kinds of `plumber_segmentation()`; `Operation_cancelled` when
 ///         `options.progress` returns false

@@ -28,6 +28,7 @@
 /// share) or a comparison of stored doubles with ties broken by vertex index: no epsilon.
 
 #include <CGAL/Surface_mesh_analysis/IO/render_mesh.h>
+#include <CGAL/Surface_mesh_analysis/internal/point_array.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/shape_graph/segment_boundaries.h>
 #include <CGAL/Surface_mesh_analysis/internal/topology_impl.h>
@@ -57,7 +58,10 @@
 namespace CGAL {
 namespace Surface_mesh_analysis {
 
-/// A short stable name: "tube", "cap", "body".
+/// A short stable name of a segment kind.
+/// \ingroup PkgSmaApplications
+/// \param kind the kind
+/// \returns "tube", "cap" or "body"
 inline const char* to_string(Plumber_segment_kind kind)
 {
   switch (kind) {
@@ -79,7 +83,10 @@ enum class Shape_graph_arc_kind {
   body_body  ///< two bodies
 };
 
-/// A short stable name: "tube-body", "tube-tube", "cap-tube", "cap-body", "cap-cap", "body-body".
+/// A short stable name of an arc kind.
+/// \ingroup PkgSmaApplications
+/// \param kind the kind
+/// \returns "tube-body", "tube-tube", "cap-tube", "cap-body", "cap-cap" or "body-body"
 inline const char* to_string(Shape_graph_arc_kind kind)
 {
   switch (kind) {
@@ -100,7 +107,10 @@ enum class Shape_graph_junction {
   h_junction  ///< the node touches the tube on two (or more) of its boundary loops: a handle
 };
 
-/// A short stable name: "none", "T", "H".
+/// A short stable name of a junction.
+/// \ingroup PkgSmaApplications
+/// \param junction the junction
+/// \returns "none", "T" or "H"
 inline const char* to_string(Shape_graph_junction junction)
 {
   switch (junction) {
@@ -233,23 +243,26 @@ struct Shape_graph
   std::vector<Node> nodes; ///< one per segment, node i for segment i
   std::vector<Arc> arcs;   ///< one per contact curve between two segments
 
-  /// Number of nodes of a kind.
+  /// \param kind a segment kind
+  /// \returns the number of nodes of that kind
   std::size_t count(Plumber_segment_kind kind) const
   {
     return std::size_t(std::count_if(nodes.begin(), nodes.end(), [&](const Node& n) { return n.kind == kind; }));
   }
-  /// Number of arcs of a kind.
+  /// \param kind an arc kind
+  /// \returns the number of arcs of that kind
   std::size_t count(Shape_graph_arc_kind kind) const
   {
     return std::size_t(std::count_if(arcs.begin(), arcs.end(), [&](const Arc& a) { return a.kind == kind; }));
   }
-  /// Number of arcs with this junction.
+  /// \param junction a junction
+  /// \returns the number of arcs with this junction
   std::size_t count(Shape_graph_junction junction) const
   {
     return std::size_t(
         std::count_if(arcs.begin(), arcs.end(), [&](const Arc& a) { return a.junction == junction; }));
   }
-  /// Connected components of the graph.
+  /// \returns the number of connected components of the graph
   std::size_t components() const
   {
     std::vector<std::size_t> parent(nodes.size());
@@ -269,9 +282,10 @@ struct Shape_graph
     }
     return c;
   }
-  /// Independent cycles, arcs − nodes + components: one per handle closed through the graph.
+  /// \returns the number of independent cycles, arcs − nodes + components: one per handle
+  /// closed through the graph
   long cycle_count() const { return long(arcs.size()) - long(nodes.size()) + long(components()); }
-  /// The graph as a `boost::adjacency_list` (vertex i = node i, edge k = arc k, bundled copies).
+  /// \returns the graph as a `boost::adjacency_list` (vertex i = node i, edge k = arc k, bundled copies)
   Adjacency_list to_adjacency_list() const
   {
     Adjacency_list g;
@@ -299,7 +313,7 @@ inline double norm(const Vec& a) { return std::hypot(a[0], a[1], a[2]); }
 template <class Point>
 Vec to_vec(const Point& p)
 {
-  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  return internal::to_array(p);
 }
 
 template <class GT>
@@ -757,16 +771,28 @@ inline IO::Rgb kind_color(Plumber_segment_kind kind, std::size_t segment)
 /// `plumber_segmentation()`: any assignment of faces to tubes, caps and bodies works, and the
 /// mesh may have borders (border edges glue nothing). Neither `tm` nor `segmentation` is modified.
 ///
+/// \ingroup PkgSmaApplications
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
 /// \tparam GeomTraits the kernel of the segmentation's points
+/// \smaTParamNP
 /// \param tm the mesh the segmentation is of
 /// \param segmentation the segment of every face (indexed by the `face_index_map`) and the segments
-/// \param np an optional sequence of named parameters among:
-/// | name | description | type | default |
-/// |---|---|---|---|
-/// | `vertex_point_map` | the points of the vertices | readable vertex → `Point_3` map | `get(CGAL::vertex_point, tm)` |
-/// | `vertex_index_map` | vertex indices (ties of the tip and curvature maxima) | readable vertex → `std::size_t` map | the mesh's, or initialized |
-/// | `face_index_map` | the face indices `face_segment` refers to | readable face → `std::size_t` map | the mesh's, or initialized |
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{an index of the vertices of `tm`\, which breaks the ties of the tip and curvature maxima}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{the face index `segmentation.face_segment` refers to}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns the graph: nodes indexed like `segmentation.segments`
 /// \throws Invalid_input the kinds of `check_surface_mesh()`; `bad_parameter` when
 ///         `face_segment` does not have one entry per face, names a segment out of range, leaves
@@ -780,7 +806,7 @@ Shape_graph<GeomTraits> shape_graph(const TriangleMesh& tm, const Plumber_result
 {
   namespace sg = internal::shape_graph;
   const std::string caller = "shape_graph";
-  check_surface_mesh(tm, caller, Surface_requirements(), np);
+  internal::check_surface_mesh(tm, caller, Surface_requirements(), np);
   sg::check_segmentation(segmentation, std::size_t(num_faces(tm)), caller);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   auto fim = CGAL::get_initialized_face_index_map(tm, np);
@@ -872,6 +898,10 @@ Shape_graph<GeomTraits> shape_graph(const TriangleMesh& tm, const Plumber_result
 /// Doubles are written with `max_digits10` significant digits, so they read back bit for bit;
 /// the stream's precision and flags are restored afterwards. No dependency beyond the standard
 /// library.
+/// \ingroup PkgSmaApplications
+/// \tparam GeomTraits the kernel of the graph
+/// \param out the output stream
+/// \param graph the shape graph
 /// \throws nothing itself; the stream's state tells whether writing succeeded
 /// \note O(size of the graph)
 template <class GeomTraits>
@@ -897,6 +927,10 @@ void write_shape_graph_json(std::ostream& out, const Shape_graph<GeomTraits>& gr
 /// Writes `graph` in GraphViz's dot language: an undirected graph with one node "nI" per node
 /// (ellipse for tubes, box for bodies, triangle for caps, labelled with its kind, index and
 /// main measures) and one edge per arc (labelled "T" or "H" for the arcs of tubes).
+/// \ingroup PkgSmaApplications
+/// \tparam GeomTraits the kernel of the graph
+/// \param out the output stream
+/// \param graph the shape graph
 /// \throws nothing itself; the stream's state tells whether writing succeeded
 /// \note O(nodes + arcs)
 template <class GeomTraits>
@@ -941,11 +975,30 @@ void write_shape_graph_dot(std::ostream& out, const Shape_graph<GeomTraits>& gra
 /// surface. The other options (size, camera, shading) are those of `options`; its colour
 /// sources must be unset.
 ///
+/// \ingroup PkgSmaApplications
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam GeomTraits the kernel of the segmentation's points
+/// \smaTParamNP
 /// \param tm the mesh
 /// \param segmentation the segmentation `graph` was computed from
 /// \param graph `shape_graph(tm, segmentation, np)`
 /// \param options image size, camera, shading (see `IO::Render_options`)
-/// \param np optional `vertex_point_map`, `vertex_index_map`, `face_index_map` (as for `shape_graph()`)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{an index of the vertices of `tm`\, which breaks the ties of the tip and curvature maxima}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{the face index `segmentation.face_segment` refers to}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns the picture, `options.width` × `options.height`
 /// \throws Invalid_input the kinds of `IO::render_mesh()`; `bad_parameter` when `graph` has not
 ///         one node per segment or the segmentation does not fit the mesh
@@ -1000,6 +1053,26 @@ IO::Image render_shape_graph(const TriangleMesh& tm, const Plumber_result<GeomTr
     options.polylines.push_back(std::move(dot));
   }
   return IO::render_mesh(tm, options, np);
+}
+
+/// The legend of the face colours of `render_shape_graph()`: one line per kind of segment in
+/// `graph` ("tube (n)", "cap (n)", "body (n)", with the colour of the kind; its segments
+/// alternate in lightness around it), for the `legend` of the options passed to it.
+/// \ingroup PkgSmaApplications
+/// \tparam GeomTraits the kernel of the graph
+/// \param graph the shape graph
+/// \returns the legend
+/// \throws nothing
+/// \note O(nodes)
+template <class GeomTraits>
+IO::Legend shape_graph_legend(const Shape_graph<GeomTraits>& graph)
+{
+  IO::Legend legend;
+  for (auto kind : {Plumber_segment_kind::tube, Plumber_segment_kind::cap, Plumber_segment_kind::body})
+    if (const std::size_t n = graph.count(kind))
+      legend.entries.push_back({internal::shape_graph::kind_color(kind, 0),
+                                std::string(to_string(kind)) + " (" + std::to_string(n) + ")"});
+  return legend;
 }
 
 /// @}

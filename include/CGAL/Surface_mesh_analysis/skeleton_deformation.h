@@ -12,6 +12,10 @@
 ///    at φ(p) of a chosen vertex p) or of a cylinder patch (two boundaries: the barycenters of
 ///    φ⁻¹(t = const) of its annulus map, t along the axis), with as many nodes as asked whatever
 ///    the mesh, and the coding R = Σ + D N (5.2) of every vertex of the patch relative to Σ;
+///  - `split_body_patch()`: a body patch (genus 0, three or more boundaries) split into
+///    Voronoi-like sub-patches by nearest boundary on the surface, recursively until only cones,
+///    cylinders and small bodies remain; `compute_body_skeleton()`: the skeletons of its cone and
+///    cylinder sub-patches joined at the split nodes into a skeleton tree (end of Section 5.1);
 ///  - `deform_patch()`: edits of Σ (translate, rotate, bend a node range) and of D (scale the
 ///    sections of a node range), decoded into new vertex positions, with the thesis's envelope
 ///    test for self-intersection;
@@ -24,11 +28,14 @@
 /// the tie rule of \ref developer_exactness (a vertex at the level counts as above it); no epsilon decides
 /// which faces a section crosses.
 ///
-/// Not implemented: the split of body patches (three or more boundaries) into Voronoi-like
-/// sub-patches by nearest boundary (end of Section 5.1); a body is refused with `bad_parameter`.
+/// `compute_patch_skeleton()` refuses a body; its sub-patches from `split_body_patch()` are
+/// patches like any other (`Body_split::face_sub_patch` is a face → patch map). Not implemented:
+/// Σ as a B-spline (the thesis's "Σ can be approximated by a B-spline"); Σ is the polyline of
+/// the nodes.
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
+#include <CGAL/Surface_mesh_analysis/internal/deformation/body_split.h>
 #include <CGAL/Surface_mesh_analysis/internal/deformation/envelope.h>
 #include <CGAL/Surface_mesh_analysis/internal/deformation/level_function.h>
 #include <CGAL/Surface_mesh_analysis/internal/deformation/node_edits.h>
@@ -41,6 +48,8 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
+
+#include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
 #include <array>
@@ -167,6 +176,7 @@ Patch_copy<K> copy_patch(const TM& tm, FacePatchMap face_patch, std::size_t patc
                                   " is not a manifold surface (its face ", get(fim, f),
                                   " cannot be added to the faces before it)");
     copy.triangles.push_back(triangle);
+    copy.to_input_face.push_back(std::size_t(get(fim, f)));
   }
   if (copy.triangles.empty())
     internal::throw_input_error(Error_kind::bad_parameter, caller, ": patch ", patch, " has no face");
@@ -187,7 +197,7 @@ Patch_kind check_patch_kind(Patch_copy<K>& copy, std::size_t patch, const Skelet
   if (summary.genus != 0 || b == 0 || b > 2)
     parameterization::throw_hinted_error(
         Error_kind::bad_parameter,
-        b > 2 ? "segment it further (segment_into_zero_genus_patches with more levels)"
+        b > 2 ? "split it by nearest boundary (split_body_patch) and take a sub-patch"
               : "segment the surface first (segment_into_zero_genus_patches)",
         where, "a skeleton needs a cone (genus 0, one boundary) or a cylinder (genus 0, two boundaries); the patch has genus ",
         summary.genus, " and ", b, b == 1 ? " boundary" : " boundaries",
@@ -348,20 +358,35 @@ void fill_skeleton(const Patch_copy<K>& copy, const Level_function& f, const std
 /// the node count does not depend on the mesh. Each vertex is coded on the segment of Σ between
 /// the nodes whose levels bracket its g (`Skeleton_vertex_code`).
 ///
+/// \ingroup PkgSmaApplications
+///
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam FacePatchMap a readable face property map with integer values
+/// \smaTParamNP
 /// \param tm the mesh; not modified
 /// \param face_patch the patch of every face (a `Zero_genus_segmentation::face_patch`, for one)
 /// \param patch the patch to skeletonize: its faces must form a connected manifold surface of
 ///        genus 0 with one or two boundaries
 /// \param options node count, centre, weights of the map
-/// \param np named parameters:
-/// | name | description | type | default |
-/// |---|---|---|---|
-/// | `vertex_point_map` | the points of `tm` | readable vertex property map of points | `get(CGAL::vertex_point, tm)` |
-/// | `vertex_index_map` | indices of the vertices (`Skeleton_vertex_code::vertex`, `center_vertex`) | readable vertex map to `std::size_t` | an initialized index map |
-/// | `face_index_map` | indices of the faces (messages) | readable face map to `std::size_t` | an initialized index map |
-/// | `geom_traits` | the kernel of the result | a CGAL kernel | the kernel of the points |
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{an index of the vertices of `tm` in [0\, `num_vertices(tm)`)\, those of `Skeleton_vertex_code::vertex` and `Skeleton_options::center_vertex`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the kind of the patch, its skeleton Σ (nodes, normals, radii) and the code of every
+///          vertex of the patch
 /// \throws Invalid_input `bad_parameter`: the patch has no face, is not manifold, is a body
 ///         (three or more boundaries), closed, or of genus > 0; the node count is out of range;
 ///         the centre vertex is not an inner vertex of a cone patch; the disk map folds (the
@@ -379,7 +404,7 @@ compute_patch_skeleton(const TriangleMesh& tm, FacePatchMap face_patch, std::siz
   using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   namespace D = internal::deformation;
   const char* caller = "compute_patch_skeleton";
-  check_surface_mesh(tm, caller, Surface_requirements(), np);
+  internal::check_surface_mesh(tm, caller, Surface_requirements(), np);
   if (options.nodes < min_skeleton_nodes || options.nodes > max_skeleton_nodes)
     internal::throw_input_error(Error_kind::bad_parameter, caller, ": the skeleton needs from ", min_skeleton_nodes,
                                 " to ", max_skeleton_nodes, " nodes; ", options.nodes, " were asked for");
@@ -419,6 +444,29 @@ compute_patch_skeleton(const TriangleMesh& tm, FacePatchMap face_patch, std::siz
 
 /// The skeleton of `tm` itself, a cone (a disk) or a cylinder (an annulus): as the other
 /// overload, every face in one patch.
+/// \ingroup PkgSmaApplications
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the mesh, a disk or an annulus; not modified
+/// \param options node count, centre, weights of the map
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{an index of the vertices of `tm` in [0\, `num_vertices(tm)`)\, those of `Skeleton_vertex_code::vertex` and `Skeleton_options::center_vertex`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the skeleton of `tm` and the coding of its vertices
 /// \throws as the other overload
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Patch_skeleton<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
@@ -427,6 +475,404 @@ compute_patch_skeleton(const TriangleMesh& tm, const Skeleton_options& options =
 {
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   return compute_patch_skeleton(tm, CGAL::Constant_property_map<face_descriptor, std::size_t>(0), 0, options, np);
+}
+
+/// @}
+
+/// \name Bodies: the split by nearest boundary (Section 5.1)
+/// @{
+
+/// The sub-patch of a face outside the body (`Body_split::face_sub_patch`), and the parent of
+/// the root body node (`Body_node::parent`).
+constexpr std::size_t no_sub_patch = std::size_t(-1);
+
+/// The range of `Body_split_options::max_levels`.
+constexpr std::size_t max_body_split_levels = 64;
+
+/// Options of `split_body_patch()`.
+struct Body_split_options
+{
+  /// A sub-patch with three or more boundaries whose area is below this fraction of the body's
+  /// area is a *small body*, kept as it is (the thesis's ε: its skeleton joins its centre of
+  /// mass to the barycenters of its boundaries); a larger one is split again. In [0, 1]; 0
+  /// splits every body until only cones and cylinders remain.
+  double small_body_fraction = 0.05;
+  /// The deepest split, in [1, `max_body_split_levels`]: a sub-patch that is still a body
+  /// (and not small) after this many levels of splits makes the split fail.
+  std::size_t max_levels = 8;
+};
+
+/// A split curve: a boundary cycle of a region made by a split that runs, at least in part,
+/// along a sibling region (the other boundaries of a region are the body's boundaries or curves
+/// of an earlier split). The curves of one split share their arcs: each region records its own
+/// closed cycle.
+template <class Kernel>
+struct Split_curve
+{
+  /// The cycle's vertices (indices in the `vertex_index_map`), in order, the region on the left.
+  std::vector<std::size_t> vertices;
+  /// The sub-patch it bounds; `no_sub_patch` when it bounds a body split further.
+  std::size_t sub_patch = no_sub_patch;
+  std::size_t body_node = 0; ///< the split (`Body_split::body_nodes`) that made it
+  typename Kernel::Point_3 barycenter; ///< its length-weighted barycenter
+  double length = 0;                 ///< its length
+};
+
+/// One split of the recursion: the body, or a sub-body split further.
+template <class Kernel>
+struct Body_node
+{
+  /// The node of the skeleton tree: the centroid of the barycenters of its split curves.
+  typename Kernel::Point_3 point;
+  std::size_t parent = no_sub_patch; ///< the split that made the region it splits; `no_sub_patch` for the body
+  std::size_t level = 1;             ///< 1 for the body, its parent's + 1 otherwise
+  std::size_t faces = 0;             ///< faces of the region it splits
+};
+
+/// The split of a body patch by `split_body_patch()`.
+template <class Kernel>
+struct Body_split
+{
+  std::size_t patch = 0; ///< the patch split
+  /// The sub-patch of every face, by its index in the `face_index_map`; `no_sub_patch` for the
+  /// faces outside the body. Every face of the body is in exactly one sub-patch. Usable as the
+  /// face → patch map of `compute_patch_skeleton()` (`CGAL::make_property_map(face_sub_patch)`
+  /// for a `Surface_mesh`).
+  std::vector<std::size_t> face_sub_patch;
+  /// The kind of each sub-patch, by its counted topology: cone (one boundary), cylinder (two),
+  /// body (three or more: a small body).
+  std::vector<Patch_kind> kinds;
+  std::vector<std::size_t> sub_patch_faces;      ///< faces of each sub-patch
+  std::vector<double> sub_patch_area;            ///< area of each sub-patch
+  std::vector<std::size_t> sub_patch_boundaries; ///< boundary cycles of each sub-patch
+  std::vector<long> sub_patch_euler;             ///< Euler characteristic V − E + F of each sub-patch (2 − boundaries)
+  /// The body's boundaries (indices into `boundaries`) that are boundary cycles of each sub-patch
+  /// (one for every sub-patch of the first split, as a rule).
+  std::vector<std::vector<std::size_t>> original_boundaries;
+  std::vector<std::size_t> sub_patch_node; ///< the split (index into `body_nodes`) that made each sub-patch
+  /// The body's boundary cycles (vertex indices), in the order of their lexicographically
+  /// smallest point, which is also the order of the first split's regions.
+  std::vector<std::vector<std::size_t>> boundaries;
+  std::vector<Split_curve<Kernel>> split_curves; ///< the curves of every split
+  std::vector<Body_node<Kernel>> body_nodes;     ///< the splits, the body's first
+  std::size_t pinch_repairs = 0; ///< fans given to a neighbouring region to keep the sub-patches manifold
+  double body_area = 0;          ///< the body's area
+};
+
+namespace internal {
+namespace deformation {
+
+/// The boundary cycles of the body `copy`, checked to be of genus 0 with three or more.
+template <class K>
+void check_body(const Patch_copy<K>& copy, std::size_t patch, const char* caller)
+{
+  Surface_requirements requirements;
+  requirements.allow_degenerate_faces = true; // the split measures distances, nothing divides by an area
+  requirements.require_connected = true;
+  const std::string where = std::string(caller) + ": patch " + std::to_string(patch) + ": ";
+  const auto summary = internal::checked_topology_summary(copy.mesh, where, requirements, parameters::default_values());
+  const std::size_t b = summary.boundaries.size();
+  if (summary.genus != 0 || b < 3)
+    throw_input_error(Error_kind::bad_parameter, where, "a body split needs genus 0 and three or more boundaries; the patch has genus ",
+                      summary.genus, " and ", b, b == 1 ? " boundary" : " boundaries",
+                      summary.genus == 0 && b == 1 ? " (a cone: compute_patch_skeleton takes it as it is)"
+                      : summary.genus == 0 && b == 2 ? " (a cylinder: compute_patch_skeleton takes it as it is)"
+                                                     : "");
+}
+
+template <class K>
+std::vector<std::size_t> to_input_vertices(const Patch_copy<K>& copy, const std::vector<std::size_t>& vertices)
+{
+  std::vector<std::size_t> out;
+  for (std::size_t v : vertices)
+    out.push_back(copy.to_input[v]);
+  return out;
+}
+
+/// The public result from the split of the copy.
+template <class K>
+Body_split<K> make_body_split(const Patch_copy<K>& copy, const Split_result& r, std::size_t patch, std::size_t faces)
+{
+  Body_split<K> out;
+  out.patch = patch;
+  out.face_sub_patch.assign(faces, no_sub_patch);
+  for (std::size_t f = 0; f < r.face_sub.size(); ++f)
+    out.face_sub_patch[copy.to_input_face[f]] = r.face_sub[f];
+  for (const auto& sub : r.subs) {
+    out.kinds.push_back(sub.boundaries == 1 ? Patch_kind::cone : sub.boundaries == 2 ? Patch_kind::cylinder : Patch_kind::body);
+    out.sub_patch_faces.push_back(sub.faces);
+    out.sub_patch_area.push_back(sub.area);
+    out.sub_patch_boundaries.push_back(sub.boundaries);
+    out.sub_patch_euler.push_back(sub.euler);
+    out.original_boundaries.push_back(sub.original);
+    out.sub_patch_node.push_back(sub.node);
+  }
+  for (const auto& loop : r.original_loops)
+    out.boundaries.push_back(to_input_vertices(copy, loop));
+  for (const auto& c : r.curves)
+    out.split_curves.push_back(Split_curve<K>{to_input_vertices(copy, c.vertices), c.sub, c.node, to_point<K>(c.barycenter), c.length});
+  for (const auto& n : r.nodes)
+    out.body_nodes.push_back(Body_node<K>{to_point<K>(n.point), n.parent, n.level, n.region_faces});
+  out.pinch_repairs = r.pinch_repairs;
+  out.body_area = r.area;
+  return out;
+}
+
+} // namespace deformation
+} // namespace internal
+
+/// Splits the body patch `patch` of `tm` (genus 0, three or more boundaries) into Voronoi-like
+/// sub-patches by nearest boundary (end of Section 5.1), recursively until only cones,
+/// cylinders and small bodies remain.
+///
+/// Every face of the body goes to the boundary nearest to it on the surface: a multi-source
+/// Dijkstra on the dual graph, from the faces along each boundary (starting at the distance
+/// from their centroid to the midpoint of their boundary edge), a step between neighbouring
+/// faces costing the distance between their centroids. Ties are broken by a total order: the
+/// boundaries are ranked by their lexicographically smallest point, and a face takes the
+/// smallest (distance, rank); every distance is computed symmetrically, so the split does not
+/// depend on how the vertices and faces are numbered (only the sub-patch numbers follow the
+/// ranks). The borders between the regions are mesh edges (no refinement: `tm` is unchanged
+/// and the sub-patches are unions of its faces). A region whose faces form two fans around a
+/// vertex gives the smaller fan to its neighbour (`pinch_repairs`). Then each region's topology
+/// is counted exactly (boundary cycles, V − E + F): a region with one boundary is a cone, with
+/// two a cylinder (the body's boundary and its split curve, as a rule), with three or more a
+/// body, split again the same way (by nearest boundary among its own boundaries) unless its
+/// area is below `small_body_fraction` of the body's.
+///
+/// \ingroup PkgSmaApplications
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam FacePatchMap a readable face property map with integer values
+/// \smaTParamNP
+/// \param tm the mesh; not modified
+/// \param face_patch the patch of every face (a `Zero_genus_segmentation::face_patch`, for one)
+/// \param patch the body to split
+/// \param options the small-body fraction and the depth of the recursion
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \smaParamVertexIndex
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{an index of the faces of `tm` in [0\, `num_faces(tm)`)\, that of `Body_split::face_sub_patch`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the sub-patch of every face of the body, the sub-patches and the splits that made
+///          them
+/// \throws Invalid_input `bad_parameter`: an option out of range; the patch has no face, is not
+///         manifold, or is not a body (genus > 0, one or two boundaries, closed); the body
+///         cannot be split (a region grown from a boundary would be a lone region, not
+///         connected, or keep a pinch no neighbour can take; a sub-body is still not small
+///         after `max_levels` splits). The kinds of `check_surface_mesh()` for `tm`.
+/// \complexity O(L F log F) for F faces of the body and L levels of splits
+template <class TriangleMesh, class FacePatchMap, class NamedParameters = parameters::Default_named_parameters>
+Body_split<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
+split_body_patch(const TriangleMesh& tm, FacePatchMap face_patch, std::size_t patch,
+                 const Body_split_options& options = Body_split_options(),
+                 const NamedParameters& np = parameters::default_values())
+{
+  using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  namespace D = internal::deformation;
+  const char* caller = "split_body_patch";
+  internal::check_surface_mesh(tm, caller, Surface_requirements(), np);
+  if (!(options.small_body_fraction >= 0 && options.small_body_fraction <= 1))
+    internal::throw_input_error(Error_kind::bad_parameter, caller, ": the small-body fraction ",
+                                options.small_body_fraction, " is not in [0, 1]");
+  if (options.max_levels < 1 || options.max_levels > max_body_split_levels)
+    internal::throw_input_error(Error_kind::bad_parameter, caller, ": max_levels ", options.max_levels,
+                                " is not in [1, ", max_body_split_levels, "]");
+  const D::Patch_copy<K> copy = D::copy_patch<K>(tm, face_patch, patch, np, caller);
+  D::check_body(copy, patch, caller);
+  const D::Split_mesh<CGAL::Surface_mesh<typename K::Point_3>> mesh(copy.mesh, copy.points);
+  const auto fail = [&](const std::string& why) {
+    internal::throw_input_error(Error_kind::bad_parameter, caller, ": patch ", patch,
+                                ": the body cannot be split by nearest boundary: ", why);
+  };
+  D::Body_splitter<CGAL::Surface_mesh<typename K::Point_3>> splitter(mesh, options.small_body_fraction,
+                                                                      options.max_levels, fail);
+  return D::make_body_split(copy, splitter.run(), patch, num_faces(tm));
+}
+
+/// The split of `tm` itself, a body: as the other overload, every face in one patch.
+/// \ingroup PkgSmaApplications
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the body; not modified
+/// \param options the small-body fraction and the depth of the recursion
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \smaParamVertexIndex
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{an index of the faces of `tm` in [0\, `num_faces(tm)`)\, that of `Body_split::face_sub_patch`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the split of `tm`
+/// \throws as the other overload
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Body_split<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
+split_body_patch(const TriangleMesh& tm, const Body_split_options& options = Body_split_options(),
+                 const NamedParameters& np = parameters::default_values())
+{
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  return split_body_patch(tm, CGAL::Constant_property_map<face_descriptor, std::size_t>(0), 0, options, np);
+}
+
+/// The skeleton tree of a body (Section 5.1): the skeletal line of every cone and cylinder
+/// sub-patch, joined to the node of the split that made it, and the star of every small body.
+template <class Kernel>
+struct Body_skeleton
+{
+  /// The skeleton of each sub-patch by `compute_patch_skeleton()` on the sub-patch; for a small
+  /// body, a skeleton of kind body with no node and no code.
+  std::vector<Patch_skeleton<Kernel>> sub_skeletons;
+  /// The node of each sub-patch's skeleton that joins its body node: the end node (0 or the
+  /// last) nearer to it; `no_sub_patch` for a small body.
+  std::vector<std::size_t> joints;
+  /// Small bodies: the centre of mass of the sub-patch (area-weighted centroids of its faces);
+  /// the body node for the other sub-patches.
+  std::vector<typename Kernel::Point_3> centers;
+  /// The edges of the tree that are not segments of a sub-patch's Σ: body node – joint, body
+  /// node – parent body node, body node – small-body centre, small-body centre – barycenter of
+  /// each of its boundaries.
+  std::vector<std::array<typename Kernel::Point_3, 2>> joins;
+};
+
+namespace internal {
+namespace deformation {
+
+/// A small body's centre of mass and its boundary barycenters.
+template <class K>
+std::pair<Vec3, std::vector<Vec3>> small_body_star(const Patch_copy<K>& copy)
+{
+  CGAL_SMA_USE_VECTOR_3_HELPERS;
+  Vec3 sum{{0, 0, 0}};
+  double area = 0;
+  for (const auto& t : copy.triangles) {
+    const Vec3 &a = copy.points[t[0]], &b = copy.points[t[1]], &c = copy.points[t[2]];
+    const double w = 0.5 * norm(cross(b - a, c - a));
+    sum = sum + (w / 3) * (a + b + c);
+    area += w;
+  }
+  std::vector<Vec3> ends;
+  for (const auto& loop : topology_summary(copy.mesh).boundaries) {
+    std::vector<Vec3> points;
+    for (auto h : loop.halfedges)
+      points.push_back(copy.points[std::size_t(copy.mesh.source(h))]);
+    ends.push_back(loop_section(points).center);
+  }
+  return {area > 0 ? (1 / area) * sum : copy.points.front(), ends};
+}
+
+} // namespace deformation
+} // namespace internal
+
+/// The skeleton tree of a split body: `compute_patch_skeleton()` on each cone and cylinder
+/// sub-patch of `split` (with `options`, but no `center_vertex`: a cone sub-patch is centred
+/// at its disk's centre), joined at the nodes of the splits (`Body_node::point`); small bodies
+/// get the thesis's star, their centre of mass joined to the barycenters of their boundaries.
+/// `deform_patch()` takes each `sub_skeletons` entry of a cone or cylinder as it takes the
+/// skeleton of a patch: it moves the sub-patch's vertices only.
+///
+/// \ingroup PkgSmaApplications
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the mesh `split` was computed on; not modified
+/// \param split the result of `split_body_patch()` on `tm`
+/// \param options the options of the sub-patches' skeletons (`center_vertex` is ignored)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{an index of the vertices of `tm` in [0\, `num_vertices(tm)`)\, those of the codes of the sub-skeletons}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{an index of the faces of `tm` in [0\, `num_faces(tm)`)\, that of `Body_split::face_sub_patch`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the skeleton of every sub-patch of `split` and the star of every small body, joined
+///          at the nodes of the splits
+/// \throws Invalid_input as `compute_patch_skeleton()`; `bad_parameter` when `split` does not
+///         have one entry per face of `tm`
+/// \complexity that of `compute_patch_skeleton()` on each sub-patch
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Body_skeleton<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
+compute_body_skeleton(const TriangleMesh& tm, const Body_split<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>& split,
+                      const Skeleton_options& options = Skeleton_options(),
+                      const NamedParameters& np = parameters::default_values())
+{
+  using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  namespace D = internal::deformation;
+  const char* caller = "compute_body_skeleton";
+  if (split.face_sub_patch.size() != num_faces(tm))
+    internal::throw_input_error(Error_kind::bad_parameter, caller, ": the split has ", split.face_sub_patch.size(),
+                                " faces, the mesh ", num_faces(tm), " (use the result of split_body_patch on this mesh)");
+  auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const auto sub_patch = boost::make_function_property_map<face_descriptor>(
+      [&](face_descriptor f) { return split.face_sub_patch[get(fim, f)]; });
+  Skeleton_options o = options;
+  o.center_vertex = std::size_t(-1);
+  Body_skeleton<K> out;
+  const auto join = [&](const typename K::Point_3& a, const typename K::Point_3& b) {
+    out.joins.push_back(std::array<typename K::Point_3, 2>{{a, b}});
+  };
+  for (std::size_t k = 0; k < split.kinds.size(); ++k) {
+    const auto& node = split.body_nodes[split.sub_patch_node[k]].point;
+    if (split.kinds[k] != Patch_kind::body) {
+      out.sub_skeletons.push_back(compute_patch_skeleton(tm, sub_patch, k, o, np));
+      const auto& nodes = out.sub_skeletons.back().nodes;
+      const bool first = CGAL::compare_distance_to_point(node, nodes.front(), nodes.back()) != CGAL::LARGER;
+      out.joints.push_back(first ? 0 : nodes.size() - 1);
+      out.centers.push_back(node);
+      join(node, nodes[out.joints.back()]);
+      continue;
+    }
+    Patch_skeleton<K> none;
+    none.kind = Patch_kind::body;
+    none.patch_faces = split.sub_patch_faces[k];
+    out.sub_skeletons.push_back(none);
+    out.joints.push_back(no_sub_patch);
+    const auto star = D::small_body_star(D::copy_patch<K>(tm, sub_patch, k, np, caller));
+    out.centers.push_back(D::to_point<K>(star.first));
+    join(node, out.centers.back());
+    for (const auto& end : star.second)
+      join(out.centers.back(), D::to_point<K>(end));
+  }
+  for (const auto& n : split.body_nodes)
+    if (n.parent != no_sub_patch)
+      join(n.point, split.body_nodes[n.parent].point);
+  return out;
 }
 
 /// @}
@@ -588,10 +1034,31 @@ void apply_operation(const Skeleton_operation<K>& op, const Patch_skeleton<K>& s
 /// The displacement is computed in double precision: with an exact kernel the points that do
 /// not move keep their exact coordinates, the moved ones are rounded to doubles.
 ///
+/// \ingroup PkgSmaApplications
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
 /// \param tm the mesh the skeleton was computed on; not modified
 /// \param skeleton the result of `compute_patch_skeleton()` on `tm`
 /// \param edit the operations, applied in order
-/// \param np optional `vertex_point_map`, `vertex_index_map`, `geom_traits` (as for the skeleton)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{the kernel\, also that of the result}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the point type of `vertex_point_map`\, deduced by `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{an index of the vertices of `tm` in [0\, `num_vertices(tm)`)\, that of `Skeleton_vertex_code::vertex` and of `Skeleton_deformation::points`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the deformed point of every vertex, the edited Σ and section scales, the moved-vertex
+///          count and largest displacement, and the envelope verdict
 /// \throws Invalid_input `bad_parameter`: a node range outside the skeleton, a non-finite
 ///         translation, axis, pivot or angle, a factor that is not finite and positive, a bend
 ///         over one node, or a skeleton whose vertices are not vertices of `tm`
@@ -710,9 +1177,27 @@ std::vector<std::pair<std::size_t, std::size_t>> intersecting_pairs(const Mesh& 
 /// `Polygon_mesh_processing::does_self_intersect()` (and `self_intersections()` when the input
 /// itself self-intersects, to tell the new pairs from the old).
 ///
+/// \ingroup PkgSmaApplications
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
 /// \param tm the mesh; not modified
 /// \param deformed_points the new point of every vertex, by its index in the `vertex_index_map`
-/// \param np optional `vertex_point_map`, `vertex_index_map`, `geom_traits`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{an index of the vertices of `tm` in [0\, `num_vertices(tm)`)\, that of `deformed_points`}
+///     \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `std::size_t`}
+///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
+///   \cgalParamNEnd
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns whether the deformed mesh has pairs of intersecting faces that the input does not
+///          have, with the count of the input's pairs and of the new ones
 /// \throws Invalid_input the kinds of `check_surface_mesh()`; `bad_parameter` when
 ///         `deformed_points` does not have one finite point per vertex
 /// \complexity O(F log F + I) for F faces and I intersecting pairs (box intersection)
@@ -725,7 +1210,7 @@ exact_self_intersection_test(const TriangleMesh& tm,
   using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   namespace D = internal::deformation;
   const char* caller = "exact_self_intersection_test";
-  check_surface_mesh(tm, caller, Surface_requirements(), np);
+  internal::check_surface_mesh(tm, caller, Surface_requirements(), np);
   if (deformed_points.size() != num_vertices(tm))
     internal::throw_input_error(Error_kind::bad_parameter, caller, ": ", deformed_points.size(),
                                 " deformed points for a mesh of ", num_vertices(tm), " vertices");

@@ -74,9 +74,19 @@ inline void check_smoothing_options(const Smoothing_options& o, bool uses_mu, co
 /// Laplacian smoothing (1.6) of `tm`, k times x_v ← (1 − λ) x_v + λ Σ w_i x_{v_i} / Σ w_i, i.e.
 /// M ← f_λ(L)^k M. It shrinks the mesh (all non-zero frequencies are damped).
 ///
+/// \ingroup PkgSmaDuality
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
 /// \param tm the mesh, smoothed in place
 /// \param options λ, k, weights, border handling (μ is not used)
-/// \param np optional `vertex_point_map` (read and written), `vertex_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointWritable
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \pre `tm` is a non-empty manifold triangle mesh with finite coordinates (checked)
 /// \throws Invalid_input `bad_parameter` when λ ∉ (0, 1] or k ∉ [1, 10⁶]; the kinds of
 ///         `check_surface_mesh()` for a bad mesh
@@ -86,9 +96,8 @@ void laplacian_smoothing(TriangleMesh& tm, const Smoothing_options& options = Sm
                          const NamedParameters& np = parameters::default_values())
 {
   internal::duality::check_smoothing_options(options, false, "laplacian_smoothing");
-  check_surface_mesh(tm, "laplacian_smoothing", Surface_requirements(), np);
-  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
-                                          get_property_map(CGAL::vertex_point, tm));
+  internal::check_surface_mesh(tm, "laplacian_smoothing", Surface_requirements(), np);
+  auto vpm = internal::writable_vertex_point_map(tm, np);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   internal::duality::primal_smoothing(tm, vpm, vim, options.lambda, 0.0, options.iterations,
                                       options.weights == Smoothing_weights::inverse_distance,
@@ -98,9 +107,19 @@ void laplacian_smoothing(TriangleMesh& tm, const Smoothing_options& options = Sm
 /// Taubin's λ|μ smoothing [Tau95b] of `tm`: M ← (f_λ(L) f_μ(L))^k M, the shrinking step λ
 /// followed by the inflating step μ, k times.
 ///
+/// \ingroup PkgSmaDuality
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
 /// \param tm the mesh, smoothed in place
 /// \param options λ, μ, k, weights, border handling
-/// \param np optional `vertex_point_map` (read and written), `vertex_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointWritable
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \pre `tm` is a non-empty manifold triangle mesh with finite coordinates (checked)
 /// \throws Invalid_input `bad_parameter` when λ ∉ (0, 1], μ ∉ [−1, 0) or k ∉ [1, 10⁶]; the kinds
 ///         of `check_surface_mesh()` for a bad mesh
@@ -110,9 +129,8 @@ void taubin_smoothing(TriangleMesh& tm, const Smoothing_options& options = Smoot
                       const NamedParameters& np = parameters::default_values())
 {
   internal::duality::check_smoothing_options(options, true, "taubin_smoothing");
-  check_surface_mesh(tm, "taubin_smoothing", Surface_requirements(), np);
-  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
-                                          get_property_map(CGAL::vertex_point, tm));
+  internal::check_surface_mesh(tm, "taubin_smoothing", Surface_requirements(), np);
+  auto vpm = internal::writable_vertex_point_map(tm, np);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   internal::duality::primal_smoothing(tm, vpm, vim, options.lambda, options.mu, options.iterations,
                                       options.weights == Smoothing_weights::inverse_distance,
@@ -126,9 +144,19 @@ void taubin_smoothing(TriangleMesh& tm, const Smoothing_options& options = Smoot
 /// its faces, M ← N_VF B. It uses only the connectivity of `tm`, not the reconstruction of
 /// Section 1.3.2 (smoothed barycenters violate (1.1)/(1.2)).
 ///
+/// \ingroup PkgSmaDuality
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
 /// \param tm the mesh, smoothed in place
 /// \param options λ, μ, k, weights, border handling (see `Smoothing_options::fix_border`)
-/// \param np optional `vertex_point_map` (read and written), `vertex_index_map`, `face_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointWritable
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \pre `tm` is a non-empty manifold triangle mesh with finite coordinates (checked)
 /// \throws Invalid_input `bad_parameter` when λ ∉ (0, 1], μ ∉ [−1, 0) or k ∉ [1, 10⁶]; the kinds
 ///         of `check_surface_mesh()` for a bad mesh
@@ -139,9 +167,8 @@ void dual_laplacian_smoothing(TriangleMesh& tm, const Smoothing_options& options
                               const NamedParameters& np = parameters::default_values())
 {
   internal::duality::check_smoothing_options(options, true, "dual_laplacian_smoothing");
-  check_surface_mesh(tm, "dual_laplacian_smoothing", Surface_requirements(), np);
-  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
-                                          get_property_map(CGAL::vertex_point, tm));
+  internal::check_surface_mesh(tm, "dual_laplacian_smoothing", Surface_requirements(), np);
+  auto vpm = internal::writable_vertex_point_map(tm, np);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   auto fim = CGAL::get_initialized_face_index_map(tm, np);
   internal::duality::dual_smoothing(tm, vpm, fim, vim, options.lambda, options.mu, options.iterations,

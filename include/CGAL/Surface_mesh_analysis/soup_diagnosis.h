@@ -41,6 +41,8 @@ struct Soup_problem
   std::vector<Element> first;  ///< the first elements found, in increasing order
 
   /// Counts `e` and lists it while fewer than `max_listed` are.
+  /// \param e the element
+  /// \param max_listed how many elements are listed at most
   void add(const Element& e, std::size_t max_listed)
   {
     ++count;
@@ -105,8 +107,8 @@ struct Soup_diagnosis
   /// The connected components, in the order of their first polygon.
   std::vector<Soup_component> components;
 
-  /// True when every polygon is valid and every edge and vertex is manifold; isolated points
-  /// do not make a soup non-manifold.
+  /// \returns true when every polygon is valid and every edge and vertex is manifold; isolated
+  /// points do not make a soup non-manifold
   bool is_manifold() const
   {
     return short_polygons.count == 0 && repeated_vertices.count == 0 &&
@@ -117,6 +119,7 @@ struct Soup_diagnosis
   /// Whether every component is orientable; no value when the soup is not manifold, where
   /// orientability is not defined. An inconsistent orientation of an orientable surface
   /// (fixable by reorienting polygons) leaves it orientable.
+  /// \returns whether every component is orientable, or no value
   std::optional<bool> is_orientable() const
   {
     if (!is_manifold())
@@ -126,6 +129,7 @@ struct Soup_diagnosis
 
   /// χ = V − E + F of the complex of the valid polygons (V counts used points). It is a
   /// topological invariant of any polygon complex, manifold or not.
+  /// \returns χ
   long euler_characteristic() const
   {
     return long(used_points) - long(edges) + long(valid_polygons);
@@ -382,6 +386,9 @@ void diagnose_soup_components(const PolygonRange& polygons, const std::vector<bo
 /// \tparam PointRange a random-access range of `Point_3` of a CGAL kernel
 /// \tparam PolygonRange a random-access range of random-access ranges of point indices
 ///         (such as `std::vector<std::vector<std::size_t>>`)
+/// \ingroup PkgSmaIO
+/// \param points the points of the soup
+/// \param polygons the polygons, as indices into `points`
 /// \param max_listed how many elements each class lists at most (its count is always complete)
 /// \returns the diagnosis; it never throws on bad data (only `std::bad_alloc` can escape)
 ///

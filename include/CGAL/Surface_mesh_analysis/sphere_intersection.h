@@ -54,6 +54,7 @@
 /// angle between the arc's end points seen from the center.
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/point_array.h>
 #include <CGAL/Surface_mesh_analysis/internal/bubbles/sphere_tracing.h>
 #include <CGAL/Surface_mesh_analysis/internal/topology_impl.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
@@ -130,30 +131,30 @@ struct Sphere_intersection
 namespace internal {
 namespace bubbles {
 
+// `check_radii()` whose message starts with `caller` (none when it is empty).
 inline void check_radii(const std::vector<double>& radii, const std::string& caller)
 {
+  const std::string at = caller.empty() ? std::string() : caller + ": ";
   if (radii.empty())
-    throw_input_error(Error_kind::bad_parameter, caller, ": no radius given");
+    throw_input_error(Error_kind::bad_parameter, at, "no radius given");
   for (std::size_t i = 0; i < radii.size(); ++i) {
     if (!std::isfinite(radii[i]) || !(radii[i] > 0))
-      throw_input_error(Error_kind::bad_parameter, caller, ": radius ", i, " is ", radii[i],
+      throw_input_error(Error_kind::bad_parameter, at, "radius ", i, " is ", radii[i],
                         "; radii must be finite and positive");
     if (i > 0 && !(radii[i] > radii[i - 1]))
-      throw_input_error(Error_kind::bad_parameter, caller, ": radii must be strictly increasing (radius ",
-                        i, " = ", radii[i], " follows ", radii[i - 1], ")");
+      throw_input_error(Error_kind::bad_parameter, at, "radii must be strictly increasing (radius ", i, " = ",
+                        radii[i], " follows ", radii[i - 1], ")");
   }
 }
 
 template <class TriangleMesh, class NamedParameters>
 double bounding_box_diagonal(const TriangleMesh& tm, const NamedParameters& np)
 {
-  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
-                                          get_const_property_map(CGAL::vertex_point, tm));
+  auto vpm = internal::vertex_point_map(tm, np);
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   bool first = true;
   for (auto v : vertices(tm)) {
-    const auto& p = get(vpm, v);
-    const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    const std::array<double, 3> c = to_array(get(vpm, v));
     for (int k = 0; k < 3; ++k) {
       lo[k] = first ? c[k] : (std::min)(lo[k], c[k]);
       hi[k] = first ? c[k] : (std::max)(hi[k], c[k]);
@@ -196,8 +197,7 @@ auto make_tracer(const TriangleMesh& tm, const NamedParameters& np, const std::v
     throw_input_error(Error_kind::bad_parameter, caller, ": the mesh has ", num_vertices(tm), " vertices and ",
                       num_faces(tm), " faces; the sphere tracer indexes them in 32 bits (at most ",
                       std::size_t(no_index) / 8, " of each)");
-  auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
-                              get_const_property_map(CGAL::vertex_point, tm));
+  auto vpm = internal::vertex_point_map(tm, np);
   const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   auto fim = CGAL::get_initialized_face_index_map(tm, np);
@@ -240,17 +240,38 @@ run_public(Tracer& tracer, const typename GT::Point_3& c, const std::vector<std:
 } // namespace bubbles
 } // namespace internal
 
+/// Throws `Invalid_input` (`bad_parameter`) unless `radii` is what `sphere_intersections()` and
+/// `classify_vertices()` need: at least one radius, each finite and positive, strictly
+/// increasing. The message names the first radius that fails, by its 0-based position
+/// ("radius 1 is -2; radii must be finite and positive"). O(number of radii).
+/// \ingroup PkgSmaBubbles
+/// \param radii the radii to check
+inline void check_radii(const std::vector<double>& radii)
+{
+  internal::bubbles::check_radii(radii, std::string());
+}
+
 /// Computes U(p, R_i) and γ(p, R_i) for the center p = the point of vertex `p` and every radius
 /// R_i of `radii`, in one traversal (see the file's description).
 ///
+/// \ingroup PkgSmaBubbles
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \smaTParamNP
 /// \param tm a manifold triangle mesh, with or without boundary, any number of components
 /// \param p the center vertex
 /// \param radii finite, positive, strictly increasing
 /// \param options arc length measure, whether to keep curve points and regions, face subset
-/// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \return one `Sphere_intersection` per radius, in the order of `radii`
-/// \pre nothing beyond what is checked
+/// \pre `p` is a vertex of `tm` (not checked; the rest is)
 /// \throws Invalid_input (`empty_mesh`, `not_triangle_mesh`, `non_finite_coordinates`,
 ///         `non_manifold_vertex`, `non_manifold_edge`) from `check_surface_mesh()`;
 ///         (`bad_parameter`) when `radii` is empty, a radius is not finite and positive, or the
@@ -268,7 +289,7 @@ sphere_intersections(const TriangleMesh& tm,
                      const NamedParameters& np = parameters::default_values())
 {
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  check_surface_mesh(tm, "sphere_intersections", Surface_requirements(), np);
+  internal::check_surface_mesh(tm, "sphere_intersections", Surface_requirements(), np);
   internal::bubbles::check_radii(radii, "sphere_intersections");
   auto tracer = internal::bubbles::make_tracer(tm, np, options.face_subset, "sphere_intersections");
   const auto start =
@@ -276,8 +297,7 @@ sphere_intersections(const TriangleMesh& tm,
   if (start.empty())
     internal::throw_input_error(Error_kind::bad_parameter,
                                 "sphere_intersections: no face of the center vertex is in the face subset");
-  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
-                                          get_const_property_map(CGAL::vertex_point, tm));
+  auto vpm = internal::vertex_point_map(tm, np);
   return internal::bubbles::run_public<TriangleMesh, GT>(tracer, get(vpm, p), start, radii, options);
 }
 
@@ -285,8 +305,25 @@ sphere_intersections(const TriangleMesh& tm,
 /// barycentric coordinates); the region grows from `f`, which is declared to contain `c`. When no
 /// edge of `f` meets the ball, γ is one closed curve inside `f` (the circle cut in its plane).
 ///
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh, with or without boundary, any number of components
 /// \param f the face of the center
 /// \param c the center, assumed to lie on `f` (not checked: the region grows from `f` anyway)
+/// \param radii finite, positive, strictly increasing
+/// \param options as for the vertex overload
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns one `Sphere_intersection` per radius, in the order of `radii`
+/// \pre `c` lies on `f`
 /// \throws Invalid_input as the vertex overload, and (`bad_parameter`) when `f` is the null face
 ///         or not in `options.face_subset`
 /// \note same complexity as the vertex overload.
@@ -300,7 +337,7 @@ sphere_intersections(const TriangleMesh& tm,
                      const NamedParameters& np = parameters::default_values())
 {
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  check_surface_mesh(tm, "sphere_intersections", Surface_requirements(), np);
+  internal::check_surface_mesh(tm, "sphere_intersections", Surface_requirements(), np);
   internal::bubbles::check_radii(radii, "sphere_intersections");
   if (f == boost::graph_traits<TriangleMesh>::null_face())
     internal::throw_input_error(Error_kind::bad_parameter, "sphere_intersections: the face of the center is the null face");
@@ -313,7 +350,25 @@ sphere_intersections(const TriangleMesh& tm,
 }
 
 /// U(p, R) and γ(p, R) for one radius: `sphere_intersections(tm, p, {R}, options, np)[0]`.
+/// \ingroup PkgSmaBubbles
 ///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh
+/// \param p the center vertex
+/// \param R the radius, finite and positive
+/// \param options as for `sphere_intersections()`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the intersection
+/// \pre `p` is a vertex of `tm`
 /// \throws Invalid_input as `sphere_intersections()`; (`bad_parameter`) when R is not finite and
 ///         positive
 /// \note O(V + F) (entry check and set-up) plus O(F_R) for the faces of U(p, R).

@@ -59,11 +59,18 @@ namespace Surface_mesh_analysis {
 /// the equilateral grid of a face stretches it little, by at most the ratio 0.79 of the
 /// icosahedron's in- and circumradius).
 ///
+/// \ingroup PkgSmaTopology
 /// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \smaTParamNP
 /// \param tm the output mesh, cleared first
 /// \param resolution n ≥ 1, the number of edges along each edge of the icosahedron
 /// \param radius finite, positive
-/// \param np optional `vertex_point_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when n < 1, 20 n² exceeds ten million, or `radius`
 ///         is not a finite positive number
 /// \note O(n²) time and memory.
@@ -85,9 +92,19 @@ void make_sphere(TriangleMesh& tm, int resolution = 8, double radius = 1,
 /// R / r up to 100); fatter tori have few vertices on their inner circles at low resolution
 /// (12° for R = 1.2 r, n = 4; above 30° from n = 11 on).
 ///
+/// \ingroup PkgSmaTopology
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \smaTParamNP
+/// \param tm the output mesh, cleared first
 /// \param resolution n ≥ 3, the number of edges around the tube
 /// \param R major radius, finite, positive, larger than `r`
 /// \param r minor (tube) radius, finite, positive
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when n < 3, the face count would exceed ten million,
 ///         a radius is not finite and positive, or r ≥ R (not a ring torus)
 /// \note O(n² R / r) time and memory.
@@ -113,8 +130,18 @@ void make_torus(TriangleMesh& tm, int resolution = 16, double R = 1, double r = 
 /// handle; about 4 g n² faces. Smallest angle: above 20° (the refinement guarantees 20.7° on
 /// the flat faces; the tube bands, close to equilateral, measure above 23°).
 ///
+/// \ingroup PkgSmaTopology
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \smaTParamNP
+/// \param tm the output mesh, cleared first
 /// \param genus g ≥ 1, any value (the plate grows with g); use `make_sphere()` for genus 0
 /// \param resolution n ≥ 6
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when g < 1, n < 6, or the face count would exceed ten
 ///         million
 /// \note O(g n² log n) time, O(g n²) memory.
@@ -138,8 +165,18 @@ void make_genus_surface(TriangleMesh& tm, int genus, int resolution = 16,
 /// With n = `resolution`: 3 n (n + 1) + 1 vertices, 6 n² faces; χ = 1, genus 0, one boundary.
 /// Smallest angle: above 40°.
 ///
+/// \ingroup PkgSmaTopology
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \smaTParamNP
+/// \param tm the output mesh, cleared first
 /// \param resolution n ≥ 1, the number of rings
 /// \param radius finite, positive
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when n < 1, 6 n² exceeds ten million, or `radius` is
 ///         not a finite positive number
 /// \note O(n²) time and memory.
@@ -160,8 +197,18 @@ void make_disk(TriangleMesh& tm, int resolution = 8, double radius = 1,
 /// n (m + 1) vertices, 2 n m faces; χ = 0, genus 0, two boundaries. Smallest angle: above 40°
 /// when `height` ≥ e (a single squashed band otherwise).
 ///
+/// \ingroup PkgSmaTopology
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \smaTParamNP
+/// \param tm the output mesh, cleared first
 /// \param resolution n ≥ 3, the number of edges around the tube
 /// \param radius, height finite, positive
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when n < 3, the face count would exceed ten million,
 ///         or `radius` or `height` is not a finite positive number
 /// \note O(n² height / radius) time and memory.
@@ -189,9 +236,19 @@ void make_cylinder(TriangleMesh& tm, int resolution = 16, double radius = 1, dou
 /// 28 n² (1 − k (1 − cos β) / 2) faces. Smallest angle: above 20° by construction (the
 /// refinement does not stop while a triangle on the sphere has a smaller one).
 ///
+/// \ingroup PkgSmaTopology
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \smaTParamNP
+/// \param tm the output mesh, cleared first
 /// \param holes k, from 1 to 500
 /// \param resolution n ≥ 1, and large enough that each hole's boundary has at least 8 edges
 /// \param radius finite, positive
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when k < 1 or k > 500, n < 1, the holes would have
 ///         fewer than 8 edges (the message gives the smallest resolution that works), the face
 ///         count would exceed ten million, or `radius` is not a finite positive number
@@ -217,10 +274,20 @@ void make_sphere_with_holes(TriangleMesh& tm, int holes, int resolution = 8, dou
 /// faces. Smallest angle: above 20° by construction (the refinement does not stop while a
 /// triangle on the torus has a smaller one).
 ///
+/// \ingroup PkgSmaTopology
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \smaTParamNP
+/// \param tm the output mesh, cleared first
 /// \param holes k ≥ 1, limited by the resolution
 /// \param resolution n ≥ 3, and large enough that each hole's boundary, of length about
 ///        2π ρ (R + r), has at least 8 edges (for R = 1, r = 0.4: k ≤ 0.41 n)
 /// \param R, r as in `make_torus()`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when k < 1, n < 3, the holes would have fewer than 8
 ///         edges (the message gives the smallest resolution that works), the face count would
 ///         exceed ten million, a radius is not finite and positive, or r ≥ R
@@ -239,9 +306,19 @@ void make_torus_with_holes(TriangleMesh& tm, int holes, int resolution = 24, dou
 /// four edges across and its boundary has about twelve edges. The topology is checked by
 /// counting (one manifold surface, k boundary cycles, the Euler characteristic), not assumed.
 ///
+/// \ingroup PkgSmaTopology
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \smaTParamNP
+/// \param tm the output mesh, cleared first
 /// \param genus g ≥ 1
 /// \param holes k ≥ 1, limited by the resolution
 /// \param resolution n ≥ 6, as in `make_genus_surface()`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) as `make_genus_surface()`, when k < 1, or when the
 ///         holes do not fit apart at that resolution (the message says so)
 /// \note O(g n² log n) time, O(g n²) memory.
@@ -274,9 +351,19 @@ void make_genus_surface_with_holes(TriangleMesh& tm, int genus, int holes, int r
 /// triangles with apex angles (2π/3) sin α, and the smallest angle is about that (at least
 /// 1.9 sin α radians): no triangulation of so narrow an apex does much better.
 ///
+/// \ingroup PkgSmaTopology
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \smaTParamNP
+/// \param tm the output mesh, cleared first
 /// \param half_apex_angle α in (0, π/2), in radians
 /// \param resolution n ≥ 2, the number of rings
 /// \param slant_length L, finite, positive
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when α is not in the open interval (0, π/2), n < 2, the
 ///         face count would exceed ten million, or L is not a finite positive number
 /// \note O(n² sin α) time and memory.
@@ -306,11 +393,21 @@ void make_cone(TriangleMesh& tm, double half_apex_angle, int resolution = 8, dou
 /// equilateral; the tip's last band is a fan). The arms meet the body at a crease (the sphere's
 /// tangent plane and the cylinder make an angle of 90° − asin r_j).
 ///
+/// \ingroup PkgSmaTopology
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \smaTParamNP
+/// \param tm the output mesh, cleared first
 /// \param arm_radii 1 to 12 radii in (0, 0.5]; two holes must not come closer than 0.2 times
 ///        the angle between their directions
 /// \param arm_length the length of the cylindrical part, finite, positive
 /// \param resolution n ≥ 4
 /// \param end_radius_factor f > 0 with f r_j ≤ 0.75
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when an argument is out of range, the holes would
 ///         meet, or the face count would exceed ten million
 /// \note O(n² log n (1 + k · arm_length)) time.
@@ -329,8 +426,18 @@ void make_body_with_arms(TriangleMesh& tm, const std::vector<double>& arm_radii,
 /// cos(asin r), 270° of it). Outward normals; closed, genus 1 (χ = 0), one component: one
 /// H-junction tube on the body. Edges and angles as `make_body_with_arms()`.
 ///
+/// \ingroup PkgSmaTopology
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \smaTParamNP
+/// \param tm the output mesh, cleared first
 /// \param resolution n ≥ 4
 /// \param handle_radius r in (0, 0.3]
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPointOut
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when an argument is out of range
 /// \note O(n² log n) time.
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>

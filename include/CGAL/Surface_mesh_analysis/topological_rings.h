@@ -32,6 +32,7 @@
 /// `Topological_ring_graph::is_bare_termination()` if that is wanted).
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/point_array.h>
 #include <CGAL/Surface_mesh_analysis/internal/reeb/pl_reeb_types.h>
 #include <CGAL/Surface_mesh_analysis/internal/reeb/ring_expansion.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
@@ -97,9 +98,10 @@ struct Topological_ring_graph
   std::size_t refined_rings = 0;
   std::size_t components = 0;    ///< connected components of the graph
 
-  /// Independent cycles of the graph: arcs − nodes + components.
+  /// \returns the number of independent cycles of the graph: arcs − nodes + components
   long cycle_count() const { return long(arcs.size()) - long(nodes.size()) + long(components); }
-  /// True for an arc from a terminal node straight to an end node (no union nor split on it).
+  /// \param arc the index of an arc in `arcs`
+  /// \returns true for an arc from a terminal node straight to an end node (no union nor split on it)
   bool is_bare_termination(std::size_t arc) const
   {
     return nodes[arcs[arc].from].kind == Node_kind::terminal && nodes[arcs[arc].to].kind == Node_kind::end;
@@ -108,9 +110,23 @@ struct Topological_ring_graph
 
 /// Grows topological rings from `seeds` at once and returns the graph of their union, split and
 /// termination events (Sections 3.3–3.4).
+/// \ingroup PkgSmaFieldsReeb
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm a manifold triangle mesh (not modified)
 /// \param seeds representative vertices (for example the centroids of high-curvature regions,
 ///        see `region_representative()`); duplicates are ignored
-/// \param np optional `vertex_point_map`, `vertex_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the graph of the rings' events
+/// \pre every seed is a vertex of `tm`
 /// \throws Invalid_input: the kinds of `check_surface_mesh()`; `bad_parameter` when `seeds` is
 ///         empty. O((n + m) log m) amortized for m edges (plus O(degree) per edge lookup).
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
@@ -120,7 +136,7 @@ Topological_ring_graph<TriangleMesh> topological_ring_graph(
     const NamedParameters& np = parameters::default_values())
 {
   using G = Topological_ring_graph<TriangleMesh>;
-  check_surface_mesh(tm, "topological_ring_graph", Surface_requirements(), np);
+  internal::check_surface_mesh(tm, "topological_ring_graph", Surface_requirements(), np);
   if (seeds.empty())
     internal::throw_input_error(Error_kind::bad_parameter,
                                 "topological_ring_graph: no representative vertex (seed) given");
@@ -145,8 +161,7 @@ Topological_ring_graph<TriangleMesh> topological_ring_graph(
     s.push_back(get(vim, v));
   const auto out = internal::reeb::expand_rings(adjacency, triangles, s);
   const auto point = [&](std::size_t i) {
-    const auto& p = get(vpm, by_index[i]);
-    return std::array<double, 3>{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    return internal::to_array(get(vpm, by_index[i]));
   };
   G g;
   for (std::size_t r = 0; r < out.rings.size(); ++r) {
@@ -214,6 +229,20 @@ Topological_ring_graph<TriangleMesh> topological_ring_graph(
 /// boundary" in topological distance): breadth-first search inside the region from its vertices
 /// that have a neighbour outside it (or lie on the mesh border); the last vertex reached. When
 /// the region has no such vertex (it is a whole component), its first vertex.
+/// \ingroup PkgSmaFieldsReeb
+///
+/// \tparam TriangleMesh a model of `FaceGraph`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param region the vertices of the region, connected through mesh edges
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the representative vertex
+/// \pre the vertices of `region` are vertices of `tm`
 /// \throws Invalid_input (`bad_parameter`) when `region` is empty. O(size of the region).
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 typename boost::graph_traits<TriangleMesh>::vertex_descriptor region_representative(
@@ -261,10 +290,21 @@ typename boost::graph_traits<TriangleMesh>::vertex_descriptor region_representat
 ///
 /// \tparam Classification `Bubble_classification` of blowing_bubbles.h (include that header);
 ///         any type with `at(vertex index, scale).label` and `radii`
+/// \ingroup PkgSmaFieldsReeb
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam Label `Bubble_label`
+/// \smaTParamNP
+/// \param tm the triangle mesh
 /// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \param scale the index of the radius in `classification.radii`
 /// \param labels the labels of the high-curvature regions, for example `{Bubble_label::tip}`
-/// \param np optional `vertex_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input (`bad_parameter`) when `labels` is empty, `scale` is out of range or
 ///         the classification does not have one entry per vertex of `tm`. O(n).
 /// \returns the seeds, possibly none (no vertex has one of the labels)

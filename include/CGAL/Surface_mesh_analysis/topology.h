@@ -88,11 +88,11 @@ struct Topology_summary
   /// Sum of the components' genera.
   long genus = 0;
 
-  /// True when every face is a triangle.
+  /// \returns true when every face is a triangle
   bool is_triangle_mesh() const { return non_triangle_faces == 0; }
-  /// True when every vertex is manifold (edges of a halfedge mesh always are).
+  /// \returns true when every vertex is manifold (edges of a halfedge mesh always are)
   bool is_manifold() const { return non_manifold_vertices.empty(); }
-  /// True when there is no boundary.
+  /// \returns true when there is no boundary
   bool is_closed() const { return boundaries.empty(); }
 };
 
@@ -102,9 +102,20 @@ struct Topology_summary
 /// Computes the counts, components, boundary cycles, χ and genus of `pm` in O(n) time, plus the
 /// list of non-manifold vertices and of degenerate triangles.
 ///
+/// \ingroup PkgSmaTopology
+///
 /// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \smaTParamNP
 /// \param pm the mesh; it need not be a triangle mesh, closed, manifold or connected
-/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the summary
 /// \throws nothing for any mesh CGAL can represent
 template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
 Topology_summary<PolygonMesh> topology_summary(const PolygonMesh& pm,
@@ -114,7 +125,20 @@ Topology_summary<PolygonMesh> topology_summary(const PolygonMesh& pm,
 }
 
 /// The boundary cycles of `pm`, each as an ordered loop of border halfedges with its length.
-/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map`
+/// \ingroup PkgSmaTopology
+///
+/// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \smaTParamNP
+/// \param pm the mesh
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the cycles, as in `Topology_summary::boundaries`
 /// \throws nothing
 template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
 std::vector<Boundary_cycle<PolygonMesh>>
@@ -125,6 +149,10 @@ boundary_cycles(const PolygonMesh& pm, const NamedParameters& np = parameters::d
 
 /// Euler characteristic V − E + F of `pm`, isolated vertices not counted, each non-manifold
 /// vertex counted once per fan.
+/// \ingroup PkgSmaTopology
+/// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \param pm the mesh
+/// \returns χ
 /// \throws nothing
 template <class PolygonMesh>
 long euler_characteristic(const PolygonMesh& pm)
@@ -134,6 +162,10 @@ long euler_characteristic(const PolygonMesh& pm)
 
 /// Genus of `pm`: the sum over connected components of (2 − χ − b)/2, b the number of
 /// boundary cycles of the component.
+/// \ingroup PkgSmaTopology
+/// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \param pm the mesh
+/// \returns the genus
 /// \throws nothing
 template <class PolygonMesh>
 long genus(const PolygonMesh& pm)
@@ -150,7 +182,18 @@ struct Edge_length_statistics
 };
 
 /// Minimum, mean and maximum of the lengths of the edges of `pm` (all zero when it has no edge).
-/// \param np optional `vertex_point_map`, `geom_traits`
+/// \ingroup PkgSmaTopology
+///
+/// \tparam PolygonMesh a model of `HalfedgeListGraph`
+/// \smaTParamNP
+/// \param pm the mesh
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+/// \cgalNamedParamsEnd
+///
+/// \returns the statistics
 /// \throws nothing
 template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
 Edge_length_statistics edge_length_statistics(const PolygonMesh& pm,
@@ -183,6 +226,16 @@ Edge_length_statistics edge_length_statistics(const PolygonMesh& pm,
 
 /// Throws `Invalid_input` of kind `not_triangle_mesh` ("not a triangle mesh: face 12 has 4
 /// vertices") unless every face of `pm` has three vertices. O(n).
+/// \ingroup PkgSmaTopology
+///
+/// \tparam PolygonMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param pm the mesh
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
 void check_triangle_mesh(const PolygonMesh& pm, const NamedParameters& np = parameters::default_values())
 {
@@ -198,6 +251,9 @@ void check_triangle_mesh(const PolygonMesh& pm, const NamedParameters& np = para
 /// Throws `Invalid_input` of kind `bad_parameter` when `sm` has removed elements that
 /// `collect_garbage()` has not yet freed: its element indices, which the package's functions use
 /// as indices of arrays of `num_vertices()` or `num_faces()` entries, then have gaps.
+/// \ingroup PkgSmaTopology
+/// \tparam Point the point type of the mesh
+/// \param sm the mesh
 template <class Point>
 void check_no_removed_elements(const CGAL::Surface_mesh<Point>& sm)
 {
@@ -208,12 +264,17 @@ void check_no_removed_elements(const CGAL::Surface_mesh<Point>& sm)
 }
 
 /// Nothing to check for other graphs, whose index maps are initialized from 0 without gaps.
+/// \ingroup PkgSmaTopology
+/// \tparam PolygonMesh a model of `FaceGraph`
 template <class PolygonMesh>
 void check_no_removed_elements(const PolygonMesh&)
 {
 }
 
 /// Throws `Invalid_input` of kind `empty_mesh` when `pm` has no face.
+/// \ingroup PkgSmaTopology
+/// \tparam PolygonMesh a model of `FaceListGraph`
+/// \param pm the mesh
 template <class PolygonMesh>
 void check_not_empty(const PolygonMesh& pm)
 {
@@ -223,13 +284,22 @@ void check_not_empty(const PolygonMesh& pm)
 
 /// Throws `Invalid_input` of kind `non_finite_coordinates` when a vertex has a NaN or infinite
 /// coordinate. O(n).
-/// \param np optional `vertex_point_map`, `vertex_index_map`
+/// \ingroup PkgSmaTopology
+///
+/// \tparam PolygonMesh a model of `VertexListGraph`
+/// \smaTParamNP
+/// \param pm the mesh
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
 void check_finite_coordinates(const PolygonMesh& pm,
                               const NamedParameters& np = parameters::default_values())
 {
-  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
-                                          get_const_property_map(CGAL::vertex_point, pm));
+  auto vpm = internal::vertex_point_map(pm, np);
   auto vim = CGAL::get_initialized_vertex_index_map(pm, np);
   for (auto v : vertices(pm)) {
     const auto& p = get(vpm, v);
@@ -244,6 +314,16 @@ void check_finite_coordinates(const PolygonMesh& pm,
 /// Throws `Invalid_input` of kind `non_manifold_vertex` when the faces around a vertex form
 /// more than one fan, of kind `non_manifold_edge` when an edge has no incident face, and of kind
 /// `isolated_vertex` when a vertex has no incident face. O(n).
+/// \ingroup PkgSmaTopology
+///
+/// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \smaTParamNP
+/// \param pm the mesh
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
 void check_manifold(const PolygonMesh& pm, const NamedParameters& np = parameters::default_values())
 {
@@ -271,7 +351,18 @@ void check_manifold(const PolygonMesh& pm, const NamedParameters& np = parameter
 
 /// Throws `Invalid_input` of kind `degenerate_face` when a triangle's three points are
 /// collinear, decided by the exact predicate `Collinear_3` of the traits. O(n).
-/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map`
+/// \ingroup PkgSmaTopology
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 void check_no_degenerate_faces(const TriangleMesh& tm,
                                const NamedParameters& np = parameters::default_values())
@@ -344,21 +435,47 @@ Topology_summary<TriangleMesh> checked_topology_summary(const TriangleMesh& tm,
   }
 }
 
-} // namespace internal
-
-/// The entry check of the package's capabilities: `pm` is non-empty, a triangle mesh, with finite
-/// coordinates, manifold, without isolated vertices, and meets `requirements`. The message of the
-/// exception starts with `caller` ("dual_mesh: not a triangle mesh: face 12 has 4 vertices").
-///
-/// \throws Invalid_input of the kind of the first failed check, in the order: empty, not a
-///         triangle mesh, non-finite, non-manifold, a `Surface_mesh` with removed elements not
-///         yet collected (`bad_parameter`), degenerate face, wrong topology.
+/// `check_surface_mesh()` with the name of the calling function: the message of the exception
+/// starts with `caller` ("dual_mesh: not a triangle mesh: face 12 has 4 vertices"). The
+/// package's functions check their input with it.
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 void check_surface_mesh(const TriangleMesh& tm, const std::string& caller,
                         const Surface_requirements& requirements = Surface_requirements(),
                         const NamedParameters& np = parameters::default_values())
 {
-  internal::checked_topology_summary(tm, caller, requirements, np);
+  checked_topology_summary(tm, caller, requirements, np);
+}
+
+} // namespace internal
+
+/// The entry check of the package's capabilities: `tm` is non-empty, a triangle mesh, with finite
+/// coordinates, manifold, without isolated vertices, and meets `requirements`. The message of the
+/// exception says what was found and where ("not a triangle mesh: face 12 has 4 vertices").
+///
+/// \ingroup PkgSmaTopology
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \smaTParamNP
+/// \param tm the mesh to check (not modified)
+/// \param requirements what is required beyond a non-empty finite manifold triangle mesh
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \throws Invalid_input of the kind of the first failed check, in the order: empty, not a
+///         triangle mesh, non-finite, non-manifold, a `Surface_mesh` with removed elements not
+///         yet collected (`bad_parameter`), degenerate face, wrong topology.
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+void check_surface_mesh(const TriangleMesh& tm,
+                        const Surface_requirements& requirements = Surface_requirements(),
+                        const NamedParameters& np = parameters::default_values())
+{
+  internal::checked_topology_summary(tm, std::string(), requirements, np);
 }
 
 /// Checks a polygon soup before it is made into a mesh, and throws `Invalid_input` at the first
@@ -372,7 +489,10 @@ void check_surface_mesh(const TriangleMesh& tm, const std::string& caller,
 /// `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()` without loss.
 ///
 /// \tparam PointRange a random-access range of 3D points
+/// \ingroup PkgSmaTopology
 /// \tparam PolygonRange a random-access range of random-access ranges of integer indices
+/// \param points the points of the soup
+/// \param polygons the polygons, as indices into `points`
 /// \pre nothing; O(n log n) for n polygon corners
 template <class PointRange, class PolygonRange>
 void check_polygon_soup(const PointRange& points, const PolygonRange& polygons)

@@ -163,6 +163,7 @@ class Output_file
 {
 public:
   /// Opens the temporary file of `path` (or `path` itself when it is not a regular file).
+  /// \param path the file to write
   /// \throws Invalid_input (`unreadable_file`) when it cannot be created: missing directory, no
   ///         permission (also when `path` exists and is not writable), `path` a directory.
   explicit Output_file(const std::string& path) : path_(path), stream_(&buffer_)
@@ -182,10 +183,10 @@ public:
   /// Removes the temporary file unless `commit()` succeeded.
   ~Output_file() { discard(); }
 
-  /// The stream to write the contents to.
+  /// \returns the stream to write the contents to
   std::ostream& stream() { return stream_; }
 
-  /// The path given to the constructor.
+  /// \returns the path given to the constructor
   const std::string& path() const { return path_; }
 
   /// Flushes the stream, closes the file and checks that every write and the close succeeded:
@@ -289,6 +290,9 @@ private:
 /// True when the paths `a` and `b` name the same file: `std::filesystem::equivalent()` when both
 /// exist (hard links, symbolic links, "./x" and "x"), otherwise their `weakly_canonical()` forms
 /// are compared. Never throws.
+/// \ingroup PkgSmaIO
+/// \param a, b two paths
+/// \returns true when they name the same file
 inline bool same_file(const std::string& a, const std::string& b)
 {
   namespace fs = std::filesystem;
@@ -305,6 +309,9 @@ inline bool same_file(const std::string& a, const std::string& b)
 }
 
 /// Refuses to write `output` when it is the file `input` (which writing would destroy).
+/// \ingroup PkgSmaIO
+/// \param output the path to write
+/// \param input the path read
 /// \throws Invalid_input of kind `bad_parameter` naming both paths when `same_file(output, input)`
 inline void check_output_is_not_input(const std::string& output, const std::string& input)
 {

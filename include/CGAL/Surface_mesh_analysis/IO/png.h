@@ -50,6 +50,9 @@ struct Image
   Image() = default;
 
   /// A `columns` × `rows` image filled with the RGBA colour `fill`.
+  /// \param columns the width, ≥ 0
+  /// \param rows the height, ≥ 0
+  /// \param fill the RGBA colour of every pixel
   /// \throws Invalid_input of kind `bad_parameter` when a size is negative (a zero size is
   ///         allowed here; `write_png()` rejects it)
   Image(int columns, int rows, std::array<std::uint8_t, 4> fill = {0, 0, 0, 255})
@@ -63,14 +66,22 @@ struct Image
       rgba[i] = fill[i % 4];
   }
 
-  /// The four channels of pixel (`x`, `y`). \pre `0 <= x < width`, `0 <= y < height`
+  /// The four channels of pixel (`x`, `y`).
+  /// \param x the column
+  /// \param y the row, from the top
+  /// \returns the RGBA channels
+  /// \pre `0 <= x < width`, `0 <= y < height`
   std::array<std::uint8_t, 4> pixel(int x, int y) const
   {
     const std::size_t i = byte_offset(x, y);
     return {rgba[i], rgba[i + 1], rgba[i + 2], rgba[i + 3]};
   }
 
-  /// Sets the four channels of pixel (`x`, `y`). \pre `0 <= x < width`, `0 <= y < height`
+  /// Sets the four channels of pixel (`x`, `y`).
+  /// \param x the column
+  /// \param y the row, from the top
+  /// \param value the RGBA channels
+  /// \pre `0 <= x < width`, `0 <= y < height`
   void set_pixel(int x, int y, std::array<std::uint8_t, 4> value)
   {
     const std::size_t i = byte_offset(x, y);
@@ -269,9 +280,11 @@ namespace IO {
 /// The bytes of a PNG file holding `image`: 8 bits per channel, colour type RGB when every
 /// pixel is opaque (alpha 255), RGBA otherwise; no interlacing; one IDAT chunk.
 ///
+/// \ingroup PkgSmaIO
 /// \param image the picture; `rgba` holds `4 * width * height` bytes
 /// \param compression `Png_compression::deflate` (adaptive row filters, LZ77 and Huffman
 ///        codes) or `Png_compression::stored` (no filter, uncompressed blocks)
+/// \returns the bytes of the file
 /// \complexity linear in the number of pixels
 /// \throws Invalid_input of kind `bad_parameter` when the image is empty or `rgba` does not
 ///         hold `4 * width * height` bytes
@@ -291,7 +304,13 @@ inline std::vector<std::uint8_t> encode_png(const Image& image,
 /// The bytes of a 16-bit RGB PNG file (colour type 2, bit depth 16) of `width` × `height`
 /// pixels: `rgb` holds 3 values per pixel, rows from top to bottom (for data images, such as
 /// geometry images, whose 8 bits per channel would lose precision).
-/// 	hrows Invalid_input of kind `bad_parameter` when a size is not positive or `rgb` does not
+/// \ingroup PkgSmaIO
+/// \param width the number of columns, > 0
+/// \param height the number of rows, > 0
+/// \param rgb 3 values per pixel, rows from top to bottom
+/// \param compression as for `encode_png()`
+/// \returns the bytes of the file
+/// \throws Invalid_input of kind `bad_parameter` when a size is not positive or `rgb` does not
 ///         hold `3 * width * height` values
 inline std::vector<std::uint8_t> encode_png16_rgb(int width, int height, const std::vector<std::uint16_t>& rgb,
                                                   Png_compression compression = Png_compression::deflate)
@@ -314,6 +333,7 @@ inline std::vector<std::uint8_t> encode_png16_rgb(int width, int height, const s
 /// Writes `image` to the PNG file `path` (see `encode_png()` for the format) through an
 /// `Output_file`: a failure leaves no partial file.
 ///
+/// \ingroup PkgSmaIO
 /// \param path the file to create or replace
 /// \param image the picture
 /// \param compression as for `encode_png()`

@@ -31,7 +31,10 @@ namespace IO {
 /// when that library is linked: a translation unit that reads a mesh then does not instantiate
 /// CGAL's readers itself.
 ///
+/// \ingroup PkgSmaIO
 /// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map
+/// \param path the file: OFF, OBJ, PLY or STL, by its extension
+/// \param tm the output mesh, cleared first
 /// \returns what was read and what was changed (polygons triangulated)
 /// \throws Invalid_input of kind `unreadable_file` when the file is missing, empty, of an unknown
 ///         format, truncated or malformed; of the kind of the first problem of the soup or mesh
@@ -47,7 +50,7 @@ Read_report read_surface_mesh(const std::string& path, TriangleMesh& tm)
   namespace SMA_internal = Surface_mesh_analysis::internal;
   const SMA_internal::Triangle_soup soup = SMA_internal::compiled::read_triangle_soup(path, report);
   SMA_internal::fill_mesh(soup, tm, parameters::default_values());
-  check_surface_mesh(tm, path);
+  SMA_internal::check_surface_mesh(tm, path);
   return report;
 }
 

@@ -15,6 +15,8 @@
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/render/color.h>
 #include <CGAL/Surface_mesh_analysis/internal/render/rasterizer.h>
+#include <CGAL/Surface_mesh_analysis/internal/render/scale_labels.h>
+#include <CGAL/Surface_mesh_analysis/internal/render/text.h>
 #include <CGAL/Surface_mesh_analysis/internal/render/view.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
@@ -31,6 +33,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -42,7 +45,9 @@ namespace IO {
 
 /// The perceptually uniform "viridis" colour map of matplotlib (dark blue → green → yellow),
 /// interpolated linearly between 11 samples of the original table.
+/// \ingroup PkgSmaIO
 /// \param t position in the map; values outside [0, 1] are clamped, NaN gives mid grey
+/// \returns the colour at `t`
 inline Rgb viridis(double t)
 {
   static const std::array<Rgb, 11> samples = {{{68, 1, 84},    {72, 36, 117},  {65, 68, 135},
@@ -58,6 +63,12 @@ inline Rgb viridis(double t)
 
 /// `viridis()` of `value` rescaled from [`min_value`, `max_value`] to [0, 1]; the middle of the
 /// map when the range is empty (`min_value == max_value`).
+/// \ingroup PkgSmaIO
+/// \param value the value to colour
+/// \param min_value the value coloured as `viridis(0)`
+/// \param max_value the value coloured as `viridis(1)`
+/// \returns `viridis((value - min_value) / (max_value - min_value))`, or `viridis(0.5)` unless
+///          `max_value > min_value`
 inline Rgb scalar_color(double value, double min_value, double max_value)
 {
   if (!(max_value > min_value))
@@ -68,6 +79,9 @@ inline Rgb scalar_color(double value, double min_value, double max_value)
 /// A colour for label `label` (segment, component, boundary...): the ten colours of Tableau's
 /// categorical palette, then hues spread by the golden angle, so that neighbouring labels always
 /// get distinct colours.
+/// \ingroup PkgSmaIO
+/// \param label the label, any value
+/// \returns the colour of `label`, always the same for one label
 inline Rgb categorical_color(std::size_t label)
 {
   static const std::array<Rgb, 10> palette = {{{78, 121, 167}, {242, 142, 43}, {225, 87, 89},
@@ -132,6 +146,104 @@ struct Highlighted_polyline
   /// Width in pixels of the final image (> 0).
   double width = 3;
 };
+
+/// \name Legends and colour scales
+/// @{
+
+/// A corner of a picture, where a legend or a colour scale is drawn.
+enum class Corner {
+  top_left,    ///< the upper-left corner
+  top_right,   ///< the upper-right corner
+  bottom_left, ///< the lower-left corner
+  bottom_right ///< the lower-right corner
+};
+
+/// One line of a `Legend`: a square swatch of a colour, then a text.
+struct Legend_entry
+{
+  /// The colour the entry explains (a label's, a segment kind's...).
+  Rgb color;
+  /// What the colour means. Printable ASCII (32 to 126) is drawn with the renderer's own font;
+  /// any other character (a control character, a UTF-8 sequence) is drawn as a hollow box.
+  std::string text;
+};
+
+/// A legend drawn over a picture (see `Render_options::legend` and `draw_legend()`): an optional
+/// title line, then one line per entry, in a light box with a grey border in a corner.
+///
+/// Layout, with s the text scale (`text_scale`, or the one chosen from the picture): the font's glyphs are 5 × 7 pixels of s × s (descenders two
+/// more rows), one line every 11·s pixels; the box has a padding of 3·s and lies 4·s from the two
+/// sides of its corner; each swatch is a 7·s square (its outer pixel ring darkened to show a white
+/// swatch on the white box) at the left of its line, the text 3·s to its right. Whatever does not
+/// fit in the image is clipped.
+struct Legend
+{
+  /// The lines with a swatch, from the top.
+  std::vector<Legend_entry> entries;
+  /// A first line without swatch (for example "labels at R = 0.01"); empty: none.
+  std::string title;
+  /// Where the box goes.
+  Corner corner = Corner::top_left;
+  /// Size s of a pixel of the font, in pixels of the picture, in [0, 8]; 0 (the default):
+  /// chosen from the picture, the smaller of its sides divided by 240, from 1 to 8 (2 for the
+  /// 640 × 480 default, 1 below 480).
+  int text_scale = 0;
+
+  /// True when there is nothing to draw: no entry and no title.
+  /// \returns whether `entries` and `title` are both empty
+  bool empty() const { return entries.empty() && title.empty(); }
+};
+
+/// A colour scale drawn over a picture (see `Render_options::color_scale` and
+/// `draw_color_scale()`): an optional title, a horizontal bar of the colour map from
+/// `min_value` (left) to `max_value` (right) framed in dark grey, and the values at its two ends
+/// and its middle below it, in a light box in a corner.
+///
+/// Layout, with s the text scale (font and box as for `Legend`): the bar is 8·s pixels high and
+/// L pixels long, L at least 80·s and enough for the three labels; column i of the bar, for i in
+/// [0, L), has the colour `color_map(i / (L − 1))`, so its first column is the colour of
+/// `min_value` and its last that of `max_value`. The three values are written with the decimals
+/// that show the range with 3 significant digits, trailing zeros removed (1, 2, 3 for a scale
+/// from 1 to 3), or in scientific notation beyond 10⁷.
+struct Color_scale
+{
+  /// The colour map, called with t in [0, 1] (t = 0 at `min_value`): for example `viridis` for
+  /// the colours of `scalar_color()`. Empty (the default): no colour scale is drawn.
+  std::function<Rgb(double)> color_map;
+  /// The value at the left end of the bar (t = 0), finite.
+  double min_value = 0;
+  /// The value at the right end of the bar (t = 1), finite.
+  double max_value = 1;
+  /// The name of the quantity, drawn above the bar (for example "L2 stretch"); empty: none.
+  std::string title;
+  /// Where the box goes; when the legend of the same picture is in the same corner, the scale is
+  /// drawn next to it, away from the corner.
+  Corner corner = Corner::bottom_right;
+  /// Size s of a pixel of the font, in pixels of the picture, in [0, 8]; 0 (the default):
+  /// chosen from the picture as for `Legend::text_scale`.
+  int text_scale = 0;
+
+  /// True when there is nothing to draw: no colour map.
+  /// \returns whether `color_map` is empty
+  bool empty() const { return !color_map; }
+};
+
+/// A rectangle of pixels of an image: columns [x, x + width), rows [y, y + height).
+struct Pixel_box
+{
+  int x = 0;      ///< first column
+  int y = 0;      ///< first row
+  int width = 0;  ///< number of columns (0: nothing)
+  int height = 0; ///< number of rows (0: nothing)
+
+  /// True when pixel (`px`, `py`) lies in the box.
+  /// \param px the column of the pixel
+  /// \param py the row of the pixel
+  /// \returns whether `x` <= `px` < `x + width` and `y` <= `py` < `y + height`
+  bool contains(int px, int py) const { return px >= x && px < x + width && py >= y && py < y + height; }
+};
+
+/// @}
 
 /// Everything `render_mesh()` needs besides the mesh. The defaults give a 640 × 480 smooth-shaded
 /// light-grey picture on white, seen from the front-right and slightly above.
@@ -203,6 +315,13 @@ struct Render_options
   /// True: uncovered pixels get alpha 0 (and the partially covered pixels of the silhouette a
   /// partial alpha), so the picture can be laid over anything.
   bool transparent_background = false;
+
+  /// A legend drawn over the finished picture (an opaque box); empty (the default): none, and
+  /// the picture is exactly the one without legend.
+  Legend legend;
+  /// A colour scale drawn over the finished picture (an opaque box); empty (the default, no
+  /// colour map): none.
+  Color_scale color_scale;
 };
 
 } // namespace IO
@@ -289,6 +408,37 @@ void check_one_color_source(const IO::Render_options<TriangleMesh>& options)
                           "; set at most one of face_color, vertex_color and surface_texture");
 }
 
+/// Throws `bad_parameter` (the message starts with `prefix`, e.g. "draw_legend: ") unless
+/// `text_scale` is in [`lowest`, 8] (0 is "automatic" for legends and colour scales).
+inline void check_text_scale(int text_scale, const std::string& prefix, int lowest = 0)
+{
+  if (text_scale < lowest || text_scale > 8)
+    throw Invalid_input(Error_kind::bad_parameter, prefix + "text_scale is " + std::to_string(text_scale) +
+                                                       "; it must be in [" + std::to_string(lowest) + ", 8]");
+}
+
+/// The text scale of a legend or colour scale on `image`: `requested`, or for 0 the smaller side
+/// of the image divided by 240, in [1, 8].
+inline int text_scale_for(int requested, const IO::Image& image)
+{
+  return requested > 0 ? requested : (std::max)(1, (std::min)(8, (std::min)(image.width, image.height) / 240));
+}
+
+inline void check_legend(const IO::Legend& legend, const std::string& prefix)
+{
+  check_text_scale(legend.text_scale, prefix);
+}
+
+inline void check_color_scale(const IO::Color_scale& scale, const std::string& prefix)
+{
+  check_text_scale(scale.text_scale, prefix);
+  for (const auto& [value, name] : {std::make_pair(scale.min_value, "min_value"),
+                                    std::make_pair(scale.max_value, "max_value")})
+    if (!std::isfinite(value))
+      throw Invalid_input(Error_kind::bad_parameter,
+                          prefix + name + " is " + describe(value) + "; it must be finite");
+}
+
 template <class TriangleMesh>
 void check_render_options(const IO::Render_options<TriangleMesh>& options)
 {
@@ -312,6 +462,8 @@ void check_render_options(const IO::Render_options<TriangleMesh>& options)
   check_one_color_source(options);
   for (std::size_t i = 0; i < options.polylines.size(); ++i)
     check_polyline(options.polylines[i], i);
+  check_legend(options.legend, "render_mesh: legend.");
+  check_color_scale(options.color_scale, "render_mesh: color_scale.");
 }
 
 /// The mesh in the renderer's terms: double positions and, for smooth shading, normals,
@@ -455,23 +607,225 @@ inline void draw_polylines(const std::vector<IO::Highlighted_polyline>& polyline
   }
 }
 
+/// The light box behind a legend or a colour scale: white over the picture at 90 %, a grey rim.
+inline void draw_panel(IO::Image& image, const Pixel_rect& box)
+{
+  fill_rect(image, box, IO::Rgb{255, 255, 255}, 0.9);
+  outline_rect(image, box, IO::Rgb{150, 150, 150});
+}
+
+inline IO::Rgb text_color() { return {25, 25, 25}; }
+
+/// The box of size `width` × `height` in `corner` of the image, 4·s from its sides, moved away
+/// from the corner by `offset` rows (to stack two boxes in one corner).
+inline Pixel_rect place_in_corner(IO::Corner corner, long long width, long long height, const IO::Image& image,
+                                  int scale, long long offset)
+{
+  const long long inset = 4LL * scale;
+  const bool right = corner == IO::Corner::top_right || corner == IO::Corner::bottom_right;
+  const bool bottom = corner == IO::Corner::bottom_left || corner == IO::Corner::bottom_right;
+  const long long x = right ? image.width - inset - width : inset;
+  const long long y = bottom ? image.height - inset - height - offset : inset + offset;
+  return {x, y, width, height};
+}
+
+/// Height of `lines` lines of text: 11·s between lines, the last one 9·s high (with descenders).
+inline long long lines_height(std::size_t lines, int s)
+{
+  return lines == 0 ? 0 : (long long)(lines - 1) * line_advance * s + glyph_rows * s;
+}
+
+inline Pixel_rect legend_rect(const IO::Legend& legend, const IO::Image& image, long long offset)
+{
+  const int s = text_scale_for(legend.text_scale, image);
+  const long long swatch_and_gap = (cap_height + 3) * s;
+  long long content = text_width(legend.title, s);
+  for (const auto& e : legend.entries)
+    content = (std::max)(content, swatch_and_gap + text_width(e.text, s));
+  const std::size_t lines = legend.entries.size() + (legend.title.empty() ? 0 : 1);
+  const long long pad = 3LL * s;
+  return place_in_corner(legend.corner, content + 2 * pad, lines_height(lines, s) + 2 * pad, image, s, offset);
+}
+
+/// Draws `legend` (non-empty) `offset` rows away from its corner; returns its unclipped box.
+inline Pixel_rect draw_legend_at(IO::Image& image, const IO::Legend& legend, long long offset)
+{
+  const int s = text_scale_for(legend.text_scale, image);
+  const Pixel_rect box = legend_rect(legend, image, offset);
+  draw_panel(image, box);
+  const long long x = box.x + 3LL * s;
+  long long y = box.y + 3LL * s;
+  if (!legend.title.empty()) {
+    draw_text_at(image, x, y, legend.title, text_color(), s);
+    y += line_advance * s;
+  }
+  for (const auto& e : legend.entries) {
+    const Pixel_rect swatch{x, y, cap_height * s, cap_height * s};
+    fill_rect(image, swatch, e.color);
+    outline_rect(image, swatch, scaled(e.color, 0.6));
+    draw_text_at(image, x + (cap_height + 3) * s, y, e.text, text_color(), s);
+    y += line_advance * s;
+  }
+  return box;
+}
+
+/// The geometry of a colour scale: its box, its bar (inside the one-pixel frame) and labels.
+struct Color_scale_layout
+{
+  Pixel_rect box, bar;
+  std::array<std::string, 3> labels; // min, middle, max
+};
+
+inline Color_scale_layout color_scale_layout(const IO::Color_scale& scale, const IO::Image& image, long long offset)
+{
+  const int s = text_scale_for(scale.text_scale, image);
+  Color_scale_layout layout;
+  layout.labels = scale_labels(scale.min_value, scale.max_value);
+  long long labels = 4LL * glyph_advance * s; // two gaps of two cells between the three labels
+  for (const auto& l : layout.labels)
+    labels += text_width(l, s);
+  const long long bar_length = (std::max)(80LL * s, labels);
+  const long long pad = 3LL * s, title = scale.title.empty() ? 0 : (long long)line_advance * s;
+  const long long width = (std::max)(bar_length + 2, text_width(scale.title, s)) + 2 * pad;
+  const long long height = title + (8LL * s + 2) + 3LL * s + glyph_rows * s + 2 * pad;
+  layout.box = place_in_corner(scale.corner, width, height, image, s, offset);
+  layout.bar = {layout.box.x + pad + 1, layout.box.y + pad + title + 1, bar_length, 8LL * s};
+  return layout;
+}
+
+/// Draws `scale` (non-empty) `offset` rows away from its corner; returns its unclipped box.
+inline Pixel_rect draw_color_scale_at(IO::Image& image, const IO::Color_scale& scale, long long offset)
+{
+  const int s = text_scale_for(scale.text_scale, image);
+  const Color_scale_layout layout = color_scale_layout(scale, image, offset);
+  const Pixel_rect& bar = layout.bar;
+  draw_panel(image, layout.box);
+  if (!scale.title.empty())
+    draw_text_at(image, bar.x - 1, layout.box.y + 3LL * s, scale.title, text_color(), s);
+  outline_rect(image, {bar.x - 1, bar.y - 1, bar.width + 2, bar.height + 2}, IO::Rgb{60, 60, 60});
+  const Pixel_rect visible = clipped(bar, image.width, image.height);
+  for (long long x = visible.x; x < visible.x + visible.width; ++x) {
+    const double t = bar.width > 1 ? double(x - bar.x) / double(bar.width - 1) : 0.5;
+    fill_rect(image, {x, bar.y, 1, bar.height}, scale.color_map(t));
+  }
+  const long long y = bar.y + bar.height + 1 + 3LL * s;
+  const auto& l = layout.labels;
+  draw_text_at(image, bar.x, y, l[0], text_color(), s);
+  draw_text_at(image, bar.x + (bar.width - text_width(l[1], s)) / 2, y, l[1], text_color(), s);
+  draw_text_at(image, bar.x + bar.width - text_width(l[2], s), y, l[2], text_color(), s);
+  return layout.box;
+}
+
+/// Draws the legend and the colour scale of a picture: the scale beside the legend when both
+/// are in one corner.
+inline void draw_annotations(IO::Image& image, const IO::Legend& legend, const IO::Color_scale& scale)
+{
+  long long offset = 0;
+  if (!legend.empty()) {
+    const Pixel_rect box = draw_legend_at(image, legend, 0);
+    if (scale.corner == legend.corner)
+      offset = box.height + 2LL * text_scale_for(scale.text_scale, image);
+  }
+  if (!scale.empty())
+    draw_color_scale_at(image, scale, offset);
+}
+
+inline IO::Pixel_box to_pixel_box(const Pixel_rect& r, const IO::Image& image)
+{
+  const Pixel_rect c = clipped(r, image.width, image.height);
+  return {int(c.x), int(c.y), int(c.width), int(c.height)};
+}
+
 } // namespace render
 } // namespace internal
 
 namespace IO {
 
+/// \name Legends and colour scales
+/// @{
+
+/// Draws `legend` over `image` (see `Legend` for the layout): for pictures composed by the
+/// caller; `render_mesh()` does it itself for `Render_options::legend`. Pixels outside the box
+/// are untouched, pixels inside it become opaque; whatever does not fit in the image is clipped.
+///
+/// \ingroup PkgSmaIO
+/// \param image the picture, modified
+/// \param legend the legend; an empty one draws nothing
+/// \returns the part of the image the box covers (empty when the legend is)
+/// \throws Invalid_input of kind `bad_parameter` when `legend.text_scale` is not in [0, 8]
+inline Pixel_box draw_legend(Image& image, const Legend& legend)
+{
+  namespace render = Surface_mesh_analysis::internal::render;
+  render::check_legend(legend, "draw_legend: ");
+  if (legend.empty())
+    return {};
+  return render::to_pixel_box(render::draw_legend_at(image, legend, 0), image);
+}
+
+/// Draws `scale` over `image` (see `Color_scale` for the layout): for pictures composed by the
+/// caller; `render_mesh()` does it itself for `Render_options::color_scale`. Pixels outside the
+/// box are untouched, pixels inside it become opaque; whatever does not fit is clipped.
+///
+/// \ingroup PkgSmaIO
+/// \param image the picture, modified
+/// \param scale the colour scale; one without colour map draws nothing
+/// \returns the part of the image the box covers (empty when nothing is drawn)
+/// \throws Invalid_input of kind `bad_parameter` when `scale.text_scale` is not in [0, 8] or a
+///         value is not finite
+inline Pixel_box draw_color_scale(Image& image, const Color_scale& scale)
+{
+  namespace render = Surface_mesh_analysis::internal::render;
+  render::check_color_scale(scale, "draw_color_scale: ");
+  if (scale.empty())
+    return {};
+  return render::to_pixel_box(render::draw_color_scale_at(image, scale, 0), image);
+}
+
+/// Draws `text` over `image` in the renderer's font, the top-left corner of its first glyph at
+/// (`x`, `y`), each pixel of the font a `scale` × `scale` square of colour `color` (opaque);
+/// only the glyphs' pixels are written, and only those inside the image. Printable ASCII is
+/// drawn as such, any other character as a hollow box; glyphs are 5 × 7 font pixels (two more
+/// rows for descenders), 6 apart.
+///
+/// \ingroup PkgSmaIO
+/// \param image the picture, modified
+/// \param x the column of the left side of the first glyph
+/// \param y the row of the top of the glyphs
+/// \param text the text
+/// \param color the colour of the glyphs' pixels
+/// \param scale the size of a pixel of the font, in pixels of the picture, in [1, 8]
+/// \returns the width of the text in pixels, (6·n − 1)·`scale` for n characters
+/// \throws Invalid_input of kind `bad_parameter` when `scale` is not in [1, 8]
+inline long long draw_text(Image& image, int x, int y, const std::string& text, Rgb color, int scale = 2)
+{
+  namespace render = Surface_mesh_analysis::internal::render;
+  render::check_text_scale(scale, "draw_text: ", 1);
+  render::draw_text_at(image, x, y, text, color, scale);
+  return render::text_width(text, scale);
+}
+
+/// @}
+
 /// Renders `tm` into an image: the camera of `options.camera` fitted to the scene, a z-buffer,
 /// Lambert + ambient shading with face or smooth vertex normals, optional per-face or per-vertex
 /// colours or a texture (`Render_options::surface_texture`), wireframe and highlighted
-/// polylines, and `options.supersampling`² samples per pixel averaged for anti-aliasing. The mesh
-/// is not modified.
+/// polylines, and `options.supersampling`² samples per pixel averaged for anti-aliasing, then
+/// the legend and the colour scale of `options` if they are not empty. The mesh is not modified.
+///
+/// \ingroup PkgSmaIO
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
-/// \tparam NamedParameters a sequence of named parameters
+/// \smaTParamNP
 /// \param tm the mesh; any topology (open, non-manifold or disconnected meshes are drawn as they are)
 /// \param options image size, camera, colours, overlays (see `Render_options`)
-/// \param np optional `vertex_point_map` (default: the internal point map of `tm`) and
-///        `vertex_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamVertexIndex
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
 /// \returns the picture, `options.width` × `options.height`, opaque unless
 ///          `options.transparent_background`
 ///
@@ -513,7 +867,9 @@ Image render_mesh(const TriangleMesh& tm,
   render::draw_faces(tm, geometry, options, view, buffer);
   render::draw_polylines(options.polylines, options.polyline_depth_tolerance * 2 * bounds.radius(), s,
                          view, buffer);
-  return buffer.resolve(options.transparent_background);
+  Image image = buffer.resolve(options.transparent_background);
+  render::draw_annotations(image, options.legend, options.color_scale);
+  return image;
 }
 
 /// \name Textures
@@ -532,6 +888,8 @@ Image render_mesh(const TriangleMesh& tm,
 /// per face around it. A face with a NaN or infinite corner UV is drawn mid grey (128, 128, 128,
 /// before shading). For a map vertex → UV (as `parameterize_disk()` writes), fill the corner map
 /// with `corner_uv[h] = vertex_uv[target(h, tm)]` for every halfedge h of a face.
+///
+/// \ingroup PkgSmaIO
 ///
 /// \tparam TriangleMesh a model of `HalfedgeGraph` and `FaceGraph`
 /// \tparam HalfedgeUVMap a readable property map, halfedge → `Point_2` of a CGAL kernel or
@@ -575,12 +933,22 @@ checkerboard_texture(const TriangleMesh& tm, HalfedgeUVMap corner_uv, double squ
 /// `Boundary_cycle`, or a cut): the source of each halfedge, then the target of the last one unless
 /// the sequence is a cycle, in which case the polyline is `closed`.
 ///
+/// \ingroup PkgSmaIO
+///
 /// \tparam TriangleMesh a model of `HalfedgeGraph`
 /// \tparam HalfedgeRange a range of `halfedge_descriptor`, each following the previous one
+/// \smaTParamNP
 /// \param tm the mesh of the halfedges
 /// \param halfedges the halfedges, in order (`target` of one is the `source` of the next)
 /// \param color the colour of the polyline (its width is the default of `Highlighted_polyline`)
-/// \param np optional `vertex_point_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+/// \cgalNamedParamsEnd
+///
+/// \returns the polyline of the points of the halfedges' vertices, `closed` when the last
+///          halfedge ends where the first one starts (no point for an empty range)
 /// \throws nothing
 template <class TriangleMesh, class HalfedgeRange, class NamedParameters = parameters::Default_named_parameters>
 Highlighted_polyline polyline_along_halfedges(const TriangleMesh& tm, const HalfedgeRange& halfedges, Rgb color,
@@ -611,10 +979,21 @@ Highlighted_polyline polyline_along_halfedges(const TriangleMesh& tm, const Half
 /// i-th coloured `categorical_color(i)`, of width `width` pixels: ready for
 /// `Render_options::polylines`.
 ///
+/// \ingroup PkgSmaIO
+///
 /// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
 /// \param tm the mesh
 /// \param width width of the polylines in pixels
-/// \param np optional `vertex_point_map`, `geom_traits`, `face_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexPoint
+///   \smaParamGeomTraits
+///   \smaParamFaceIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the polylines of the boundary cycles of `tm`, closed (none for a closed mesh)
 /// \throws nothing
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 std::vector<Highlighted_polyline> boundary_polylines(const TriangleMesh& tm, double width = 3,

@@ -11,6 +11,7 @@
 
 #include <CGAL/Surface_mesh_analysis/IO/output_file.h>
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/render/scale_labels.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -23,6 +24,7 @@
 #include <limits>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -43,6 +45,16 @@ struct Svg_layout_options
   /// Upper end of the colour scale of the face values; NaN: the 98th percentile (see `value_min`).
   double value_max = std::numeric_limits<double>::quiet_NaN();
   std::string title;         ///< drawn in the top-left corner when not empty
+  /// When the faces are coloured by value: draw a colour scale below the layout (the picture
+  /// grows by `color_scale_height`), a bar of the colours from the low end of the range (left) to
+  /// the high end (right) with the two values at its ends and the one in its middle, and
+  /// `value_name` above it. False: the bare layout, `size` × `size`.
+  bool color_scale = true;
+  /// The name of the quantity the faces are coloured by (for example "L2 stretch"), the title
+  /// of the colour scale; empty: "value".
+  std::string value_name;
+  /// Height in pixels of the band of the colour scale under the layout.
+  double color_scale_height = 56;
   /// The colour of each highlighted segment (an SVG colour such as "#1f77b4"); used when it has
   /// one entry per segment, otherwise every highlighted segment is red.
   std::vector<std::string> highlighted_colors;
@@ -70,14 +82,84 @@ inline std::string diverging_colour(double t)
   return buffer;
 }
 
+/// `text` with the five characters XML reserves escaped, to be written as text or an attribute.
+inline std::string xml_escaped(const std::string& text)
+{
+  std::string out;
+  for (char c : text)
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  return out;
+}
+
+/// The colour scale of `write_svg_layout()`: 64 rectangles of `diverging_colour()` from
+/// `vmin` to `vmax` in a band of height `band` below the square layout of side `size`.
+inline void write_svg_color_scale(std::ostream& out, const std::vector<double>& face_values, double vmin,
+                                  double vmax, const std::string& name, double size, double margin, double band)
+{
+  bool below = false, above = false;
+  for (double v : face_values) {
+    below = below || v < vmin;
+    above = above || v > vmax;
+  }
+  const double x0 = margin, length = (std::min)(size - 2 * margin, 320.0), top = size + 0.3 * band;
+  const double height = 0.22 * band;
+  constexpr int steps = 64;
+  char buffer[160];
+  out << "<g class=\"color-scale\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  out << "<text x=\"" << x0 << "\" y=\"" << top - 5 << "\">" << xml_escaped(name.empty() ? "value" : name)
+      << "</text>\n";
+  for (int k = 0; k < steps; ++k) {
+    std::snprintf(buffer, sizeof buffer, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"%s\"/>\n",
+                  x0 + length * k / steps, top, length / steps + 0.01, height,
+                  diverging_colour((k + 0.5) / steps).c_str());
+    out << buffer;
+  }
+  std::snprintf(buffer, sizeof buffer,
+                "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"none\" stroke=\"#333333\" "
+                "stroke-width=\"0.6\"/>\n",
+                x0, top, length, height);
+  out << buffer;
+  const double label_y = top + height + 14;
+  // "≤ " and "≥ " when some face values lie beyond an end (their faces have the end's colour).
+  const auto values = Surface_mesh_analysis::internal::render::scale_labels(vmin, vmax);
+  const std::array<std::pair<std::string, const char*>, 3> labels = {
+      {{(below ? "\u2264 " : "") + values[0], "start"},
+       {values[1], "middle"},
+       {(above ? "\u2265 " : "") + values[2], "end"}}};
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    out << "<text class=\"color-scale-" << (i == 0 ? "min" : i == 1 ? "mid" : "max") << "\" x=\""
+        << x0 + length * double(i) / 2 << "\" y=\"" << label_y << "\" text-anchor=\"" << labels[i].second << "\">"
+        << labels[i].first << "</text>\n";
+  out << "</g>\n";
+}
+
 } // namespace internal
 
 /// Writes the UV layout of `tm` to `out` as SVG. `face_values`, when not empty, holds one value
-/// per face in the order of `faces(tm)` and colours the faces (blue = low, red = high); the
-/// border edges of `tm` are drawn in black and `highlighted` segments in red (or in
-/// `options.highlighted_colors`).
+/// per face in the order of `faces(tm)` and colours the faces (blue = low, red = high), with a
+/// colour scale below the layout unless `options.color_scale` is false; the border edges of `tm`
+/// are drawn in black and `highlighted` segments in red (or in `options.highlighted_colors`).
+/// Texts (the title, the value name) are escaped, so the file is well-formed XML whatever they
+/// hold.
 ///
+/// \ingroup PkgSmaIO
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam VertexUVMap readable property map, vertex -> `Point_2`
+/// \param out the stream written to
+/// \param tm the mesh whose faces are drawn, of vertices `uv`
+/// \param uv the UV of every vertex
+/// \param face_values one value per face in the order of `faces(tm)`, colouring the faces, or
+///        empty (faces not coloured)
+/// \param highlighted the segments drawn in red (or in `options.highlighted_colors`), in UV
+/// \param options the size, widths, colour range, title and colour scale of the picture
 /// \pre the UVs are finite (non-finite UVs are written as 0)
 /// \complexity O(n)
 /// \throws nothing (stream errors are the stream's)
@@ -126,9 +208,11 @@ void write_svg_layout(std::ostream& out, const TriangleMesh& tm, VertexUVMap uv,
   // Sizes and widths as given ("0.4", not the 17 digits of an Output_file's stream); the
   // coordinates are pixels of the picture, written with two decimals below.
   const auto caller_precision = out.precision(6);
+  const bool with_scale = options.color_scale && !face_values.empty();
+  const double height = options.size + (with_scale ? options.color_scale_height : 0);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << options.size << "\" height=\""
-      << options.size << "\" viewBox=\"0 0 " << options.size << " " << options.size << "\">\n"
+      << height << "\" viewBox=\"0 0 " << options.size << " " << height << "\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g stroke-linejoin=\"round\">\n";
   char buffer[160];
   std::size_t index = 0;
@@ -166,19 +250,32 @@ void write_svg_layout(std::ostream& out, const TriangleMesh& tm, VertexUVMap uv,
                   X(s[0][0]), Y(s[0][1]), X(s[1][0]), Y(s[1][1]));
     out << buffer;
     if (coloured)
-      out << " stroke=\"" << options.highlighted_colors[i] << "\"";
+      out << " stroke=\"" << internal::xml_escaped(options.highlighted_colors[i]) << "\"";
     out << "/>\n";
   }
   out << "</g>\n";
   if (!options.title.empty())
     out << "<text x=\"" << options.margin + 4 << "\" y=\"" << options.margin + 16
-        << "\" font-family=\"sans-serif\" font-size=\"14\">" << options.title << "</text>\n";
+        << "\" font-family=\"sans-serif\" font-size=\"14\">" << internal::xml_escaped(options.title) << "</text>\n";
+  if (with_scale)
+    internal::write_svg_color_scale(out, face_values, vmin, vmin + range, options.value_name, options.size,
+                                    options.margin, options.color_scale_height);
   out << "</svg>\n";
   out.precision(caller_precision);
 }
 
 /// Writes the layout to the file `path` (see the stream overload) through an `Output_file`: a
 /// failure leaves no partial file.
+/// \ingroup PkgSmaIO
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexUVMap readable property map, vertex -> `Point_2`
+/// \param path the SVG file written
+/// \param tm the mesh whose faces are drawn, of vertices `uv`
+/// \param uv the UV of every vertex
+/// \param face_values one value per face in the order of `faces(tm)`, colouring the faces, or
+///        empty (faces not coloured)
+/// \param highlighted the segments drawn in red (or in `options.highlighted_colors`), in UV
+/// \param options the size, widths, colour range, title and colour scale of the picture
 /// \throws Invalid_input (`unreadable_file`) when the file cannot be created or written (the
 ///         message names the path and the system's reason)
 template <class TriangleMesh, class VertexUVMap>

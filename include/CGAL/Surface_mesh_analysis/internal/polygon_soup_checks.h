@@ -10,7 +10,6 @@
 
 #include <CGAL/Surface_mesh_analysis/internal/topology_impl.h>
 
-#include <CGAL/Union_find.h>
 
 #include <algorithm>
 #include <cmath>

@@ -48,11 +48,21 @@ double edge_length(const Point& p, const Point& q)
                     CGAL::to_double(q.z() - p.z()));
 }
 
+// The `vertex_point_map` of `np`, or the internal point map of `pm`, read-only.
 template <class PolygonMesh, class NamedParameters>
 auto vertex_point_map(const PolygonMesh& pm, const NamedParameters& np)
 {
   return parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                       get_const_property_map(CGAL::vertex_point, pm));
+}
+
+// The `vertex_point_map` of `np`, or the internal point map of `pm`, writable (for the
+// functions that move or create vertices).
+template <class PolygonMesh, class NamedParameters>
+auto writable_vertex_point_map(PolygonMesh& pm, const NamedParameters& np)
+{
+  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                      get_property_map(CGAL::vertex_point, pm));
 }
 
 template <class PolygonMesh, class NamedParameters>

@@ -70,6 +70,7 @@
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Surface_mesh_analysis/internal/prefetch.h>
+#include <CGAL/Surface_mesh_analysis/internal/point_array.h>
 #include <CGAL/Surface_mesh_analysis/internal/vector_3_helpers.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -184,7 +185,7 @@ make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, F
   for (auto v : vertices(tm)) {
     const Point_3& p = get(vpm, v);
     m->points[get(vim, v)] = p;
-    m->coords[get(vim, v)] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    m->coords[get(vim, v)] = to_array(p);
   }
   m->faces.resize(nf);
   m->allowed.assign(nf, 1);
@@ -271,7 +272,7 @@ public:
   void set_center(const Point_3& center, const std::vector<double>& radii)
   {
     center_ = center;
-    c_ = {CGAL::to_double(center.x()), CGAL::to_double(center.y()), CGAL::to_double(center.z())};
+    c_ = to_array(center);
     n_ = Index(radii.size());
     radii_ = radii;
     r2_.clear();

@@ -54,6 +54,7 @@
 // are g insertions (measured: no refused candidate on the closed surfaces of the tests).
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
+#include <CGAL/Surface_mesh_analysis/internal/point_array.h>
 #include <CGAL/Surface_mesh_analysis/isocontours.h>
 #include <CGAL/Surface_mesh_analysis/reeb_graph.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
@@ -398,8 +399,8 @@ Contour_walk walk_contour(const Mesh& mesh, const FieldMap& field, double alpha,
     const double t = (alpha - field[lo]) / (field[hi] - field[lo]);
     const auto& a = mesh.point(lo);
     const auto& b = mesh.point(hi);
-    const std::array<double, 3> pa{{CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())}};
-    const std::array<double, 3> pb{{CGAL::to_double(b.x()), CGAL::to_double(b.y()), CGAL::to_double(b.z())}};
+    const std::array<double, 3> pa = to_array(a);
+    const std::array<double, 3> pb = to_array(b);
     return std::array<double, 3>{{pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1]),
                                   pa[2] + t * (pb[2] - pa[2])}};
   };
@@ -677,9 +678,9 @@ private:
   {
     Mesh trial = mesh_;
     Field_map trial_field = trial.template property_map<vertex_descriptor, double>(field_name()).first;
-    std::vector<std::pair<face_descriptor, face_descriptor>> new_faces;
-    const Isocontour<Mesh> contour = insert_isocontour(trial, trial_field, c.alpha, parameters::default_values(),
-                                                       Isocontour_options<Mesh>(), &new_faces);
+    auto inserted = insert_isocontours(trial, trial_field, std::vector<double>{c.alpha});
+    const std::vector<std::pair<face_descriptor, face_descriptor>> new_faces = std::move(inserted.new_faces);
+    const Isocontour<Mesh> contour = std::move(inserted.contours.front());
     const auto curve = curve_through_crossing(trial, trial_field, contour, c);
     if (!curve || !is_simple_cycle(trial, *curve)) {
       ++result_.candidates_rejected;
@@ -800,7 +801,7 @@ void check_meridian_input(const Mesh& mesh, const std::vector<double>& field, co
   Surface_requirements requirements;
   requirements.allow_degenerate_faces = false; // contours are inserted exactly
   requirements.require_connected = true;
-  check_surface_mesh(mesh, caller, requirements);
+  internal::check_surface_mesh(mesh, caller, requirements);
   check_scalar_field(mesh, field, caller);
   const auto [lowest, highest] = std::minmax_element(field.begin(), field.end());
   if (!(*lowest < *highest))

@@ -43,6 +43,7 @@ struct Patch_copy
 {
   CGAL::Surface_mesh<typename K::Point_3> mesh;
   std::vector<std::size_t> to_input;         // copy vertex -> input vertex index
+  std::vector<std::size_t> to_input_face;    // copy face -> input face index
   std::vector<Vec3> points;                  // copy vertex -> point
   std::vector<std::array<std::size_t, 3>> triangles;
   std::vector<std::vector<std::size_t>> loops; // boundary loops (copy vertex indices)

@@ -662,61 +662,67 @@ void forget_component(const Flat_triangles& flat, std::size_t begin, Flags& visi
 /// compiler reload everything), and a non-finite barycenter is looked for only when the running
 /// sum of the coordinates is not finite. None of this changes the order of the faces or of the
 /// operations (3 b - x_p - x_q, p and q the corners after u): not a bit of the result.
-template <class GeomTraits, class TriangleMesh, class Barycenter, class FaceIndexMap,
-          class VertexIndexMap, class SetPoint>
-Linear_reconstruction_stats
-linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
-                      const FaceIndexMap& fim, const VertexIndexMap& vim, const SetPoint& set_point,
-                      double relative_tolerance, bool validate, double start_noise, const char* caller)
+template <class GeomTraits, class TriangleMesh, class Barycenter, class FaceIndexMap, class VertexIndexMap>
+class Linear_reconstructor
 {
   using Vector = typename GeomTraits::Vector_3;
   using FT = typename GeomTraits::FT;
-  constexpr bool exact = is_exact_number_type<FT>();
-
+  static constexpr bool exact = is_exact_number_type<FT>();
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
-  check_indices_fit(tm, caller);
-  const std::size_t nv = num_vertices(tm);
-  const std::uint32_t nf = std::uint32_t(num_faces(tm));
-  Flat_triangles flat; // read only when faces are left after the sweep
-  std::vector<face_descriptor> face_of;
-  auto b = [&](std::uint32_t f) { return barycenter(face_of[f]) - CGAL::ORIGIN; };
-  // the diagonal of the barycenters' box, or a lower bound of it (see above)
-  double diagonal = 0;
-  bool diagonal_is_exact = false;
+  using State = Propagation_state<Vector>;
 
-  // Not set to 0 first (the default constructor of a vector of doubles leaves it as it is): only
-  // known positions are read, and a vertex in no face (the public calls reject them) gets 0.
-  std::vector<Vector> P(nv);
-  // of the symbolic start, allocated for the first symbolic component only (64-bit, then big
-  // integers for a component where 64 bits overflow)
-  std::vector<Symbolic_coefficients<std::int64_t>> sym;
-  std::vector<Symbolic_coefficients<Big_integer>> big_sym;
-  // uint32 rather than char flags: a char store may alias any object, so that the compiler would
-  // reload the positions and the mesh's arrays after each one in the hot loop
-  std::vector<std::uint32_t> known(nv, 0);
-  Propagation_state<Vector> state;
-  state.P = P.data();
-  state.known = known.data();
-  Flags visited(nf);
-  std::vector<std::uint32_t> queue; // faces of the components grown breadth-first
-  Linear_reconstruction_stats stats;
-  const Vector noise(start_noise, start_noise, start_noise);
+public:
+  Linear_reconstructor(const TriangleMesh& tm, const Barycenter& barycenter, const FaceIndexMap& fim,
+                       const VertexIndexMap& vim, double relative_tolerance, bool validate, double start_noise,
+                       const char* caller)
+    : tm_(tm), barycenter_(barycenter), fim_(fim), vim_(vim), relative_tolerance_(relative_tolerance),
+      validate_(validate), noise_(start_noise, start_noise, start_noise), caller_(caller),
+      nv_((check_indices_fit(tm, caller), num_vertices(tm))), nf_(std::uint32_t(num_faces(tm))),
+      // Not set to 0 first (the default constructor of a vector of doubles leaves it as it is):
+      // only known positions are read, and a vertex in no face (the public calls reject them) gets 0.
+      P_(nv_), known_(nv_, 0), visited_(nf_)
+  {
+    state_.P = P_.data();
+    state_.known = known_.data();
+  }
 
-  auto fail_residual = [&](std::size_t face_index, double residual) {
-    throw_residual_error(caller, face_index, residual, exact);
-  };
-  // With doubles the tolerance needs the diagonal, known after the sweep: the largest
-  // residual (and a NaN, which no comparison would catch) is kept and judged at the end. The
-  // squared residuals are compared, so that no square root is taken per face: sqrt is monotone
-  // and correctly rounded, hence sqrt of the largest square is the largest residual, bit for bit.
-  auto check_residual = [&](Propagation_state<Vector>& st, const Vector& R, std::size_t face_index) {
+  // The whole reconstruction: the starts and propagations of every component, the validation,
+  // then the points written by `set_point(v, Vector)`.
+  template <class SetPoint>
+  Linear_reconstruction_stats run(const SetPoint& set_point)
+  {
+    start_first_component();
+    if (state_.steps < nf_) {
+      diagonal_ = read_flat_triangles(tm_, barycenter_, fim_, vim_, flat_, face_of_, caller_);
+      diagonal_is_exact_ = true;
+    }
+    start_odd_edge_components();
+    start_symbolic_components();
+    validate_residuals();
+    for (auto v : vertices(tm_)) {
+      const std::size_t i = get(vim_, v);
+      set_point(v, known_[i] ? P_[i] : Vector(CGAL::NULL_VECTOR));
+    }
+    return stats_;
+  }
+
+private:
+  // the barycenter of flat face f, as a vector
+  Vector b(std::uint32_t f) const { return barycenter_(face_of_[f]) - CGAL::ORIGIN; }
+
+  // With doubles the tolerance needs the diagonal, known after the sweep: the largest residual
+  // (and a NaN, which no comparison would catch) is kept and judged at the end. The squared
+  // residuals are compared, so that no square root is taken per face: sqrt is monotone and
+  // correctly rounded, hence sqrt of the largest square is the largest residual, bit for bit.
+  void check_residual(State& st, const Vector& R, std::size_t face_index)
+  {
     ++st.checked_faces;
     if constexpr (exact) {
       if (R != CGAL::NULL_VECTOR) {
         const double r = std::sqrt(CGAL::to_double(R.squared_length()));
-        stats.max_face_residual = (std::max)(stats.max_face_residual, r);
-        if (validate)
-          fail_residual(face_index, r);
+        stats_.max_face_residual = (std::max)(stats_.max_face_residual, r);
+        if (validate_)
+          throw_residual_error(caller_, face_index, r, exact);
       }
     } else {
       const double r2 = CGAL::to_double(R.squared_length());
@@ -730,86 +736,88 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
         }
       }
     }
-  };
-  // (1.3) at face f: its corner u is unknown, p and q (the next corners) are known.
-  auto new_vertex = [&](Propagation_state<Vector>& st, std::uint32_t f, const Vector& b3, std::uint32_t u,
-                        std::uint32_t p, std::uint32_t q) {
-    (void)f;
+  }
+
+  // (1.3) at a face: its corner u is unknown, p and q (the next corners) are known.
+  static void new_vertex(State& st, const Vector& b3, std::uint32_t u, std::uint32_t p, std::uint32_t q)
+  {
     st.P[u] = b3 - st.P[p] - st.P[q];
     st.known[u] = 1;
-  };
-  // A face whose three corners are known: a consistency check.
-  auto closing_face = [&](Propagation_state<Vector>& st, std::uint32_t f, const Vector& b3,
-                          const std::uint32_t* c) {
-    check_residual(st, b3 - st.P[c[0]] - st.P[c[1]] - st.P[c[2]], f);
-  };
+  }
+
   // One step at face f of corners c[0..2] and barycenter bf: (1.3) gives the unknown corner when
-  // two are known, or the face is closing when the three are; false (nothing done) when fewer
-  // than two are known. One branch per case, rather than a corner index computed from the
-  // flags: the sequence of cases follows the mesh and is predicted, so that the loads of the
-  // next faces need not wait for the flags written by this one (a measured 15% per face).
-  auto solve = [&](Propagation_state<Vector>& st, std::uint32_t f, const std::uint32_t* c, const Vector& bf) {
+  // two are known, or the face is closing (a consistency check) when the three are; false
+  // (nothing done) when fewer than two are known. One branch per case, rather than a corner index
+  // computed from the flags: the sequence of cases follows the mesh and is predicted, so that the
+  // loads of the next faces need not wait for the flags written by this one (a measured 15% per face).
+  bool solve(State& st, std::uint32_t f, const std::uint32_t* c, const Vector& bf)
+  {
     const bool k0 = st.known[c[0]] != 0, k1 = st.known[c[1]] != 0, k2 = st.known[c[2]] != 0;
     if (k0 && k1) {
       if (k2)
-        closing_face(st, f, bf * 3, c);
+        check_residual(st, bf * 3 - st.P[c[0]] - st.P[c[1]] - st.P[c[2]], f);
       else
-        new_vertex(st, f, bf * 3, c[2], c[0], c[1]);
+        new_vertex(st, bf * 3, c[2], c[0], c[1]);
     } else if (k1 && k2) {
-      new_vertex(st, f, bf * 3, c[0], c[1], c[2]);
+      new_vertex(st, bf * 3, c[0], c[1], c[2]);
     } else if (k2 && k0) {
-      new_vertex(st, f, bf * 3, c[1], c[2], c[0]);
+      new_vertex(st, bf * 3, c[1], c[2], c[0]);
     } else {
       return false;
     }
     ++st.steps;
     return true;
-  };
+  }
+
+  // one face reached across an edge of a solved face: two known vertices
+  void solve_reached(std::uint32_t f) { solve(state_, f, flat_.faces[f].corner, b(f)); }
 
   // Grows breadth-first from face `start` (whose vertices include the two known start vertices)
-  // over the faces reachable across edges, appending them to `queue`; returns their number.
-  // one face reached across an edge of a solved face: two known vertices
-  auto solve_reached = [&](std::uint32_t f) { solve(state, f, flat.faces[f].corner, b(f)); };
-  auto grow_breadth_first = [&](std::uint32_t start) {
-    return visit_breadth_first(flat, start, visited, queue, solve_reached);
-  };
+  // over the faces reachable across edges, appending them to `queue_`; returns their number.
+  std::size_t grow_breadth_first(std::uint32_t start)
+  {
+    return visit_breadth_first(flat_, start, visited_, queue_, [this](std::uint32_t f) { solve_reached(f); });
+  }
+
+  // the corners of face f by vertex index; returned by value, so that they stay in registers
+  std::array<std::uint32_t, 3> corners(face_descriptor f) const
+  {
+    const auto h0 = halfedge(f, tm_), h1 = next(h0, tm_);
+    return std::array<std::uint32_t, 3>{{std::uint32_t(get(vim_, target(h0, tm_))),
+                                         std::uint32_t(get(vim_, target(h1, tm_))),
+                                         std::uint32_t(get(vim_, target(next(h1, tm_), tm_)))}};
+  }
 
   // The sweep described above, from the known start vertices of the first (1.4) component; it
   // also checks the barycenters and bounds the diagonal of their box. Returns the faces solved.
   // `deferred` marks the faces passed with fewer than two known vertices and not solved yet,
   // `pending` counts them: while it is 0 (on a mesh whose face order is coherent, almost always),
   // no face has to look at its neighbours. After the sweep, the faces visited are the others.
-  auto sweep = [&]() {
-    Flags deferred(nf);
+  std::size_t sweep()
+  {
+    Flags deferred(nf_);
     std::size_t pending = 0;
     std::vector<face_descriptor> stack;
     Coordinate_sum sum;
-    // returned by value, so that the corners stay in registers
-    auto corners = [&](face_descriptor f) {
-      const auto h0 = halfedge(f, tm), h1 = next(h0, tm);
-      return std::array<std::uint32_t, 3>{{std::uint32_t(get(vim, target(h0, tm))),
-                                           std::uint32_t(get(vim, target(h1, tm))),
-                                           std::uint32_t(get(vim, target(next(h1, tm), tm)))}};
-    };
     auto collect_deferred_neighbours = [&](face_descriptor f) {
       if (pending == 0)
         return;
-      for (auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
-        const auto o = opposite(h, tm);
-        if (is_border(o, tm))
+      for (auto h : CGAL::halfedges_around_face(halfedge(f, tm_), tm_)) {
+        const auto o = opposite(h, tm_);
+        if (is_border(o, tm_))
           continue;
-        const auto g = face(o, tm);
-        if (deferred[get(fim, g)]) // not solved: solving clears the mark
+        const auto g = face(o, tm_);
+        if (deferred[get(fim_, g)]) // not solved: solving clears the mark
           stack.push_back(g);
       }
     };
     // One face of the sweep outside the hot loop: solved, then the faces it makes solvable; or
     // deferred, when fewer than two of its vertices are known.
     auto slow_step = [&](face_descriptor f) {
-      const std::uint32_t i = std::uint32_t(get(fim, f));
-      const auto bf = barycenter(f);
+      const std::uint32_t i = std::uint32_t(get(fim_, f));
+      const auto bf = barycenter_(f);
       sum.add(bf);
-      if (!solve(state, i, corners(f).data(), bf - CGAL::ORIGIN)) {
+      if (!solve(state_, i, corners(f).data(), bf - CGAL::ORIGIN)) {
         deferred.set(i);
         ++pending;
         return;
@@ -818,37 +826,37 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
       while (!stack.empty()) {
         const face_descriptor g = stack.back();
         stack.pop_back();
-        const std::uint32_t j = std::uint32_t(get(fim, g));
+        const std::uint32_t j = std::uint32_t(get(fim_, g));
         if (!deferred[j]) // pushed more than once, solved already
           continue;
         deferred.reset(j);
         --pending;
         // across an edge of a solved face: two known vertices
-        solve(state, j, corners(g).data(), barycenter(g) - CGAL::ORIGIN);
+        solve(state_, j, corners(g).data(), barycenter_(g) - CGAL::ORIGIN);
         collect_deferred_neighbours(g);
       }
     };
-    const auto face_range = faces(tm);
+    const auto face_range = faces(tm_);
     const auto end = face_range.end();
     face_descriptor last = *face_range.begin();
     for (auto it = face_range.begin(); it != end;) {
       // The hot loop, while no passed face waits (on a coherent face order, almost always): it
       // calls nothing out of line and works on copies of the state and the sum, so that the
       // compiler keeps them and the arrays' addresses in registers (with a call or a store to
-      // the captured state in the loop, it reloaded them at every face: 2.7 -> 2.2 floors at
-      // 10K faces). It stops at the first face it cannot solve, which the slow steps defer.
-      Propagation_state<Vector> st = state;
+      // the captured state in the loop, it reloaded them at every face). It stops at the first
+      // face it cannot solve, which the slow steps defer.
+      State st = state_;
       Coordinate_sum hot_sum = sum;
       for (; it != end; ++it) {
         const auto f = *it;
-        const auto bf = barycenter(f);
+        const auto bf = barycenter_(f);
         const auto c = corners(f);
-        if (!solve(st, std::uint32_t(get(fim, f)), c.data(), bf - CGAL::ORIGIN))
+        if (!solve(st, std::uint32_t(get(fim_, f)), c.data(), bf - CGAL::ORIGIN))
           break;
         hot_sum.add(bf);
         last = f;
       }
-      state = st;
+      state_ = st;
       sum = hot_sum;
       if (it == end)
         break;
@@ -858,112 +866,124 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
       } while (pending != 0 && it != end);
     }
     if (pending != 0) // faces of other components are left
-      for (std::uint32_t j = 0; j < nf; ++j)
+      for (std::uint32_t j = 0; j < nf_; ++j)
         if (!deferred[j])
-          visited.set(j);
+          visited_.set(j);
     if (sum.may_have_non_finite()) { // throws at the first culprit, if any; else the sum overflowed
-      diagonal = barycenter_box_diagonal(tm, barycenter, fim, caller);
-      diagonal_is_exact = true;
+      diagonal_ = barycenter_box_diagonal(tm_, barycenter_, fim_, caller_);
+      diagonal_is_exact_ = true;
     } else {
-      diagonal = Bounding_box::distance_bound(barycenter(*face_range.begin()), barycenter(last));
+      diagonal_ = Bounding_box::distance_bound(barycenter_(*face_range.begin()), barycenter_(last));
     }
-    return state.steps;
-  };
+    return state_.steps;
+  }
 
   // (1.4) on an edge from w to v of odd interior vertices, alpha and beta being the alternating
   // sums around v (valence n1) and w (valence n2)
-  auto start_on_odd_edge = [&](std::uint32_t iv, std::uint32_t iw, const Vector& alpha, std::size_t n1,
-                               const Vector& beta, std::size_t n2) {
-    P[iw] = alpha * 2 - beta + noise;
-    P[iv] = beta * 2 - alpha + noise;
-    known[iv] = known[iw] = 1;
+  Component_start start_on_odd_edge(std::uint32_t iv, std::uint32_t iw, const Vector& alpha, std::size_t n1,
+                                    const Vector& beta, std::size_t n2)
+  {
+    P_[iw] = alpha * 2 - beta + noise_;
+    P_[iv] = beta * 2 - alpha + noise_;
+    known_[iv] = known_[iw] = 1;
     Component_start s;
     s.method = Start_method::odd_valence_edge;
     s.v = iv; s.w = iw; s.valence_v = n1; s.valence_w = n2;
     return s;
-  };
+  }
 
-  // the first start by (1.4), found on the mesh (valences by walking the rings)
+  // The first start by (1.4), found on the mesh (valences by walking the rings), then the sweep.
+  void start_first_component()
   {
-    auto odd_interior = [&](auto v) { return !CGAL::is_border(v, tm) && degree(v, tm) % 2 == 1; };
-    for (auto f : faces(tm)) {
-      bool found = false;
-      for (auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
-        if (!odd_interior(target(h, tm)) || !odd_interior(source(h, tm)))
+    auto odd_interior = [&](auto v) { return !CGAL::is_border(v, tm_) && degree(v, tm_) % 2 == 1; };
+    for (auto f : faces(tm_)) {
+      for (auto h : CGAL::halfedges_around_face(halfedge(f, tm_), tm_)) {
+        if (!odd_interior(target(h, tm_)) || !odd_interior(source(h, tm_)))
           continue;
-        const std::uint32_t iv = std::uint32_t(get(vim, target(h, tm)));
-        const std::uint32_t iw = std::uint32_t(get(vim, source(h, tm)));
+        const std::uint32_t iv = std::uint32_t(get(vim_, target(h, tm_)));
+        const std::uint32_t iw = std::uint32_t(get(vim_, source(h, tm_)));
         std::size_t n1 = 0, n2 = 0;
-        const Vector alpha = alternating_barycenter_sum<Vector>(h, tm, barycenter, n1);
-        const Vector beta = alternating_barycenter_sum<Vector>(opposite(h, tm), tm, barycenter, n2);
+        const Vector alpha = alternating_barycenter_sum<Vector>(h, tm_, barycenter_, n1);
+        const Vector beta = alternating_barycenter_sum<Vector>(opposite(h, tm_), tm_, barycenter_, n2);
         Component_start s = start_on_odd_edge(iv, iw, alpha, n1, beta, n2);
         s.faces = sweep();
-        stats.starts.push_back(s);
-        found = true;
+        stats_.starts.push_back(s);
+        return;
+      }
+    }
+  }
+
+  // The thesis's start, (1.4), on each component left that has an edge of odd interior vertices.
+  void start_odd_edge_components()
+  {
+    const auto bf = [this](std::uint32_t f) { return b(f); };
+    for (std::uint32_t fi = 0; fi < nf_ && state_.steps < nf_; ++fi) { // stops when all are solved
+      if (visited_[fi])
+        continue;
+      for (int k = 0; k < 3; ++k) {
+        const int kw = (k + 2) % 3;
+        if (!flat_.odd_interior(fi, k) || !flat_.odd_interior(fi, kw))
+          continue;
+        // edge k runs from w to v; around w the ring starts from the face across it
+        const std::uint32_t iv = flat_.faces[fi].corner[k], iw = flat_.faces[fi].corner[kw];
+        std::size_t n1 = 0, n2 = 0;
+        const Vector alpha = alternating_sum_around_corner<Vector>(flat_, bf, fi, k, n1);
+        const std::uint32_t g = flat_.faces[fi].across[k];
+        const Vector beta = alternating_sum_around_corner<Vector>(flat_, bf, g, flat_.corner_of(g, iw), n2);
+        Component_start s = start_on_odd_edge(iv, iw, alpha, n1, beta, n2);
+        s.faces = grow_breadth_first(fi);
+        stats_.starts.push_back(s);
         break;
       }
-      if (found)
-        break;
     }
   }
-  if (state.steps < nf) {
-    diagonal = read_flat_triangles(tm, barycenter, fim, vim, flat, face_of, caller);
-    diagonal_is_exact = true;
-  }
 
-  // thesis's start, (1.4), on each component that has an edge of odd interior vertices
-  for (std::uint32_t fi = 0; fi < nf && state.steps < nf; ++fi) { // stops when all are solved
-    if (visited[fi])
-      continue;
-    for (int k = 0; k < 3; ++k) {
-      const int kw = (k + 2) % 3;
-      if (!flat.odd_interior(fi, k) || !flat.odd_interior(fi, kw))
+  // The symbolic start on the components left: 64-bit coefficients first; where they overflow,
+  // the component is grown again with big integers.
+  void start_symbolic_components()
+  {
+    const auto bf = [this](std::uint32_t f) { return b(f); };
+    const auto reached = [this](std::uint32_t f) { solve_reached(f); };
+    const auto check_symbolic = [this](const Vector& R, std::size_t face_index) {
+      check_residual(state_, R, face_index);
+    };
+    for (std::uint32_t fi = 0; fi < nf_ && state_.steps < nf_; ++fi) { // stops when all are solved
+      if (visited_[fi])
         continue;
-      // edge k runs from w to v; around w the ring starts from the face across it
-      const std::uint32_t iv = flat.faces[fi].corner[k], iw = flat.faces[fi].corner[kw];
-      std::size_t n1 = 0, n2 = 0;
-      const Vector alpha = alternating_sum_around_corner<Vector>(flat, b, fi, k, n1);
-      const std::uint32_t g = flat.faces[fi].across[k];
-      const Vector beta = alternating_sum_around_corner<Vector>(flat, b, g, flat.corner_of(g, iw), n2);
-      Component_start s = start_on_odd_edge(iv, iw, alpha, n1, beta, n2);
-      s.faces = grow_breadth_first(fi);
-      stats.starts.push_back(s);
-      break;
+      sym_.resize(nv_);
+      const std::size_t begin = queue_.size();
+      const State before = state_;
+      const double residual_before = stats_.max_face_residual;
+      Symbolic_outcome r = grow_symbolic_component<FT>(flat_, bf, fi, state_, visited_, queue_, sym_, noise_,
+                                                       reached, check_symbolic);
+      const bool big = r.status == Symbolic_outcome::overflow;
+      if (big) {
+        forget_component(flat_, begin, visited_, queue_, known_.data(), sym_);
+        state_ = before;
+        stats_.max_face_residual = residual_before;
+        big_sym_.resize(nv_);
+        r = grow_symbolic_component<FT>(flat_, bf, fi, state_, visited_, queue_, big_sym_, noise_, reached,
+                                        check_symbolic);
+      }
+      Component_start s;
+      s.method = Start_method::symbolic;
+      s.v = flat_.faces[fi].corner[0]; s.w = flat_.faces[fi].corner[2];
+      s.valence_v = flat_.valence(fi, 0); s.valence_w = flat_.valence(fi, 2);
+      s.faces = r.faces;
+      s.symbolic_faces = r.symbolic_faces;
+      s.coefficient_bits = r.coefficient_bits;
+      s.big_integers = big;
+      stats_.starts.push_back(s);
+      check_symbolic_outcome(r, fi);
     }
   }
 
-  // symbolic start on the components left: 64-bit coefficients first; where they overflow, the
-  // component is grown again with big integers
-  auto check_symbolic = [&](const Vector& R, std::size_t face_index) { check_residual(state, R, face_index); };
-  for (std::uint32_t fi = 0; fi < nf && state.steps < nf; ++fi) { // stops when all are solved
-    if (visited[fi])
-      continue;
-    sym.resize(nv);
-    const std::size_t begin = queue.size();
-    const Propagation_state<Vector> before = state;
-    const double residual_before = stats.max_face_residual;
-    Symbolic_outcome r = grow_symbolic_component<FT>(flat, b, fi, state, visited, queue, sym, noise, solve_reached,
-                                                     check_symbolic);
-    const bool big = r.status == Symbolic_outcome::overflow;
-    if (big) {
-      forget_component(flat, begin, visited, queue, known.data(), sym);
-      state = before;
-      stats.max_face_residual = residual_before;
-      big_sym.resize(nv);
-      r = grow_symbolic_component<FT>(flat, b, fi, state, visited, queue, big_sym, noise, solve_reached,
-                                      check_symbolic);
-    }
-    Component_start s;
-    s.method = Start_method::symbolic;
-    s.v = flat.faces[fi].corner[0]; s.w = flat.faces[fi].corner[2];
-    s.valence_v = flat.valence(fi, 0); s.valence_w = flat.valence(fi, 2);
-    s.faces = r.faces;
-    s.symbolic_faces = r.symbolic_faces;
-    s.coefficient_bits = r.coefficient_bits;
-    s.big_integers = big;
-    stats.starts.push_back(s);
+  // Throws when the symbolic start of the component of face `fi` left a family of solutions, or
+  // needed coefficients too large for doubles.
+  void check_symbolic_outcome(const Symbolic_outcome& r, std::uint32_t fi) const
+  {
     if (r.status == Symbolic_outcome::underdetermined)
-      throw_input_error(Error_kind::wrong_topology, caller, ": the barycenters do not determine ",
+      throw_input_error(Error_kind::wrong_topology, caller_, ": the barycenters do not determine ",
                         "the mesh: the component of face ", fi, " has no edge of two interior ",
                         "vertices of odd valence, and its face equations N_FV M = B leave a ",
                         r.dimension, "-dimensional family of solutions",
@@ -979,26 +999,67 @@ linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
           Error_kind::wrong_topology,
           "use an exact constructions kernel (CGAL::Exact_predicates_exact_constructions_kernel), with "
           "which the same barycenters give the points exactly",
-          caller, ": the component of face ", fi, " has no edge of two interior vertices of odd ",
+          caller_, ": the component of face ", fi, " has no edge of two interior vertices of odd ",
           "valence, and the symbolic start, whose two unknown vertices are fixed by the first two ",
           "independent face equations (at face ", r.face, ", after ", r.symbolic_faces, " faces), needs ",
           "integer coefficients of ", r.coefficient_bits, " bits until then: with doubles the rounding errors ",
           "are amplified about 2^", r.coefficient_bits, " times, so the reconstruction would be meaningless");
   }
 
-  stats.steps = state.steps;
-  stats.checked_faces = state.checked_faces;
-  if constexpr (!exact)
-    stats.max_face_residual = std::sqrt(state.max_squared_residual);
-  if (validate && !exact)
-    check_largest_residual(stats.max_face_residual, state.worst_face, state.nan_seen, state.nan_face, diagonal,
-                           diagonal_is_exact, relative_tolerance,
-                           [&] { return barycenter_box_diagonal(tm, barycenter, fim, caller); }, caller);
-  for (auto v : vertices(tm)) {
-    const std::size_t i = get(vim, v);
-    set_point(v, known[i] ? P[i] : Vector(CGAL::NULL_VECTOR));
+  // The statistics, and with doubles the decision on the largest residual against the tolerance.
+  void validate_residuals()
+  {
+    stats_.steps = state_.steps;
+    stats_.checked_faces = state_.checked_faces;
+    if constexpr (!exact)
+      stats_.max_face_residual = std::sqrt(state_.max_squared_residual);
+    if (validate_ && !exact)
+      check_largest_residual(stats_.max_face_residual, state_.worst_face, state_.nan_seen, state_.nan_face,
+                             diagonal_, diagonal_is_exact_, relative_tolerance_,
+                             [&] { return barycenter_box_diagonal(tm_, barycenter_, fim_, caller_); }, caller_);
   }
-  return stats;
+
+  const TriangleMesh& tm_;
+  const Barycenter& barycenter_;
+  const FaceIndexMap& fim_;
+  const VertexIndexMap& vim_;
+  const double relative_tolerance_;
+  const bool validate_;
+  const Vector noise_;
+  const char* const caller_;
+  const std::size_t nv_;
+  const std::uint32_t nf_;
+  Flat_triangles flat_; // read only when faces are left after the sweep
+  std::vector<face_descriptor> face_of_;
+  // the diagonal of the barycenters' box, or a lower bound of it (see above)
+  double diagonal_ = 0;
+  bool diagonal_is_exact_ = false;
+  std::vector<Vector> P_;
+  // of the symbolic start, allocated for the first symbolic component only (64-bit, then big
+  // integers for a component where 64 bits overflow)
+  std::vector<Symbolic_coefficients<std::int64_t>> sym_;
+  std::vector<Symbolic_coefficients<Big_integer>> big_sym_;
+  // uint32 rather than char flags: a char store may alias any object, so that the compiler would
+  // reload the positions and the mesh's arrays after each one in the hot loop
+  std::vector<std::uint32_t> known_;
+  State state_;
+  Flags visited_;
+  std::vector<std::uint32_t> queue_; // faces of the components grown breadth-first
+  Linear_reconstruction_stats stats_;
+};
+
+/// The reconstruction described above (see `Linear_reconstructor`), writing the points with
+/// `set_point(v, Vector)`.
+template <class GeomTraits, class TriangleMesh, class Barycenter, class FaceIndexMap,
+          class VertexIndexMap, class SetPoint>
+Linear_reconstruction_stats
+linear_reconstruction(const TriangleMesh& tm, const Barycenter& barycenter,
+                      const FaceIndexMap& fim, const VertexIndexMap& vim, const SetPoint& set_point,
+                      double relative_tolerance, bool validate, double start_noise, const char* caller)
+{
+  return Linear_reconstructor<GeomTraits, TriangleMesh, Barycenter, FaceIndexMap, VertexIndexMap>(
+             tm, barycenter, fim, vim, relative_tolerance, validate, start_noise, caller)
+      .run(set_point);
 }
 
 } // namespace duality

@@ -203,16 +203,16 @@ inline Pl_reeb_output sweep_reeb_graph(const Pl_reeb_input& in)
   return out;
 }
 
-/// The slab algorithm of the file's comment.
-inline Pl_reeb_output slab_reeb_graph(const Pl_reeb_input& in)
+/// The critical vertices of the slab algorithm, by increasing rank, into `out` (with their link
+/// alternations); returns their ranks. A vertex is critical when it is interior with other than
+/// 2 alternations, or on the border with other than 1.
+inline std::vector<std::size_t> slab_critical_ranks(const Pl_reeb_input& in, Pl_reeb_output& out)
 {
   const std::size_t n = in.rank.size();
-  Pl_reeb_output out;
-  // critical vertices: interior with other than 2 alternations, border with other than 1
   std::vector<std::size_t> by_rank(n);
   for (std::size_t v = 0; v < n; ++v)
     by_rank[in.rank[v]] = v;
-  std::vector<std::size_t> K; // critical ranks
+  std::vector<std::size_t> K;
   for (std::size_t r = 0; r < n; ++r) {
     const std::size_t v = by_rank[r];
     const int changes = link_alternations(v, in);
@@ -222,31 +222,50 @@ inline Pl_reeb_output slab_reeb_graph(const Pl_reeb_input& in)
       K.push_back(r);
     }
   }
-  const std::size_t k = K.size();
-  // pieces of each edge: slabs s_lo .. s_hi, crossings j = s_lo+1 .. s_hi (1-based critical)
-  const std::size_t m = in.edges.size();
-  std::vector<std::size_t> lo(m), hi(m), p_offset(m), q_offset(m);
-  std::size_t pieces = 0, crossings = 0;
-  for (std::size_t e = 0; e < m; ++e) {
-    std::size_t a = in.rank[in.edges[e][0]], b = in.rank[in.edges[e][1]];
-    if (b < a)
-      std::swap(a, b);
-    lo[e] = std::size_t(std::upper_bound(K.begin(), K.end(), a) - K.begin()); // criticals <= a
-    hi[e] = std::size_t(std::lower_bound(K.begin(), K.end(), b) - K.begin()); // criticals < b
-    p_offset[e] = pieces;
-    q_offset[e] = crossings;
-    pieces += hi[e] - lo[e] + 1;
-    crossings += hi[e] - lo[e];
-  }
-  const auto P = [&](std::size_t e, std::size_t slab) { return p_offset[e] + slab - lo[e]; };
-  // Q(e, j) for critical index j (0-based) with lo[e] <= j < hi[e]
-  const auto Q = [&](std::size_t e, std::size_t j) { return q_offset[e] + j - lo[e]; };
-  Union_find main_uf(pieces), level_uf(crossings + k);
-  const auto V = [&](std::size_t j) { return crossings + j; };
-  std::vector<std::size_t> critical_index(n, std::size_t(-1));
-  for (std::size_t j = 0; j < k; ++j)
-    critical_index[out.critical[j]] = j;
+  return K;
+}
 
+/// The pieces of the edges between critical levels: edge e spans the slabs lo[e] … hi[e] and
+/// crosses the critical levels j = lo[e] … hi[e] − 1 (0-based critical indices); its pieces and
+/// crossings are numbered consecutively from p_offset[e] and q_offset[e].
+struct Slab_pieces
+{
+  std::vector<std::size_t> lo, hi, p_offset, q_offset;
+  std::size_t pieces = 0, crossings = 0;
+
+  Slab_pieces(const Pl_reeb_input& in, const std::vector<std::size_t>& K)
+  {
+    const std::size_t m = in.edges.size();
+    lo.resize(m);
+    hi.resize(m);
+    p_offset.resize(m);
+    q_offset.resize(m);
+    for (std::size_t e = 0; e < m; ++e) {
+      std::size_t a = in.rank[in.edges[e][0]], b = in.rank[in.edges[e][1]];
+      if (b < a)
+        std::swap(a, b);
+      lo[e] = std::size_t(std::upper_bound(K.begin(), K.end(), a) - K.begin()); // criticals <= a
+      hi[e] = std::size_t(std::lower_bound(K.begin(), K.end(), b) - K.begin()); // criticals < b
+      p_offset[e] = pieces;
+      q_offset[e] = crossings;
+      pieces += hi[e] - lo[e] + 1;
+      crossings += hi[e] - lo[e];
+    }
+  }
+  /// The piece of edge e in slab `slab`.
+  std::size_t P(std::size_t e, std::size_t slab) const { return p_offset[e] + slab - lo[e]; }
+  /// The crossing of edge e with critical level j, lo[e] <= j < hi[e].
+  std::size_t Q(std::size_t e, std::size_t j) const { return q_offset[e] + j - lo[e]; }
+};
+
+/// Unites, in every triangle, the pieces of its edges in the same slab (`main_uf`) and the
+/// crossings of its edges with the same critical level (`level_uf`, whose element
+/// `crossings + j` is the critical vertex of level j); then the pieces on both sides of a
+/// crossing that is not in the level component of the critical vertex.
+inline void unite_slab_pieces(const Pl_reeb_input& in, const std::vector<std::size_t>& K, const Slab_pieces& sp,
+                              Union_find& main_uf, Union_find& level_uf, std::vector<std::size_t>& singular)
+{
+  const auto V = [&](std::size_t j) { return sp.crossings + j; };
   for (const auto& t : in.triangles) {
     // order the three vertices by rank; find the edges
     std::array<std::size_t, 3> vs;
@@ -267,35 +286,46 @@ inline Pl_reeb_output slab_reeb_graph(const Pl_reeb_input& in)
     const std::size_t e_ab = edge_of(vs[0], vs[1]), e_bc = edge_of(vs[1], vs[2]),
                       e_ac = edge_of(vs[0], vs[2]);
     // slabs: every slab of e_ac; the slab pieces of e_ab and e_bc lie in it
-    for (std::size_t s = lo[e_ac]; s <= hi[e_ac]; ++s) {
-      const std::size_t base = P(e_ac, s);
-      if (s >= lo[e_ab] && s <= hi[e_ab])
-        main_uf.unite(base, P(e_ab, s));
-      if (s >= lo[e_bc] && s <= hi[e_bc])
-        main_uf.unite(base, P(e_bc, s));
+    for (std::size_t s = sp.lo[e_ac]; s <= sp.hi[e_ac]; ++s) {
+      const std::size_t base = sp.P(e_ac, s);
+      if (s >= sp.lo[e_ab] && s <= sp.hi[e_ab])
+        main_uf.unite(base, sp.P(e_ab, s));
+      if (s >= sp.lo[e_bc] && s <= sp.hi[e_bc])
+        main_uf.unite(base, sp.P(e_bc, s));
     }
     // levels strictly inside e_ac: one segment each
     const std::size_t rb = in.rank[vs[1]];
-    for (std::size_t j = lo[e_ac]; j < hi[e_ac]; ++j) {
+    for (std::size_t j = sp.lo[e_ac]; j < sp.hi[e_ac]; ++j) {
       if (K[j] == rb)
-        level_uf.unite(V(j), Q(e_ac, j));
+        level_uf.unite(V(j), sp.Q(e_ac, j));
       else if (K[j] < rb)
-        level_uf.unite(Q(e_ab, j), Q(e_ac, j));
+        level_uf.unite(sp.Q(e_ab, j), sp.Q(e_ac, j));
       else
-        level_uf.unite(Q(e_bc, j), Q(e_ac, j));
+        level_uf.unite(sp.Q(e_bc, j), sp.Q(e_ac, j));
     }
   }
   // across regular level components
-  std::vector<std::size_t> singular(k);
-  for (std::size_t j = 0; j < k; ++j)
+  singular.resize(K.size());
+  for (std::size_t j = 0; j < K.size(); ++j)
     singular[j] = level_uf.find(V(j));
-  for (std::size_t e = 0; e < m; ++e)
-    for (std::size_t j = lo[e]; j < hi[e]; ++j)
-      if (level_uf.find(Q(e, j)) != singular[j])
-        main_uf.unite(P(e, j), P(e, j + 1));
+  for (std::size_t e = 0; e < in.edges.size(); ++e)
+    for (std::size_t j = sp.lo[e]; j < sp.hi[e]; ++j)
+      if (level_uf.find(sp.Q(e, j)) != singular[j])
+        main_uf.unite(sp.P(e, j), sp.P(e, j + 1));
+}
 
-  // arcs: classes of pieces; their ends
-  std::vector<std::size_t> arc_of_root(pieces, std::size_t(-1));
+/// The arcs of the slab algorithm: the classes of pieces of `main_uf`, with their lower and upper
+/// critical ends and their regular vertices; a class without exactly one end of each kind is
+/// counted in `out.anomalies`.
+inline void collect_slab_arcs(const Pl_reeb_input& in, const Slab_pieces& sp, Union_find& main_uf,
+                              Union_find& level_uf, const std::vector<std::size_t>& singular,
+                              Pl_reeb_output& out)
+{
+  const std::size_t n = in.rank.size();
+  std::vector<std::size_t> critical_index(n, std::size_t(-1));
+  for (std::size_t j = 0; j < out.critical.size(); ++j)
+    critical_index[out.critical[j]] = j;
+  std::vector<std::size_t> arc_of_root(sp.pieces, std::size_t(-1));
   struct Ends
   {
     std::vector<std::size_t> lower, upper;
@@ -311,32 +341,30 @@ inline Pl_reeb_output slab_reeb_graph(const Pl_reeb_input& in)
     }
     return arc_of_root[r];
   };
-  for (std::size_t e = 0; e < m; ++e) {
+  for (std::size_t e = 0; e < in.edges.size(); ++e) {
     const std::size_t a = in.edges[e][0], b = in.edges[e][1];
     const std::size_t low = in.rank[a] < in.rank[b] ? a : b, high = low == a ? b : a;
     if (critical_index[low] != std::size_t(-1))
-      ends[arc_id(P(e, lo[e]))].lower.push_back(critical_index[low]);
+      ends[arc_id(sp.P(e, sp.lo[e]))].lower.push_back(critical_index[low]);
     if (critical_index[high] != std::size_t(-1))
-      ends[arc_id(P(e, hi[e]))].upper.push_back(critical_index[high]);
-    for (std::size_t j = lo[e]; j < hi[e]; ++j)
-      if (level_uf.find(Q(e, j)) == singular[j]) {
-        ends[arc_id(P(e, j))].upper.push_back(j);
-        ends[arc_id(P(e, j + 1))].lower.push_back(j);
+      ends[arc_id(sp.P(e, sp.hi[e]))].upper.push_back(critical_index[high]);
+    for (std::size_t j = sp.lo[e]; j < sp.hi[e]; ++j)
+      if (level_uf.find(sp.Q(e, j)) == singular[j]) {
+        ends[arc_id(sp.P(e, j))].upper.push_back(j);
+        ends[arc_id(sp.P(e, j + 1))].lower.push_back(j);
       }
   }
   // regular vertices: in the arc of the slab pieces of their first incident edge
-  {
-    std::vector<bool> placed(n, false);
-    for (std::size_t e = 0; e < m; ++e)
-      for (std::size_t end = 0; end < 2; ++end) {
-        const std::size_t v = in.edges[e][end];
-        if (placed[v] || critical_index[v] != std::size_t(-1))
-          continue;
-        placed[v] = true;
-        const bool v_is_low = in.rank[v] < in.rank[in.edges[e][1 - end]];
-        arc_vertices[arc_id(P(e, v_is_low ? lo[e] : hi[e]))].push_back(v);
-      }
-  }
+  std::vector<bool> placed(n, false);
+  for (std::size_t e = 0; e < in.edges.size(); ++e)
+    for (std::size_t end = 0; end < 2; ++end) {
+      const std::size_t v = in.edges[e][end];
+      if (placed[v] || critical_index[v] != std::size_t(-1))
+        continue;
+      placed[v] = true;
+      const bool v_is_low = in.rank[v] < in.rank[in.edges[e][1 - end]];
+      arc_vertices[arc_id(sp.P(e, v_is_low ? sp.lo[e] : sp.hi[e]))].push_back(v);
+    }
   for (std::size_t a = 0; a < ends.size(); ++a) {
     auto& L = ends[a].lower;
     auto& U = ends[a].upper;
@@ -354,6 +382,20 @@ inline Pl_reeb_output slab_reeb_graph(const Pl_reeb_input& in)
     arc.vertices = std::move(arc_vertices[a]);
     out.arcs.push_back(std::move(arc));
   }
+}
+
+/// The slab algorithm of the file's comment: the critical vertices, the pieces of the edges
+/// between critical levels, their union within slabs and across regular level components, and
+/// the arcs as the classes of pieces.
+inline Pl_reeb_output slab_reeb_graph(const Pl_reeb_input& in)
+{
+  Pl_reeb_output out;
+  const std::vector<std::size_t> K = slab_critical_ranks(in, out);
+  const Slab_pieces sp(in, K);
+  Union_find main_uf(sp.pieces), level_uf(sp.crossings + K.size());
+  std::vector<std::size_t> singular;
+  unite_slab_pieces(in, K, sp, main_uf, level_uf, singular);
+  collect_slab_arcs(in, sp, main_uf, level_uf, singular, out);
   return out;
 }
 

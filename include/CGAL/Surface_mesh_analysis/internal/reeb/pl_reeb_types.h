@@ -19,6 +19,10 @@ namespace Surface_mesh_analysis {
 namespace internal {
 namespace reeb {
 
+// The package's one union-find, over indices 0 … n-1 (path halving; the root of a class is its
+// smallest index, which keeps the numbering of classes independent of the order of the unions).
+// Not CGAL::Union_find: that one is a list of handles with an allocation per element, made for
+// sets of objects, while every use here is over dense indices in a tight loop.
 struct Union_find
 {
   std::vector<std::size_t> parent;

@@ -33,6 +33,7 @@
 #include <cstdint>
 #include <functional>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -57,7 +58,8 @@ inline Lattice midpoint(const Lattice& p, const Lattice& q)
 }
 
 /// The canonical name of a domain vertex: 0 chart centre (id chart), 1 base border vertex (id
-/// its vertex of the cut mesh: the copies of a cut vertex are one vertex), 2 point of a base
+/// its vertex of the glued mesh: the copies of a cut vertex, and the corners that several charts
+/// share, are one vertex), 2 point of a base
 /// border edge (id the edge of the seam pair with the smaller index, x its position from the
 /// edge's start), 3 point of a radial edge (id g, x its centre weight), 4 inside fan triangle g.
 struct Key
@@ -165,6 +167,27 @@ public:
   const std::vector<Xyz>& points() const { return points_; }
   /// Vertices whose UV no triangle contained exactly (rounding): lifted from the nearest one.
   std::size_t nearest_located() const { return nearest_located_; }
+
+  /// Vertices on the borders between two charts: the samples the two charts share (one vertex
+  /// each, placed once).
+  std::size_t chart_border_vertices() const
+  {
+    std::vector<char> shared(d_.faces(), 0);
+    std::unordered_set<std::size_t> corners;
+    for (std::size_t g = 0; g < d_.faces(); ++g) {
+      const std::size_t t = d_.twin_edge[g];
+      if (t != npos && d_.border[t].chart != d_.border[g].chart) {
+        shared[g] = 1;
+        corners.insert(cut_vertex(g));
+        corners.insert(cut_vertex(d_.next[g]));
+      }
+    }
+    std::size_t count = 0;
+    for (const auto& entry : index_)
+      if ((entry.first.kind == 2 && shared[entry.first.id]) || (entry.first.kind == 1 && corners.count(entry.first.id)))
+        ++count;
+    return count;
+  }
 
   /// 1-to-4 split of leaf i (red): leaf i becomes its first child, the others are appended.
   void refine(std::size_t i)
@@ -314,7 +337,7 @@ private:
 
   std::size_t cut_vertex(std::size_t g) const
   {
-    return s_.cut_vertex[d_.loop_of(g).vertex[d_.border[g].position]];
+    return s_.surface_vertex[d_.loop_of(g).vertex[d_.border[g].position]];
   }
 
   Key key(std::size_t g, const Lattice& p) const

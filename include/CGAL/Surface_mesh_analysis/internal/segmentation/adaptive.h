@@ -125,8 +125,8 @@ bool refine_patch(State<K>& s, std::size_t p)
         g[v] = s.field[v];
   Isocontour_options<Mesh> iso;
   iso.on_new_vertex = interpolate_on_split<Mesh>(s.field);
-  std::vector<std::pair<F, F>> new_faces;
-  insert_isocontour(m, g, alpha, parameters::default_values(), iso, &new_faces);
+  const std::vector<std::pair<F, F>> new_faces =
+      insert_isocontours(m, g, std::vector<double>{alpha}, iso).new_faces;
   for (const auto& nf : new_faces) {
     s.patch[nf.first] = s.patch[nf.second];
     s.origin[nf.first] = s.origin[nf.second];

@@ -288,7 +288,7 @@ bool reeb_split(State<K>& s, std::size_t p, Split_field kind, const NP&)
   }
   Isocontour_options<Mesh> iso;
   iso.on_new_vertex = interpolate_on_split<Mesh>(s.field);
-  const auto inserted = insert_isocontours(s.mesh, g, levels, parameters::default_values(), iso);
+  const auto inserted = insert_isocontours(s.mesh, g, levels, iso);
   s.mesh.remove_property_map(g);
   for (const auto& nf : inserted.new_faces) {
     s.patch[nf.first] = s.patch[nf.second];
