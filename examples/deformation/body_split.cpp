@@ -72,7 +72,9 @@ int main(int argc, char** argv)
   }
 
   // Every face of the body goes to its nearest boundary; sub-bodies are split again.
+  //! [split_body_patch]
   const auto split = SMA::split_body_patch(s.mesh, CGAL::make_property_map(s.face_patch), body);
+  //! [split_body_patch]
   std::printf("body: patch %zu of %zu, %zu boundaries, %zu faces: %zu sub-patches in %zu splits (%zu pinch repairs)\n",
               body, s.patch_kind.size(), split.boundaries.size(), split.body_nodes.front().faces, split.kinds.size(),
               split.body_nodes.size(), split.pinch_repairs);
@@ -83,9 +85,11 @@ int main(int argc, char** argv)
                 split.original_boundaries[k].empty() ? "" : "  (holds a boundary of the body)");
 
   // The skeleton tree: 8 nodes per sub-patch, joined at the nodes of the splits.
+  //! [body_skeleton]
   SMA::Skeleton_options options;
   options.nodes = 8;
   const auto tree = SMA::compute_body_skeleton(s.mesh, split, options);
+  //! [body_skeleton]
   std::printf("skeleton tree: %zu joins\n", tree.joins.size());
   SMA::IO::write_png("deformation_body_split.png", picture(s.mesh, split, tree));
   return 0;

@@ -72,10 +72,12 @@ int main(int argc, char** argv)
   // The skeleton: 12 nodes; the circles of the disk map are centred at the hoof's lowest vertex,
   // the critical point of the height (Section 5.1), which is node 0; node 11 is the barycenter
   // of the boundary (where the leg meets the rest of the cow).
-  SMA::Skeleton_options options;
+  //! [patch_skeleton]
+  SMA::Skeleton_options options; // nodes (2 to 100000), center_vertex (cones), map weights
   options.nodes = 12;
   options.center_vertex = std::size_t(lowest);
   const auto skeleton = SMA::compute_patch_skeleton(s.mesh, CGAL::make_property_map(s.face_patch), leg, options);
+  //! [patch_skeleton]
   std::printf("leg: patch %zu of %zu, %zu faces, %zu vertices\n", leg, s.patch_kind.size(), skeleton.patch_faces,
               skeleton.codes.size());
   for (std::size_t j = 0; j < skeleton.nodes.size(); ++j)
@@ -83,7 +85,8 @@ int main(int argc, char** argv)
                 skeleton.nodes[j].y(), skeleton.nodes[j].z(), skeleton.min_radius[j], skeleton.max_radius[j]);
 
   // Turn nodes 0..6 about the z axis; the hinge (and default pivot) is node 6.
-  SMA::Skeleton_operation<K> turn;
+  //! [deform_patch]
+  SMA::Skeleton_operation<K> turn; // translate, rotate, bend or scale a node range
   turn.kind = SMA::Skeleton_operation_kind::rotate;
   turn.first = 0;
   turn.last = 6;
@@ -91,6 +94,7 @@ int main(int argc, char** argv)
   turn.angle = degrees * 3.14159265358979323846 / 180;
   const auto deformed = SMA::deform_patch(s.mesh, skeleton, SMA::Skeleton_edit<K>{turn});
   const auto exact = SMA::exact_self_intersection_test(s.mesh, deformed.points);
+  //! [deform_patch]
   std::printf("%zu vertices moved (up to %.4f); envelope test: %s (clearance %.4f); exact test: %s\n",
               deformed.moved_vertices, deformed.max_displacement,
               deformed.envelope.self_intersects ? "self-intersects" : "no self-intersection", deformed.envelope.clearance,

@@ -209,7 +209,8 @@ inline bool fill_gap(const std::vector<std::size_t>& around, std::size_t pinched
       continue; // not the start of a gap
     std::size_t size = 0;
     bool free = true;
-    Vec3 least = centroid[around[i]];
+    // a gap that starts at the border is not free: its least centroid is never used
+    Vec3 least = around[i] == no_region ? Vec3{{0, 0, 0}} : centroid[around[i]];
     for (; lab(i + size) != pinched && size < n; ++size) {
       free = free && lab(i + size) != no_region && anchor[around[(i + size) % n]] != lab(i + size);
       if (free)
