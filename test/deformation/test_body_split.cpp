@@ -7,6 +7,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "deformation_checks.h"
+
 #include "test_data.h"
 
 #include <CGAL/Surface_mesh_analysis/segmentation.h>
@@ -160,25 +162,8 @@ bool same_partition(const std::vector<std::size_t>& a, const std::vector<std::si
   return true;
 }
 
-/// The message of the Invalid_input `f` throws, checked to be bad_parameter; "" when none.
-std::string bad_parameter_message(const std::function<void()>& f)
-{
-  try {
-    f();
-  } catch (const SMA::Invalid_input& e) {
-    BOOST_CHECK(e.kind() == SMA::Error_kind::bad_parameter);
-    return e.what();
-  }
-  return "";
-}
-
-bool contains(const std::string& text, const std::string& part)
-{
-  const bool found = text.find(part) != std::string::npos;
-  if (!found)
-    BOOST_TEST_MESSAGE("'" << part << "' not in '" << text << "'");
-  return found;
-}
+using deformation_checks::bad_parameter_message;
+using deformation_checks::contains;
 
 /// CGAL's mesh segmented by the Reeb graph of its height along y.
 SMA::Zero_genus_segmentation<K> segmented(const std::string& name)

@@ -6,6 +6,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "deformation_checks.h"
+
 #include "test_data.h"
 
 #include <CGAL/Surface_mesh_analysis/segmentation.h>
@@ -66,25 +68,8 @@ double longest_edge(const Mesh& tm)
   return e;
 }
 
-/// The message of the Invalid_input `f` throws, checked to be bad_parameter; "" when none.
-std::string bad_parameter_message(const std::function<void()>& f)
-{
-  try {
-    f();
-  } catch (const SMA::Invalid_input& e) {
-    BOOST_CHECK(e.kind() == SMA::Error_kind::bad_parameter);
-    return e.what();
-  }
-  return "";
-}
-
-bool contains(const std::string& text, const std::string& part)
-{
-  const bool found = text.find(part) != std::string::npos;
-  if (!found)
-    BOOST_TEST_MESSAGE("'" << part << "' not in '" << text << "'");
-  return found;
-}
+using deformation_checks::bad_parameter_message;
+using deformation_checks::contains;
 
 /// The code of vertex `v`.
 const SMA::Skeleton_vertex_code<K>& code_of(const Skeleton& s, Mesh::Vertex_index v)

@@ -29,9 +29,8 @@
 /// which faces a section crosses.
 ///
 /// `compute_patch_skeleton()` refuses a body; its sub-patches from `split_body_patch()` are
-/// patches like any other (`Body_split::face_sub_patch` is a face → patch map). Not implemented:
-/// Σ as a B-spline (the thesis's "Σ can be approximated by a B-spline"); Σ is the polyline of
-/// the nodes.
+/// patches like any other (`Body_split::face_sub_patch` is a face → patch map). Σ is the
+/// polyline of the nodes (the thesis's optional B-spline approximation of Σ is not offered).
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
