@@ -318,40 +318,46 @@ SMA::IO::Image picture(const Mesh& mesh, const std::vector<std::size_t>& face_pa
   return SMA::IO::render_mesh(mesh, options);
 }
 
-} // namespace
+/// The command line of `sma deform`.
+struct Deform_request
+{
+  std::string input, output;
+  std::string method = "none", direction, json_path, png;
+  long long patch = -1, patch_at = -1, center = -1, sub = -1;
+  double small_body = SMA::Body_split_options().small_body_fraction;
+  long long nodes = 16;
+  Edit_options edit;
+  bool allow_self_intersection = false;
+};
 
-int run_deform(const Arguments& args)
+// Parses and checks the command line; false when only the help was asked for.
+bool parse_deform_request(const Arguments& args, Deform_request& r)
 {
   namespace po = boost::program_options;
   po::options_description options("options");
   In_out_files files_in_out("mesh file (OFF, OBJ, PLY, STL)",
                             "the deformed mesh (OFF, OBJ, PLY, STL; 17 digits or binary: doubles read back bit for bit)");
-  std::string method = "none", direction, json_path, png;
-  long long patch = -1, patch_at = -1, center = -1, sub = -1;
-  double small_body = SMA::Body_split_options().small_body_fraction;
-  long long nodes = 16;
-  Edit_options e;
-  bool allow = false;
+  Edit_options& e = r.edit;
   options.add_options()(
-      "segment", po::value(&method),
+      "segment", po::value(&r.method),
       "none | reeb | adaptive | plumber | persistence | curvature: how the patch is found (default none: "
       "IN itself must be a cone, one boundary, or a cylinder, two boundaries); OUT is then the segmented "
       "mesh (IN refined along the patch boundaries) deformed")(
-      "direction", po::value(&direction), "reeb, adaptive: segment by the height along X,Y,Z (default: the harmonic field)")(
-      "patch", bounded_integer<long long>(&patch, 0, 1000000000, "patch"), "the patch to deform (a cone or cylinder of the segmentation)")(
-      "patch-at", bounded_integer<long long>(&patch_at, 0, 1000000000, "patch-at"),
+      "direction", po::value(&r.direction), "reeb, adaptive: segment by the height along X,Y,Z (default: the harmonic field)")(
+      "patch", bounded_integer<long long>(&r.patch, 0, 1000000000, "patch"), "the patch to deform (a cone or cylinder of the segmentation)")(
+      "patch-at", bounded_integer<long long>(&r.patch_at, 0, 1000000000, "patch-at"),
       "the patch containing vertex V of IN (instead of --patch); for a cone, also the centre of the circles "
       "(unless --center-vertex, or V is on the patch's boundary)")(
-      "sub", bounded_integer<long long>(&sub, 0, 1000000000, "sub"),
+      "sub", bounded_integer<long long>(&r.sub, 0, 1000000000, "sub"),
       "a body patch (three or more boundaries) is split into sub-patches by nearest boundary: deform "
       "sub-patch K of the split (a cone or cylinder; numbered as the report's \"split\" lists them). With "
       "--patch-at V, default the sub-patch of V")(
-      "small-body", po::value(&small_body)->default_value(small_body),
+      "small-body", po::value(&r.small_body)->default_value(r.small_body),
       "the split of a body: a sub-patch with three or more boundaries and less than this fraction of the "
       "body's area, in [0, 1], is a small body, kept; a larger one is split again")(
-      "nodes", bounded_integer<long long>(&nodes, 2, 100000, "nodes")->default_value(nodes),
+      "nodes", bounded_integer<long long>(&r.nodes, 2, 100000, "nodes")->default_value(r.nodes),
       "nodes of the skeleton, 2 to 100000, whatever the mesh's size")(
-      "center-vertex", bounded_integer<long long>(&center, 0, 1000000000, "center-vertex"),
+      "center-vertex", bounded_integer<long long>(&r.center, 0, 1000000000, "center-vertex"),
       "cone: centre the circles at this inner vertex (index in OUT's mesh); default the disk's centre")(
       "range", po::value(&e.range), "the skeleton nodes A:B the edit acts on (inclusive; default all). Node 0 is a cone's "
                                     "centre (its tip) and a cylinder's shorter boundary")(
@@ -361,9 +367,10 @@ int run_deform(const Arguments& args)
       "translate", po::value(&e.translate), "move the range by X,Y,Z")(
       "axis", po::value(&e.axis), "the axis X,Y,Z of --bend and --rotate (default: the normal of the skeleton's frame at the hinge)")(
       "pivot", po::value(&e.pivot), "--rotate: a point X,Y,Z of the axis (default: the hinge node)")(
-      "allow-self-intersection", po::bool_switch(&allow), "write OUT even when the deformed mesh self-intersects")(
-      "json", po::value(&json_path), "write the report (skeleton, edit, verdicts) here")(
-      "png", po::value(&png), "write a picture of the deformed mesh, the patch tinted, the edited skeleton in blue");
+      "allow-self-intersection", po::bool_switch(&r.allow_self_intersection),
+      "write OUT even when the deformed mesh self-intersects")(
+      "json", po::value(&r.json_path), "write the report (skeleton, edit, verdicts) here")(
+      "png", po::value(&r.png), "write a picture of the deformed mesh, the patch tinted, the edited skeleton in blue");
   if (!files_in_out.parse("deform", "IN OUT [--segment M --patch ID | --patch-at V] [edit options]\n\n"
                           "Skeleton-driven deformation (thesis Section 5.1). The skeleton of a cone patch joins the\n"
                           "barycenters of the images of concentric circles of its disk map; that of a cylinder the\n"
@@ -382,115 +389,169 @@ int run_deform(const Arguments& args)
                           "a new self-intersection, no file is written and the exit status is 2, unless\n"
                           "--allow-self-intersection. Prints the report as JSON.",
                           args, options))
-    return success;
-  check_outputs({{"OUT", files_in_out.output}, {"--json", json_path}, {"--png", png, "png"}}, {files_in_out.input});
-  if (patch >= 0 && patch_at >= 0)
+    return false;
+  r.input = files_in_out.input;
+  r.output = files_in_out.output;
+  check_outputs({{"OUT", r.output}, {"--json", r.json_path}, {"--png", r.png, "png"}}, {r.input});
+  if (r.patch >= 0 && r.patch_at >= 0)
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch and --patch-at: give one of them");
-  if (method == "none" && (patch > 0 || !direction.empty()))
+  if (r.method == "none" && (r.patch > 0 || !r.direction.empty()))
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch, --direction: only with --segment (without it IN is patch 0)");
+  return true;
+}
 
-  Mesh input;
-  read_input_mesh(files_in_out.input, input);
-  const Patches patches = segment(input, method, direction);
+/// The patch to deform: patch `id` of the segmentation, or sub-patch `sub_id` of the body's split.
+struct Deform_target
+{
   std::size_t id = 0;
-  Mesh::Vertex_index at = Mesh::null_vertex();
+  Mesh::Vertex_index at = Mesh::null_vertex(); ///< the vertex of --patch-at
   Mesh::Face_index at_face;
-  if (patch_at >= 0) {
-    std::tie(at, at_face) = patch_at_vertex(input, patches, std::size_t(patch_at));
-    id = patches.face_patch[std::size_t(at_face)];
-  } else if (method != "none" && patch < 0)
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch or --patch-at: needed with --segment " + method +
-                                                                 "; the segmentation has " + patch_list(patches));
-  else if (patch >= 0)
-    id = std::size_t(patch);
-  if (method != "none" && id >= patches.kinds.size())
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch " + std::to_string(id) + ": the segmentation has " +
-                                                                 patch_list(patches));
-  const std::optional<SMA::Body_split<Kernel>> split =
-      deform_split_if_body(patches, id, method == "none", small_body, sub >= 0);
+  std::optional<SMA::Body_split<Kernel>> split;
   std::size_t sub_id = SMA::no_sub_patch;
-  if (split) {
-    const std::string where = (method == "none" ? std::string("IN") : "--patch " + std::to_string(id)) + " is a body (" +
-                              std::to_string(split->boundaries.size()) + " boundaries), split by nearest boundary into " +
-                              deform_sub_patch_list(*split);
-    sub_id = sub >= 0 ? std::size_t(sub) : at != Mesh::null_vertex() ? split->face_sub_patch[std::size_t(at_face)] : SMA::no_sub_patch;
-    if (sub_id == SMA::no_sub_patch)
-      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--sub: needed: " + where + "; choose one with --sub K");
-    if (sub_id >= split->kinds.size())
-      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--sub " + std::to_string(sub_id) + ": " + where);
-    if (split->kinds[sub_id] == SMA::Patch_kind::body)
-      throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--sub " + std::to_string(sub_id) +
-                                                                   ": a small body has no skeletal line; " + where);
-  }
-  // the skeleton's patch: `id` of the segmentation, or sub-patch `sub_id` of the body's split
-  const std::vector<std::size_t>& skeleton_map = split ? split->face_sub_patch : patches.face_patch;
-  const std::size_t skeleton_id = split ? sub_id : id;
-  SMA::Skeleton_options skeleton_options;
-  skeleton_options.nodes = std::size_t(nodes);
-  if (center >= 0)
-    skeleton_options.center_vertex = std::size_t(center);
-  else if (at != Mesh::null_vertex() && (split ? split->kinds[sub_id] : kind_of(patches, id)) == SMA::Patch_kind::cone &&
-           inner_vertex_of(patches.mesh, skeleton_map, at, skeleton_id))
-    skeleton_options.center_vertex = std::size_t(at); // the circles around the vertex picked
-  SMA::Patch_skeleton<Kernel> skeleton;
+
+  const std::vector<std::size_t>& face_map(const Patches& p) const { return split ? split->face_sub_patch : p.face_patch; }
+  std::size_t skeleton_id() const { return split ? sub_id : id; }
+};
+
+// The patch of --patch or --patch-at, checked against the segmentation.
+void choose_deform_patch(const Mesh& input, const Patches& patches, const Deform_request& r, Deform_target& t)
+{
+  if (r.patch_at >= 0) {
+    std::tie(t.at, t.at_face) = patch_at_vertex(input, patches, std::size_t(r.patch_at));
+    t.id = patches.face_patch[std::size_t(t.at_face)];
+  } else if (r.method != "none" && r.patch < 0)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch or --patch-at: needed with --segment " + r.method +
+                                                                 "; the segmentation has " + patch_list(patches));
+  else if (r.patch >= 0)
+    t.id = std::size_t(r.patch);
+  if (r.method != "none" && t.id >= patches.kinds.size())
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--patch " + std::to_string(t.id) +
+                                                                 ": the segmentation has " + patch_list(patches));
+}
+
+// A body patch is split by nearest boundary: the sub-patch of --sub (or of --patch-at's vertex).
+void choose_deform_sub_patch(const Patches& patches, const Deform_request& r, Deform_target& t)
+{
+  t.split = deform_split_if_body(patches, t.id, r.method == "none", r.small_body, r.sub >= 0);
+  if (!t.split)
+    return;
+  const auto& split = *t.split;
+  const std::string where = (r.method == "none" ? std::string("IN") : "--patch " + std::to_string(t.id)) + " is a body (" +
+                            std::to_string(split.boundaries.size()) + " boundaries), split by nearest boundary into " +
+                            deform_sub_patch_list(split);
+  t.sub_id = r.sub >= 0 ? std::size_t(r.sub)
+             : t.at != Mesh::null_vertex() ? split.face_sub_patch[std::size_t(t.at_face)]
+                                           : SMA::no_sub_patch;
+  if (t.sub_id == SMA::no_sub_patch)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--sub: needed: " + where + "; choose one with --sub K");
+  if (t.sub_id >= split.kinds.size())
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--sub " + std::to_string(t.sub_id) + ": " + where);
+  if (split.kinds[t.sub_id] == SMA::Patch_kind::body)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter, "--sub " + std::to_string(t.sub_id) +
+                                                                 ": a small body has no skeletal line; " + where);
+}
+
+SMA::Patch_skeleton<Kernel> deform_skeleton(const Patches& patches, const Deform_target& t, const Deform_request& r)
+{
+  const auto& face_map = t.face_map(patches);
+  SMA::Skeleton_options options;
+  options.nodes = std::size_t(r.nodes);
+  const SMA::Patch_kind kind = t.split ? t.split->kinds[t.sub_id] : kind_of(patches, t.id);
+  if (r.center >= 0)
+    options.center_vertex = std::size_t(r.center);
+  else if (t.at != Mesh::null_vertex() && kind == SMA::Patch_kind::cone &&
+           inner_vertex_of(patches.mesh, face_map, t.at, t.skeleton_id()))
+    options.center_vertex = std::size_t(t.at); // the circles around the vertex picked
   try {
-    skeleton = SMA::compute_patch_skeleton(patches.mesh, CGAL::make_property_map(skeleton_map), skeleton_id, skeleton_options);
+    return SMA::compute_patch_skeleton(patches.mesh, CGAL::make_property_map(face_map), t.skeleton_id(), options);
   } catch (const SMA::Invalid_input& x) {
-    rethrow_for_cli(x, "compute_patch_skeleton", method == "none", skeleton_id,
-                    split ? "--sub " + std::to_string(sub_id) + ": " : std::string());
+    rethrow_for_cli(x, "compute_patch_skeleton", r.method == "none", t.skeleton_id(),
+                    t.split ? "--sub " + std::to_string(t.sub_id) + ": " : std::string());
   }
+}
+
+json deform_report(const Deform_request& r, const Patches& patches, const Deform_target& t,
+                   const SMA::Patch_skeleton<Kernel>& skeleton, const json& edit_report,
+                   const SMA::Skeleton_deformation<Kernel>& deformation,
+                   const SMA::Exact_self_intersection_verdict& exact, bool written)
+{
+  const auto& envelope = deformation.envelope;
+  return {{"input", r.input},
+          {"output", r.output},
+          {"segment", r.method},
+          {"patch", t.id},
+          {"split", t.split ? deform_split_json(*t.split, t.sub_id) : json(nullptr)},
+          {"kind", SMA::patch_kind_name(skeleton.kind)},
+          {"patch_faces", skeleton.patch_faces},
+          {"patch_vertices", skeleton.codes.size()},
+          {"vertices", patches.mesh.number_of_vertices()},
+          {"faces", patches.mesh.number_of_faces()},
+          {"skeleton", {{"nodes", points_json(skeleton.nodes)},
+                        {"levels", skeleton.levels},
+                        {"min_radius", skeleton.min_radius},
+                        {"max_radius", skeleton.max_radius},
+                        {"interpolated_nodes", skeleton.interpolated_nodes}}},
+          {"edit", edit_report},
+          {"edited_nodes", points_json(deformation.nodes)},
+          {"moved_vertices", deformation.moved_vertices},
+          {"max_displacement", deformation.max_displacement},
+          {"envelope", {{"self_intersects", envelope.self_intersects},
+                        {"checked_pairs", envelope.checked_pairs},
+                        {"colliding_pairs", envelope.colliding_pairs},
+                        {"closest_nodes", {envelope.first_node, envelope.second_node}},
+                        {"clearance", envelope.clearance}}},
+          {"exact", {{"self_intersects", exact.self_intersects},
+                     {"input_pairs", exact.input_pairs},
+                     {"new_pairs", exact.new_pairs}}},
+          {"written", written}};
+}
+
+// OUT, --json and --png, committed together: a failure leaves none of them.
+void write_deform_outputs(const Deform_request& r, const Patches& patches, const Deform_target& t,
+                          const SMA::Skeleton_deformation<Kernel>& deformation, const json& report)
+{
+  Mesh deformed = patches.mesh;
+  for (auto v : deformed.vertices())
+    deformed.point(v) = deformation.points[std::size_t(v)];
+  Output_files files;
+  add_mesh_file(files, r.output, "OUT", deformed);
+  if (!r.json_path.empty())
+    files.add_json(r.json_path, report);
+  if (!r.png.empty()) {
+    const auto image = picture(deformed, t.face_map(patches), t.skeleton_id(), deformation.nodes, bool(t.split));
+    files.add_bytes(r.png, SMA::IO::encode_png(image));
+  }
+  files.commit();
+}
+
+} // namespace
+
+int run_deform(const Arguments& args)
+{
+  Deform_request r;
+  if (!parse_deform_request(args, r))
+    return success;
+  Mesh input;
+  read_input_mesh(r.input, input);
+  const Patches patches = segment(input, r.method, r.direction);
+  Deform_target target;
+  choose_deform_patch(input, patches, r, target);
+  choose_deform_sub_patch(patches, r, target);
+  const SMA::Patch_skeleton<Kernel> skeleton = deform_skeleton(patches, target, r);
+
   json edit_report;
-  const auto edit = make_edit(e, std::size_t(nodes), edit_report);
+  const auto edit = make_edit(r.edit, std::size_t(r.nodes), edit_report);
   const auto deformation = SMA::deform_patch(patches.mesh, skeleton, edit);
   const auto exact = SMA::exact_self_intersection_test(patches.mesh, deformation.points);
-  const bool refused = exact.self_intersects && !allow;
-
-  json report = {{"input", files_in_out.input},
-                 {"output", files_in_out.output},
-                 {"segment", method},
-                 {"patch", id},
-                 {"split", split ? deform_split_json(*split, sub_id) : json(nullptr)},
-                 {"kind", SMA::patch_kind_name(skeleton.kind)},
-                 {"patch_faces", skeleton.patch_faces},
-                 {"patch_vertices", skeleton.codes.size()},
-                 {"vertices", patches.mesh.number_of_vertices()},
-                 {"faces", patches.mesh.number_of_faces()},
-                 {"skeleton", {{"nodes", points_json(skeleton.nodes)},
-                               {"levels", skeleton.levels},
-                               {"min_radius", skeleton.min_radius},
-                               {"max_radius", skeleton.max_radius},
-                               {"interpolated_nodes", skeleton.interpolated_nodes}}},
-                 {"edit", edit_report},
-                 {"edited_nodes", points_json(deformation.nodes)},
-                 {"moved_vertices", deformation.moved_vertices},
-                 {"max_displacement", deformation.max_displacement},
-                 {"envelope", {{"self_intersects", deformation.envelope.self_intersects},
-                               {"checked_pairs", deformation.envelope.checked_pairs},
-                               {"colliding_pairs", deformation.envelope.colliding_pairs},
-                               {"closest_nodes", {deformation.envelope.first_node, deformation.envelope.second_node}},
-                               {"clearance", deformation.envelope.clearance}}},
-                 {"exact", {{"self_intersects", exact.self_intersects},
-                            {"input_pairs", exact.input_pairs},
-                            {"new_pairs", exact.new_pairs}}},
-                 {"written", !refused}};
+  const bool refused = exact.self_intersects && !r.allow_self_intersection;
+  const json report = deform_report(r, patches, target, skeleton, edit_report, deformation, exact, !refused);
   if (refused) {
     print_json(report);
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                              "the deformed mesh self-intersects (" + std::to_string(exact.new_pairs) +
                                  " new pairs of intersecting faces); no file written (--allow-self-intersection writes it)");
   }
-  Mesh deformed = patches.mesh;
-  for (auto v : deformed.vertices())
-    deformed.point(v) = deformation.points[std::size_t(v)];
-  Output_files files; // committed together: a failure leaves none of them
-  add_mesh_file(files, files_in_out.output, "OUT", deformed);
-  if (!json_path.empty())
-    files.add_json(json_path, report);
-  if (!png.empty()) {
-    const auto bytes = SMA::IO::encode_png(picture(deformed, skeleton_map, skeleton_id, deformation.nodes, bool(split)));
-    files.add_bytes(png, bytes);
-  }
-  files.commit();
+  write_deform_outputs(r, patches, target, deformation, report);
   print_json(report);
   return success;
 }
