@@ -707,6 +707,10 @@ BOOST_AUTO_TEST_CASE(reader_refuses_what_it_cannot_read_with_a_reason)
       // no end_header: CGAL's reader takes the whole file as the header and loops over 2e9 vertices
       {"no_end_header.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\n",
        SMA::Error_kind::unreadable_file, "the PLY header has no 'end_header' line"},
+      // CGAL's scanner reads '3-3' as the two numbers 3 and -3: two colour values, and the third read
+      // past the numbers of the line (found by the fuzzer as an out-of-range byte conversion)
+      {"vertex_token_two_numbers.off", "COFF\n3 1 0\n0 0 0 1 1 1\n1 0 0 3-3\n0 1 0 1 1 1\n3 0 1 2\n",
+       SMA::Error_kind::unreadable_file, "vertex 1 has '3-3' on its line, which is not a number"},
       // once a face has a colour, CGAL's scanner reads one for every face
       {"face_colour_missing.off",
        "COFF\n4 2 0\n0 0 0 1 1 1\n1 0 0 1 1 1\n0 1 0 1 1 1\n1 1 0 1 1 1\n3 0 1 2 255 0 0\n3 1 3 2\n",

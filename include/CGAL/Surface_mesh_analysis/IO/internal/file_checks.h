@@ -296,17 +296,21 @@ inline std::string off_vertex_problem(const Off_keyword& k, std::uint64_t v, std
          " (one vertex per line)";
 }
 
-/// The numbers CGAL's OFF reader takes from a vertex line: it reads doubles with the stream
-/// operator until one fails, and indexes colours and texture coordinates by their count.
-inline std::vector<double> leading_numbers(const std::string& line)
+/// Reads each token as one number with the stream operator, as CGAL's OFF scanner reads the
+/// numbers of a line; returns the index of the first token that is not exactly one number (`3-3`
+/// is two numbers to CGAL), or npos. CGAL indexes colours and texture coordinates by the count.
+inline std::size_t read_whole_numbers(const std::vector<std::string_view>& tokens, std::vector<double>& values)
 {
-  std::istringstream in(line);
-  in.imbue(std::locale::classic());
-  std::vector<double> values;
-  double value = 0;
-  while (in >> value)
+  values.clear();
+  for (std::size_t t = 0; t < tokens.size(); ++t) {
+    std::istringstream in{std::string(tokens[t])};
+    in.imbue(std::locale::classic());
+    double value = 0;
+    if (!(in >> value) || in.peek() != std::istringstream::traits_type::eof())
+      return t;
     values.push_back(value);
-  return values;
+  }
+  return std::string::npos;
 }
 
 /// `value` as a person writes it ("256", "0.5"), not std::to_string's "256.000000".
@@ -359,14 +363,8 @@ inline std::string off_vertex_token_problem(std::uint64_t v, std::string_view ba
 inline std::string off_face_color_problem(const std::string& where, const std::vector<std::string_view>& tokens)
 {
   std::vector<double> values;
-  for (std::string_view token : tokens) {
-    std::istringstream in{std::string(token)};
-    in.imbue(std::locale::classic());
-    double value = 0;
-    if (!(in >> value) || in.peek() != std::istringstream::traits_type::eof())
-      return where + "'s colour value '" + std::string(token) + "' is not a number";
-    values.push_back(value);
-  }
+  if (const std::size_t bad = read_whole_numbers(tokens, values); bad != std::string::npos)
+    return where + "'s colour value '" + std::string(tokens[bad]) + "' is not a number";
   return off_color_problem(where, values);
 }
 
@@ -493,6 +491,7 @@ inline std::string off_count_problem(const std::string& bytes, Error_kind& kind)
                                         needed, in.remaining()));
   std::string line;
   std::vector<std::string_view> tokens;
+  std::vector<double> numbers;
   std::uint64_t v = 0;
   for (; v < vertices && in.next_meaningful_line(line); ++v) {
     split_tokens(line, tokens);
@@ -501,9 +500,8 @@ inline std::string off_count_problem(const std::string& bytes, Error_kind& kind)
       return problem;
     if (!k.colors && !k.textures)
       continue;
-    const std::vector<double> numbers = leading_numbers(line);
-    if (numbers.size() < tokens.size())
-      return off_vertex_token_problem(v, tokens[numbers.size()], kind);
+    if (const std::size_t bad = read_whole_numbers(tokens, numbers); bad != std::string::npos)
+      return off_vertex_token_problem(v, tokens[bad], kind);
     const long h = k.homogeneous ? 1 : 0, first = 3 + h + (k.normals ? 3 + h : 0);
     const long after = k.textures ? 2 + h : 0; // CGAL's order: point, normal, colour, texture
     if (k.colors && long(numbers.size()) >= first + after)
