@@ -48,20 +48,21 @@ int main(int argc, char** argv)
     for (std::size_t l = 1; l < summary.boundaries.size(); ++l)
       if (summary.boundaries[l].length > summary.boundaries[longest].length)
         longest = l;
-    const std::size_t source = std::size_t(mesh.source(summary.boundaries[longest].halfedges.front()));
+    const auto source = mesh.source(summary.boundaries[longest].halfedges.front());
     for (int option = 0; option < 5; ++option) {
       SMA::Patch_options options;
       const char* label = "bifurcations";
       if (option == 1)
         options.mode = SMA::Link_mode::no_bifurcations, label = "no bifurcations";
       if (option == 2)
-        options.mode = SMA::Link_mode::source_point, options.source_vertex = source, label = "source point";
+        options.mode = SMA::Link_mode::source_point, label = "source point";
       if (option == 3)
         options.method = SMA::Link_method::dijkstra, label = "Dijkstra, lambda = 1";
       if (option == 4)
         options.method = SMA::Link_method::dijkstra, options.dijkstra_lambda = 0.5,
         label = "Dijkstra, lambda = 0.5";
-      const auto r = SMA::parameterize_patch(mesh, options);
+      // the source vertex is read by Link_mode::source_point only
+      const auto r = SMA::parameterize_patch(mesh, options, SMA::named_parameters::source_vertex(source));
       all_bijective = all_bijective && r.bijective;
       std::printf("| %s | %zu | %zu | %s | %.3f | %.3f | %zu |\n", name.c_str(),
                   std::size_t(mesh.number_of_faces()), summary.boundaries.size(), label, r.cut_length,

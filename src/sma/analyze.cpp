@@ -481,9 +481,8 @@ void bubbles_stage(Analysis& a, Stage& s)
   const bool sampled = vertices > most;
   const auto centres = sampled ? sample_centres(a.mesh, most)
                                : std::vector<Mesh::Vertex_index>(a.mesh.vertices().begin(), a.mesh.vertices().end());
-  SMA::Bubble_options options;
-  options.progress = a.progress.callback();
-  const auto c = SMA::classify_centers<CGAL::Parallel_if_available_tag>(a.mesh, radii, centres, options);
+  const auto c = SMA::classify_centers<CGAL::Parallel_if_available_tag>(
+      a.mesh, radii, centres, SMA::Bubble_options(), CGAL::parameters::callback(a.progress.callback()));
   const auto nearest = nearest_centre(a.mesh, centres);
 
   s.results = {{"radii", radii},
@@ -581,8 +580,7 @@ void reeb_stage(Analysis& a, Stage& s)
 
   SMA::Extended_reeb_options options;
   options.level_count = a.settings.reeb_levels();
-  options.progress = a.progress.callback();
-  const auto er = SMA::extended_reeb_graph(sliced, field, options);
+  const auto er = SMA::extended_reeb_graph(sliced, field, options, CGAL::parameters::callback(a.progress.callback()));
   const auto& g = er.graph;
   const long genus = a.topology.genus, b = long(a.topology.boundaries.size());
   s.results = {{"field", "harmonic"},
@@ -642,9 +640,8 @@ void cut_stage(Analysis& a, Stage& s)
 
 void global_stage(Analysis& a, Stage& s)
 {
-  SMA::Global_parameterization_options options;
-  options.map.progress = a.progress.callback();
-  const auto r = SMA::parameterize_surface(a.mesh, options);
+  const auto r = SMA::parameterize_surface(a.mesh, SMA::Global_parameterization_options(),
+                                           CGAL::parameters::callback(a.progress.callback()));
   Uv_map m;
   m.positions = r.cut.mesh;
   m.disk = r.disks;
@@ -677,9 +674,8 @@ void patch_stage(Analysis& a, Stage& s)
   auto seams = black_boundaries(a.mesh);
   if (a.topology.boundaries.size() == 1) {
     auto uv = a.mesh.add_property_map<Mesh::Vertex_index, Point_2>("v:sma_analyze_uv").first;
-    SMA::Convex_combination_options options;
-    options.progress = a.progress.callback();
-    const auto r = SMA::parameterize_disk(a.mesh, uv, options);
+    const auto r = SMA::parameterize_disk(a.mesh, uv, SMA::Convex_combination_options(),
+                                          CGAL::parameters::callback(a.progress.callback()));
     m.positions = a.mesh;
     m.disk = a.mesh;
     for (auto v : a.mesh.vertices()) {
@@ -690,9 +686,7 @@ void patch_stage(Analysis& a, Stage& s)
     m.bijective = r.certification.bijective;
     s.results = {{"kind", "disk"}, {"solver", r.solver}};
   } else {
-    SMA::Patch_options options;
-    options.progress = a.progress.callback();
-    const auto r = SMA::parameterize_patch(a.mesh, options);
+    const auto r = SMA::parameterize_patch(a.mesh, SMA::Patch_options(), CGAL::parameters::callback(a.progress.callback()));
     m.positions = r.refined;
     m.disk = r.disk;
     m.uv = r.uv;

@@ -183,11 +183,10 @@ int run_atlas(const Arguments& args)
   read_input_mesh(input, mesh);
   const auto start = std::chrono::steady_clock::now();
   SMA::Segmentation_options segmentation_options = atlas_segmentation_options(request, mesh);
-  segmentation_options.progress = progress_bar("atlas: segmentation");
-  const auto segmentation = SMA::segment_into_zero_genus_patches(mesh, segmentation_options);
-  atlas_options.progress = progress_bar("atlas: charts");
+  const auto segmentation = SMA::segment_into_zero_genus_patches(
+      mesh, segmentation_options, CGAL::parameters::callback(progress_bar("atlas: segmentation")));
   const auto atlas = SMA::parameterize_atlas(segmentation.mesh, CGAL::make_property_map(segmentation.face_patch),
-                                             atlas_options);
+                                             atlas_options, CGAL::parameters::callback(progress_bar("atlas: charts")));
   if (!atlas.bijective) { // a folded chart is no parameterization: no file, exit status 2
     std::string folded;
     for (std::size_t k = 0; k < atlas.charts.size(); ++k)

@@ -99,8 +99,8 @@ SMA::Bubble_classification classify(const Mesh& mesh, const std::vector<double>&
 {
   SMA::Bubble_options options;
   options.arc_length = r.chord_angle ? SMA::Arc_length::chord_angle : SMA::Arc_length::exact_arc;
-  options.progress = sma::progress_bar("bubbles");
-  return SMA::classify_vertices<CGAL::Parallel_if_available_tag>(mesh, radii, options);
+  return SMA::classify_vertices<CGAL::Parallel_if_available_tag>(mesh, radii, options,
+                                                                 CGAL::parameters::callback(sma::progress_bar("bubbles")));
 }
 
 // ASCII PLY with the labels' colours (write_ascii_ply: doubles read back bit for bit).

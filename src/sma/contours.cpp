@@ -47,9 +47,8 @@ int run_contours(const Arguments& args)
     levels = SMA::levels_between_vertex_values(mesh, f, count);
   }
   const std::size_t faces_before = mesh.number_of_faces();
-  SMA::Isocontour_options<Mesh> iso_options;
-  iso_options.progress = progress_bar("contours");
-  const auto result = SMA::insert_isocontours(mesh, f, levels, iso_options);
+  const auto result = SMA::insert_isocontours(mesh, f, levels, SMA::Isocontour_options<Mesh>(),
+                                              CGAL::parameters::callback(progress_bar("contours")));
   nlohmann::json contours = nlohmann::json::array();
   std::size_t new_vertices = 0;
   for (const auto& c : result.contours) {

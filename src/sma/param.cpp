@@ -54,6 +54,8 @@ std::string cli_advice(const std::string& api_hint)
     add("--weights mean-value");
   if (api_hint.find("parameterize_surface") != std::string::npos)
     add("--cut loops");
+  if (api_hint.find("source_vertex") != std::string::npos)
+    add("--source");
   return advice;
 }
 
@@ -326,7 +328,6 @@ int run_param(const Arguments& args)
   if (!patch) {
     SMA::Global_parameterization_options global;
     global.map = map;
-    global.map.progress = sma::progress_bar("param"); // the solve of each chart in turn
     global.cut.method = parse_choice<SMA::Cut_method>("cut", cut_method.empty() ? "loops" : cut_method,
                                                       {{"loops", SMA::Cut_method::shortest_loops},
                                                        {"reeb", SMA::Cut_method::reeb_meridians}});
@@ -355,7 +356,9 @@ int run_param(const Arguments& args)
     global.cut.link = link_choice == nobif ? SMA::Boundary_link::no_bifurcations
                       : link_choice == src ? SMA::Boundary_link::source_point
                                            : SMA::Boundary_link::tree;
-    const auto r = with_cli_advice([&] { return SMA::parameterize_surface(mesh, global); });
+    const auto r = with_cli_advice([&] { // the bar follows the solve of each chart in turn
+      return SMA::parameterize_surface(mesh, global, CGAL::parameters::callback(sma::progress_bar("param")));
+    });
     bijective = r.bijective;
     positions = r.cut.mesh;
     disk = r.disks;
@@ -373,8 +376,9 @@ int run_param(const Arguments& args)
       picture = checkerboard_picture(r);
   } else if (topology.boundaries.size() == 1) {
     auto uv_map = mesh.add_property_map<Mesh::Vertex_index, Point_2>("v:uv").first;
-    map.progress = sma::progress_bar("param");
-    const auto r = with_cli_advice([&] { return SMA::parameterize_disk(mesh, uv_map, map); });
+    const auto r = with_cli_advice([&] {
+      return SMA::parameterize_disk(mesh, uv_map, map, CGAL::parameters::callback(sma::progress_bar("param")));
+    });
     bijective = r.certification.bijective;
     report["solver"] = r.solver;
     report["solver_iterations"] = r.solver_iterations;
@@ -394,10 +398,12 @@ int run_param(const Arguments& args)
                                       : SMA::Link_mode::bifurcations;
     patch.method = link_choice == dij ? SMA::Link_method::dijkstra : SMA::Link_method::straight_segment;
     patch.dijkstra_lambda = lambda;
-    patch.progress = sma::progress_bar("param");
-    if (source >= 0)
-      patch.source_vertex = std::size_t(source);
-    const auto r = with_cli_advice([&] { return SMA::parameterize_patch(mesh, patch); });
+    const auto bar = CGAL::parameters::callback(sma::progress_bar("param"));
+    const auto r = with_cli_advice([&] {
+      return source >= 0 ? SMA::parameterize_patch(mesh, patch, SMA::named_parameters::source_vertex(
+                                                                   Mesh::Vertex_index(Mesh::size_type(source)), bar))
+                         : SMA::parameterize_patch(mesh, patch, bar);
+    });
     bijective = r.bijective;
     positions = r.refined;
     disk = r.disk;

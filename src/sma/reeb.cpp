@@ -190,8 +190,7 @@ int run_reeb(const Arguments& args)
   } else {
     SMA::Extended_reeb_options er_options;
     er_options.level_count = count;
-    er_options.progress = progress_bar("reeb");
-    const auto er = SMA::extended_reeb_graph(mesh, f, er_options);
+    const auto er = SMA::extended_reeb_graph(mesh, f, er_options, CGAL::parameters::callback(progress_bar("reeb")));
     graph = er.graph;
     report = graph_json(graph);
     report["levels"] = er.levels;

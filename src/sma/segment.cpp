@@ -172,7 +172,6 @@ int run_segment(const Arguments& all_args)
   SMA::Segmentation_options o;
   o.method = method;
   o.level_count = r.levels;
-  o.progress = progress_bar("segment");
   std::string note;
   const bool uses_field = method == SMA::Segmentation_method::reeb || method == SMA::Segmentation_method::adaptive;
   if (method == SMA::Segmentation_method::adaptive) {
@@ -202,7 +201,7 @@ int run_segment(const Arguments& all_args)
     o.curvature_scale = std::size_t(r.scale);
     o.curvature_epsilon = r.epsilon;
   }
-  Segmentation s = SMA::segment_into_zero_genus_patches(mesh, o);
+  Segmentation s = SMA::segment_into_zero_genus_patches(mesh, o, CGAL::parameters::callback(progress_bar("segment")));
   json report = report_of(s);
   report["file"] = r.input;
   report["method"] = r.method;

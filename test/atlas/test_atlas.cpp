@@ -444,6 +444,11 @@ BOOST_AUTO_TEST_CASE(refusals)
   options = SMA::Atlas_options();
   options.patch.mode = SMA::Link_mode::source_point;
   check_refusal([&] { SMA::parameterize_atlas(s.mesh, s.patch, options); }, SMA::Error_kind::bad_parameter, "source_point");
+  // a source vertex names a vertex of one patch: refused as a named parameter too
+  check_refusal([&] {
+    SMA::parameterize_atlas(s.mesh, s.patch, SMA::Atlas_options(),
+                            SMA::named_parameters::source_vertex(*s.mesh.vertices().begin()));
+  }, SMA::Error_kind::bad_parameter, "source_vertex");
 }
 
 // Any FaceListGraph: the same sliced sphere as a Polyhedron_3, with the patch ids in a map keyed by

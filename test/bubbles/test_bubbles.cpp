@@ -1097,23 +1097,23 @@ BOOST_AUTO_TEST_CASE(classify_vertices_reports_progress_and_cancels)
   const std::vector<double> radii{0.2, 0.6};
   for (int parallel = 0; parallel < 2; ++parallel) {
     std::vector<double> seen;
-    SMA::Bubble_options options;
-    options.progress = [&](double f) {
+    const SMA::Bubble_options options;
+    const auto record = CGAL::parameters::callback([&](double f) {
       seen.push_back(f);
       return true;
-    };
-    const auto c = parallel ? SMA::classify_vertices<CGAL::Parallel_if_available_tag>(tm, radii, options)
-                            : SMA::classify_vertices<CGAL::Sequential_tag>(tm, radii, options);
+    });
+    const auto c = parallel ? SMA::classify_vertices<CGAL::Parallel_if_available_tag>(tm, radii, options, record)
+                            : SMA::classify_vertices<CGAL::Sequential_tag>(tm, radii, options, record);
     BOOST_CHECK_EQUAL(c.vertex_count, tm.number_of_vertices());
     BOOST_REQUIRE_GE(seen.size(), 2u);
     BOOST_CHECK(std::is_sorted(seen.begin(), seen.end()));
     BOOST_CHECK_GT(seen.front(), 0.0);
     BOOST_CHECK_EQUAL(seen.back(), 1.0);
     int calls = 0;
-    options.progress = [&](double) { return ++calls < 3; };
+    const auto cancel_third = CGAL::parameters::callback([&](double) { return ++calls < 3; });
     auto run = [&] {
-      return parallel ? SMA::classify_vertices<CGAL::Parallel_if_available_tag>(tm, radii, options)
-                      : SMA::classify_vertices<CGAL::Sequential_tag>(tm, radii, options);
+      return parallel ? SMA::classify_vertices<CGAL::Parallel_if_available_tag>(tm, radii, options, cancel_third)
+                      : SMA::classify_vertices<CGAL::Sequential_tag>(tm, radii, options, cancel_third);
     };
     BOOST_CHECK_THROW(run(), SMA::Operation_cancelled);
     BOOST_CHECK_EQUAL(calls, 3);

@@ -181,9 +181,8 @@ void run_parameterization(Mesh& tm, const Summary& s, std::size_t cancel_at)
     return;
   if (s.boundaries.size() == 1) {
     Uv_map uv = tm.add_property_map<vertex_descriptor, Kernel::Point_2>("v:fuzz_uv").first;
-    SMA::Convex_combination_options options;
-    options.progress = cancelling_after(cancel_at);
-    if (attempt([&] { SMA::parameterize_disk(tm, uv, options); }))
+    const auto callback = CGAL::parameters::callback(cancelling_after(cancel_at));
+    if (attempt([&] { SMA::parameterize_disk(tm, uv, SMA::Convex_combination_options(), callback); }))
       for (auto v : vertices(tm))
         fuzz_check(finite_uv(uv[v]), "parameterize_disk gives finite UVs");
     tm.remove_property_map(uv);
@@ -191,10 +190,9 @@ void run_parameterization(Mesh& tm, const Summary& s, std::size_t cancel_at)
   }
   if (s.boundaries.size() > max_patch_boundaries)
     return;
-  SMA::Patch_options options;
-  options.progress = cancelling_after(cancel_at);
+  const auto callback = CGAL::parameters::callback(cancelling_after(cancel_at));
   SMA::Patch_parameterization<Kernel> r;
-  if (!attempt([&] { r = SMA::parameterize_patch(tm, options); }))
+  if (!attempt([&] { r = SMA::parameterize_patch(tm, SMA::Patch_options(), callback); }))
     return;
   const Summary disk = SMA::topology_summary(r.disk);
   fuzz_check(disk.components.size() == 1 && disk.genus == 0 && disk.boundaries.size() == 1,

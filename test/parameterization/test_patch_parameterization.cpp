@@ -13,7 +13,10 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/Seam_mesh.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
@@ -152,7 +155,6 @@ BOOST_AUTO_TEST_CASE(pants_are_cut_into_a_disk_with_every_option)
       case 2:
         name = "source";
         options.mode = SMA::Link_mode::source_point;
-        options.source_vertex = a_border_vertex;
         break;
       case 3: name = "dijkstra"; options.method = SMA::Link_method::dijkstra; break;
       default:
@@ -163,7 +165,8 @@ BOOST_AUTO_TEST_CASE(pants_are_cut_into_a_disk_with_every_option)
     }
     BOOST_TEST_CONTEXT(name)
     {
-      const auto r = SMA::parameterize_patch(pants, options);
+      const auto source = Mesh::Vertex_index(Mesh::size_type(a_border_vertex));
+      const auto r = SMA::parameterize_patch(pants, options, SMA::named_parameters::source_vertex(source));
       check_patch_result(r, pants, 3);
       lengths[name] = r.cut_length;
       if (option == 2) // every link starts at the source vertex
@@ -180,6 +183,47 @@ BOOST_AUTO_TEST_CASE(pants_are_cut_into_a_disk_with_every_option)
   // geodesic gap between two caps (> 0.4), and the straight links are short.
   for (const auto& [name, length] : lengths)
     BOOST_TEST_CONTEXT(name) { BOOST_TEST((length > 0.8 && length < 10)); }
+}
+
+// Any FaceListGraph: on a Polyhedron_3 the source vertex is a Vertex_handle (no index map made
+// by hand), every link starts at it, and the cut is the one of the same patch as a Surface_mesh.
+BOOST_AUTO_TEST_CASE(source_vertex_of_a_polyhedron_is_a_handle)
+{
+  using Polyhedron = CGAL::Polyhedron_3<Epick>;
+  Mesh pants;
+  SMA::make_sphere_with_holes(pants, 3, 6);
+  Polyhedron poly;
+  std::vector<std::pair<Mesh::Vertex_index, Polyhedron::Vertex_handle>> v2v;
+  CGAL::copy_face_graph(pants, poly, CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
+  BOOST_REQUIRE_EQUAL(v2v.size(), pants.number_of_vertices());
+  std::size_t k = 0;
+  while (!pants.is_border(v2v[k].first))
+    ++k;
+  SMA::Patch_options options;
+  options.mode = SMA::Link_mode::source_point;
+  const auto from_poly =
+      SMA::parameterize_patch(poly, options, SMA::named_parameters::source_vertex(v2v[k].second));
+  const auto from_mesh =
+      SMA::parameterize_patch(pants, options, SMA::named_parameters::source_vertex(v2v[k].first));
+  BOOST_TEST(from_poly.bijective);
+  BOOST_TEST(from_poly.links.size() == 2u);
+  for (const auto& link : from_poly.links)
+    BOOST_TEST(link.polyline.front() == v2v[k].second->point());
+  BOOST_TEST(from_poly.links.size() == from_mesh.links.size());
+  BOOST_TEST(from_poly.cut_length == from_mesh.cut_length, boost::test_tools::tolerance(1e-9));
+  // CGAL's named parameters chain after it, and the descriptor of another mesh is refused
+  std::vector<double> seen;
+  SMA::parameterize_patch(poly, options,
+                          SMA::named_parameters::source_vertex(v2v[k].second).callback([&](double f) {
+                            seen.push_back(f);
+                            return true;
+                          }));
+  BOOST_TEST(seen.size() >= 2u);
+  BOOST_TEST(seen.back() == 1.);
+  Polyhedron other = poly;
+  expect_error(SMA::Error_kind::bad_parameter, "not a vertex", [&] {
+    SMA::parameterize_patch(poly, options, SMA::named_parameters::source_vertex(other.vertices_begin()));
+  });
 }
 
 BOOST_AUTO_TEST_CASE(mech_holes_shark_with_four_boundaries)
@@ -398,16 +442,18 @@ BOOST_AUTO_TEST_CASE(bad_patch_input_is_rejected)
   SMA::make_sphere_with_holes(pants, 3, 5);
   SMA::Patch_options options;
   options.mode = SMA::Link_mode::source_point;
-  std::size_t interior = 0;
+  Mesh::Vertex_index interior;
   for (auto v : vertices(pants))
     if (!pants.is_border(v))
-      interior = std::size_t(v);
-  options.source_vertex = interior;
-  expect_error(SMA::Error_kind::bad_parameter, "not on a boundary",
-               [&] { SMA::parameterize_patch(pants, options); });
-  options.source_vertex = num_vertices(pants) + 5;
-  expect_error(SMA::Error_kind::bad_parameter, "not a vertex",
-               [&] { SMA::parameterize_patch(pants, options); });
+      interior = v;
+  expect_error(SMA::Error_kind::bad_parameter, "not on a boundary", [&] {
+    SMA::parameterize_patch(pants, options, SMA::named_parameters::source_vertex(interior));
+  });
+  expect_error(SMA::Error_kind::bad_parameter, "not a vertex", [&] {
+    SMA::parameterize_patch(pants, options,
+                            SMA::named_parameters::source_vertex(Mesh::Vertex_index(Mesh::size_type(num_vertices(pants) + 5))));
+  });
+  expect_error(SMA::Error_kind::bad_parameter, "none is given", [&] { SMA::parameterize_patch(pants, options); });
   options = SMA::Patch_options();
   options.method = SMA::Link_method::dijkstra;
   options.dijkstra_lambda = 1.5;

@@ -438,17 +438,16 @@ BOOST_AUTO_TEST_CASE(progress_of_parameterize_disk_and_cancellation)
     SMA::Convex_combination_options options;
     options.solver = solver;
     std::vector<double> seen;
-    options.progress = [&](double f) {
-      seen.push_back(f);
-      return true;
-    };
-    SMA::parameterize_disk(m, uv, options);
+    SMA::parameterize_disk(m, uv, options, CGAL::parameters::callback([&](double f) {
+                             seen.push_back(f);
+                             return true;
+                           }));
     check_fractions(seen);
     if (solver == SMA::Linear_solver::iterative)
       BOOST_TEST(seen.size() > 5); // the iterations report too
     int calls = 0;
-    options.progress = [&](double) { return ++calls < 3; };
-    BOOST_CHECK_THROW(SMA::parameterize_disk(m, uv, options), SMA::Operation_cancelled);
+    const auto cancel_third = CGAL::parameters::callback([&](double) { return ++calls < 3; });
+    BOOST_CHECK_THROW(SMA::parameterize_disk(m, uv, options, cancel_third), SMA::Operation_cancelled);
     BOOST_TEST(calls == 3);
   }
 }
@@ -458,18 +457,16 @@ BOOST_AUTO_TEST_CASE(progress_of_parameterize_patch_and_cancellation)
   // A square grid with three square holes: four boundaries, three cuts.
   Mesh m;
   sma_test::make_grid(m, 12, 12, 1., 0., {{2, 2}, {6, 6}, {9, 3}});
-  SMA::Patch_options options;
   std::vector<double> seen;
-  options.progress = [&](double f) {
-    seen.push_back(f);
-    return true;
-  };
-  const auto result = SMA::parameterize_patch(m, options);
+  const auto result = SMA::parameterize_patch(m, SMA::Patch_options(), CGAL::parameters::callback([&](double f) {
+                                                seen.push_back(f);
+                                                return true;
+                                              }));
   BOOST_TEST(result.bijective);
   check_fractions(seen);
   BOOST_TEST(seen.size() >= 4); // one report per cut and the end
-  options.progress = [](double) { return false; };
-  BOOST_CHECK_THROW(SMA::parameterize_patch(m, options), SMA::Operation_cancelled);
+  BOOST_CHECK_THROW(SMA::parameterize_patch(m, SMA::Patch_options(), CGAL::parameters::callback([](double) { return false; })),
+                    SMA::Operation_cancelled);
 }
 
 BOOST_AUTO_TEST_CASE(iterative_harmonic_field_equals_the_factorised_one)

@@ -639,9 +639,8 @@ BOOST_AUTO_TEST_CASE(progress_of_contours_and_extended_reeb_graph)
     SMA::make_genus_surface(m, 2, 8);
     Field f = field_of(m);
     SMA::height_field(m, {0.31, 0.17, 1.0}, f);
-    SMA::Isocontour_options<Mesh> options;
-    options.progress = callback;
-    SMA::insert_isocontours(m, f, SMA::levels_between_vertex_values(m, f, 8), options);
+    SMA::insert_isocontours(m, f, SMA::levels_between_vertex_values(m, f, 8), SMA::Isocontour_options<Mesh>(),
+                            CGAL::parameters::callback(callback));
   });
   reeb_test::check_progress([](SMA::Progress_callback callback) {
     Mesh m;
@@ -650,8 +649,7 @@ BOOST_AUTO_TEST_CASE(progress_of_contours_and_extended_reeb_graph)
     SMA::height_field(m, {0.31, 0.17, 1.0}, f);
     SMA::Extended_reeb_options options;
     options.level_count = 4; // coarse: regions of genus 1 force refinement rounds
-    options.progress = callback;
-    const auto er = SMA::extended_reeb_graph(m, f, options);
+    const auto er = SMA::extended_reeb_graph(m, f, options, CGAL::parameters::callback(callback));
     BOOST_TEST(er.graph.cycle_count() == 2);
   });
 }

@@ -48,16 +48,12 @@ namespace Surface_mesh_analysis {
 struct Atlas_options
 {
   /// How each patch is parameterized (`parameterize_patch()`): weights, border, links. Its
-  /// `outer_boundary` and `source_vertex` name elements of one patch and must be left unset
-  /// (`Link_mode::source_point` is therefore not available); its `progress` is not called (see
-  /// `progress` below).
+  /// `outer_boundary` names a boundary of one patch and must be left unset, and
+  /// `Link_mode::source_point` (whose source vertex is one patch's) is not available.
   Patch_options patch;
   /// Empty space left between packed charts, as a fraction of the largest chart's size, in
   /// (0, 1]: the charts' UV boxes are then disjoint, which makes the packed map injective.
   double chart_gap = 0.02;
-  /// Called with the fraction of the patches parameterized; returning false cancels
-  /// (`Operation_cancelled`).
-  Progress_callback progress;
 };
 
 /// The result of `parameterize_atlas()`.
@@ -135,15 +131,16 @@ inline Patch_kind patch_kind_of(std::size_t boundaries)
   return boundaries <= 1 ? Patch_kind::cone : boundaries == 2 ? Patch_kind::cylinder : Patch_kind::body;
 }
 
-inline void check_atlas_options(const Atlas_options& options, const char* caller)
+// `source_vertex_given`: the `source_vertex` named parameter is in the call's `np`.
+inline void check_atlas_options(const Atlas_options& options, bool source_vertex_given, const char* caller)
 {
   if (!(options.chart_gap > 0 && options.chart_gap <= 1))
     throw_input_error(Error_kind::bad_parameter, caller, ": chart_gap = ", options.chart_gap,
                       " is not in (0, 1]; a positive gap keeps the charts apart");
-  if (options.patch.mode == Link_mode::source_point || options.patch.source_vertex != std::size_t(-1))
+  if (options.patch.mode == Link_mode::source_point || source_vertex_given)
     parameterization::throw_hinted_error(
         Error_kind::bad_parameter, "use Link_mode::bifurcations or no_bifurcations", caller,
-        ": Link_mode::source_point and Patch_options::source_vertex name a vertex of one patch");
+        ": Link_mode::source_point and the source_vertex named parameter name a vertex of one patch");
   if (options.patch.outer_boundary != std::size_t(-1))
     throw_input_error(Error_kind::bad_parameter, caller,
                       ": Patch_options::outer_boundary names a boundary of one patch; leave it unset");
@@ -292,7 +289,7 @@ void assemble_atlas(const std::vector<Chart_work<K>>& works, const std::vector<c
 /// \param face_patch the patch of every face, in [0, k), every id used; every patch connected
 ///        (through edges), of genus 0, with at least one boundary (as
 ///        `segment_into_zero_genus_patches()` makes them)
-/// \param options the map of each patch, the gap between packed charts, progress
+/// \param options the map of each patch and the gap between packed charts
 /// \param np an optional sequence of named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
@@ -309,6 +306,7 @@ void assemble_atlas(const std::vector<Chart_work<K>>& works, const std::vector<c
 ///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
 ///     \cgalParamExtra{`Atlas::face_origin` holds these indices}
 ///   \cgalParamNEnd
+///   \smaParamCallbackExtra{the fraction of the patches parameterized; the maps of the patches do not report}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the glued refined mesh with its corner UVs, the charts, their adjacency and their
@@ -319,9 +317,10 @@ void assemble_atlas(const std::vector<Chart_work<K>>& works, const std::vector<c
 /// \throws Invalid_input the kinds of `check_surface_mesh()` on `tm`; `wrong_topology` naming the
 ///         first patch that is not connected or not of genus 0 with a boundary, with its genus
 ///         and boundary count; `bad_parameter` for a negative or unused patch id, `chart_gap`
-///         outside (0, 1], `Link_mode::source_point`, `source_vertex` or `outer_boundary` set;
+///         outside (0, 1], `Link_mode::source_point` or `outer_boundary` set, or the
+///         `source_vertex` named parameter given;
 ///         the kinds of `parameterize_patch()` on a patch (prefixed with the patch id);
-///         `Operation_cancelled` when `options.progress` returns false
+///         `Operation_cancelled` when the callback returns false
 template <class TriangleMesh, class FacePatchMap, class NamedParameters = parameters::Default_named_parameters>
 Atlas<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
 parameterize_atlas(const TriangleMesh& tm, FacePatchMap face_patch, const Atlas_options& options = Atlas_options(),
@@ -331,7 +330,8 @@ parameterize_atlas(const TriangleMesh& tm, FacePatchMap face_patch, const Atlas_
   namespace A = internal::atlas;
   namespace C = internal::cut_graph;
   const char* caller = "parameterize_atlas";
-  A::check_atlas_options(options, caller);
+  A::check_atlas_options(
+      options, !parameters::is_default_parameter<NamedParameters, internal::source_vertex_t>::value, caller);
   Surface_requirements requirements;
   requirements.allow_degenerate_faces = options.patch.map.weights == Weight_type::uniform;
   internal::checked_topology_summary(tm, caller, requirements, np);
@@ -347,9 +347,8 @@ parameterize_atlas(const TriangleMesh& tm, FacePatchMap face_patch, const Atlas_
   for (std::size_t p = 0; p < k; ++p) // every patch checked before any is mapped
     boundaries[p] = A::check_patch_topology(patches[p], p, caller).boundaries.size();
 
-  internal::Progress_reporter progress(options.progress, k, caller);
-  Patch_options patch_options = options.patch;
-  patch_options.progress = Progress_callback();
+  internal::Progress_reporter progress(internal::progress_callback(np), k, caller);
+  const Patch_options& patch_options = options.patch;
   std::vector<A::Chart_work<K>> works(k); // filled in place, never moved (see fill_chart_work)
   for (std::size_t p = 0; p < k; ++p) {
     auto mapped = [&] {

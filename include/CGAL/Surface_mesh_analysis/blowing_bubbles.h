@@ -264,9 +264,6 @@ struct Bubble_options
 {
   Label_thresholds thresholds;                  ///< T_s, T_b, T_c
   Arc_length arc_length = Arc_length::exact_arc; ///< how curve lengths are measured
-  /// Called with the fraction of the vertices done (from any thread, serialised); returning
-  /// false cancels `classify_vertices()` with `Operation_cancelled`. Empty: no reporting.
-  Progress_callback progress;
 };
 
 /// The labels of every vertex at every scale.
@@ -319,12 +316,12 @@ constexpr bool runs_in_parallel()
 }
 
 // classify_vertices() on the vertices `centers` only (the others keep the default measure and
-// count no visited face): the benchmark's deterministic subsets of centers use it too.
+// count no visited face), reporting the fraction of the centers done to `callback`.
 template <class ConcurrencyTag, class TriangleMesh, class NamedParameters>
 Bubble_classification
 classify_centers(const TriangleMesh& tm, const std::vector<double>& radii,
                  const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& centers,
-                 const Bubble_options& options, const NamedParameters& np)
+                 const Bubble_options& options, const Progress_callback& callback, const NamedParameters& np)
 {
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   internal::check_surface_mesh(tm, "classify_vertices", Surface_requirements(), np);
@@ -341,7 +338,7 @@ classify_centers(const TriangleMesh& tm, const std::vector<double>& radii,
   so.arc_length = options.arc_length;
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const auto prototype = make_tracer(tm, np, std::vector<bool>(), "classify_vertices");
-  Progress_reporter reporter(options.progress, centers.size(), "classify_vertices");
+  Progress_reporter reporter(callback, centers.size(), "classify_vertices");
 
   auto process = [&](auto& tracer, std::size_t k) {
     const auto v = centers[k];
@@ -401,7 +398,7 @@ classify_centers(const TriangleMesh& tm, const std::vector<double>& radii,
 /// \smaTParamNP
 /// \param tm a manifold triangle mesh (not modified)
 /// \param radii finite, positive, strictly increasing (see `automatic_radii()`)
-/// \param options thresholds, arc length measure and progress callback
+/// \param options thresholds and arc length measure
 /// \param np an optional sequence of named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
@@ -409,12 +406,13 @@ classify_centers(const TriangleMesh& tm, const std::vector<double>& radii,
 ///   \smaParamGeomTraits
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallbackExtra{the fraction of the vertices done; called from any thread\, serialised}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the measures of every vertex at every radius
 /// \throws Invalid_input as `check_surface_mesh()` (not a triangle mesh, non-manifold, …);
 ///         (`bad_parameter`) for bad radii, as `sphere_intersections()`
-/// \throws Operation_cancelled when `options.progress` returns false (nothing is returned)
+/// \throws Operation_cancelled when the callback returns false (nothing is returned)
 /// \note O(Σ_p (F_n(p) + n + Σ_i C_i(p))): per vertex, the faces inside its largest ball and
 ///       the faces crossed by each sphere (`Bubble_classification::faces_visited` and
 ///       `faces_crossed` count them); O(V²) in the worst case (a ball containing the mesh, as
@@ -428,7 +426,8 @@ Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vecto
 {
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   const std::vector<vertex_descriptor> all(vertices(tm).begin(), vertices(tm).end());
-  return internal::bubbles::classify_centers<ConcurrencyTag>(tm, radii, all, options, np);
+  return internal::bubbles::classify_centers<ConcurrencyTag>(tm, radii, all, options,
+                                                             internal::progress_callback(np), np);
 }
 
 /// `classify_vertices()` on the vertices `centers` only, for a sampled analysis of a large mesh:
@@ -442,8 +441,7 @@ Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vecto
 /// \param tm a manifold triangle mesh (not modified)
 /// \param radii finite, positive, strictly increasing
 /// \param centers vertices of `tm`
-/// \param options thresholds, arc length measure and progress callback (the fraction of the
-///        centers done)
+/// \param options thresholds and arc length measure
 /// \param np an optional sequence of named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
@@ -451,6 +449,7 @@ Bubble_classification classify_vertices(const TriangleMesh& tm, const std::vecto
 ///   \smaParamGeomTraits
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallbackExtra{the fraction of the centers done}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the measures, those of the vertices not in `centers` left at their default
@@ -465,7 +464,8 @@ classify_centers(const TriangleMesh& tm, const std::vector<double>& radii,
                  const Bubble_options& options = Bubble_options(),
                  const NamedParameters& np = parameters::default_values())
 {
-  return internal::bubbles::classify_centers<ConcurrencyTag>(tm, radii, centers, options, np);
+  return internal::bubbles::classify_centers<ConcurrencyTag>(tm, radii, centers, options,
+                                                             internal::progress_callback(np), np);
 }
 
 namespace internal {

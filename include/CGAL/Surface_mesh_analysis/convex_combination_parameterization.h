@@ -107,9 +107,6 @@ struct Convex_combination_options
   /// The same for the non-symmetric systems (shape-preserving, mean-value, conformal weights),
   /// whose LU factorisation costs more than a Cholesky one: the iteration wins earlier.
   std::size_t iterative_threshold_nonsymmetric = 2500;
-  /// Called with the fraction done by `parameterize_disk()` and
-  /// `parameterize_with_free_boundaries()`; returning false cancels (`Operation_cancelled`).
-  Progress_callback progress;
 };
 
 /// The result of `certify_bijectivity()`. All decisions are exact predicates on the UVs.
@@ -534,6 +531,7 @@ void copy_statistics(const Solve_statistics& stats, Report& report)
 ///   \smaParamGeomTraits
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallbackExtra{the system is built at 0.2 and solved at 0.9 (an iterative solve reports its iterations in between); the certification follows}
 /// \cgalNamedParamsEnd
 ///
 /// \pre `tm` is a connected manifold triangle mesh of genus 0 with one boundary; every face has
@@ -544,7 +542,7 @@ void copy_statistics(const Solve_statistics& stats, Report& report)
 ///      `options.iterative_threshold_...` free vertices one sparse factorisation (Cholesky for
 ///      symmetric weights, LU otherwise, about n^1.5 on a mesh), above it an algebraic-multigrid
 ///      preconditioned Krylov solve (about linear), plus the certification
-/// \throws Operation_cancelled when `options.progress` returns false
+/// \throws Operation_cancelled when the callback returns false
 /// \throws Invalid_input `wrong_topology` (the message gives the genus and boundary count found
 ///      and the function to use instead), `degenerate_face`, `bad_parameter` (non-convex or too
 ///      small polygon, non-convex given border, singular conformal system), and the kinds of
@@ -565,7 +563,7 @@ parameterize_disk(const TriangleMesh& tm, VertexUVMap uv_map,
   Surface_requirements requirements;
   requirements.allow_degenerate_faces = options.weights == Weight_type::uniform;
   requirements.require_connected = true;
-  internal::Progress_reporter progress(options.progress, P::progress_units, caller);
+  internal::Progress_reporter progress(internal::progress_callback(np), P::progress_units, caller);
   const auto summary = internal::checked_topology_summary(tm, caller, requirements, np);
   if (!(options.inverse_distance_power >= 0) || !std::isfinite(options.inverse_distance_power))
     internal::throw_input_error(Error_kind::bad_parameter, caller,

@@ -37,8 +37,7 @@ namespace Surface_mesh_analysis {
 struct Global_parameterization_options
 {
   Cut_graph_options cut;          ///< how each component is cut open
-  /// The map of each disk: weights, convex domain, border spacing, solver; `map.progress` is
-  /// called by the solve of each chart in turn (returning false cancels: `Operation_cancelled`).
+  /// The map of each disk: weights, convex domain, border spacing, solver.
   /// `Border_shape::given` is not available here.
   Convex_combination_options map;
   /// Empty space left between packed charts, as a fraction of the largest chart's size, in
@@ -116,15 +115,17 @@ struct Mapped_chart
   typename Surface_parameterization<K>::Chart chart;
 };
 
-/// Maps the disk of one component with `parameterize_disk()` (the disk moves into the chart).
+/// Maps the disk of one component with `parameterize_disk()` (the disk moves into the chart),
+/// which reports to `callback`.
 template <class K>
-Mapped_chart<K> map_component(Component_cut<K>& c, const Global_parameterization_options& options)
+Mapped_chart<K> map_component(Component_cut<K>& c, const Global_parameterization_options& options,
+                              const Progress_callback& callback = Progress_callback())
 {
   Mapped_chart<K> m;
   m.disk = std::move(c.disk);
   m.uv.assign(m.disk.mesh.number_of_vertices(), typename K::Point_2(0, 0));
   auto uv_map = CGAL::make_property_map(m.uv);
-  const auto report = parameterize_disk(m.disk.mesh, uv_map, options.map);
+  const auto report = parameterize_disk(m.disk.mesh, uv_map, options.map, parameters::callback(callback));
   m.chart.faces = m.disk.mesh.number_of_faces();
   m.chart.schema = chart_schema(c, m);
   m.chart.canonical_sides = canonical_schema(m.chart.schema).sides.size();
@@ -169,13 +170,15 @@ std::pair<double, std::vector<std::size_t>> chart_stretch(const Mapped_chart<K>&
 
 /// Maps the disk of one component; for the Reeb method, then adds up to
 /// `options.stretch_branches` branches to its cut while each lowers the L² stretch (see
-/// `Global_parameterization_options::stretch_branches`). `c` gets the final cut.
+/// `Global_parameterization_options::stretch_branches`). `c` gets the final cut. The first map
+/// reports to `callback`, the branch trials do not.
 template <class K>
-Mapped_chart<K> map_component_with_branches(Component_cut<K>& c, const Global_parameterization_options& options)
+Mapped_chart<K> map_component_with_branches(Component_cut<K>& c, const Global_parameterization_options& options,
+                                            const Progress_callback& callback = Progress_callback())
 {
   constexpr std::size_t tries = 3; // branch ends tried per round
   const std::vector<char> first_cut = c.cut;
-  Mapped_chart<K> best = map_component(c, options);
+  Mapped_chart<K> best = map_component(c, options, callback);
   if (c.record.method != Cut_method::reeb_meridians || options.stretch_branches == 0 ||
       options.cut.link != Boundary_link::tree) // the other links promise a schema without branches
     return best;
@@ -369,12 +372,14 @@ inline bool boxes_disjoint(const std::array<double, 4>& a, const std::array<doub
 ///   \cgalParamNEnd
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallbackExtra{component k of K spans [k/K\, (k+1)/K]\, reported by the solve of its map (`parameterize_disk()`); the stretch branches do not report}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the cut graph, the UV of every corner, the charts and their certification
 /// \complexity the cut graph, then one sparse solve per component (see `parameterize_disk()`)
 /// \throws Invalid_input the kinds of `compute_cut_graph()` and `parameterize_disk()`;
-///         `bad_parameter` for `Border_shape::given` or `chart_gap` outside [0, 1]
+///         `bad_parameter` for `Border_shape::given` or `chart_gap` outside [0, 1];
+///         `Operation_cancelled` when the callback returns false
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Surface_parameterization<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
 parameterize_surface(const TriangleMesh& tm,
@@ -403,9 +408,12 @@ parameterize_surface(const TriangleMesh& tm,
   Surface_parameterization<K> result;
   std::vector<C::Component_cut<K>> cuts;
   std::vector<C::Mapped_chart<K>> charts;
+  const Progress_callback callback = internal::progress_callback(np);
   for (std::size_t k = 0; k < parts.size(); ++k) {
     cuts.push_back(C::cut_component<K>(parts[k], options.cut, k));
-    charts.push_back(C::map_component_with_branches(cuts.back(), options));
+    const double count = double(parts.size());
+    charts.push_back(C::map_component_with_branches(cuts.back(), options,
+                                                    internal::rescaled(callback, k / count, (k + 1) / count)));
     C::append_cut(result.cut, cuts.back(), parts[k]);
   }
   C::pack_charts(charts, options.chart_gap);
@@ -467,6 +475,7 @@ parameterize_surface(const TriangleMesh& tm,
 ///   \cgalParamNEnd
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallbackExtra{as for `parameterize_surface()`}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the result of `parameterize_surface(tm, options, np)`, whose mesh has the vertices of

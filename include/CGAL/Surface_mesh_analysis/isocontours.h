@@ -115,10 +115,6 @@ struct Isocontour_options
   /// `interpolate_on_split()`).
   std::function<void(vertex_descriptor v, vertex_descriptor a, vertex_descriptor b, double t)>
       on_new_vertex;
-  /// Called after each level with the fraction of the levels inserted (increasing, ending at
-  /// 1); returning false throws `Operation_cancelled`, leaving the mesh a valid mesh with the
-  /// levels inserted so far (see progress.h).
-  Progress_callback progress;
 };
 
 /// A callback for `Isocontour_options::on_new_vertex` that sets `map[v] = (1 − t) map[a] +
@@ -237,13 +233,13 @@ inline void check_levels(const std::vector<double>& levels, const std::string& c
                         " is given twice; levels must be distinct");
 }
 
-// `insert_isocontours()` after its entry checks: composite functions that insert levels round
-// after round check the mesh once and call this.
+// `insert_isocontours()` after its entry checks, reporting to `callback` after each level:
+// composite functions that insert levels round after round check the mesh once and call this.
 template <class TriangleMesh, class VertexScalarMap, class NamedParameters>
 Isocontour_insertion<TriangleMesh>
 insert_isocontours_unchecked(TriangleMesh& tm, VertexScalarMap field, const std::vector<double>& levels,
-                             const Isocontour_options<TriangleMesh>& options, const NamedParameters& np,
-                             const std::string& caller)
+                             const Isocontour_options<TriangleMesh>& options, const Progress_callback& callback,
+                             const NamedParameters& np, const std::string& caller)
 {
   auto vpm = internal::writable_vertex_point_map(tm, np);
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
@@ -252,12 +248,12 @@ insert_isocontours_unchecked(TriangleMesh& tm, VertexScalarMap field, const std:
   Isocontour_insertion<TriangleMesh> result;
   Contour_inserter<TriangleMesh, VertexScalarMap, decltype(vpm), GT, Isocontour_insertion<TriangleMesh>>
       inserter(tm, field, vpm, gt, options.on_new_vertex);
-  Progress_reporter reporter(options.progress, levels.size(), caller);
+  Progress_reporter reporter(callback, levels.size(), caller);
   const std::function<bool(double)> each_level = [&](double) {
     reporter.advance();
     return true;
   };
-  inserter.run(levels, result, options.progress ? each_level : std::function<bool(double)>());
+  inserter.run(levels, result, callback ? each_level : std::function<bool(double)>());
   reporter.finish();
   return result;
 }
@@ -281,7 +277,7 @@ insert_isocontours_unchecked(TriangleMesh& tm, VertexScalarMap field, const std:
 ///        range of the field inserts nothing and gives an empty contour
 /// \ingroup PkgSmaFieldsReeb
 /// \smaTParamNP
-/// \param options callbacks for new vertices and progress
+/// \param options the callback for new vertices
 /// \param np an optional sequence of named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
@@ -289,6 +285,7 @@ insert_isocontours_unchecked(TriangleMesh& tm, VertexScalarMap field, const std:
 ///   \smaParamGeomTraits
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallbackExtra{called after each level with the fraction of the levels inserted; after a cancellation the mesh is a valid mesh with the levels inserted so far}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the contours in the order of `levels`, and the origin of every new face
@@ -297,8 +294,8 @@ insert_isocontours_unchecked(TriangleMesh& tm, VertexScalarMap field, const std:
 /// \throws Invalid_input of the kind found by `check_surface_mesh()` (degenerate input faces
 ///         included, kind `degenerate_face`); `bad_parameter` when the field is NaN or infinite
 ///         at a vertex, or a level is not finite, or two levels are equal. The mesh is not
-///         modified when it throws these. `Operation_cancelled` when `options.progress` returns
-///         false (the mesh then holds the levels inserted so far).
+///         modified when it throws these. `Operation_cancelled` when the callback returns false
+///         (the mesh then holds the levels inserted so far).
 /// \note O(n log n + K) time for n input elements and K created vertices (each level touches
 ///       only the edges it crosses).
 template <class TriangleMesh, class VertexScalarMap,
@@ -316,7 +313,8 @@ insert_isocontours(TriangleMesh& tm, VertexScalarMap field, const std::vector<do
   internal::check_surface_mesh(tm, caller, requirements, np);
   internal::check_scalar_field(tm, field, caller, np);
   internal::reeb::check_levels(levels, caller);
-  return internal::reeb::insert_isocontours_unchecked(tm, field, levels, options, np, caller);
+  return internal::reeb::insert_isocontours_unchecked(tm, field, levels, options, internal::progress_callback(np),
+                                                      np, caller);
 }
 
 /// Inserts the one iso-contour f = `alpha`; see `insert_isocontours()` (which also reports the
@@ -329,7 +327,7 @@ insert_isocontours(TriangleMesh& tm, VertexScalarMap field, const std::vector<do
 /// \param tm a manifold triangle mesh with finite coordinates and no zero-area face
 /// \param field the scalar field; finite at every vertex
 /// \param alpha the iso-value, finite
-/// \param options callbacks for new vertices and progress
+/// \param options the callback for new vertices
 /// \param np an optional sequence of named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
@@ -337,6 +335,7 @@ insert_isocontours(TriangleMesh& tm, VertexScalarMap field, const std::vector<do
 ///   \smaParamGeomTraits
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallback
 /// \cgalNamedParamsEnd
 ///
 /// \returns the contour

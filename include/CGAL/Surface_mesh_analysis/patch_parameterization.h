@@ -22,6 +22,7 @@
 #include <CGAL/Surface_mesh_analysis/Exception.h>
 #include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/distortion.h>
+#include <CGAL/Surface_mesh_analysis/named_parameters.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/cut_mesh.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/link_paths.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/segment_insertion.h>
@@ -35,6 +36,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -45,7 +47,7 @@ namespace Surface_mesh_analysis {
 enum class Link_mode {
   bifurcations,    ///< a link may start on a previous link path (shortest cut)
   no_bifurcations, ///< links start on original boundaries only
-  source_point     ///< every link starts at the source vertex `Patch_options::source_vertex`
+  source_point     ///< every link starts at the source vertex (`named_parameters::source_vertex()`)
 };
 
 /// How a link path is found.
@@ -63,14 +65,9 @@ struct Patch_options
   Link_mode mode = Link_mode::bifurcations;       ///< how links may meet
   Link_method method = Link_method::straight_segment; ///< how links are found
   double dijkstra_lambda = 1;                     ///< lambda of the Dijkstra weights, in [0, 1]
-  /// Index (in `boundary_cycles(tm)`) of the outer boundary; the longest one by default.
+  /// Index (in `boundary_cycles(tm)`) of the outer boundary; the longest one by default. With
+  /// `Link_mode::source_point` the boundary of the source vertex is the outer one.
   std::size_t outer_boundary = std::size_t(-1);
-  /// Index (in the vertex index map) of the source vertex of `Link_mode::source_point`; it must
-  /// be a border vertex, and its boundary becomes the outer one.
-  std::size_t source_vertex = std::size_t(-1);
-  /// Called with the fraction done (one step per map of the cut loop); returning false cancels
-  /// (`Operation_cancelled`). `map.progress` is not used here.
-  Progress_callback progress;
 };
 
 /// What `parameterize_with_free_boundaries()` did.
@@ -366,6 +363,30 @@ dijkstra_step(const Refined_mesh<K>& r, const Cut_mesh<K>& d,
   return link;
 }
 
+// The `source_vertex` named parameter with Link_mode::source_point, null_vertex() with the other
+// modes; throws unless it is given and is a vertex of `tm`.
+template <class TM, class NP>
+typename boost::graph_traits<TM>::vertex_descriptor
+source_vertex_parameter(const TM& tm, Link_mode mode, const NP& np, const char* caller)
+{
+  using vertex_descriptor = typename boost::graph_traits<TM>::vertex_descriptor;
+  if (mode != Link_mode::source_point)
+    return boost::graph_traits<TM>::null_vertex();
+  const auto given = parameters::get_parameter(np, internal::source_vertex);
+  if constexpr (std::is_same<std::decay_t<decltype(given)>, internal_np::Param_not_found>::value) {
+    throw_hinted_error(Error_kind::bad_parameter, "pass named_parameters::source_vertex(v)", caller,
+                       ": the links start at a source vertex and none is given");
+  } else {
+    static_assert(std::is_convertible<std::decay_t<decltype(given)>, vertex_descriptor>::value,
+                  "parameterize_patch: source_vertex must be a vertex_descriptor of the mesh");
+    const vertex_descriptor s = given;
+    for (auto v : vertices(tm))
+      if (v == s)
+        return s;
+    throw_input_error(Error_kind::bad_parameter, caller, ": the source vertex is not a vertex of the patch");
+  }
+}
+
 } // namespace parameterization
 } // namespace internal
 
@@ -390,6 +411,7 @@ dijkstra_step(const Refined_mesh<K>& r, const Cut_mesh<K>& d,
 ///   \smaParamGeomTraits
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallbackExtra{as for `parameterize_disk()`}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the report of the map, with the convexity of the inner boundaries
@@ -397,7 +419,7 @@ dijkstra_step(const Refined_mesh<K>& r, const Cut_mesh<K>& d,
 /// \complexity O(n) plus one sparse factorisation plus the certification
 /// \throws Invalid_input `wrong_topology` (genus and boundaries found, and the function to use),
 ///         `bad_parameter` (`outer` is not a border halfedge, polygon problems), and the kinds of
-///         `check_surface_mesh()`; `Operation_cancelled` when `options.progress` returns false
+///         `check_surface_mesh()`; `Operation_cancelled` when the callback returns false
 template <class TriangleMesh, class VertexUVMap,
           class NamedParameters = parameters::Default_named_parameters>
 Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
@@ -437,7 +459,7 @@ Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
   Free_boundary_report<TriangleMesh> report;
   report.border_vertices = loop.size();
   report.inner_boundaries = summary.boundaries.size() - 1;
-  internal::Progress_reporter progress(options.progress, P::progress_units, caller);
+  internal::Progress_reporter progress(internal::progress_callback(np), P::progress_units, caller);
   P::Progress_stages stages(progress);
   P::copy_statistics(
       P::solve_convex_combination(tm, vpm, vim, fixed, uv, options, caller, &stages), report);
@@ -476,7 +498,7 @@ Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \smaTParamNP
 /// \param tm the mesh (not modified)
-/// \param options the weights, the domain, the links and the progress callback
+/// \param options the weights, the domain and the links
 /// \param np an optional sequence of named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
@@ -488,6 +510,12 @@ Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
 ///   \cgalParamNEnd
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \cgalParamNBegin{source_vertex}
+///     \cgalParamDescription{the vertex every link starts from with `Link_mode::source_point`: a border vertex\, whose boundary becomes the outer one (given with `named_parameters::source_vertex()`)}
+///     \cgalParamType{`boost::graph_traits<TriangleMesh>::%vertex_descriptor`}
+///     \cgalParamDefault{none: needed with `Link_mode::source_point`\, not read with the other modes}
+///   \cgalParamNEnd
+///   \smaParamCallbackExtra{one step per map of the cut loop; the maps themselves do not report}
 /// \cgalNamedParamsEnd
 ///
 /// \pre `tm` connected, genus 0, k >= 1 boundaries; no zero-area face unless uniform weights
@@ -496,10 +524,10 @@ Free_boundary_report<TriangleMesh> parameterize_with_free_boundaries(
 ///        segment search is O(|outer| |inner|) per step, the walk O(faces crossed), Dijkstra
 ///        O(n log n)
 /// \throws Invalid_input `wrong_topology` (genus or boundaries), `bad_parameter` (source vertex
-///         not on a boundary of the patch, outer boundary index out of range, lambda outside
+///         not given or not on a boundary of the patch, outer boundary index out of range, lambda outside
 ///         [0, 1], `Border_shape::given`, a cut border with fewer vertices than the polygon has
 ///         corners), and the kinds of `check_surface_mesh()` and `parameterize_disk()`; `Operation_cancelled`
-///         when `options.progress` returns false
+///         when the callback returns false
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Patch_parameterization<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
 parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_options(),
@@ -532,13 +560,9 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
   P::Refined_mesh<K> r;
   r.init_properties();
   std::vector<Rvertex> to_r(num_vertices(tm));
-  typename boost::graph_traits<TriangleMesh>::vertex_descriptor source_in =
-      boost::graph_traits<TriangleMesh>::null_vertex();
-  for (auto v : vertices(tm)) {
+  const auto source_in = P::source_vertex_parameter(tm, options.mode, np, caller);
+  for (auto v : vertices(tm))
     to_r[get(vim, v)] = r.mesh.add_vertex(get(vpm, v));
-    if (get(vim, v) == options.source_vertex)
-      source_in = v;
-  }
   for (auto f : faces(tm)) {
     const auto h = halfedge(f, tm);
     const auto nf = r.mesh.add_face(to_r[get(vim, source(h, tm))], to_r[get(vim, target(h, tm))],
@@ -549,11 +573,6 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
   // The outer boundary.
   std::size_t outer = 0;
   if (options.mode == Link_mode::source_point) {
-    if (source_in == boost::graph_traits<TriangleMesh>::null_vertex())
-      internal::throw_input_error(Error_kind::bad_parameter, caller, ": the source vertex ",
-                                  options.source_vertex == std::size_t(-1)
-                                      ? std::string("is not set")
-                                      : std::to_string(options.source_vertex) + " is not a vertex of the patch");
     outer = summary.boundaries.size();
     for (std::size_t l = 0; l < summary.boundaries.size(); ++l)
       for (auto h : summary.boundaries[l].halfedges)
@@ -561,7 +580,7 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
           outer = l;
     if (outer == summary.boundaries.size())
       internal::throw_input_error(Error_kind::bad_parameter, caller, ": the source vertex ",
-                                  options.source_vertex, " is not on a boundary of the patch");
+                                  get(vim, source_in), " is not on a boundary of the patch");
   } else if (options.outer_boundary != std::size_t(-1)) {
     if (options.outer_boundary >= summary.boundaries.size())
       internal::throw_input_error(Error_kind::bad_parameter, caller, ": outer_boundary = ",
@@ -586,7 +605,7 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
   const std::size_t initial_vertices = r.mesh.number_of_vertices();
   const std::size_t max_steps = summary.boundaries.size() + 1;
   // One unit per map: k boundaries take k maps (k - 1 cuts); the last is reported by finish().
-  internal::Progress_reporter progress(options.progress, summary.boundaries.size(), caller);
+  internal::Progress_reporter progress(internal::progress_callback(np), summary.boundaries.size(), caller);
   for (std::size_t step = 0;; ++step) {
     if (step > max_steps)
       throw Internal_error("parameterize_patch: the cut does not reduce the boundaries");

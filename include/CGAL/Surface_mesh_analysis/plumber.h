@@ -279,20 +279,17 @@ plumber(const TriangleMesh& tm, const std::vector<double>& radii, const Plumber_
   if (!bubbles::fits_flat_indices(num_vertices(tm), num_faces(tm)))
     throw_input_error(Error_kind::bad_parameter, caller, ": the mesh has ", num_vertices(tm), " vertices and ",
                       num_faces(tm), " faces; the sphere tracer indexes them in 32 bits");
-  const Progress_callback callback = choose_parameter<Progress_callback>(get_parameter(np, internal_np::callback));
+  const Progress_callback callback = internal::progress_callback(np);
   using clock_type = std::chrono::steady_clock;
   const auto origin = clock_type::now();
   auto clock = [origin] { return std::chrono::duration<double, std::milli>(clock_type::now() - origin).count(); };
 
   // 1. Vertex classification at the 3n radii (90 % of the reported progress).
   const Classification_radii cr = classification_radii(radii, epsilon);
-  Bubble_options bo;
-  if (callback)
-    bo.progress = [&callback](double f) { return callback(0.9 * f); };
   const double t0 = clock();
   Bubble_classification bc;
   try {
-    bc = classify_vertices<ConcurrencyTag>(tm, cr.all, bo, np);
+    bc = classify_vertices<ConcurrencyTag>(tm, cr.all, Bubble_options(), np.callback(internal::rescaled(callback, 0, 0.9)));
   } catch (const Operation_cancelled&) {
     throw Operation_cancelled(caller);
   }

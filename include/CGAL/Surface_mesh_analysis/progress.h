@@ -7,13 +7,18 @@
 /// \file progress.h
 /// Progress reporting and cancellation for the long operations of the package.
 ///
-/// A long operation takes a `Progress_callback` in its options struct: a callable
+/// A long operation takes its progress callback through CGAL's `callback` named parameter
+/// (`CGAL::parameters::callback(f)`, as Point_set_processing does): a callable
 /// `bool(double fraction)` that receives the fraction of the work done, in [0, 1] and never
 /// decreasing, and returns `false` to cancel. A cancelled operation throws `Operation_cancelled`
 /// and leaves its input untouched (outputs may be partially written, as documented by each
-/// function). An empty callback costs one branch per reported step.
+/// function). Without the parameter nothing is reported; the cost is one branch per step. A
+/// function made of stages reports them in turn as parts of [0, 1]; the stages it runs
+/// through other public functions of the package do not call the callback unless it says so.
 
 #include <CGAL/Surface_mesh_analysis/Exception.h>
+
+#include <CGAL/Named_function_parameters.h>
 
 #include <atomic>
 #include <cstddef>
@@ -41,6 +46,28 @@ public:
 };
 
 namespace internal {
+
+// The `callback` named parameter of `np`; empty when it is not given.
+template <class NamedParameters>
+Progress_callback progress_callback(const NamedParameters& np)
+{
+  return parameters::choose_parameter<Progress_callback>(parameters::get_parameter(np, internal_np::callback));
+}
+
+// `callback` with its fractions mapped onto [begin, end] of the caller's; empty when it is.
+inline Progress_callback rescaled(const Progress_callback& callback, double begin, double end)
+{
+  if (!callback)
+    return Progress_callback();
+  return [callback, begin, end](double f) { return callback(begin + (end - begin) * f); };
+}
+
+// `np` with an empty `callback` in front of the user's: for a stage that must not report.
+template <class NamedParameters>
+auto without_callback(const NamedParameters& np)
+{
+  return np.callback(Progress_callback());
+}
 
 // Counts units of work done (from any thread) and calls the user's callback each time another
 // 1/steps of the total is reached, so the callback costs nothing measurable in inner loops.

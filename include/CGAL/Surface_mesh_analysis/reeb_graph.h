@@ -488,10 +488,6 @@ struct Extended_reeb_options
   std::vector<double> levels;
   /// Rounds of refinement allowed: each round adds one level inside every region of genus ≥ 1.
   int max_refinement_rounds = 32;
-  /// Receives the fraction done (increasing, ending at 1): round r of the slicing covers
-  /// [1 − 2^−r, 1 − 2^−(r+1)]; returning false throws `Operation_cancelled` (the mesh then
-  /// holds the contours inserted so far). See progress.h.
-  Progress_callback progress;
 };
 
 /// The extended Reeb graph of `field` (Section 3.2.1). Inserts the contours of the levels into
@@ -505,8 +501,8 @@ struct Extended_reeb_options
 /// \tparam VertexScalarMap read-write vertex property map (double) that grows with the mesh
 /// \param np optional `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
 /// \throws Invalid_input: the kinds of `insert_isocontours()`; `bad_parameter` when
-///         `level_count` < 1 and no level is given; `Operation_cancelled` when
-///         `options.progress` returns false.
+///         `level_count` < 1 and no level is given; `Operation_cancelled` when the callback
+///         returns false.
 /// \note O(R (n log n + K)) for R rounds: each round re-labels the regions.
 namespace internal {
 namespace reeb {
@@ -754,7 +750,7 @@ void merge_regular_regions(Extended_reeb_graph<TriangleMesh>& er)
 /// \smaTParamNP
 /// \param tm a manifold triangle mesh with no zero-area face (modified: the contours are inserted)
 /// \param field the scalar field, finite; written for the new vertices
-/// \param options the levels, the refinement rounds and the progress callback
+/// \param options the levels and the refinement rounds
 /// \param np an optional sequence of named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
@@ -762,12 +758,13 @@ void merge_regular_regions(Extended_reeb_graph<TriangleMesh>& er)
 ///   \smaParamGeomTraits
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallbackExtra{round r of the slicing covers [1 − 2^−r\, 1 − 2^−(r+1)]; after a cancellation the mesh holds the contours inserted so far}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the extended Reeb graph
 /// \throws Invalid_input: the kinds of `insert_isocontours()`; `bad_parameter` when
-///         `level_count` < 1 and no level is given; `Operation_cancelled` when
-///         `options.progress` returns false.
+///         `level_count` < 1 and no level is given; `Operation_cancelled` when the callback
+///         returns false.
 /// \note O(R (n log n + K)) for R rounds: each round re-labels the regions.
 template <class TriangleMesh, class VertexScalarMap,
           class NamedParameters = parameters::Default_named_parameters>
@@ -804,7 +801,8 @@ extended_reeb_graph(TriangleMesh& tm, VertexScalarMap field,
 
   // progress: round r spans [1 - 2^-r, 1 - 2^-(r+1)], 90% of it for its contours
   constexpr std::size_t progress_units = std::size_t(1) << 30;
-  internal::Progress_reporter reporter(options.progress, progress_units, caller);
+  const Progress_callback callback = internal::progress_callback(np);
+  internal::Progress_reporter reporter(callback, progress_units, caller);
   std::size_t reported = 0;
   const auto report = [&](double fraction) {
     const std::size_t target = (std::min)(progress_units, std::size_t(fraction * double(progress_units)));
@@ -816,14 +814,16 @@ extended_reeb_graph(TriangleMesh& tm, VertexScalarMap field,
   for (int round = 0;; ++round) {
     const double round_begin = 1 - std::ldexp(1.0, -round), round_end = 1 - std::ldexp(1.0, -round - 1);
     if (!next_levels.empty()) {
-      Isocontour_options<TriangleMesh> iso_options;
-      if (options.progress)
-        iso_options.progress = [&](double x) {
+      Progress_callback each_level;
+      if (callback)
+        each_level = [&](double x) {
           report(round_begin + 0.9 * (round_end - round_begin) * x);
           return true;
         };
       // the mesh and the field were checked at the entry; insertion keeps them valid
-      auto inserted = internal::reeb::insert_isocontours_unchecked(tm, field, next_levels, iso_options, np, caller);
+      auto inserted = internal::reeb::insert_isocontours_unchecked(tm, field, next_levels,
+                                                                   Isocontour_options<TriangleMesh>(), each_level,
+                                                                   np, caller);
       for (auto& c : inserted.contours)
         all_contours.push_back(std::move(c));
     }

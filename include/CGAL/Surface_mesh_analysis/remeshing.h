@@ -96,7 +96,8 @@ struct Remeshing_options
   /// `parameterization.map.border` is replaced by `Border_shape::square` (then
   /// `Border_shape::circle` when no square border fits).
   Global_parameterization_options parameterization;
-  /// `Remeshing_charts::atlas`: the segmentation into 0-genus patches (its `progress` is called).
+  /// `Remeshing_charts::atlas`: the segmentation into 0-genus patches (it reports to the
+  /// `callback` named parameter).
   Segmentation_options segmentation;
   /// The atlas's charts (`Remeshing_charts::atlas` and the `_atlas` functions): the map of each
   /// patch (its border shape is the domain of the chart) and the gap between charts.
@@ -427,6 +428,7 @@ void refine_adaptively(Refinement& refinement, double epsilon, const Remeshing_o
 ///   \cgalParamNEnd
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallbackExtra{reports the making of the charts (the segmentation or the global parameterization\, as `options.charts` chooses); the refinement does not report}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the remesh, its faces' charts and UVs, and its statistics
@@ -477,6 +479,7 @@ regular_remesh(const TriangleMesh& tm, int levels, const Remeshing_options& opti
 ///   \cgalParamNEnd
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallbackExtra{reports the making of the charts (the segmentation or the global parameterization\, as `options.charts` chooses); the refinement does not report}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the remesh and its statistics (`max_error`, `converged`)
@@ -532,6 +535,7 @@ adaptive_remesh(const TriangleMesh& tm, double epsilon, const Remeshing_options&
 ///   \cgalParamNEnd
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallbackExtra{reports the atlas (`parameterize_atlas()`); the refinement does not report}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the remesh (`charts` is `Remeshing_charts::atlas`, `atlas` the atlas resampled)
@@ -581,6 +585,7 @@ regular_remesh_atlas(const TriangleMesh& tm, FacePatchMap face_patch, int levels
 ///   \cgalParamNEnd
 ///   \smaParamVertexIndex
 ///   \smaParamFaceIndex
+///   \smaParamCallbackExtra{reports the atlas (`parameterize_atlas()`); the refinement does not report}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the remesh and its statistics (`max_error`, `converged`)

@@ -149,8 +149,6 @@ struct Segmentation_options
   std::size_t curvature_scale = 0;
   /// `curvature`: the largest difference of L joined along an edge, finite and ≥ 0.
   double curvature_epsilon = 0.5;
-  /// Receives the fraction done; returning false throws `Operation_cancelled`.
-  Progress_callback progress;
 };
 
 
@@ -360,7 +358,7 @@ std::size_t adaptive_refinement(State<K>& s, const Segmentation_options& o,
 template <class TM, class NP>
 std::vector<double> input_face_curvature(const TM& tm, const std::vector<double>& radii, const NP& np)
 {
-  const auto c = classify_vertices(tm, radii, Bubble_options(), np);
+  const auto c = classify_vertices(tm, radii, Bubble_options(), internal::without_callback(np));
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const double two_pi = 6.283185307179586;
@@ -533,12 +531,13 @@ make_zero_genus(const TriangleMesh& tm, FacePatchMap initial_patches,
 ///     \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to `std::size_t`}
 ///     \cgalParamDefault{the mesh's internal index when it has one (`Surface_mesh`)\, otherwise one is built (`Polyhedron_3`)}
 ///   \cgalParamNEnd
+///   \smaParamCallbackExtra{four steps: the copy\, the method's patches\, the stop criterion\, the adaptive refinement; the functions called inside do not report}
 /// \cgalNamedParamsEnd
 ///
 /// \returns the segmentation of the refined copy; `face_origin` refers to `face_index_map`
 /// \throws Invalid_input as `make_zero_genus()`; `bad_parameter` for bad options (level count,
 ///         radii, thresholds, field values) and the kinds of `plumber_segmentation()`; `Operation_cancelled` when
-///         `options.progress` returns false
+///         the callback returns false
 /// \note Reeb: one extended Reeb graph per component, O(R (n log n + K)) for R refinement rounds
 ///       and K inserted vertices; bubbles: that of `classify_vertices()`, O(V²) worst case.
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
@@ -551,7 +550,7 @@ segment_into_zero_genus_patches(const TriangleMesh& tm, const Segmentation_optio
   const std::string caller = "segment_into_zero_genus_patches";
   S::State<K> s;
   S::start(tm, options, np, caller, s);
-  internal::Progress_reporter reporter(options.progress, 4, caller);
+  internal::Progress_reporter reporter(internal::progress_callback(np), 4, caller);
   reporter.advance();
   const bool reeb = options.method == Segmentation_method::reeb || options.method == Segmentation_method::adaptive;
   if (reeb) {
@@ -564,12 +563,11 @@ segment_into_zero_genus_patches(const TriangleMesh& tm, const Segmentation_optio
   } else if (options.method == Segmentation_method::plumber) {
     Plumber_options po;
     po.strict = options.plumber_strict;
-    const auto plumber = plumber_segmentation(tm, options.radii, po, np);
+    const auto plumber = plumber_segmentation(tm, options.radii, po, internal::without_callback(np));
     for (auto f : s.mesh.faces())
       s.patch[f] = plumber.face_segment[s.origin[f]];
   } else {
-    Bubble_options bo;
-    const auto classification = classify_vertices(tm, options.radii, bo, np);
+    const auto classification = classify_vertices(tm, options.radii, Bubble_options(), internal::without_callback(np));
     const Bubble_patches patches =
         options.method == Segmentation_method::persistence
             ? persistence_patches(tm, classification, options.persistence_threshold, np)
