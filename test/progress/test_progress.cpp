@@ -109,6 +109,26 @@ BOOST_AUTO_TEST_CASE(concurrent_advances_report_in_order)
   BOOST_TEST(recorder.fractions.back() == 1.0);  // the last unit reaches the total
 }
 
+// The `callback` named parameter: read from any pack (empty without it), rescaled onto a part
+// of the caller's range, and hidden from a silent stage by an empty one in front.
+BOOST_AUTO_TEST_CASE(callback_named_parameter)
+{
+  BOOST_TEST(!SMA::internal::progress_callback(CGAL::parameters::default_values()));
+  std::vector<double> seen;
+  const auto np = CGAL::parameters::geom_traits(0).callback([&](double f) {
+    seen.push_back(f);
+    return f < 0.75;
+  });
+  const SMA::Progress_callback callback = SMA::internal::progress_callback(np);
+  BOOST_REQUIRE(callback);
+  const SMA::Progress_callback half = SMA::internal::rescaled(callback, 0.5, 1.0);
+  BOOST_TEST(half(0.0));
+  BOOST_TEST(!half(0.5)); // 0.75 reaches the user's callback, which cancels
+  BOOST_TEST(seen == std::vector<double>({0.5, 0.75}));
+  BOOST_TEST(!SMA::internal::rescaled(SMA::Progress_callback(), 0, 1));
+  BOOST_TEST(!SMA::internal::progress_callback(SMA::internal::without_callback(np)));
+}
+
 // Every exception of the package is caught as one base class, with its message intact.
 BOOST_AUTO_TEST_CASE(package_exceptions_share_one_base)
 {

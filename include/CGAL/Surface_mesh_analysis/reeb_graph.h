@@ -600,7 +600,9 @@ void set_er_contours(const TriangleMesh& tm, const std::vector<Isocontour<Triang
     for (const auto& curve : c.curves) {
       Reeb_contour<TriangleMesh> rc;
       rc.level = level;
-      rc.curve = curve;
+      rc.curve.closed = curve.closed;
+      for (auto h : curve.halfedges) // not `rc.curve = curve`: GCC 12's -Wnonnull false positive
+        rc.curve.halfedges.push_back(h);
       rc.below = region_of.at(face(curve.halfedges.front(), tm));
       rc.above = region_of.at(face(opposite(curve.halfedges.front(), tm), tm));
       for (auto h : curve.halfedges) {
