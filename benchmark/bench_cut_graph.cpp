@@ -43,12 +43,15 @@ struct Length_case
 void print_cut_lengths(const sma_bench::Settings& settings)
 {
   std::printf("\ncut length / bounding-box diagonal (best/ref = shortest of ours / libigl cut_to_disk);\n"
-              "L2 = normalised L2 stretch of the map (shape-preserving, circle); reeb0 = the Reeb cut\n"
-              "without stretch branches, reeb = with them (Global_parameterization_options::stretch_branches)\n");
-  std::printf("%-20s %7s %8s %8s %8s %8s %10s %8s %9s %9s %9s %4s %6s\n", "mesh", "faces", "loops_r1", "loops_r4",
-              "reeb0", "reeb", "libigl_ref", "best/ref", "L2_loops", "L2_reeb0", "L2_reeb", "br", "target");
-  const std::vector<Length_case> cases = {{"eight.off", 4.03},    {"knot1.off", 4.22}, {"elephant.off", 2.90},
-                                          {"femur.off", 1.72},    {"mech-holes-shark.off", 0}};
+              "L2 = normalised L2 stretch of the map (default options: shape-preserving, Chart_domain::automatic);\n"
+              "reeb0 = the Reeb cut without stretch branches, reeb = with them\n"
+              "(Global_parameterization_options::stretch_branches); sch = every chart on its schema polygon\n");
+  std::printf("%-20s %7s %8s %8s %8s %8s %10s %8s %9s %9s %9s %4s %6s %12s %11s\n", "mesh", "faces", "loops_r1",
+              "loops_r4", "reeb0", "reeb", "libigl_ref", "best/ref", "L2_loops", "L2_reeb0", "L2_reeb", "br", "target",
+              "L2_loops_sch", "L2_reeb_sch");
+  const std::vector<Length_case> cases = {{"eight.off", 4.03}, {"knot1.off", 4.22},
+                                          {"elephant.off", 2.90}, {"femur.off", 1.72},
+                                          {"mech-holes-shark.off", 0}, {"cow.off", 0}};
   for (const auto& c : cases) {
     if (settings.smoke && std::string(c.mesh) != "eight.off")
       continue;
@@ -65,6 +68,11 @@ void print_cut_lengths(const sma_bench::Settings& settings)
     plain_options.stretch_branches = 0;
     const auto reeb0 = SMA::parameterize_surface(m, plain_options);
     const auto reeb = SMA::parameterize_surface(m, reeb_options);
+    SMA::Global_parameterization_options schema_options;
+    schema_options.domain = SMA::Chart_domain::schema_polygon;
+    const double l2_loops_schema = SMA::parameterize_surface(m, schema_options).distortion.normalized_stretch_L2;
+    reeb_options.domain = SMA::Chart_domain::schema_polygon;
+    const double l2_reeb_schema = SMA::parameterize_surface(m, reeb_options).distortion.normalized_stretch_L2;
     const double r4 = loops.cut.length / d, rr0 = reeb0.cut.length / d, rr = reeb.cut.length / d;
     std::size_t branches = 0;
     for (const auto& component : reeb.cut.components)
@@ -75,9 +83,10 @@ void print_cut_lengths(const sma_bench::Settings& settings)
       std::snprintf(ref, sizeof ref, "%.3f", c.libigl);
       std::snprintf(ratio, sizeof ratio, "%.3f", (std::min)(r4, rr0) / c.libigl);
     }
-    std::printf("%-20s %7zu %8.3f %8.3f %8.3f %8.3f %10s %8s %9.3g %9.3g %9.3g %4zu %6s\n", c.mesh,
+    std::printf("%-20s %7zu %8.3f %8.3f %8.3f %8.3f %10s %8s %9.3g %9.3g %9.3g %4zu %6s %12.3g %11.3g\n", c.mesh,
                 std::size_t(m.number_of_faces()), r1, r4, rr0, rr, ref, ratio, l2_loops,
-                reeb0.distortion.normalized_stretch_L2, l2_reeb, branches, l2_reeb <= l2_loops ? "met" : "MISSED");
+                reeb0.distortion.normalized_stretch_L2, l2_reeb, branches, l2_reeb <= l2_loops ? "met" : "MISSED",
+                l2_loops_schema, l2_reeb_schema);
   }
   std::printf("target: L2_reeb <= L2_loops (the Reeb cut's map no more distorted than the loops cut's)\n");
 }

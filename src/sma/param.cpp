@@ -183,6 +183,7 @@ json charts_json(const SMA::Surface_parameterization<Kernel>& r)
                       {"faces", c.faces},
                       {"border_vertices", c.border_vertices},
                       {"solver", c.solver},
+                      {"schema_polygon", c.schema_polygon},
                       {"bijective", c.bijective},
                       {"uv_box", c.uv_box},
                       {"schema", c.schema.word()},
@@ -210,7 +211,7 @@ int run_param(const Arguments& args)
 {
   namespace po = boost::program_options;
   po::options_description options("options");
-  std::string input, output, weights = "shape-preserving", border = "circle", spacing = "arc-length",
+  std::string input, output, weights = "shape-preserving", border = "automatic", spacing = "arc-length",
                              svg, json_path, png, link = "bifurcations", solver = "automatic", cut_method, meridian = "middle";
   double power = 1, alpha = 1, beta = 1, lambda = 1;
   long source = -1;
@@ -222,7 +223,12 @@ int run_param(const Arguments& args)
       "output", po::value(&output)->required(), "OBJ file with texture coordinates")(
       "weights", po::value(&weights),
       "uniform | inverse-distance | shape-preserving | mean-value | harmonic | conformal "
-      "(default shape-preserving)")("border", po::value(&border), "circle | square (default circle)")(
+      "(default shape-preserving)")(
+      "border", po::value(&border),
+      "circle | square | schema | automatic: the convex domain; schema (surfaces cut along a cut "
+      "graph): each chart's polygonal schema as a convex polygon, sides in proportion to their 3D "
+      "lengths, circle if it cannot be certified; automatic (default): schema for charts of "
+      "genus 0 and 1, circle for the others and for disks and patches")(
       "spacing", po::value(&spacing), "arc-length | uniform (default arc-length)")(
       "power", po::value(&power), "q of the inverse-distance weights (default 1)")(
       "alpha", po::value(&alpha), "alpha of the conformal weights (Dirichlet, default 1)")(
@@ -284,8 +290,11 @@ int run_param(const Arguments& args)
 
   SMA::Convex_combination_options map;
   map.weights = parse_weights(weights);
-  map.border = parse_choice<SMA::Border_shape>(
-      "border", border, {{"circle", SMA::Border_shape::circle}, {"square", SMA::Border_shape::square}});
+  const SMA::Chart_domain domain = parse_choice<SMA::Chart_domain>(
+      "border", border,
+      {{"circle", SMA::Chart_domain::border_shape}, {"square", SMA::Chart_domain::border_shape},
+       {"schema", SMA::Chart_domain::schema_polygon}, {"automatic", SMA::Chart_domain::automatic}});
+  map.border = border == "square" ? SMA::Border_shape::square : SMA::Border_shape::circle;
   map.spacing = parse_choice<SMA::Border_spacing>(
       "spacing", spacing,
       {{"arc-length", SMA::Border_spacing::arc_length}, {"uniform", SMA::Border_spacing::uniform}});
@@ -320,12 +329,17 @@ int run_param(const Arguments& args)
   SMA::IO::Image picture;
   const bool patch = topology.genus == 0 && topology.components.size() == 1 &&
                      !topology.boundaries.empty() && cut_method.empty();
+  if (patch && domain == SMA::Chart_domain::schema_polygon)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--border schema maps the charts of a surface cut along a cut graph; add "
+                             "--cut loops, or use --border circle or square");
   if (patch && !png.empty())
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
                              "--png: pictures are drawn for surfaces cut along a cut graph; add --cut loops");
   if (!patch) {
     SMA::Global_parameterization_options global;
     global.map = map;
+    global.domain = domain;
     global.map.progress = sma::progress_bar("param"); // the solve of each chart in turn
     global.cut.method = parse_choice<SMA::Cut_method>("cut", cut_method.empty() ? "loops" : cut_method,
                                                       {{"loops", SMA::Cut_method::shortest_loops},

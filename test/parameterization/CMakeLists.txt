@@ -4,6 +4,7 @@ sma_add_test(sparse_solvers test_sparse_solvers.cpp FAMILY parameterization)
 sma_add_test(cut_graph test_cut_graph.cpp FAMILY parameterization)
 sma_add_test(reeb_meridians test_reeb_meridians.cpp FAMILY parameterization)
 sma_add_test(polygonal_schema test_polygonal_schema.cpp FAMILY parameterization)
+sma_add_test(schema_border test_schema_border.cpp FAMILY parameterization)
 
 # The command line: a disk, a patch with four boundaries, and a torus that must be refused.
 if(TARGET sma)
@@ -32,6 +33,17 @@ if(TARGET sma)
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(param_cli_schema_colours PROPERTIES LABELS unit FIXTURES_REQUIRED param_eight)
   endif()
+  # --border schema: each chart on its schema polygon; refused for a disk, which has no cut.
+  add_test(NAME param_cli_schema_border
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_schema.obj --border schema
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_schema_border PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "\"schema_polygon\": true")
+  add_test(NAME param_cli_schema_border_disk
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/mushroom.off" param_mushroom_schema.obj --border schema
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_schema_border_disk PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "--border schema maps the charts of a surface cut along a cut graph")
   add_test(NAME param_cli_closed_genus_0
     COMMAND sma param "${SMA_DATA_DIR}/meshes/cow.off" param_cow.obj --cut loops
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

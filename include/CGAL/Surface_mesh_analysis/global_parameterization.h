@@ -18,6 +18,7 @@
 #include <CGAL/Surface_mesh_analysis/internal/property_map_checks.h>
 #include <CGAL/Surface_mesh_analysis/cut_graph.h>
 #include <CGAL/Surface_mesh_analysis/distortion.h>
+#include <CGAL/Surface_mesh_analysis/internal/global_parameterization/schema_border.h>
 #include <CGAL/Surface_mesh_analysis/polygonal_schema.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -33,14 +34,40 @@
 namespace CGAL {
 namespace Surface_mesh_analysis {
 
+/// The convex domain each chart (a component cut open into a disk) is mapped onto.
+enum class Chart_domain {
+  /// `Convex_combination_options::border` of `Global_parameterization_options::map` (the
+  /// circle by default).
+  border_shape,
+  /// The chart's schema polygon (Section 4.9.2): a convex polygon inscribed in a circle, one
+  /// corner per corner of the chart's polygonal schema (snapped to those border vertices unless
+  /// an interior edge would have both ends on one side), its sides in proportion to the 3D
+  /// lengths of the schema's sides (to their vertex counts with uniform spacing; the longest
+  /// kept under 0.45 of the perimeter), so that the two copies of a cut side have one length in
+  /// UV. A torus cut into a b a^-1 b^-1 is mapped onto the rectangle of its two loops. A schema
+  /// of fewer than three sides (a sphere's a a^-1), or a map that the exact test does not
+  /// certify, falls back to `border_shape` (`Surface_parameterization::Chart::schema_polygon`
+  /// says which was used).
+  schema_polygon,
+  /// `schema_polygon` for the components of genus 0 and 1, `border_shape` for the others. On a
+  /// torus the angles of the schema polygon (a b a^-1 b^-1: four corners, one vertex of 3D angle
+  /// 2 pi) can match the surface's; for genus g >= 2 its corners carry an angle excess of
+  /// 2 pi (2g - 2) in any case. Measured in doc/pages/global_parameterization.md.
+  automatic
+};
+
 /// Options of `parameterize_surface()`.
 struct Global_parameterization_options
 {
   Cut_graph_options cut;          ///< how each component is cut open
   /// The map of each disk: weights, convex domain, border spacing, solver; `map.progress` is
   /// called by the solve of each chart in turn (returning false cancels: `Operation_cancelled`).
-  /// `Border_shape::given` is not available here.
+  /// `Border_shape::given` is not available here. `map.border` is the domain of the charts with
+  /// `Chart_domain::border_shape`, and the fallback of the schema polygon.
   Convex_combination_options map;
+  /// The domain of each chart: its schema polygon, `map.border`, or (the default) the schema
+  /// polygon for genus 0 and 1 and `map.border` above.
+  Chart_domain domain = Chart_domain::automatic;
   /// Empty space left between packed charts, as a fraction of the largest chart's size, in
   /// [0, 1].
   double chart_gap = 0.02;
@@ -77,6 +104,9 @@ struct Surface_parameterization
     std::array<double, 4> uv_box{{0, 0, 0, 0}}; ///< its UV bounding box: min u, min v, max u, max v
     Distortion_summary distortion;      ///< distortion of its (packed) map
     std::string solver;                 ///< the linear solver used
+    /// Mapped onto its schema polygon (`Chart_domain::schema_polygon`); false: onto
+    /// `Convex_combination_options::border`.
+    bool schema_polygon = false;
     bool bijective = false;             ///< exact certification of its packed UVs
     std::size_t flipped_faces = 0;      ///< UV triangles turning clockwise (exact)
     std::size_t degenerate_faces = 0;   ///< UV triangles of zero area (exact)
@@ -116,18 +146,27 @@ struct Mapped_chart
   typename Surface_parameterization<K>::Chart chart;
 };
 
-/// Maps the disk of one component with `parameterize_disk()` (the disk moves into the chart).
+/// Maps the disk of one component onto its schema polygon (see `Chart_domain`) or, otherwise
+/// or when that fails, with `parameterize_disk()` onto `options.map.border` (the disk moves
+/// into the chart).
 template <class K>
 Mapped_chart<K> map_component(Component_cut<K>& c, const Global_parameterization_options& options)
 {
   Mapped_chart<K> m;
   m.disk = std::move(c.disk);
-  m.uv.assign(m.disk.mesh.number_of_vertices(), typename K::Point_2(0, 0));
-  auto uv_map = CGAL::make_property_map(m.uv);
-  const auto report = parameterize_disk(m.disk.mesh, uv_map, options.map);
   m.chart.faces = m.disk.mesh.number_of_faces();
   m.chart.schema = chart_schema(c, m);
   m.chart.canonical_sides = canonical_schema(m.chart.schema).sides.size();
+  m.chart.border_vertices = topology_summary(m.disk.mesh).boundaries.front().halfedges.size();
+  const bool schema_domain = options.domain == Chart_domain::schema_polygon ||
+                             (options.domain == Chart_domain::automatic && c.record.genus <= 1);
+  m.chart.schema_polygon = schema_domain && global_parameterization::map_onto_schema_polygon<K>(
+                               m.disk.mesh, m.chart.schema, options.map, m.uv, m.chart.solver);
+  if (m.chart.schema_polygon)
+    return m;
+  m.uv.assign(m.disk.mesh.number_of_vertices(), typename K::Point_2(0, 0));
+  auto uv_map = CGAL::make_property_map(m.uv);
+  const auto report = parameterize_disk(m.disk.mesh, uv_map, options.map);
   m.chart.border_vertices = report.border_vertices;
   m.chart.solver = report.solver;
   return m;
