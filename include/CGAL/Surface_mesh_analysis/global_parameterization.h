@@ -157,13 +157,15 @@ Mapped_chart<K> map_component(Component_cut<K>& c, const Global_parameterization
   m.chart.faces = m.disk.mesh.number_of_faces();
   m.chart.schema = chart_schema(c, m);
   m.chart.canonical_sides = canonical_schema(m.chart.schema).sides.size();
-  m.chart.border_vertices = topology_summary(m.disk.mesh).boundaries.front().halfedges.size();
   const bool schema_domain = options.domain == Chart_domain::schema_polygon ||
                              (options.domain == Chart_domain::automatic && c.record.genus <= 1);
   m.chart.schema_polygon = schema_domain && global_parameterization::map_onto_schema_polygon<K>(
                                m.disk.mesh, m.chart.schema, options.map, m.uv, m.chart.solver);
-  if (m.chart.schema_polygon)
+  if (m.chart.schema_polygon) {
+    for (auto v : m.disk.mesh.vertices())
+      m.chart.border_vertices += m.disk.mesh.is_border(v) ? 1 : 0;
     return m;
+  }
   m.uv.assign(m.disk.mesh.number_of_vertices(), typename K::Point_2(0, 0));
   auto uv_map = CGAL::make_property_map(m.uv);
   const auto report = parameterize_disk(m.disk.mesh, uv_map, options.map);
