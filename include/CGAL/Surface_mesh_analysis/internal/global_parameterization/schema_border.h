@@ -47,8 +47,9 @@ inline std::vector<Uv> cyclic_polygon(const std::vector<double>& side)
   const auto chord_angle = [&](double length, double r) {
     return 2 * std::asin((std::min)(1., length / (2 * r)));
   };
-  // Sum of the central angles of all sides but the longest, minus the longest's; the closing
-  // condition is total == 2 pi (centre inside) or others == longest's (centre outside).
+  // Sum of the central angles of the sides but the longest (and of the longest with
+  // `with_longest`); the polygon closes when all sum to 2 pi (centre inside) or when the others
+  // sum to the longest's (centre outside).
   const auto angles = [&](double r, bool with_longest) {
     double sum = 0;
     for (std::size_t k = 0; k < m; ++k)
