@@ -1,5 +1,6 @@
 sma_add_test(bubbles test_bubbles.cpp FAMILY shapes)
 sma_add_test(bubbles_polyhedron test_bubbles_polyhedron.cpp FAMILY shapes)
+sma_add_test(bubbles_descriptors test_bubbles_descriptors.cpp FAMILY shapes)
 
 # The command-line tool: labels and a query on a small real mesh; bad input gives exit status 2.
 if(TARGET sma)

@@ -36,6 +36,7 @@
 #include <CGAL/Surface_mesh_analysis/internal/bubbles/query.h>
 #include <CGAL/Surface_mesh_analysis/internal/bubbles/segmentation.h>
 #include <CGAL/Surface_mesh_analysis/internal/bubbles/sphere_tracing.h>
+#include <CGAL/Surface_mesh_analysis/internal/property_map_checks.h>
 #include <CGAL/Surface_mesh_analysis/internal/topology_impl.h>
 #include <CGAL/Surface_mesh_analysis/progress.h>
 #include <CGAL/Surface_mesh_analysis/sphere_intersection.h>
@@ -759,7 +760,8 @@ query_vertices(const TriangleMesh& tm, const Bubble_query& query, const Bubble_c
 /// Patches of vertices: connected components of the mesh edges whose ends share a class.
 struct Bubble_patches
 {
-  /// The patch of each vertex index, in [0, `patch_count`).
+  /// The patch of each vertex, in [0, `patch_count`), indexed by the `vertex_index_map` given to
+  /// the function that made the patches; `write_patch_ids()` writes it into a vertex property map.
   std::vector<std::size_t> vertex_patch;
   /// The number of patches.
   std::size_t patch_count = 0;
@@ -825,11 +827,57 @@ Bubble_patches label_patches(const TriangleMesh& tm, const Bubble_classification
       label);
 }
 
+/// Writes the patch of every vertex into a vertex property map: `patches.vertex_patch` by vertex
+/// descriptor, for any mesh (`CGAL::Polyhedron_3` included).
+///
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexPatchMap a writable property map from vertex descriptors to an integer type
+///         that holds the patch ids (for example `CGAL::dynamic_vertex_property_t<std::size_t>`)
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param patches the output of `label_patches()`, `persistence_patches()`,
+///        `curvature_patches()` or `refined_persistence_patches()` on `tm` (same `vertex_index_map`)
+/// \param vertex_patch_map the output map: the patch of each vertex, in [0, `patches.patch_count`)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
+/// \throws Invalid_input (`bad_parameter`) when `patches` has not one patch per vertex of `tm`,
+///         a vertex index is out of range or a patch id is not below `patches.patch_count`
+/// \note O(V).
+template <class TriangleMesh, class VertexPatchMap, class NamedParameters = parameters::Default_named_parameters>
+void write_patch_ids(const TriangleMesh& tm, const Bubble_patches& patches, VertexPatchMap vertex_patch_map,
+                     const NamedParameters& np = parameters::default_values())
+{
+  static_assert(std::is_integral<internal::map_value_t<VertexPatchMap>>::value,
+                "write_patch_ids: the output must be a writable vertex property map with integer values "
+                "(std::size_t holds every patch id)");
+  if (patches.vertex_patch.size() != num_vertices(tm))
+    internal::throw_input_error(Error_kind::bad_parameter, "write_patch_ids: the patches have ",
+                                patches.vertex_patch.size(), " vertices, the mesh ", num_vertices(tm));
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  for (auto v : vertices(tm)) {
+    const std::size_t i = get(vim, v);
+    if (i >= patches.vertex_patch.size())
+      internal::throw_input_error(Error_kind::bad_parameter, "write_patch_ids: vertex index ", i,
+                                  " is out of range (", patches.vertex_patch.size(), " vertices)");
+    const std::size_t k = patches.vertex_patch[i];
+    if (k >= patches.patch_count)
+      internal::throw_input_error(Error_kind::bad_parameter, "write_patch_ids: vertex index ", i, " has patch ",
+                                  k, " but there are ", patches.patch_count, " patches");
+    put(vertex_patch_map, v, static_cast<internal::map_value_t<VertexPatchMap>>(k));
+  }
+}
+
 /// The class of vertex index `v` in the persistence voting (Section 2.5): one, two or many
 /// curves at a fraction of the scales at least `threshold`, transition otherwise.
 /// \ingroup PkgSmaBubbles
 /// \param classification the output of `classify_vertices()`
-/// \param v a vertex index
+/// \param v a vertex index, as given by the `vertex_index_map` of `classify_vertices()` (the
+///        descriptor form below takes a vertex descriptor)
 /// \param threshold the fraction of the scales, in (0.5, 1]
 /// \returns the class
 /// \throws Invalid_input (`bad_parameter`) when `v` is out of range or `threshold` is not in (0.5, 1]
@@ -851,6 +899,69 @@ inline Persistence_class persistence_class(const Bubble_classification& classifi
     if (double(count[c]) >= threshold * double(n))
       return static_cast<Persistence_class>(c);
   return Persistence_class::transition;
+}
+
+/// The class of vertex `v` of `tm` in the persistence voting: the descriptor form of
+/// `persistence_class()`, for any mesh (`CGAL::Polyhedron_3` included).
+///
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \param v a vertex of `tm`
+/// \param threshold the fraction of the scales, in (0.5, 1]
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the class
+/// \throws Invalid_input (`bad_parameter`) when the classification has not as many vertices as
+///         `tm`, or `threshold` is not in (0.5, 1]
+/// \note O(number of scales), plus O(V) to build the index of a mesh without one.
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Persistence_class persistence_class(const TriangleMesh& tm, const Bubble_classification& classification,
+                                    typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
+                                    double threshold = 0.75, const NamedParameters& np = parameters::default_values())
+{
+  internal::bubbles::check_classification(classification, num_vertices(tm), "persistence_class");
+  return persistence_class(classification, get(CGAL::get_initialized_vertex_index_map(tm, np), v), threshold);
+}
+
+/// Writes the persistence class of every vertex into a vertex property map (the classes of
+/// `persistence_patches()` before the region growing).
+///
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VertexClassMap a writable property map from vertex descriptors to `Persistence_class`
+///         (for example `CGAL::dynamic_vertex_property_t<Persistence_class>`)
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \param class_map the output map
+/// \param threshold the fraction of the scales, in (0.5, 1]
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
+/// \throws Invalid_input (`bad_parameter`) as the descriptor form of `persistence_class()`
+/// \note O(V · number of scales).
+template <class TriangleMesh, class VertexClassMap, class NamedParameters = parameters::Default_named_parameters>
+void write_persistence_classes(const TriangleMesh& tm, const Bubble_classification& classification,
+                               VertexClassMap class_map, double threshold = 0.75,
+                               const NamedParameters& np = parameters::default_values())
+{
+  static_assert(std::is_convertible<Persistence_class, internal::map_value_t<VertexClassMap>>::value,
+                "write_persistence_classes: the output must be a writable vertex property map with "
+                "Persistence_class values");
+  internal::bubbles::check_classification(classification, num_vertices(tm), "write_persistence_classes");
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  for (auto v : vertices(tm))
+    put(class_map, v, persistence_class(classification, get(vim, v), threshold));
 }
 
 /// The persistence voting segmentation (Section 2.5): patches of vertices of the same
@@ -947,7 +1058,8 @@ inline std::size_t level_of(double value, const std::vector<double>& breaks)
 /// The refined persistence class of vertex index `v` (see `Persistence_refinement`).
 /// \ingroup PkgSmaBubbles
 /// \param classification the output of `classify_vertices()`
-/// \param v a vertex index
+/// \param v a vertex index, as given by the `vertex_index_map` of `classify_vertices()` (the
+///        descriptor form below takes a vertex descriptor)
 /// \param refinement the threshold and the breakpoints of the descriptors
 /// \returns the refined class
 /// \throws Invalid_input (`bad_parameter`) when `v` is out of range, the threshold is not in
@@ -985,6 +1097,39 @@ inline Refined_persistence_class refined_persistence_class(const Bubble_classifi
     r.level = internal::bubbles::level_of(r.descriptor, refinement.length_quotient_breaks);
   }
   return r;
+}
+
+/// The refined persistence class of vertex `v` of `tm`: the descriptor form of
+/// `refined_persistence_class()`, for any mesh (`CGAL::Polyhedron_3` included).
+///
+/// \ingroup PkgSmaBubbles
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \smaTParamNP
+/// \param tm the triangle mesh
+/// \param classification the output of `classify_vertices()` on `tm` (same `vertex_index_map`)
+/// \param v a vertex of `tm`
+/// \param refinement the threshold and the breakpoints of the descriptors
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \smaParamVertexIndex
+/// \cgalNamedParamsEnd
+///
+/// \returns the refined class
+/// \throws Invalid_input (`bad_parameter`) as the index form, and when the classification has
+///         not as many vertices as `tm`
+/// \note O(number of scales + number of breakpoints), plus O(V) to build the index of a mesh
+///       without one.
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Refined_persistence_class
+refined_persistence_class(const TriangleMesh& tm, const Bubble_classification& classification,
+                          typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
+                          const Persistence_refinement& refinement = {},
+                          const NamedParameters& np = parameters::default_values())
+{
+  internal::bubbles::check_classification(classification, num_vertices(tm), "refined_persistence_class");
+  return refined_persistence_class(classification, get(CGAL::get_initialized_vertex_index_map(tm, np), v),
+                                   refinement);
 }
 
 /// The persistence voting segmentation refined by the geometric descriptors (Section 2.5): patches
