@@ -52,7 +52,7 @@ void write_segments_ply(std::ostream& out, Mesh& mesh, const SMA::Plumber_result
   auto segment = mesh.add_property_map<Mesh::Face_index, std::int32_t>("f:segment").first;
   for (auto f : mesh.faces()) {
     const std::size_t s = result.face_segment[std::size_t(f)];
-    const auto c = SMA::internal::shape_graph::kind_color(result.segments[s].kind, s);
+    const auto c = SMA::shape_graph_segment_color(result.segments[s].kind, s);
     color[f] = CGAL::IO::Color(c.r, c.g, c.b);
     segment[f] = std::int32_t(s);
   }

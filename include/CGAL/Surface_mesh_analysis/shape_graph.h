@@ -1055,6 +1055,21 @@ IO::Image render_shape_graph(const TriangleMesh& tm, const Plumber_result<GeomTr
   return IO::render_mesh(tm, options, np);
 }
 
+/// The face colour `render_shape_graph()` gives segment `segment` of kind `kind`: blue tubes,
+/// orange caps, light grey bodies, alternating in lightness with the segment id so that
+/// neighbouring segments of one kind stay apart; for colouring a segmentation elsewhere (a
+/// mesh file) as in the picture and its `shape_graph_legend()`.
+/// \ingroup PkgSmaApplications
+/// \param kind the kind of the segment
+/// \param segment the index of the segment in `Plumber_result::segments`
+/// \returns the colour
+/// \throws nothing
+/// \note O(1)
+inline IO::Rgb shape_graph_segment_color(Plumber_segment_kind kind, std::size_t segment)
+{
+  return internal::shape_graph::kind_color(kind, segment);
+}
+
 /// The legend of the face colours of `render_shape_graph()`: one line per kind of segment in
 /// `graph` ("tube (n)", "cap (n)", "body (n)", with the colour of the kind; its segments
 /// alternate in lightness around it), for the `legend` of the options passed to it.
