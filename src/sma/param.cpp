@@ -204,270 +204,360 @@ SMA::IO::Image checkerboard_picture(const SMA::Surface_parameterization<Kernel>&
   return SMA::IO::render_mesh(r.cut.mesh, options);
 }
 
-} // namespace
-
-int run_param(const Arguments& args)
+/// The options of `sma param`.
+struct Param_request
 {
-  namespace po = boost::program_options;
-  po::options_description options("options");
-  std::string input, output, weights = "shape-preserving", border = "circle", spacing = "arc-length",
-                             svg, json_path, png, link = "bifurcations", solver = "automatic", cut_method, meridian = "middle";
+  std::string input, output, weights = "shape-preserving", border = "circle", spacing = "arc-length", svg, json_path,
+      png, link = "bifurcations", solver = "automatic", cut_method, meridian = "middle";
   double power = 1, alpha = 1, beta = 1, lambda = 1;
   long source = -1;
   long stretch_branches = 8;
   // The field of --cut reeb: the options of `sma cut`, but its geodesic source is --field-source
   // (--source is the source vertex of --link source here).
   Field_request field;
-  options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
-      "output", po::value(&output)->required(), "OBJ file with texture coordinates")(
-      "weights", po::value(&weights),
+  bool field_given = false;
+};
+
+const char* const param_usage =
+    "IN OUT.obj [options]\n\nParameterizes an orientable mesh: a disk "
+    "onto a convex border; a genus-0 patch with several boundaries is "
+    "first cut\ninto a disk by link paths (thesis Section 4.7); any "
+    "other surface (closed, of any genus, with any\nnumber of "
+    "boundaries and components) is cut along a cut graph into one disk "
+    "per component,\nand the charts are packed into the unit square "
+    "(Sections 4.8-4.9). Prints the statistics as JSON.\n\nEvery map is "
+    "certified with exact predicates; a map that is not a bijection "
+    "(possible with harmonic\nor conformal weights) writes no file and "
+    "exits with status 2. A straight link that cannot be\ninserted "
+    "is replaced by a shortest path on the surface, with a note on "
+    "stderr and its\nreason in the JSON (\"fallback_reason\").";
+
+void add_param_options(boost::program_options::options_description& options, Param_request& r)
+{
+  namespace po = boost::program_options;
+  options.add_options()("input", po::value(&r.input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
+      "output", po::value(&r.output)->required(), "OBJ file with texture coordinates")(
+      "weights", po::value(&r.weights),
       "uniform | inverse-distance | shape-preserving | mean-value | harmonic | conformal "
-      "(default shape-preserving)")("border", po::value(&border), "circle | square (default circle)")(
-      "spacing", po::value(&spacing), "arc-length | uniform (default arc-length)")(
-      "power", po::value(&power), "q of the inverse-distance weights (default 1)")(
-      "alpha", po::value(&alpha), "alpha of the conformal weights (Dirichlet, default 1)")(
-      "beta", po::value(&beta), "beta of the conformal weights (area energy, default 1)")(
-      "link", po::value(&link),
+      "(default shape-preserving)")("border", po::value(&r.border), "circle | square (default circle)")(
+      "spacing", po::value(&r.spacing), "arc-length | uniform (default arc-length)")(
+      "power", po::value(&r.power), "q of the inverse-distance weights (default 1)")(
+      "alpha", po::value(&r.alpha), "alpha of the conformal weights (Dirichlet, default 1)")(
+      "beta", po::value(&r.beta), "beta of the conformal weights (area energy, default 1)")(
+      "link", po::value(&r.link),
       "several boundaries: bifurcations | no-bifurcations | source | dijkstra (default "
       "bifurcations); with --cut reeb, how the boundaries left by the meridians are joined "
-      "(bifurcations: a shortest-path tree)")("source", po::value(&source), "source vertex index of --link source")(
-      "lambda", po::value(&lambda), "lambda of --link dijkstra, in [0, 1] (default 1: length only)")(
-      "solver", po::value(&solver),
+      "(bifurcations: a shortest-path tree)")("source", po::value(&r.source), "source vertex index of --link source")(
+      "lambda", po::value(&r.lambda), "lambda of --link dijkstra, in [0, 1] (default 1: length only)")(
+      "solver", po::value(&r.solver),
       "automatic | direct | iterative: sparse factorisation or multigrid-preconditioned "
       "CG/BiCGSTAB (default automatic: iterative for large meshes)")(
-      "cut", po::value(&cut_method),
+      "cut", po::value(&r.cut_method),
       "loops | reeb: how a surface that is not a genus-0 patch is cut into disks: greedy shortest "
       "loops, or meridians of the Reeb graph of the harmonic field then links (Section 4.9.1); "
       "default loops. A genus-0 patch is cut by --link unless --cut is given")(
-      "meridian", po::value(&meridian), "--cut reeb: shortest | middle meridian of each arc (default middle)")(
-      "field", po::value(&field.kind),
+      "meridian", po::value(&r.meridian), "--cut reeb: shortest | middle meridian of each arc (default middle)")(
+      "field", po::value(&r.field.kind),
       "--cut reeb: the field whose Reeb graph places the meridians: harmonic | height | pca-height | "
       "barycenter | geodesic | integral-geodesic | rings (default harmonic, between two far-apart "
       "vertices of each component)")(
-      "direction", po::value(&field.direction), "--field height: direction x,y,z (default 0,0,1)")(
-      "weighted", po::bool_switch(&field.weighted), "--field pca-height: weight the normals by face area")(
-      "field-source", po::value(&field.source), "--field geodesic, rings: index of the source vertex (default 0)")(
-      "method", po::value(&field.method), "--field geodesic: heat | exact (default heat)")(
-      "samples", bounded_integer(&field.samples, 1, 4096, "samples"),
+      "direction", po::value(&r.field.direction), "--field height: direction x,y,z (default 0,0,1)")(
+      "weighted", po::bool_switch(&r.field.weighted), "--field pca-height: weight the normals by face area")(
+      "field-source", po::value(&r.field.source), "--field geodesic, rings: index of the source vertex (default 0)")(
+      "method", po::value(&r.field.method), "--field geodesic: heat | exact (default heat)")(
+      "samples", bounded_integer(&r.field.samples, 1, 4096, "samples"),
       "--field integral-geodesic: number of base samples, 1 to 4096 (default 32)")(
-      "stretch-branches", bounded_integer(&stretch_branches, 0L, 64L, "stretch-branches"),
+      "stretch-branches", bounded_integer(&r.stretch_branches, 0L, 64L, "stretch-branches"),
       "--cut reeb: at most N branches added to the cut, each kept only if it lowers the L2 "
       "stretch of the map, 0 to 64 (default 8)")(
-      "svg", po::value(&svg), "write the UV layout, faces coloured by L2 stretch, cut in red")(
-      "json", po::value(&json_path), "write the distortion statistics and the time taken (\"seconds\") as JSON")(
-      "png", po::value(&png),
+      "svg", po::value(&r.svg), "write the UV layout, faces coloured by L2 stretch, cut in red")(
+      "json", po::value(&r.json_path), "write the distortion statistics and the time taken (\"seconds\") as JSON")(
+      "png", po::value(&r.png),
       "surfaces cut along a cut graph: write a picture of the mesh textured with a checkerboard "
       "through its UVs, the cut drawn");
-  po::positional_options_description positional;
-  positional.add("input", 1).add("output", 1);
-  po::variables_map values;
-  if (!parse_arguments("param", "IN OUT.obj [options]\n\nParameterizes an orientable mesh: a disk "
-                                "onto a convex border; a genus-0 patch with several boundaries is "
-                                "first cut\ninto a disk by link paths (thesis Section 4.7); any "
-                                "other surface (closed, of any genus, with any\nnumber of "
-                                "boundaries and components) is cut along a cut graph into one disk "
-                                "per component,\nand the charts are packed into the unit square "
-                                "(Sections 4.8-4.9). Prints the statistics as JSON.\n\nEvery map is "
-                                "certified with exact predicates; a map that is not a bijection "
-                                "(possible with harmonic\nor conformal weights) writes no file and "
-                                "exits with status 2. A straight link that cannot be\ninserted "
-                                "is replaced by a shortest path on the surface, with a note on "
-                                "stderr and its\nreason in the JSON (\"fallback_reason\").",
-                       args, options, positional, values))
-    return success;
-  const bool field_given = values.count("field") > 0;
-  if (field_given && cut_method != "reeb")
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                             "--field places the meridians of --cut reeb; add --cut reeb");
-  check_outputs({{"OUT", output, "obj"}, {"--svg", svg, "svg"}, {"--json", json_path}, {"--png", png, "png"}},
-                {input});
+}
 
+/// The map options of --weights, --border, --spacing, --power, --alpha, --beta and --solver.
+SMA::Convex_combination_options param_map_options(const Param_request& r)
+{
   SMA::Convex_combination_options map;
-  map.weights = parse_weights(weights);
+  map.weights = parse_weights(r.weights);
   map.border = parse_choice<SMA::Border_shape>(
-      "border", border, {{"circle", SMA::Border_shape::circle}, {"square", SMA::Border_shape::square}});
+      "border", r.border, {{"circle", SMA::Border_shape::circle}, {"square", SMA::Border_shape::square}});
   map.spacing = parse_choice<SMA::Border_spacing>(
-      "spacing", spacing,
+      "spacing", r.spacing,
       {{"arc-length", SMA::Border_spacing::arc_length}, {"uniform", SMA::Border_spacing::uniform}});
-  map.inverse_distance_power = power;
-  map.conformal_alpha = alpha;
-  map.conformal_beta = beta;
-  map.solver = parse_choice<SMA::Linear_solver>("solver", solver,
+  map.inverse_distance_power = r.power;
+  map.conformal_alpha = r.alpha;
+  map.conformal_beta = r.beta;
+  map.solver = parse_choice<SMA::Linear_solver>("solver", r.solver,
                                                 {{"automatic", SMA::Linear_solver::automatic},
                                                  {"direct", SMA::Linear_solver::direct},
                                                  {"iterative", SMA::Linear_solver::iterative}});
-  enum Link { bif, nobif, src, dij };
-  const Link link_choice = parse_choice<Link>(
-      "link", link, {{"bifurcations", bif}, {"no-bifurcations", nobif}, {"source", src}, {"dijkstra", dij}});
+  return map;
+}
 
-  Mesh mesh;
-  read_input_mesh(input, mesh);
-  const auto topology = SMA::topology_summary(mesh);
-  const auto start = std::chrono::steady_clock::now();
+/// The choices of --link.
+enum class Param_link { bifurcations, no_bifurcations, source, dijkstra };
 
-  json report = {{"input", input},
-                 {"output", output},
-                 {"weights", SMA::to_string(map.weights)},
-                 {"border", border},
-                 {"genus", topology.genus},
-                 {"boundaries", topology.boundaries.size()}};
+Param_link param_link_choice(const std::string& link)
+{
+  return parse_choice<Param_link>("link", link,
+                                  {{"bifurcations", Param_link::bifurcations},
+                                   {"no-bifurcations", Param_link::no_bifurcations},
+                                   {"source", Param_link::source},
+                                   {"dijkstra", Param_link::dijkstra}});
+}
+
+/// What each kind of surface hands to the outputs: the positions, the disk(s) and their UVs, the
+/// cut in the layout, the certification and the --png picture.
+struct Param_layout
+{
   Mesh positions, disk;
   std::vector<Point_2> uv;
   std::vector<Mesh::Vertex_index> position_of;
   Cut_sides cut;
-  SMA::Distortion_summary distortion;
   bool bijective = false;
   SMA::IO::Image picture;
-  const bool patch = topology.genus == 0 && topology.components.size() == 1 &&
-                     !topology.boundaries.empty() && cut_method.empty();
-  if (patch && !png.empty())
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                             "--png: pictures are drawn for surfaces cut along a cut graph; add --cut loops");
-  if (!patch) {
-    SMA::Global_parameterization_options global;
-    global.map = map;
-    global.map.progress = sma::progress_bar("param"); // the solve of each chart in turn
-    global.cut.method = parse_choice<SMA::Cut_method>("cut", cut_method.empty() ? "loops" : cut_method,
-                                                      {{"loops", SMA::Cut_method::shortest_loops},
-                                                       {"reeb", SMA::Cut_method::reeb_meridians}});
-    global.cut.shortest_meridian =
-        parse_choice<bool>("meridian", meridian, {{"shortest", true}, {"middle", false}});
-    global.stretch_branches = std::size_t(stretch_branches);
-    if (field_given) {
-      std::string note;
-      // The field's own check would name --source, which is another option here.
-      if ((field.kind == "geodesic" || field.kind == "rings") &&
-          (field.source < 0 || field.source >= long(mesh.number_of_vertices())))
-        throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                                 "--field-source " + std::to_string(field.source) + " is not a vertex index (0 to " +
-                                     std::to_string(long(mesh.number_of_vertices()) - 1) + ")");
-      // The default harmonic field is chosen per component by the library.
-      if (field.kind != "harmonic")
-        global.cut.field = compute_field(mesh, field, note);
-      report["field"] = field.kind;
-      if (!note.empty())
-        report["field_note"] = note;
-    }
-    if (link_choice == dij)
+};
+
+/// The cut of `layout` in its layout, the seam being the edges `seam_edges` of its positions.
+template <class EdgeRange>
+Cut_sides param_cut_sides(const Param_layout& layout, const EdgeRange& seam_edges)
+{
+  std::vector<char> seam(layout.positions.number_of_edges(), 0);
+  for (auto e : seam_edges)
+    seam[std::size_t(e)] = 1;
+  return seam_sides(layout.positions, layout.disk, layout.uv, layout.position_of, seam);
+}
+
+/// The global parameterization options of --cut, --meridian, --stretch-branches, --field and
+/// --link; the field, when given, is computed here.
+SMA::Global_parameterization_options param_global_options(const Mesh& mesh, const Param_request& r,
+                                                          const SMA::Convex_combination_options& map,
+                                                          Param_link link, json& report)
+{
+  SMA::Global_parameterization_options global;
+  global.map = map;
+  global.map.progress = sma::progress_bar("param"); // the solve of each chart in turn
+  global.cut.method = parse_choice<SMA::Cut_method>("cut", r.cut_method.empty() ? "loops" : r.cut_method,
+                                                    {{"loops", SMA::Cut_method::shortest_loops},
+                                                     {"reeb", SMA::Cut_method::reeb_meridians}});
+  global.cut.shortest_meridian = parse_choice<bool>("meridian", r.meridian, {{"shortest", true}, {"middle", false}});
+  global.stretch_branches = std::size_t(r.stretch_branches);
+  if (r.field_given) {
+    std::string note;
+    // The field's own check would name --source, which is another option here.
+    if ((r.field.kind == "geodesic" || r.field.kind == "rings") &&
+        (r.field.source < 0 || r.field.source >= long(mesh.number_of_vertices())))
       throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                               "--link dijkstra joins the boundaries of genus-0 patches only; with --cut use "
-                               "bifurcations, no-bifurcations or source");
-    global.cut.link = link_choice == nobif ? SMA::Boundary_link::no_bifurcations
-                      : link_choice == src ? SMA::Boundary_link::source_point
-                                           : SMA::Boundary_link::tree;
-    const auto r = with_cli_advice([&] { return SMA::parameterize_surface(mesh, global); });
-    bijective = r.bijective;
-    positions = r.cut.mesh;
-    disk = r.disks;
-    uv = r.disk_uv;
-    for (std::size_t i : r.disk_to_mesh)
-      position_of.push_back(Mesh::Vertex_index(Mesh::size_type(i)));
-    std::vector<char> seam(positions.number_of_edges(), 0);
-    for (auto e : r.cut.cut_edges)
-      seam[std::size_t(e)] = 1;
-    cut = seam_sides(positions, disk, uv, position_of, seam);
-    report["cut"] = SMA::to_string(global.cut.method);
-    report["cut_length"] = r.cut.length;
-    report["charts"] = charts_json(r);
-    if (!png.empty())
-      picture = checkerboard_picture(r);
-  } else if (topology.boundaries.size() == 1) {
-    auto uv_map = mesh.add_property_map<Mesh::Vertex_index, Point_2>("v:uv").first;
-    map.progress = sma::progress_bar("param");
-    const auto r = with_cli_advice([&] { return SMA::parameterize_disk(mesh, uv_map, map); });
-    bijective = r.certification.bijective;
-    report["solver"] = r.solver;
-    report["solver_iterations"] = r.solver_iterations;
-    report["negative_weights"] = r.negative_weights;
-    report["shape_preserving_fallback_vertices"] = r.fallback_vertices;
-    positions = mesh;
-    disk = mesh;
-    for (auto v : mesh.vertices()) {
-      uv.push_back(get(uv_map, v));
-      position_of.push_back(v);
-    }
-  } else {
-    SMA::Patch_options patch;
-    patch.map = map;
-    patch.mode = link_choice == nobif ? SMA::Link_mode::no_bifurcations
-                 : link_choice == src ? SMA::Link_mode::source_point
-                                      : SMA::Link_mode::bifurcations;
-    patch.method = link_choice == dij ? SMA::Link_method::dijkstra : SMA::Link_method::straight_segment;
-    patch.dijkstra_lambda = lambda;
-    patch.progress = sma::progress_bar("param");
-    if (source >= 0)
-      patch.source_vertex = std::size_t(source);
-    const auto r = with_cli_advice([&] { return SMA::parameterize_patch(mesh, patch); });
-    bijective = r.bijective;
-    positions = r.refined;
-    disk = r.disk;
-    uv = r.uv;
-    position_of = r.disk_to_refined;
-    std::vector<char> seam(positions.number_of_edges(), 0);
-    for (auto e : r.seam_edges)
-      seam[std::size_t(e)] = 1;
-    cut = seam_sides(positions, disk, uv, position_of, seam);
-    json steps = json::array();
-    for (const auto& s : r.steps)
-      steps.push_back({{"boundaries", s.boundaries},
-                       {"normalized_stretch_L2", s.normalized_stretch_L2},
-                       {"bijective", s.bijective},
-                       {"non_convex_inner_boundaries", s.non_convex_inner_boundaries},
-                       {"link_length", s.link_length},
-                       {"link_method", s.boundaries > 1 ? (s.method == SMA::Link_method::dijkstra
-                                                                ? "dijkstra" : "straight")
-                                                         : ""},
-                       {"fallback_reason", s.fallback_reason}});
-    // A straight link that could not be inserted was replaced by a Dijkstra path: say so.
-    for (std::size_t i = 0; i < r.steps.size(); ++i)
-      if (!r.steps[i].fallback_reason.empty())
-        std::cerr << "sma param: note: link " << i + 1 << " is a shortest path on the surface, not a "
-                  << "straight segment: " << r.steps[i].fallback_reason << "\n";
-    report["link"] = link;
-    report["cut_length"] = r.cut_length;
-    report["links"] = r.links.size();
-    report["inserted_vertices"] = r.inserted_vertices;
-    report["fallback_links"] = r.fallback_links;
-    report["split_chords"] = r.split_chords;
-    report["steps"] = steps;
+                               "--field-source " + std::to_string(r.field.source) + " is not a vertex index (0 to " +
+                                   std::to_string(long(mesh.number_of_vertices()) - 1) + ")");
+    // The default harmonic field is chosen per component by the library.
+    if (r.field.kind != "harmonic")
+      global.cut.field = compute_field(mesh, r.field, note);
+    report["field"] = r.field.kind;
+    if (!note.empty())
+      report["field_note"] = note;
   }
-  auto uv_pm = CGAL::make_property_map(uv);
-  distortion = SMA::distortion_summary(disk, uv_pm);
-  if (!bijective) // a folded map is no parameterization: no file, exit status 2
-    throw SMA::Invalid_input(
-        SMA::Error_kind::bad_parameter,
-        "the " + std::string(SMA::to_string(map.weights)) + " map is not a bijection (" +
-            std::to_string(distortion.flipped_faces) + " flipped and " +
-            std::to_string(distortion.degenerate_uv_faces) + " degenerate faces of " +
-            std::to_string(distortion.faces) + "); no file written" +
-            (map.weights == SMA::Weight_type::harmonic || map.weights == SMA::Weight_type::conformal
-                 ? ": use positive weights (--weights mean-value or shape-preserving)"
-                 : map.border != SMA::Border_shape::circle ? ": use --border circle" : ""));
-  report["bijective"] = bijective;
-  report["vertices"] = disk.number_of_vertices();
-  report["faces"] = disk.number_of_faces();
-  report["distortion"] = distortion_json(distortion);
-  report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  Output_files files; // committed together: a failure leaves none of them
-  write_obj(files.add(output), positions, disk, uv, position_of);
-  if (!svg.empty()) {
+  if (link == Param_link::dijkstra)
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--link dijkstra joins the boundaries of genus-0 patches only; with --cut use "
+                             "bifurcations, no-bifurcations or source");
+  global.cut.link = link == Param_link::no_bifurcations ? SMA::Boundary_link::no_bifurcations
+                    : link == Param_link::source        ? SMA::Boundary_link::source_point
+                                                        : SMA::Boundary_link::tree;
+  return global;
+}
+
+/// Any surface but a genus-0 patch: cut along a cut graph into one disk per component, packed.
+Param_layout param_surface(const Mesh& mesh, const Param_request& r, const SMA::Convex_combination_options& map,
+                           Param_link link, json& report)
+{
+  const auto global = param_global_options(mesh, r, map, link, report);
+  const auto result = with_cli_advice([&] { return SMA::parameterize_surface(mesh, global); });
+  Param_layout layout;
+  layout.bijective = result.bijective;
+  layout.positions = result.cut.mesh;
+  layout.disk = result.disks;
+  layout.uv = result.disk_uv;
+  for (std::size_t i : result.disk_to_mesh)
+    layout.position_of.push_back(Mesh::Vertex_index(Mesh::size_type(i)));
+  layout.cut = param_cut_sides(layout, result.cut.cut_edges);
+  report["cut"] = SMA::to_string(global.cut.method);
+  report["cut_length"] = result.cut.length;
+  report["charts"] = charts_json(result);
+  if (!r.png.empty())
+    layout.picture = checkerboard_picture(result);
+  return layout;
+}
+
+/// A disk: mapped directly onto the convex border.
+Param_layout param_disk(Mesh& mesh, SMA::Convex_combination_options map, json& report)
+{
+  auto uv_map = mesh.add_property_map<Mesh::Vertex_index, Point_2>("v:uv").first;
+  map.progress = sma::progress_bar("param");
+  const auto result = with_cli_advice([&] { return SMA::parameterize_disk(mesh, uv_map, map); });
+  Param_layout layout;
+  layout.bijective = result.certification.bijective;
+  report["solver"] = result.solver;
+  report["solver_iterations"] = result.solver_iterations;
+  report["negative_weights"] = result.negative_weights;
+  report["shape_preserving_fallback_vertices"] = result.fallback_vertices;
+  layout.positions = mesh;
+  layout.disk = mesh;
+  for (auto v : mesh.vertices()) {
+    layout.uv.push_back(get(uv_map, v));
+    layout.position_of.push_back(v);
+  }
+  return layout;
+}
+
+/// The steps of a patch cut open by link paths, for the JSON report.
+json param_steps_json(const SMA::Patch_parameterization<Kernel>& result)
+{
+  json steps = json::array();
+  for (const auto& s : result.steps)
+    steps.push_back({{"boundaries", s.boundaries},
+                     {"normalized_stretch_L2", s.normalized_stretch_L2},
+                     {"bijective", s.bijective},
+                     {"non_convex_inner_boundaries", s.non_convex_inner_boundaries},
+                     {"link_length", s.link_length},
+                     {"link_method", s.boundaries > 1 ? (s.method == SMA::Link_method::dijkstra ? "dijkstra" : "straight")
+                                                      : ""},
+                     {"fallback_reason", s.fallback_reason}});
+  return steps;
+}
+
+/// A genus-0 patch with several boundaries: cut open into a disk by link paths (--link).
+Param_layout param_patch(const Mesh& mesh, const Param_request& r, const SMA::Convex_combination_options& map,
+                         Param_link link, json& report)
+{
+  SMA::Patch_options patch;
+  patch.map = map;
+  patch.mode = link == Param_link::no_bifurcations ? SMA::Link_mode::no_bifurcations
+               : link == Param_link::source        ? SMA::Link_mode::source_point
+                                                   : SMA::Link_mode::bifurcations;
+  patch.method = link == Param_link::dijkstra ? SMA::Link_method::dijkstra : SMA::Link_method::straight_segment;
+  patch.dijkstra_lambda = r.lambda;
+  patch.progress = sma::progress_bar("param");
+  if (r.source >= 0)
+    patch.source_vertex = std::size_t(r.source);
+  const auto result = with_cli_advice([&] { return SMA::parameterize_patch(mesh, patch); });
+  Param_layout layout;
+  layout.bijective = result.bijective;
+  layout.positions = result.refined;
+  layout.disk = result.disk;
+  layout.uv = result.uv;
+  layout.position_of = result.disk_to_refined;
+  layout.cut = param_cut_sides(layout, result.seam_edges);
+  // A straight link that could not be inserted was replaced by a Dijkstra path: say so.
+  for (std::size_t i = 0; i < result.steps.size(); ++i)
+    if (!result.steps[i].fallback_reason.empty())
+      std::cerr << "sma param: note: link " << i + 1 << " is a shortest path on the surface, not a "
+                << "straight segment: " << result.steps[i].fallback_reason << "\n";
+  report["link"] = r.link;
+  report["cut_length"] = result.cut_length;
+  report["links"] = result.links.size();
+  report["inserted_vertices"] = result.inserted_vertices;
+  report["fallback_links"] = result.fallback_links;
+  report["split_chords"] = result.split_chords;
+  report["steps"] = param_steps_json(result);
+  return layout;
+}
+
+/// A folded map is no parameterization: no file, exit status 2, with the options that help.
+void check_param_bijective(const Param_layout& layout, const SMA::Distortion_summary& distortion,
+                           const SMA::Convex_combination_options& map)
+{
+  if (layout.bijective)
+    return;
+  throw SMA::Invalid_input(
+      SMA::Error_kind::bad_parameter,
+      "the " + std::string(SMA::to_string(map.weights)) + " map is not a bijection (" +
+          std::to_string(distortion.flipped_faces) + " flipped and " + std::to_string(distortion.degenerate_uv_faces) +
+          " degenerate faces of " + std::to_string(distortion.faces) + "); no file written" +
+          (map.weights == SMA::Weight_type::harmonic || map.weights == SMA::Weight_type::conformal
+               ? ": use positive weights (--weights mean-value or shape-preserving)"
+           : map.border != SMA::Border_shape::circle ? ": use --border circle"
+                                                     : ""));
+}
+
+/// The OBJ and the --svg, --json and --png files, committed together: a failure leaves none.
+void write_param_outputs(const Param_request& r, const Param_layout& layout, const SMA::Distortion_summary& distortion,
+                         SMA::Weight_type weights, const json& report)
+{
+  Output_files files;
+  write_obj(files.add(r.output), layout.positions, layout.disk, layout.uv, layout.position_of);
+  if (!r.svg.empty()) {
+    auto uv_pm = CGAL::make_property_map(layout.uv);
     SMA::IO::Svg_layout_options svg_options;
-    svg_options.draw_edges = disk.number_of_faces() < 50000;
-    svg_options.title = std::string(SMA::to_string(map.weights)) + ", faces coloured by L2 stretch" +
-                        (cut.segments.empty() ? "" : ", glued sides of the cut in one colour");
-    svg_options.highlighted_colors = cut.colors;
+    svg_options.draw_edges = layout.disk.number_of_faces() < 50000;
+    svg_options.title = std::string(SMA::to_string(weights)) + ", faces coloured by L2 stretch" +
+                        (layout.cut.segments.empty() ? "" : ", glued sides of the cut in one colour");
+    svg_options.highlighted_colors = layout.cut.colors;
     svg_options.value_name = "normalised L2 stretch";
-    svg_options.boundary_width = cut.segments.empty() ? svg_options.boundary_width : 2.5;
-    SMA::IO::write_svg_layout(files.add(svg), disk, uv_pm, face_stretch(disk, uv_pm, distortion), cut.segments,
-                              svg_options);
+    svg_options.boundary_width = layout.cut.segments.empty() ? svg_options.boundary_width : 2.5;
+    SMA::IO::write_svg_layout(files.add(r.svg), layout.disk, uv_pm, face_stretch(layout.disk, uv_pm, distortion),
+                              layout.cut.segments, svg_options);
   }
-  if (!json_path.empty())
-    files.add_json(json_path, report);
-  if (!png.empty()) {
-    const auto bytes = SMA::IO::encode_png(picture);
-    files.add_bytes(png, bytes);
+  if (!r.json_path.empty())
+    files.add_json(r.json_path, report);
+  if (!r.png.empty()) {
+    const auto bytes = SMA::IO::encode_png(layout.picture);
+    files.add_bytes(r.png, bytes);
   }
   files.commit();
+}
+
+} // namespace
+
+int run_param(const Arguments& args)
+{
+  namespace po = boost::program_options;
+  po::options_description options("options");
+  Param_request r;
+  add_param_options(options, r);
+  po::positional_options_description positional;
+  positional.add("input", 1).add("output", 1);
+  po::variables_map values;
+  if (!parse_arguments("param", param_usage, args, options, positional, values))
+    return success;
+  r.field_given = values.count("field") > 0;
+  if (r.field_given && r.cut_method != "reeb")
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--field places the meridians of --cut reeb; add --cut reeb");
+  check_outputs({{"OUT", r.output, "obj"}, {"--svg", r.svg, "svg"}, {"--json", r.json_path}, {"--png", r.png, "png"}},
+                {r.input});
+  const SMA::Convex_combination_options map = param_map_options(r);
+  const Param_link link = param_link_choice(r.link);
+
+  Mesh mesh;
+  read_input_mesh(r.input, mesh);
+  const auto topology = SMA::topology_summary(mesh);
+  const auto start = std::chrono::steady_clock::now();
+  json report = {{"input", r.input},
+                 {"output", r.output},
+                 {"weights", SMA::to_string(map.weights)},
+                 {"border", r.border},
+                 {"genus", topology.genus},
+                 {"boundaries", topology.boundaries.size()}};
+  const bool patch = topology.genus == 0 && topology.components.size() == 1 && !topology.boundaries.empty() &&
+                     r.cut_method.empty();
+  if (patch && !r.png.empty())
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--png: pictures are drawn for surfaces cut along a cut graph; add --cut loops");
+  const Param_layout layout = !patch                          ? param_surface(mesh, r, map, link, report)
+                              : topology.boundaries.size() == 1 ? param_disk(mesh, map, report)
+                                                                : param_patch(mesh, r, map, link, report);
+  const SMA::Distortion_summary distortion = SMA::distortion_summary(layout.disk, CGAL::make_property_map(layout.uv));
+  check_param_bijective(layout, distortion, map);
+  report["bijective"] = layout.bijective;
+  report["vertices"] = layout.disk.number_of_vertices();
+  report["faces"] = layout.disk.number_of_faces();
+  report["distortion"] = distortion_json(distortion);
+  report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_param_outputs(r, layout, distortion, map.weights, report);
   print_json(report);
   return success;
 }

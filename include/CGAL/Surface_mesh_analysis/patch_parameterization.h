@@ -366,6 +366,279 @@ dijkstra_step(const Refined_mesh<K>& r, const Cut_mesh<K>& d,
   return link;
 }
 
+// The steps of parameterize_patch().
+
+/// Checks the options that `check_patch()` does not see: the border shape and the Dijkstra lambda.
+inline void check_patch_options(const Patch_options& options, const char* caller)
+{
+  if (options.map.border == Border_shape::given)
+    throw_hinted_error(Error_kind::bad_parameter,
+                       "Border_shape::given is not available for patches: use circle, square "
+                       "or polygon", caller,
+                       ": the border UVs cannot be given, the outer boundary of the cut "
+                       "surface changes with every cut");
+  if (!(options.dijkstra_lambda >= 0 && options.dijkstra_lambda <= 1))
+    throw_input_error(Error_kind::bad_parameter, caller, ": dijkstra_lambda = ", options.dijkstra_lambda,
+                      " is not in [0, 1]");
+}
+
+/// Copies the input into the refined mesh R (with its properties); returns the vertex of R of
+/// each input vertex index.
+template <class K, class TriangleMesh, class VertexPointMap, class VertexIndexMap, class FaceIndexMap>
+std::vector<typename Refined_mesh<K>::vertex_descriptor>
+copy_into_refined_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
+                       Refined_mesh<K>& r)
+{
+  r.init_properties();
+  std::vector<typename Refined_mesh<K>::vertex_descriptor> to_r(num_vertices(tm));
+  for (auto v : vertices(tm))
+    to_r[get(vim, v)] = r.mesh.add_vertex(get(vpm, v));
+  for (auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    const auto nf = r.mesh.add_face(to_r[get(vim, source(h, tm))], to_r[get(vim, target(h, tm))],
+                                    to_r[get(vim, target(next(h, tm), tm))]);
+    r.origin[nf] = get(fim, f);
+  }
+  return to_r;
+}
+
+/// The vertex of `tm` of index `index`, or the null vertex.
+template <class TriangleMesh, class VertexIndexMap>
+typename boost::graph_traits<TriangleMesh>::vertex_descriptor
+vertex_of_index(const TriangleMesh& tm, VertexIndexMap vim, std::size_t index)
+{
+  for (auto v : vertices(tm))
+    if (get(vim, v) == index)
+      return v;
+  return boost::graph_traits<TriangleMesh>::null_vertex();
+}
+
+/// The index of the outer boundary of a patch: that of the source vertex (`Link_mode::source_point`),
+/// `Patch_options::outer_boundary` when set, otherwise the longest boundary.
+template <class TriangleMesh>
+std::size_t choose_outer_boundary(const TriangleMesh& tm, const Topology_summary<TriangleMesh>& summary,
+                                  const Patch_options& options,
+                                  typename boost::graph_traits<TriangleMesh>::vertex_descriptor source_in,
+                                  const char* caller)
+{
+  const auto& boundaries = summary.boundaries;
+  if (options.mode == Link_mode::source_point) {
+    if (source_in == boost::graph_traits<TriangleMesh>::null_vertex())
+      throw_input_error(Error_kind::bad_parameter, caller, ": the source vertex ",
+                        options.source_vertex == std::size_t(-1)
+                            ? std::string("is not set")
+                            : std::to_string(options.source_vertex) + " is not a vertex of the patch");
+    std::size_t outer = boundaries.size();
+    for (std::size_t l = 0; l < boundaries.size(); ++l)
+      for (auto h : boundaries[l].halfedges)
+        if (source(h, tm) == source_in)
+          outer = l;
+    if (outer == boundaries.size())
+      throw_input_error(Error_kind::bad_parameter, caller, ": the source vertex ", options.source_vertex,
+                        " is not on a boundary of the patch");
+    return outer;
+  }
+  if (options.outer_boundary != std::size_t(-1)) {
+    if (options.outer_boundary >= boundaries.size())
+      throw_input_error(Error_kind::bad_parameter, caller, ": outer_boundary = ", options.outer_boundary,
+                        " but the patch has ", boundaries.size(), " boundaries");
+    return options.outer_boundary;
+  }
+  std::size_t outer = 0;
+  for (std::size_t l = 1; l < boundaries.size(); ++l)
+    if (boundaries[l].length > boundaries[outer].length)
+      outer = l;
+  return outer;
+}
+
+/// Marks the edges of R on the input boundary `loop` as the outer boundary.
+template <class K, class TriangleMesh, class VertexIndexMap, class Loop>
+void mark_outer_boundary(const TriangleMesh& tm, VertexIndexMap vim, const Loop& loop,
+                         const std::vector<typename Refined_mesh<K>::vertex_descriptor>& to_r, Refined_mesh<K>& r)
+{
+  for (auto h : loop) {
+    const auto hr = r.mesh.halfedge(to_r[get(vim, source(h, tm))], to_r[get(vim, target(h, tm))]);
+    r.outer[r.mesh.edge(hr)] = true;
+  }
+}
+
+/// The cut surface D of one step: its border loops, the outer one, and the UVs with the outer
+/// loop placed on the domain.
+template <class K>
+struct Cut_surface
+{
+  Cut_mesh<K> d;
+  std::vector<std::vector<typename Refined_mesh<K>::halfedge_descriptor>> loops;
+  std::size_t outer = 0;
+  std::vector<Uv> uv;
+};
+
+/// Cuts R open along its seams into `c.d` and finds its loops; the outer loop is the one on a
+/// seam or on the outer boundary of R.
+template <class K>
+void cut_along_seams(const Refined_mesh<K>& r, Cut_surface<K>& c)
+{
+  c.d = cut_refined_mesh(r);
+  const auto dsum = Surface_mesh_analysis::topology_summary(c.d.mesh);
+  c.loops.clear();
+  c.outer = dsum.boundaries.size();
+  for (std::size_t l = 0; l < dsum.boundaries.size(); ++l) {
+    c.loops.push_back(dsum.boundaries[l].halfedges);
+    for (auto b : c.loops.back()) {
+      const auto hr = refined_halfedge(r, c.d, c.d.mesh.opposite(b));
+      if (r.seam[r.mesh.edge(hr)] || r.outer[r.mesh.edge(hr)])
+        c.outer = l;
+    }
+  }
+  if (c.outer == dsum.boundaries.size() || dsum.genus != 0 || dsum.components.size() != 1)
+    throw Internal_error("parameterize_patch: the cut surface lost its outer boundary");
+}
+
+/// The cut surface of R with its outer loop on the domain. On a polygon, interior edges joining
+/// two outer border vertices that no corner placement keeps off one side are split at their
+/// midpoints in R (the surface does not change; `split_count` counts them), and the cut surface
+/// is rebuilt.
+template <class K>
+Cut_surface<K> cut_surface_on_domain(Refined_mesh<K>& r, const Convex_combination_options& map,
+                                     const char* caller, std::size_t& split_count)
+{
+  using Rvertex = typename Refined_mesh<K>::vertex_descriptor;
+  Cut_surface<K> c;
+  for (int attempt = 0;; ++attempt) {
+    cut_along_seams(r, c);
+    c.uv.assign(c.d.mesh.number_of_vertices(), Uv{0., 0.});
+    std::vector<typename Refined_mesh<K>::halfedge_descriptor> chords;
+    if (place_border(c.d.mesh, get(CGAL::vertex_point, c.d.mesh), get(CGAL::vertex_index, c.d.mesh),
+                     CGAL::Constant_property_map<Rvertex, typename K::Point_2>(typename K::Point_2(0, 0)),
+                     c.loops[c.outer], map, c.uv, caller, &chords))
+      return c;
+    if (attempt > 0)
+      throw Internal_error("parameterize_patch: border chords remain after their split");
+    split_count += split_chords(r, c.d, chords);
+  }
+}
+
+/// The map of one step (Proposition 15): the outer loop fixed, the rest solved; the UVs are
+/// copied to the corners of R and returned by vertex of D.
+template <class K>
+std::vector<typename K::Point_2> map_cut_surface(Refined_mesh<K>& r, Cut_surface<K>& c,
+                                                 const Convex_combination_options& map, const char* caller)
+{
+  const auto& D = c.d.mesh;
+  std::vector<char> fixed(D.number_of_vertices(), 0);
+  for (auto b : c.loops[c.outer])
+    fixed[std::size_t(D.source(b))] = 1;
+  solve_convex_combination(D, get(CGAL::vertex_point, D), get(CGAL::vertex_index, D), fixed, c.uv, map, caller);
+  std::vector<typename K::Point_2> duv(c.uv.size());
+  for (std::size_t i = 0; i < c.uv.size(); ++i)
+    duv[i] = typename K::Point_2(c.uv[i][0], c.uv[i][1]);
+  for (auto h : r.mesh.halfedges())
+    if (!r.mesh.is_border(h))
+      r.corner_uv[h] = duv[std::size_t(c.d.corner_vertex[std::size_t(h)])];
+  return duv;
+}
+
+/// The quality of the map of one step: the record's boundaries, reflex inner loops, bijectivity
+/// and stretch, with the certificate and the distortion the link search needs.
+template <class K>
+struct Step_quality
+{
+  Patch_step record;
+  Bijectivity_report<typename Cut_mesh<K>::Mesh> certification;
+  Distortion_summary distortion;
+};
+
+template <class K>
+Step_quality<K> assess_step_map(const Cut_surface<K>& c, const std::vector<typename K::Point_2>& duv)
+{
+  const auto& D = c.d.mesh;
+  auto duv_map = CGAL::make_property_map(duv);
+  Step_quality<K> q;
+  q.record.boundaries = c.loops.size();
+  const auto uv_of = [&](typename Refined_mesh<K>::vertex_descriptor v) { return duv[std::size_t(v)]; };
+  q.record.non_convex_inner_boundaries = count_non_convex_loops(D, uv_of, c.loops, c.outer);
+  q.certification = Surface_mesh_analysis::certify_bijectivity(D, duv_map);
+  q.record.bijective = q.certification.bijective;
+  q.distortion = Surface_mesh_analysis::distortion_summary(D, duv_map);
+  q.record.normalized_stretch_L2 = q.distortion.normalized_stretch_L2;
+  return q;
+}
+
+/// The 3D length of the polyline through the vertices `vs` of `mesh`.
+template <class Mesh>
+double polyline_length(const Mesh& mesh, const std::vector<typename Mesh::Vertex_index>& vs)
+{
+  double length = 0;
+  for (std::size_t i = 0; i + 1 < vs.size(); ++i)
+    length += std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(vs[i]), mesh.point(vs[i + 1]))));
+  return length;
+}
+
+/// The link of one step, inserted into R and marked as seam: a straight segment when asked for
+/// and possible, a Dijkstra path otherwise (`q.record` says which and why; `fallback_links`
+/// counts the fallbacks). Fills the record's link lengths and returns the link's vertices.
+template <class K>
+std::vector<typename Refined_mesh<K>::vertex_descriptor>
+link_step(Refined_mesh<K>& r, const Cut_surface<K>& c, const Patch_options& options,
+          typename Refined_mesh<K>::vertex_descriptor source_r, Step_quality<K>& q,
+          std::vector<std::vector<typename Refined_mesh<K>::vertex_descriptor>>& link_vertices,
+          std::size_t& fallback_links)
+{
+  std::vector<typename Refined_mesh<K>::vertex_descriptor> link;
+  Patch_step& record = q.record;
+  record.method = options.method;
+  if (options.method == Link_method::straight_segment) {
+    record.fallback_reason = straight_link(r, c.d, c.uv, c.loops, c.outer, options.mode, source_r, q.certification,
+                                           link_vertices, link, record.link_uv_length);
+    if (!record.fallback_reason.empty()) {
+      record.method = Link_method::dijkstra;
+      ++fallback_links;
+    }
+  }
+  if (record.method == Link_method::dijkstra) {
+    link = dijkstra_step(r, c.d, c.loops, c.outer, options.mode, source_r, options.dijkstra_lambda, q.distortion);
+    for (std::size_t i = 0; i + 1 < link.size(); ++i)
+      r.seam[r.mesh.edge(r.mesh.halfedge(link[i], link[i + 1]))] = true;
+  }
+  record.link_length = polyline_length(r.mesh, link);
+  return link;
+}
+
+/// The outputs of parameterize_patch() from R and the links: inserted vertices, face origins,
+/// seam edges and cut length, link paths; R's properties are removed and R moved into `result`.
+template <class K>
+void finish_patch_result(Refined_mesh<K>& r,
+                         const std::vector<std::vector<typename Refined_mesh<K>::vertex_descriptor>>& link_vertices,
+                         std::size_t initial_vertices, Patch_parameterization<K>& result)
+{
+  result.inserted_vertices = r.mesh.number_of_vertices() - initial_vertices;
+  result.face_origin.resize(r.mesh.number_of_faces());
+  for (auto f : r.mesh.faces())
+    result.face_origin[std::size_t(f)] = r.origin[f];
+  for (auto e : r.mesh.edges())
+    if (r.seam[e]) {
+      result.seam_edges.push_back(e);
+      result.cut_length += std::sqrt(CGAL::to_double(
+          CGAL::squared_distance(r.mesh.point(r.mesh.vertex(e, 0)), r.mesh.point(r.mesh.vertex(e, 1)))));
+    }
+  for (const auto& vs : link_vertices) {
+    typename Patch_parameterization<K>::Link_path path;
+    path.vertices = vs;
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      path.polyline.push_back(r.mesh.point(vs[i]));
+      if (i + 1 < vs.size())
+        path.halfedges.push_back(r.mesh.halfedge(vs[i], vs[i + 1]));
+    }
+    path.length = polyline_length(r.mesh, vs);
+    result.links.push_back(path);
+  }
+  r.mesh.remove_property_map(r.corner_uv);
+  r.mesh.remove_property_map(r.seam);
+  r.mesh.remove_property_map(r.outer);
+  r.mesh.remove_property_map(r.origin);
+  result.refined = std::move(r.mesh);
+}
+
 } // namespace parameterization
 } // namespace internal
 
@@ -510,76 +783,21 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
   using Result = Patch_parameterization<K>;
   using Mesh = typename Result::Mesh;
   using Rvertex = typename Mesh::Vertex_index;
-  using Rhalfedge = typename Mesh::Halfedge_index;
-  using Point_2 = typename K::Point_2;
   const char* caller = "parameterize_patch";
 
   const auto summary = P::check_patch(tm, caller, options.map.weights, np);
-  if (options.map.border == Border_shape::given)
-    P::throw_hinted_error(Error_kind::bad_parameter,
-                          "Border_shape::given is not available for patches: use circle, square "
-                          "or polygon", caller,
-                          ": the border UVs cannot be given, the outer boundary of the cut "
-                          "surface changes with every cut");
-  if (!(options.dijkstra_lambda >= 0 && options.dijkstra_lambda <= 1))
-    internal::throw_input_error(Error_kind::bad_parameter, caller, ": dijkstra_lambda = ",
-                                options.dijkstra_lambda, " is not in [0, 1]");
-  auto vpm = internal::vertex_point_map(tm, np);
+  P::check_patch_options(options, caller);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  auto fim = CGAL::get_initialized_face_index_map(tm, np);
 
-  // The refined mesh R starts as a copy of the input.
+  // The refined mesh R starts as a copy of the input, its outer boundary marked.
   P::Refined_mesh<K> r;
-  r.init_properties();
-  std::vector<Rvertex> to_r(num_vertices(tm));
-  typename boost::graph_traits<TriangleMesh>::vertex_descriptor source_in =
-      boost::graph_traits<TriangleMesh>::null_vertex();
-  for (auto v : vertices(tm)) {
-    to_r[get(vim, v)] = r.mesh.add_vertex(get(vpm, v));
-    if (get(vim, v) == options.source_vertex)
-      source_in = v;
-  }
-  for (auto f : faces(tm)) {
-    const auto h = halfedge(f, tm);
-    const auto nf = r.mesh.add_face(to_r[get(vim, source(h, tm))], to_r[get(vim, target(h, tm))],
-                                    to_r[get(vim, target(next(h, tm), tm))]);
-    r.origin[nf] = get(fim, f);
-  }
-
-  // The outer boundary.
-  std::size_t outer = 0;
-  if (options.mode == Link_mode::source_point) {
-    if (source_in == boost::graph_traits<TriangleMesh>::null_vertex())
-      internal::throw_input_error(Error_kind::bad_parameter, caller, ": the source vertex ",
-                                  options.source_vertex == std::size_t(-1)
-                                      ? std::string("is not set")
-                                      : std::to_string(options.source_vertex) + " is not a vertex of the patch");
-    outer = summary.boundaries.size();
-    for (std::size_t l = 0; l < summary.boundaries.size(); ++l)
-      for (auto h : summary.boundaries[l].halfedges)
-        if (source(h, tm) == source_in)
-          outer = l;
-    if (outer == summary.boundaries.size())
-      internal::throw_input_error(Error_kind::bad_parameter, caller, ": the source vertex ",
-                                  options.source_vertex, " is not on a boundary of the patch");
-  } else if (options.outer_boundary != std::size_t(-1)) {
-    if (options.outer_boundary >= summary.boundaries.size())
-      internal::throw_input_error(Error_kind::bad_parameter, caller, ": outer_boundary = ",
-                                  options.outer_boundary, " but the patch has ",
-                                  summary.boundaries.size(), " boundaries");
-    outer = options.outer_boundary;
-  } else {
-    for (std::size_t l = 1; l < summary.boundaries.size(); ++l)
-      if (summary.boundaries[l].length > summary.boundaries[outer].length)
-        outer = l;
-  }
-  for (auto h : summary.boundaries[outer].halfedges) {
-    const Rhalfedge hr = r.mesh.halfedge(to_r[get(vim, source(h, tm))], to_r[get(vim, target(h, tm))]);
-    r.outer[r.mesh.edge(hr)] = true;
-  }
+  const std::vector<Rvertex> to_r = P::copy_into_refined_mesh(
+      tm, internal::vertex_point_map(tm, np), vim, CGAL::get_initialized_face_index_map(tm, np), r);
+  const auto source_in = P::vertex_of_index(tm, vim, options.source_vertex);
+  const std::size_t outer = P::choose_outer_boundary(tm, summary, options, source_in, caller);
+  P::mark_outer_boundary(tm, vim, summary.boundaries[outer].halfedges, to_r, r);
   const Rvertex source_r =
-      source_in == boost::graph_traits<TriangleMesh>::null_vertex() ? Mesh::null_vertex()
-                                                                    : to_r[get(vim, source_in)];
+      source_in == boost::graph_traits<TriangleMesh>::null_vertex() ? Mesh::null_vertex() : to_r[get(vim, source_in)];
 
   Result result;
   std::vector<std::vector<Rvertex>> link_vertices;
@@ -590,128 +808,24 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
   for (std::size_t step = 0;; ++step) {
     if (step > max_steps)
       throw Internal_error("parameterize_patch: the cut does not reduce the boundaries");
-    P::Cut_mesh<K> d;
-    std::vector<std::vector<Rhalfedge>> loops;
-    std::size_t douter = 0;
-    std::vector<P::Uv> uv;
-    // The cut surface and its border on the domain. On a polygon, interior edges joining two
-    // outer border vertices that no corner placement keeps off one side are split at their
-    // midpoints in R (the surface does not change), and the cut surface is rebuilt.
-    for (int attempt = 0;; ++attempt) {
-      d = P::cut_refined_mesh(r);
-      const auto dsum = topology_summary(d.mesh);
-      loops.clear();
-      douter = dsum.boundaries.size();
-      for (std::size_t l = 0; l < dsum.boundaries.size(); ++l) {
-        loops.push_back(dsum.boundaries[l].halfedges);
-        for (Rhalfedge b : loops.back()) {
-          const Rhalfedge hr = P::refined_halfedge(r, d, d.mesh.opposite(b));
-          if (r.seam[r.mesh.edge(hr)] || r.outer[r.mesh.edge(hr)])
-            douter = l;
-        }
-      }
-      if (douter == dsum.boundaries.size() || dsum.genus != 0 || dsum.components.size() != 1)
-        throw Internal_error("parameterize_patch: the cut surface lost its outer boundary");
-      uv.assign(d.mesh.number_of_vertices(), P::Uv{0., 0.});
-      std::vector<Rhalfedge> chords;
-      if (P::place_border(d.mesh, get(CGAL::vertex_point, d.mesh), get(CGAL::vertex_index, d.mesh),
-                          CGAL::Constant_property_map<Rvertex, Point_2>(Point_2(0, 0)),
-                          loops[douter], options.map, uv, caller, &chords))
-        break;
-      if (attempt > 0)
-        throw Internal_error("parameterize_patch: border chords remain after their split");
-      result.split_chords += P::split_chords(r, d, chords);
-    }
-    const Mesh& D = d.mesh;
-
-    // The map of this step (Proposition 15); the last one is the disk map.
-    std::vector<char> fixed(D.number_of_vertices(), 0);
-    for (Rhalfedge b : loops[douter])
-      fixed[std::size_t(D.source(b))] = 1;
-    P::solve_convex_combination(D, get(CGAL::vertex_point, D), get(CGAL::vertex_index, D), fixed,
-                                uv, options.map, caller);
-    std::vector<Point_2> duv(uv.size());
-    for (std::size_t i = 0; i < uv.size(); ++i)
-      duv[i] = Point_2(uv[i][0], uv[i][1]);
-    auto duv_map = CGAL::make_property_map(duv);
-    for (auto h : r.mesh.halfedges())
-      if (!r.mesh.is_border(h))
-        r.corner_uv[h] = duv[std::size_t(d.corner_vertex[std::size_t(h)])];
-
-    Patch_step record;
-    record.boundaries = loops.size();
-    const auto uv_of = [&](Rvertex v) { return duv[std::size_t(v)]; };
-    record.non_convex_inner_boundaries = P::count_non_convex_loops(D, uv_of, loops, douter);
-    const auto certification = certify_bijectivity(D, duv_map);
-    record.bijective = certification.bijective;
-    const Distortion_summary distortion = distortion_summary(D, duv_map);
-    record.normalized_stretch_L2 = distortion.normalized_stretch_L2;
-
-    if (loops.size() == 1) {
-      result.steps.push_back(record);
-      result.distortion = distortion;
-      result.bijective = certification.bijective;
+    P::Cut_surface<K> c = P::cut_surface_on_domain(r, options.map, caller, result.split_chords);
+    const std::vector<typename K::Point_2> duv = P::map_cut_surface(r, c, options.map, caller);
+    P::Step_quality<K> q = P::assess_step_map(c, duv);
+    if (c.loops.size() == 1) { // the last map: the disk
+      result.steps.push_back(q.record);
+      result.distortion = q.distortion;
+      result.bijective = q.certification.bijective;
       result.uv = duv;
-      result.disk_to_refined = d.to_refined;
-      result.disk = D;
+      result.disk_to_refined = c.d.to_refined;
+      result.disk = c.d.mesh;
       break;
     }
     progress.advance();
-
-    std::vector<Rvertex> link;
-    record.method = options.method;
-    if (options.method == Link_method::straight_segment) {
-      record.fallback_reason = P::straight_link(r, d, uv, loops, douter, options.mode, source_r,
-                                                certification, link_vertices, link,
-                                                record.link_uv_length);
-      if (!record.fallback_reason.empty()) {
-        record.method = Link_method::dijkstra;
-        ++result.fallback_links;
-      }
-    }
-    if (record.method == Link_method::dijkstra) {
-      link = P::dijkstra_step(r, d, loops, douter, options.mode, source_r,
-                              options.dijkstra_lambda, distortion);
-      for (std::size_t i = 0; i + 1 < link.size(); ++i)
-        r.seam[r.mesh.edge(r.mesh.halfedge(link[i], link[i + 1]))] = true;
-    }
-    double length = 0;
-    for (std::size_t i = 0; i + 1 < link.size(); ++i)
-      length += std::sqrt(CGAL::to_double(
-          CGAL::squared_distance(r.mesh.point(link[i]), r.mesh.point(link[i + 1]))));
-    record.link_length = length;
-    result.steps.push_back(record);
-    link_vertices.push_back(link);
+    auto link = P::link_step(r, c, options, source_r, q, link_vertices, result.fallback_links);
+    result.steps.push_back(q.record);
+    link_vertices.push_back(std::move(link));
   }
-  // Outputs.
-  result.inserted_vertices = r.mesh.number_of_vertices() - initial_vertices;
-  result.face_origin.resize(r.mesh.number_of_faces());
-  for (auto f : r.mesh.faces())
-    result.face_origin[std::size_t(f)] = r.origin[f];
-  for (auto e : r.mesh.edges())
-    if (r.seam[e]) {
-      result.seam_edges.push_back(e);
-      result.cut_length += std::sqrt(CGAL::to_double(CGAL::squared_distance(
-          r.mesh.point(r.mesh.vertex(e, 0)), r.mesh.point(r.mesh.vertex(e, 1)))));
-    }
-  for (const auto& vs : link_vertices) {
-    typename Result::Link_path path;
-    path.vertices = vs;
-    for (std::size_t i = 0; i < vs.size(); ++i) {
-      path.polyline.push_back(r.mesh.point(vs[i]));
-      if (i + 1 < vs.size()) {
-        path.halfedges.push_back(r.mesh.halfedge(vs[i], vs[i + 1]));
-        path.length += std::sqrt(CGAL::to_double(
-            CGAL::squared_distance(r.mesh.point(vs[i]), r.mesh.point(vs[i + 1]))));
-      }
-    }
-    result.links.push_back(path);
-  }
-  r.mesh.remove_property_map(r.corner_uv);
-  r.mesh.remove_property_map(r.seam);
-  r.mesh.remove_property_map(r.outer);
-  r.mesh.remove_property_map(r.origin);
-  result.refined = std::move(r.mesh);
+  P::finish_patch_result(r, link_vertices, initial_vertices, result);
   progress.finish();
   return result;
 }
