@@ -522,8 +522,7 @@ private:
   // length later, and they are then in cache), and its vertex records `prefetch_distance` pops
   // before its own (reading its corners, which the first stage brought in). The traversal waits
   // on these loads more than on its arithmetic (perf: the samples sit at the loads of corners,
-  // vertex words and face words). A prefetch at pop time alone, tried before, was 1–2 % slower:
-  // reading the corners of a face 8 pops ahead then missed the cache itself.
+  // vertex words and face words); prefetching at pop time alone would miss on the corners.
   static constexpr std::size_t prefetch_distance = 8;
   void prefetch_corners(Index f) const
   {
