@@ -169,8 +169,9 @@ std::size_t number_of_halfedges_in_use(const PolygonMesh& pm)
 ///
 /// Two walks at a time. Each step of a walk loads the record of the halfedge the previous step
 /// found, so that one walk is a chain of dependent loads that keeps the processor waiting; two
-/// vertices' walks interleaved give it two independent chains. A walk that does not come back to its first halfedge
-/// (a corrupt `next`) is stopped once more halfedges were seen than the mesh has.
+/// vertices' walks interleaved give it two independent chains. A walk that does not come back to
+/// its first halfedge (a corrupt `next`) is stopped once more halfedges were seen than the mesh
+/// has.
 template <bool also_triangles = false, class PolygonMesh>
 bool is_quickly_seen_manifold(const PolygonMesh& pm)
 {
