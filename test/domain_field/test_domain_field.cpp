@@ -1,6 +1,6 @@
 #include <boost/test/unit_test.hpp>
 
-#include "test_data.h"
+#include "data_mesh.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/domain_field.h>
@@ -147,12 +147,7 @@ Analysis analyze(const Mesh& m, const std::vector<double>& f, int levels = 8)
   return a;
 }
 
-Mesh read(const std::string& name)
-{
-  Mesh m;
-  SMA::IO::read_surface_mesh(sma_test::data_path(name), m);
-  return m;
-}
+Mesh read(const std::string& name) { return sma_test::read_data_mesh<Mesh>(name); }
 
 } // namespace domain_field_test
 

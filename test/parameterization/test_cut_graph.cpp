@@ -4,7 +4,7 @@
 
 #include <boost/test/unit_test.hpp>
 
-#include "../common/test_data.h"
+#include "../common/data_mesh.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/global_parameterization.h>
@@ -34,12 +34,7 @@ using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
 namespace {
 
-Mesh read(const std::string& name)
-{
-  Mesh m;
-  SMA::IO::read_surface_mesh(sma_test::data_path(name), m);
-  return m;
-}
+Mesh read(const std::string& name) { return sma_test::read_data_mesh<Mesh>(name); }
 
 /// Independent check of a cut: the surface cut along it, counted by hand (V' = vertex fans
 /// between cut/border edges, E' = E + cut edges, F' = F) has chi = 1 per component and the

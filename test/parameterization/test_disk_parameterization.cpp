@@ -5,7 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "param_test_meshes.h"
-#include "test_data.h"
+#include "data_mesh.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
@@ -39,12 +39,7 @@ namespace {
 
 Uv_map uv_of(Mesh& m) { return m.add_property_map<vertex_descriptor, K::Point_2>("v:uv").first; }
 
-Mesh read(const std::string& name)
-{
-  Mesh m;
-  SMA::IO::read_surface_mesh(sma_test::data_path(name), m);
-  return m;
-}
+Mesh read(const std::string& name) { return sma_test::read_data_mesh<Mesh>(name); }
 
 bool is_border_vertex(vertex_descriptor v, const Mesh& m) { return m.is_border(v, false); }
 

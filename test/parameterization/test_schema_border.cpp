@@ -5,7 +5,7 @@
 
 #include <boost/test/unit_test.hpp>
 
-#include "../common/test_data.h"
+#include "../common/data_mesh.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/global_parameterization.h>
@@ -28,12 +28,7 @@ using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
 namespace {
 
-Mesh read(const std::string& name)
-{
-  Mesh m;
-  SMA::IO::read_surface_mesh(sma_test::data_path(name), m);
-  return m;
-}
+Mesh read(const std::string& name) { return sma_test::read_data_mesh<Mesh>(name); }
 
 double distance(const G::Uv& a, const G::Uv& b) { return std::hypot(b[0] - a[0], b[1] - a[1]); }
 

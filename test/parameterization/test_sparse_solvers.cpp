@@ -7,7 +7,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "param_test_meshes.h"
-#include "test_data.h"
+#include "data_mesh.h"
 
 #include <CGAL/Surface_mesh_analysis/IO/read_mesh.h>
 #include <CGAL/Surface_mesh_analysis/convex_combination_parameterization.h>
@@ -38,12 +38,7 @@ using Uv_map = Mesh::Property_map<vertex_descriptor, K::Point_2>;
 
 namespace {
 
-Mesh read(const std::string& name)
-{
-  Mesh m;
-  SMA::IO::read_surface_mesh(sma_test::data_path(name), m);
-  return m;
-}
+Mesh read(const std::string& name) { return sma_test::read_data_mesh<Mesh>(name); }
 
 Mesh saddle_disk(int rings)
 {
