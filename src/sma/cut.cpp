@@ -56,6 +56,7 @@ json cut_json(const Cut& cut)
                           {"method", SMA::to_string(c.method)},
                           {"fallback_reason", c.fallback_reason},
                           {"meridians", c.meridians},
+                          {"dijkstra_fallback_links", c.dijkstra_fallback_links},
                           {"length", c.length}});
   json curves = json::array();
   for (const auto& c : cut.curves)
@@ -89,6 +90,7 @@ int run_cut(const Arguments& args)
   std::string input, method = "loops", meridian = "middle", link = "bifurcations", obj_path, json_path,
       png_path;
   int roots = 4;
+  double lambda = 1;
   Field_request field;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
       "cut", po::value(&method),
@@ -99,7 +101,11 @@ int run_cut(const Arguments& args)
       "range) (default middle)")(
       "link", po::value(&link),
       "reeb: how the boundaries left by the meridians are joined: bifurcations (a shortest-path "
-      "tree) | no-bifurcations | source (default bifurcations)")(
+      "tree) | no-bifurcations | source (shortest paths one at a time) | dijkstra | straight (one "
+      "at a time on the map of each step: a shortest path weighted by --lambda, or a straight "
+      "segment of the domain) (default bifurcations)")(
+      "lambda", po::value(&lambda), "lambda of --link dijkstra, in [0, 1]: weight of the length against the "
+      "stretch (default 1: length only)")(
       "roots", bounded_integer(&roots, 1, 64, "roots"), "roots of the shortest-path tree tried, 1 to 64 (default 4)")(
       "out", po::value(&obj_path), "write the mesh and the cut curves (OBJ, `l` polylines)")(
       "json", po::value(&json_path), "write the report as JSON")(
@@ -120,12 +126,15 @@ int run_cut(const Arguments& args)
                              "--meridian " + meridian + ": expected shortest or middle");
   cut_options.method = method == "reeb" ? SMA::Cut_method::reeb_meridians : SMA::Cut_method::shortest_loops;
   cut_options.shortest_meridian = meridian == "shortest";
-  if (link != "bifurcations" && link != "no-bifurcations" && link != "source")
-    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                             "--link " + link + ": expected bifurcations, no-bifurcations or source");
-  cut_options.link = link == "no-bifurcations" ? SMA::Boundary_link::no_bifurcations
-                     : link == "source"        ? SMA::Boundary_link::source_point
-                                               : SMA::Boundary_link::tree;
+  cut_options.link = parse_choice<SMA::Boundary_link>("link", link,
+                                                      {{"bifurcations", SMA::Boundary_link::tree},
+                                                       {"no-bifurcations", SMA::Boundary_link::no_bifurcations},
+                                                       {"source", SMA::Boundary_link::source_point},
+                                                       {"dijkstra", SMA::Boundary_link::patch_links},
+                                                       {"straight", SMA::Boundary_link::patch_links}});
+  cut_options.patch_links.method = link == "dijkstra" ? SMA::Link_method::dijkstra : SMA::Link_method::straight_segment;
+  check_unit_interval("lambda", lambda);
+  cut_options.patch_links.dijkstra_lambda = lambda;
   cut_options.loop_roots = std::size_t(roots);
 
   Mesh mesh;

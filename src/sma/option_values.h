@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -102,6 +103,17 @@ Enum parse_choice(const std::string& option, const std::string& value, const std
     names += (names.empty() ? "" : ", ") + c.first;
   throw CGAL::Surface_mesh_analysis::Invalid_input(CGAL::Surface_mesh_analysis::Error_kind::bad_parameter,
                                                    "--" + option + " " + value + ": expected one of " + names);
+}
+
+/// Refuses a `--option` value outside [0, 1] (NaN included).
+inline void check_unit_interval(const std::string& option, double value)
+{
+  if (value >= 0 && value <= 1)
+    return;
+  std::ostringstream message;
+  message << "--" << option << " " << value << " is not in [0, 1]";
+  throw CGAL::Surface_mesh_analysis::Invalid_input(CGAL::Surface_mesh_analysis::Error_kind::bad_parameter,
+                                                   message.str());
 }
 
 } // namespace sma

@@ -182,6 +182,7 @@ json charts_json(const SMA::Surface_parameterization<Kernel>& r)
                       {"cut", SMA::to_string(component.method)},
                       {"cut_length", component.length},
                       {"stretch_branches", component.stretch_branches},
+                      {"dijkstra_fallback_links", component.dijkstra_fallback_links},
                       {"faces", c.faces},
                       {"border_vertices", c.border_vertices},
                       {"solver", c.solver},
@@ -253,10 +254,13 @@ void add_param_options(boost::program_options::options_description& options, Par
       "alpha", po::value(&r.alpha), "alpha of the conformal weights (Dirichlet, default 1)")(
       "beta", po::value(&r.beta), "beta of the conformal weights (area energy, default 1)")(
       "link", po::value(&r.link),
-      "several boundaries: bifurcations | no-bifurcations | source | dijkstra (default "
-      "bifurcations); with --cut reeb, how the boundaries left by the meridians are joined "
-      "(bifurcations: a shortest-path tree)")("source", po::value(&r.source), "source vertex index of --link source")(
-      "lambda", po::value(&r.lambda), "lambda of --link dijkstra, in [0, 1] (default 1: length only)")(
+      "several boundaries: bifurcations | no-bifurcations | source | dijkstra | straight (default "
+      "bifurcations: straight segments of the domain that may start on earlier links; straight "
+      "is the same); with --cut reeb, how the boundaries left by the meridians are joined: "
+      "bifurcations (a shortest-path tree), no-bifurcations, source (shortest paths one at a "
+      "time), dijkstra or straight (one at a time on the map of each step, as for a patch)")("source", po::value(&r.source), "source vertex index of --link source")(
+      "lambda", po::value(&r.lambda), "lambda of --link dijkstra, in [0, 1]: weight of the length against the stretch (default "
+      "1: length only)")(
       "solver", po::value(&r.solver),
       "automatic | direct | iterative: sparse factorisation or multigrid-preconditioned "
       "CG/BiCGSTAB (default automatic: iterative for large meshes)")(
@@ -315,7 +319,7 @@ SMA::Convex_combination_options param_map_options(const Param_request& r)
 }
 
 /// The choices of --link.
-enum class Param_link { bifurcations, no_bifurcations, source, dijkstra };
+enum class Param_link { bifurcations, no_bifurcations, source, dijkstra, straight };
 
 Param_link param_link_choice(const std::string& link)
 {
@@ -323,7 +327,8 @@ Param_link param_link_choice(const std::string& link)
                                   {{"bifurcations", Param_link::bifurcations},
                                    {"no-bifurcations", Param_link::no_bifurcations},
                                    {"source", Param_link::source},
-                                   {"dijkstra", Param_link::dijkstra}});
+                                   {"dijkstra", Param_link::dijkstra},
+                                   {"straight", Param_link::straight}});
 }
 
 /// What each kind of surface hands to the outputs: the positions, the disk(s) and their UVs, the
@@ -377,13 +382,19 @@ SMA::Global_parameterization_options param_global_options(const Mesh& mesh, cons
     if (!note.empty())
       report["field_note"] = note;
   }
-  if (link == Param_link::dijkstra)
+  const bool step_links = link == Param_link::dijkstra || link == Param_link::straight;
+  if (step_links && global.cut.method == SMA::Cut_method::shortest_loops)
     throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
-                             "--link dijkstra joins the boundaries of genus-0 patches only; with --cut use "
-                             "bifurcations, no-bifurcations or source");
+                             "--link " + r.link + " joins the boundaries left by the meridians of --cut reeb; "
+                             "--cut loops (the default) joins them by its own tree");
   global.cut.link = link == Param_link::no_bifurcations ? SMA::Boundary_link::no_bifurcations
                     : link == Param_link::source        ? SMA::Boundary_link::source_point
+                    : step_links                        ? SMA::Boundary_link::patch_links
                                                         : SMA::Boundary_link::tree;
+  global.cut.patch_links.map = map;
+  global.cut.patch_links.method = link == Param_link::dijkstra ? SMA::Link_method::dijkstra
+                                                               : SMA::Link_method::straight_segment;
+  global.cut.patch_links.dijkstra_lambda = r.lambda;
   return global;
 }
 
@@ -553,6 +564,7 @@ int run_param(const Arguments& args)
                 {r.input});
   const SMA::Convex_combination_options map = param_map_options(r);
   const Param_link link = param_link_choice(r.link);
+  check_unit_interval("lambda", r.lambda);
 
   Mesh mesh;
   read_input_mesh(r.input, mesh);

@@ -72,6 +72,34 @@ if(TARGET sma)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(param_cli_field_needs_reeb_message PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "--field places the meridians of --cut reeb")
+  # --link dijkstra | straight with --cut reeb: the boundaries left by the meridians joined as a
+  # patch's are; the JSON of each chart counts the straight links that fell back to Dijkstra.
+  add_test(NAME param_cli_reeb_patch_links
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_dijkstra.obj --cut reeb --link dijkstra
+            --lambda 0.5
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_reeb_patch_links PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "\"bijective\": true,[^}]*\"cut\": \"reeb\",[^}]*\"dijkstra_fallback_links\": 0")
+  add_test(NAME param_cli_patch_links_need_reeb
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_straight.obj --link straight
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_patch_links_need_reeb PROPERTIES LABELS unit WILL_FAIL TRUE)
+  add_test(NAME param_cli_patch_links_need_reeb_message
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_straight.obj --link straight
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_patch_links_need_reeb_message PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "--link straight joins the boundaries left by the meridians of --cut reeb")
+  add_test(NAME param_cli_lambda_range
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/mech-holes-shark.off" param_shark_lambda.obj --link dijkstra
+            --lambda 2
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_lambda_range PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "sma param: --lambda 2 is not in \\[0, 1\\]")
+  add_test(NAME cut_cli_reeb_straight_links
+    COMMAND sma cut "${SMA_DATA_DIR}/meshes/eight.off" --cut reeb --link straight
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cut_cli_reeb_straight_links PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "\"dijkstra_fallback_links\": 0,[^}]*\"meridians\": 2,[^}]*\"method\": \"reeb\"")
   add_test(NAME cut_cli_reeb
     COMMAND sma cut "${SMA_DATA_DIR}/meshes/eight.off" --cut reeb --link no-bifurcations
             --out cut_eight.obj --png cut_eight.png --json cut_eight.json

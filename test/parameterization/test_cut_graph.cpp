@@ -545,6 +545,139 @@ BOOST_AUTO_TEST_CASE(link_modes_give_the_schemas_of_section_4_9_2)
   }
 }
 
+namespace {
+
+/// The Reeb cut with the boundaries joined as parameterize_patch() joins them.
+SMA::Global_parameterization_options patch_link_options(SMA::Link_mode mode, SMA::Link_method method, double lambda)
+{
+  SMA::Global_parameterization_options options;
+  options.cut.method = SMA::Cut_method::reeb_meridians;
+  options.cut.link = SMA::Boundary_link::patch_links;
+  options.cut.patch_links.mode = mode;
+  options.cut.patch_links.method = method;
+  options.cut.patch_links.dijkstra_lambda = lambda;
+  return options;
+}
+
+/// A parameterization whose cut was joined by patch links: one disk per component, certified
+/// UVs, the meridians kept as closed curves, and Dijkstra links that create no vertex. Dijkstra
+/// paths all from one source vertex may find no room left at it (every edge there used): the
+/// component is then joined by the tree, with the reason.
+void check_patch_link_cut(const Mesh& m, const SMA::Global_parameterization_options& options)
+{
+  const bool may_fall_back = options.cut.patch_links.mode == SMA::Link_mode::source_point &&
+                             options.cut.patch_links.method == SMA::Link_method::dijkstra;
+  const auto p = SMA::parameterize_surface(m, options);
+  check_disks(p.cut, SMA::topology_summary(m).components.size());
+  check_parameterization(p);
+  std::size_t genus = 0, meridians = 0;
+  for (const auto& c : p.cut.components) {
+    BOOST_TEST((c.method == SMA::Cut_method::reeb_meridians));
+    if (may_fall_back && !c.fallback_reason.empty())
+      BOOST_TEST(c.fallback_reason.find("no Dijkstra link found") != std::string::npos, c.fallback_reason);
+    else
+      BOOST_TEST(c.fallback_reason.empty(), c.fallback_reason);
+    BOOST_TEST(c.meridians == c.genus);
+    genus += c.genus;
+  }
+  double curves_length = 0;
+  for (const auto& curve : p.cut.curves) {
+    curves_length += curve.length;
+    if (curve.kind == SMA::Cut_curve_kind::meridian) {
+      ++meridians;
+      BOOST_TEST(curve.closed);
+    }
+  }
+  BOOST_TEST(meridians == genus);
+  BOOST_TEST(std::abs(curves_length - p.cut.length) <= 1e-9 * p.cut.length);
+  SMA::Cut_graph_options tree = options.cut;
+  tree.link = SMA::Boundary_link::tree;
+  const std::size_t meridian_vertices = SMA::compute_cut_graph(m, tree).mesh.number_of_vertices();
+  if (options.cut.patch_links.method == SMA::Link_method::dijkstra || !p.cut.components[0].fallback_reason.empty())
+    BOOST_TEST(p.cut.mesh.number_of_vertices() == meridian_vertices);
+  else
+    BOOST_TEST(p.cut.mesh.number_of_vertices() >= meridian_vertices);
+  for (std::size_t v = 0; v < p.cut.mesh.number_of_vertices(); ++v)
+    if (p.cut.vertex_origin[v] != SMA::Cut_graph<K>::npos)
+      BOOST_TEST(p.cut.mesh.point(Mesh::Vertex_index(Mesh::size_type(v))) ==
+                 m.point(Mesh::Vertex_index(Mesh::size_type(p.cut.vertex_origin[v]))));
+  BOOST_TEST_MESSAGE("cut " << p.cut.length << ", L2 " << p.distortion.normalized_stretch_L2 << ", Dijkstra fallbacks "
+                            << p.cut.components[0].dijkstra_fallback_links);
+}
+
+} // namespace
+
+// Item 1: the boundaries left by the meridians joined by every link method of the patches
+// (Section 4.7): straight segments of each step's map, inserted exactly, or Dijkstra paths
+// weighted by length and stretch, in every link mode.
+BOOST_AUTO_TEST_CASE(reeb_boundaries_joined_by_the_patch_links)
+{
+  Mesh torus2;
+  SMA::make_torus_with_holes(torus2, 2, 16);
+  Mesh genus2;
+  SMA::make_genus_surface(genus2, 2, 10);
+  const std::vector<std::pair<std::string, Mesh>> meshes = {
+      {"eight.off", read("eight.off")}, {"torus with 2 holes", torus2}, {"genus 2", genus2}};
+  for (const auto& [name, m] : meshes)
+    for (auto mode : {SMA::Link_mode::bifurcations, SMA::Link_mode::no_bifurcations, SMA::Link_mode::source_point})
+      for (auto [method, lambda] : {std::pair{SMA::Link_method::straight_segment, 1.},
+                                    std::pair{SMA::Link_method::dijkstra, 1.}, std::pair{SMA::Link_method::dijkstra, 0.5}})
+        BOOST_TEST_CONTEXT(name << ", mode " << int(mode) << ", method " << int(method) << ", lambda " << lambda)
+        {
+          check_patch_link_cut(m, patch_link_options(mode, method, lambda));
+        }
+  BOOST_TEST_CONTEXT("knot2.off, two components")
+  {
+    check_patch_link_cut(read("knot2.off"), patch_link_options(SMA::Link_mode::bifurcations,
+                                                               SMA::Link_method::dijkstra, 0.5));
+  }
+}
+
+// On a genus-0 surface there is no meridian: the patch links are parameterize_patch()'s own,
+// found through another entry; the two cuts agree, and the schema has the sides of Section 4.9.2.
+BOOST_AUTO_TEST_CASE(patch_links_of_a_genus_0_surface_are_parameterize_patchs)
+{
+  Mesh holes5;
+  SMA::make_sphere_with_holes(holes5, 5, 8);
+  for (auto mode : {SMA::Link_mode::bifurcations, SMA::Link_mode::no_bifurcations})
+    for (auto method : {SMA::Link_method::straight_segment, SMA::Link_method::dijkstra})
+      BOOST_TEST_CONTEXT("mode " << int(mode) << ", method " << int(method))
+      {
+        const auto options = patch_link_options(mode, method, 1);
+        const auto cut = SMA::compute_cut_graph(holes5, options.cut);
+        SMA::Patch_options patch = options.cut.patch_links;
+        const auto reference = SMA::parameterize_patch(holes5, patch);
+        BOOST_TEST(cut.length == reference.cut_length, boost::test_tools::tolerance(1e-12));
+        BOOST_TEST(cut.mesh.number_of_vertices() == reference.refined.number_of_vertices());
+        const auto p = SMA::parameterize_surface(holes5, options);
+        check_parameterization(p);
+        if (mode == SMA::Link_mode::no_bifurcations)
+          BOOST_TEST(p.charts[0].schema.sides.size() == 4 * 5u - 4);
+      }
+  // Closed genus 0: nothing to join, the poles' path opens it.
+  check_patch_link_cut(read("cow.off"), patch_link_options(SMA::Link_mode::bifurcations, SMA::Link_method::dijkstra, 1));
+}
+
+BOOST_AUTO_TEST_CASE(patch_links_refuse_bad_options)
+{
+  const Mesh eight = read("eight.off");
+  auto options = patch_link_options(SMA::Link_mode::bifurcations, SMA::Link_method::dijkstra, 1.5);
+  const auto kind_of = [&](const SMA::Cut_graph_options& o) {
+    try {
+      SMA::compute_cut_graph(eight, o);
+    } catch (const SMA::Invalid_input& e) {
+      return e.kind();
+    }
+    return SMA::Error_kind::empty_mesh; // not thrown: a kind that cannot be expected here
+  };
+  BOOST_TEST((kind_of(options.cut) == SMA::Error_kind::bad_parameter));
+  options.cut.patch_links.dijkstra_lambda = std::nan("");
+  BOOST_TEST((kind_of(options.cut) == SMA::Error_kind::bad_parameter));
+  options.cut.patch_links.dijkstra_lambda = 0;
+  options.cut.patch_links.map.border = SMA::Border_shape::given;
+  BOOST_TEST((kind_of(options.cut) == SMA::Error_kind::bad_parameter));
+}
+
 BOOST_AUTO_TEST_CASE(uvs_and_seams_written_onto_the_users_mesh_for_seam_mesh)
 {
   Mesh eight = read("eight.off");

@@ -23,6 +23,7 @@
 #include <CGAL/Surface_mesh_analysis/internal/cut_graph/reeb_meridians.h>
 #include <CGAL/Surface_mesh_analysis/internal/cut_graph/shortest_loops.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/cut_mesh.h>
+#include <CGAL/Surface_mesh_analysis/patch_parameterization.h>
 #include <CGAL/Surface_mesh_analysis/scalar_fields.h>
 #include <CGAL/Surface_mesh_analysis/topology.h>
 
@@ -61,7 +62,15 @@ inline const char* to_string(Cut_method m)
 enum class Boundary_link {
   tree,            ///< the pruned shortest-path tree of the capped surface: links may branch anywhere
   no_bifurcations, ///< shortest paths, one at a time, each from a boundary already joined (never from a link) to the nearest other boundary
-  source_point     ///< shortest paths, one at a time, all from one vertex of the longest boundary
+  source_point,    ///< shortest paths, one at a time, all from one vertex of the longest boundary
+  /// As `parameterize_patch()` joins them (Section 4.7), with `Cut_graph_options::patch_links`:
+  /// at each step the surface cut so far is mapped with the longest boundary (then the joined
+  /// ones) on the domain and the others free, and a link joins it to the nearest boundary: the
+  /// minimal straight segment of that map, inserted exactly (new vertices), or a Dijkstra path
+  /// weighted by length and stretch (λ). The meridians are one boundary on each side. Links
+  /// that fail (with `Link_mode::source_point`, Dijkstra paths from one vertex can find every
+  /// edge there used) leave the component to the tree, with the reason in `fallback_reason`.
+  patch_links
 };
 
 /// Options of `compute_cut_graph()` and of the global parameterization.
@@ -87,6 +96,10 @@ struct Cut_graph_options
   /// (elephant.off without stretch branches: L² stretch 637 → 35, cut 2.21 → 2.56 diagonals;
   /// eight.off and knot1.off: more stretched). Off by default.
   bool link_poles = false;
+  /// `Boundary_link::patch_links`: the link mode (bifurcations, none, source point: the first
+  /// vertex of the longest boundary), the link method (straight segment or Dijkstra, and its
+  /// lambda) and the weights and border of the maps of the steps. `outer_boundary` is not read.
+  Patch_options patch_links;
   /// `Cut_method::shortest_loops`: roots of the shortest-path tree tried (the shortest cut is
   /// kept), in [1, 64]; on a bordered surface the roots are the boundaries.
   std::size_t loop_roots = 4;
@@ -136,6 +149,9 @@ struct Cut_graph
     /// Branches added by `parameterize_surface()` to lower the stretch of the map
     /// (`Global_parameterization_options::stretch_branches`); 0 from `compute_cut_graph()`.
     std::size_t stretch_branches = 0;
+    /// `Boundary_link::patch_links` with straight segments: the links that could not be straight
+    /// and were found by Dijkstra (`Patch_step::fallback_reason` says when this happens).
+    std::size_t dijkstra_fallback_links = 0;
     double length = 0;           ///< 3D length of its cut edges
   };
 
@@ -445,6 +461,119 @@ std::vector<char> chained_links(const CGAL::Surface_mesh<typename K::Point_3>& m
   return cut;
 }
 
+/// The record of a Reeb-meridian cut: method, meridians, length.
+template <class K>
+Component_cut<K> finished_meridian_cut(Component_cut<K> c, std::size_t meridians)
+{
+  c.record.method = Cut_method::reeb_meridians;
+  c.record.meridians = meridians;
+  const std::vector<double> length = edge_lengths(c.mesh);
+  for (std::size_t e = 0; e < c.cut.size(); ++e)
+    if (c.cut[e])
+      c.record.length += length[e];
+  return c;
+}
+
+/// The closed curves made by the preset seams of `r` (disjoint simple cycles: the meridians).
+template <class K>
+std::vector<typename Cut_graph<K>::Curve> preset_cycles(const parameterization::Refined_mesh<K>& r)
+{
+  const auto& m = r.mesh;
+  std::vector<typename Cut_graph<K>::Curve> cycles;
+  std::vector<char> traced(m.number_of_edges(), 0);
+  for (auto e : m.edges()) {
+    if (!r.preset[e] || traced[std::size_t(e)])
+      continue;
+    typename Cut_graph<K>::Curve curve;
+    curve.kind = Cut_curve_kind::meridian;
+    curve.closed = true;
+    for (auto h = m.halfedge(e); !traced[std::size_t(m.edge(h))];) {
+      traced[std::size_t(m.edge(h))] = 1;
+      curve.vertices.push_back(m.source(h));
+      curve.polyline.push_back(m.point(m.source(h)));
+      curve.length += std::sqrt(CGAL::to_double(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h)))));
+      for (auto g : CGAL::halfedges_around_source(m.target(h), m))
+        if (r.preset[m.edge(g)] && m.edge(g) != m.edge(h)) {
+          h = g;
+          break;
+        }
+    }
+    cycles.push_back(std::move(curve));
+  }
+  return cycles;
+}
+
+/// The refined mesh R of the patch links: the component with its meridians as preset seams and
+/// the longest loop of the genus-0 surface they bound marked outer. Returns the number of loops
+/// (0 for a closed sphere).
+template <class K>
+std::size_t prepare_patch_links(const CGAL::Surface_mesh<typename K::Point_3>& m, const std::vector<char>& meridian_edges,
+                         parameterization::Refined_mesh<K>& r, typename parameterization::Refined_mesh<K>::vertex_descriptor& source)
+{
+  const auto to_r = parameterization::copy_into_refined_mesh(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m),
+                                                             get(CGAL::face_index, m), r);
+  for (auto e : m.edges())
+    if (meridian_edges[std::size_t(e)]) {
+      const auto er = r.mesh.edge(r.mesh.halfedge(to_r[std::size_t(m.vertex(e, 0))], to_r[std::size_t(m.vertex(e, 1))]));
+      r.seam[er] = r.preset[er] = true;
+    }
+  const auto d = parameterization::cut_refined_mesh(r);
+  const auto loops = topology_summary(d.mesh).boundaries;
+  if (loops.empty())
+    return 0;
+  std::size_t outer = 0;
+  for (std::size_t l = 1; l < loops.size(); ++l)
+    if (loops[l].length > loops[outer].length)
+      outer = l;
+  for (auto b : loops[outer].halfedges)
+    r.outer[parameterization::refined_halfedge(r, d, d.mesh.opposite(b))] = true;
+  source = d.to_refined[std::size_t(d.mesh.source(loops[outer].halfedges.front()))];
+  return loops.size();
+}
+
+/// The Reeb cut whose 2g + b boundaries are joined as `parameterize_patch()` joins them
+/// (`Boundary_link::patch_links`), into `c`. False, with the reason in `failure` when there is
+/// one, when the component is to be joined by the tree instead: a closed sphere (nothing to
+/// join), or links that failed.
+template <class K>
+bool patch_link_cut(const Meridian_cuts<K>& cuts, const std::vector<char>& meridian_edges,
+                    const Patch_options& options, Component_cut<K>& c, std::string& failure)
+{
+  const char* caller = "compute_cut_graph";
+  parameterization::Refined_mesh<K> r;
+  typename parameterization::Refined_mesh<K>::vertex_descriptor source;
+  const std::size_t loops = prepare_patch_links(cuts.mesh, meridian_edges, r, source);
+  if (loops == 0)
+    return false;
+  Patch_parameterization<K> steps;
+  try {
+    internal::Progress_reporter silent(Progress_callback(), 1, caller);
+    parameterization::join_loops(r, options, source, loops, false, silent, steps, caller);
+  } catch (const Internal_error& e) {
+    failure = std::string("the patch links failed (") + e.what() + "); joined by a tree";
+    return false;
+  }
+  Component_cut<K> result;
+  result.cut.assign(r.mesh.number_of_edges(), 0);
+  for (auto e : r.mesh.edges())
+    result.cut[std::size_t(e)] = r.seam[e];
+  for (auto v : r.mesh.vertices())
+    result.vertex_origin.push_back(std::size_t(v) < cuts.vertex_origin.size() ? cuts.vertex_origin[std::size_t(v)] : npos);
+  for (auto f : r.mesh.faces())
+    result.face_origin.push_back(cuts.face_origin[r.origin[f]]);
+  result.meridians = preset_cycles(r);
+  result.record.dijkstra_fallback_links = steps.fallback_links;
+  parameterization::remove_refined_properties(r);
+  result.mesh = std::move(r.mesh);
+  result.disk = cut_along<K>(result.mesh, result.cut);
+  if (!is_one_disk(result.disk)) {
+    failure = "the patch links did not open the component into one disk; joined by a tree";
+    return false;
+  }
+  c = std::move(result);
+  return true;
+}
+
 /// The Reeb-meridian cut of one component (Section 4.9.1), or an empty `mesh` and the reason
 /// when it cannot be placed.
 template <class K>
@@ -497,8 +626,11 @@ Component_cut<K> meridian_cut_component(const Component_mesh<typename K::Point_3
   std::vector<double> opened_field(opened.mesh.number_of_vertices());
   for (std::size_t v = 0; v < opened_field.size(); ++v)
     opened_field[v] = cuts.field[std::size_t(opened.to_refined[v])];
+  if (options.link == Boundary_link::patch_links &&
+      patch_link_cut<K>(cuts, meridian_edges, options.patch_links, c, failure))
+    return finished_meridian_cut(std::move(c), cuts.meridians.size());
   std::vector<char> links;
-  if (options.link != Boundary_link::tree) {
+  if (options.link == Boundary_link::no_bifurcations || options.link == Boundary_link::source_point) {
     links = chained_links<K>(opened.mesh, options.link);
     if (links.empty())
       failure = "the links could not join every boundary without crossing; joined by a tree";
@@ -528,13 +660,8 @@ Component_cut<K> meridian_cut_component(const Component_mesh<typename K::Point_3
   c.mesh = std::move(cuts.mesh);
   c.vertex_origin = std::move(cuts.vertex_origin);
   c.face_origin = std::move(cuts.face_origin);
-  c.record.method = Cut_method::reeb_meridians;
-  c.record.meridians = cuts.meridians.size();
-  const std::vector<double> length = edge_lengths(c.mesh);
-  for (std::size_t e = 0; e < c.cut.size(); ++e)
-    if (c.cut[e])
-      c.record.length += length[e];
-  return c;
+  const std::size_t meridians = c.meridians.size();
+  return finished_meridian_cut(std::move(c), meridians);
 }
 
 /// The cut of one component by the requested method, with its topology recorded; the Reeb
@@ -563,6 +690,8 @@ inline void check_cut_options(const Cut_graph_options& options, std::size_t vert
   if (options.loop_roots < 1 || options.loop_roots > 64)
     throw_input_error(Error_kind::bad_parameter, caller, ": loop_roots = ", options.loop_roots,
                       " is not in [1, 64]");
+  if (options.link == Boundary_link::patch_links)
+    parameterization::check_patch_options(options.patch_links, caller);
   if (options.method != Cut_method::reeb_meridians || options.field.empty())
     return;
   if (options.field.size() != vertices)

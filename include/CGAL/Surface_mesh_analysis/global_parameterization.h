@@ -77,8 +77,9 @@ struct Global_parameterization_options
   /// stretch falls; the rounds stop at the first that does not. Each branch is a slit from the
   /// disk's border, so the cut stays a cut graph (checked exactly); a branch whose map has more
   /// flipped or flat UV triangles, or cannot be made (no corner placement of a square border), is
-  /// not taken. 0: the cut as computed. Only with `Boundary_link::tree` (the other links promise
-  /// the schemas of Section 4.9.2, which a branch would change); the loops, the shortest-cut
+  /// not taken. 0: the cut as computed. Only with the links that may branch (`Boundary_link::tree`,
+  /// `patch_links` with `Link_mode::bifurcations`; the other links promise the schemas of
+  /// Section 4.9.2, which a branch would change); the loops, the shortest-cut
   /// baseline, are left as they are. Cost: up to 3 disk solves per round.
   /// Numbers and the cause in doc/pages/global_parameterization.md ("Stretch branches").
   std::size_t stretch_branches = 8;
@@ -219,8 +220,11 @@ Mapped_chart<K> map_component_with_branches(Component_cut<K>& c, const Global_pa
   constexpr std::size_t tries = 3; // branch ends tried per round
   const std::vector<char> first_cut = c.cut;
   Mapped_chart<K> best = map_component(c, options, callback);
+  const bool branching_links = options.cut.link == Boundary_link::tree ||
+                               (options.cut.link == Boundary_link::patch_links &&
+                                options.cut.patch_links.mode == Link_mode::bifurcations);
   if (c.record.method != Cut_method::reeb_meridians || options.stretch_branches == 0 ||
-      options.cut.link != Boundary_link::tree) // the other links promise a schema without branches
+      !branching_links) // the other links promise a schema without branches
     return best;
   std::size_t best_flipped = 0;
   auto [best_stretch, worst] = chart_stretch(best, tries, best_flipped);

@@ -225,7 +225,7 @@ std::string straight_link(Refined_mesh<K>& r, const Cut_mesh<K>& d, const std::v
   std::vector<Rhalfedge> sources;
   for (std::size_t i = 0; i < loops[douter].size(); ++i) {
     const Rhalfedge hr = refined_halfedge(r, d, D.opposite(loops[douter][i]));
-    if (mode == Link_mode::no_bifurcations && r.seam[r.mesh.edge(hr)])
+    if (mode == Link_mode::no_bifurcations && r.is_link(r.mesh.edge(hr)))
       allowed[i] = 0;
     if (mode == Link_mode::source_point &&
         d.to_refined[std::size_t(D.source(loops[douter][i]))] == source_r)
@@ -304,30 +304,23 @@ dijkstra_step(const Refined_mesh<K>& r, const Cut_mesh<K>& d,
   using Rhalfedge = typename Refined_mesh<K>::halfedge_descriptor;
   using Rvertex = typename Refined_mesh<K>::vertex_descriptor;
   const auto& D = d.mesh;
-  // Border vertices of D are the vertices of R on a cut edge.
-  std::vector<char> on_cut(r.mesh.number_of_vertices(), 0), on_hole(r.mesh.number_of_vertices(), 0);
-  for (auto e : r.mesh.edges())
-    if (r.is_cut(e)) {
-      on_cut[std::size_t(r.mesh.vertex(e, 0))] = 1;
-      on_cut[std::size_t(r.mesh.vertex(e, 1))] = 1;
-    }
-  std::vector<Rvertex> sources;
-  std::vector<char> is_source(r.mesh.number_of_vertices(), 0);
+  std::vector<Rvertex> sources; // vertices of D
+  std::vector<char> is_source(D.number_of_vertices(), 0), on_hole(D.number_of_vertices(), 0);
   for (std::size_t l = 0; l < loops.size(); ++l)
     for (Rhalfedge b : loops[l]) {
-      const Rhalfedge hr = refined_halfedge(r, d, D.opposite(b));
-      const Rvertex v = r.mesh.target(hr); // = source(b) in R
+      const Rvertex v = D.source(b);
       if (l != douter) {
         on_hole[std::size_t(v)] = 1;
         continue;
       }
+      const Rvertex vr = d.to_refined[std::size_t(v)];
       bool ok = true;
       if (mode == Link_mode::source_point)
-        ok = v == source_r;
+        ok = vr == source_r;
       if (mode == Link_mode::no_bifurcations) {
-        ok = false; // v must touch an original border edge
-        for (auto h : CGAL::halfedges_around_source(v, r.mesh))
-          ok |= r.mesh.is_border(r.mesh.edge(h));
+        ok = false; // v must touch an edge of an original loop
+        for (auto h : CGAL::halfedges_around_source(vr, r.mesh))
+          ok |= r.bounds_loop(r.mesh.edge(h));
       }
       if (ok && !is_source[std::size_t(v)]) {
         is_source[std::size_t(v)] = 1;
@@ -346,18 +339,16 @@ dijkstra_step(const Refined_mesh<K>& r, const Cut_mesh<K>& d,
           r.corner_uv[h], r.corner_uv[r.mesh.next(h)]);
       stretch[std::size_t(f)] = std::isfinite(fd.stretch_L2) ? fd.stretch_L2 * scale : 1e300;
     }
-  auto weight = [&](Rhalfedge h) {
-    const double length = std::sqrt(CGAL::to_double(
-        CGAL::squared_distance(r.mesh.point(r.mesh.source(h)), r.mesh.point(r.mesh.target(h)))));
+  auto weight = [&](Rhalfedge h) { // a halfedge of D: its faces are those of R
+    const double length = std::sqrt(CGAL::to_double(CGAL::squared_distance(D.point(D.source(h)), D.point(D.target(h)))));
     if (lambda == 1)
       return length;
-    const double s = stretch[std::size_t(r.mesh.face(h))] +
-                     stretch[std::size_t(r.mesh.face(r.mesh.opposite(h)))];
+    const double s = stretch[std::size_t(D.face(h))] + stretch[std::size_t(D.face(D.opposite(h)))];
     return lambda * length + (1 - lambda) / s;
   };
-  auto link = dijkstra_link(
-      r, sources, [&](Rvertex v) { return on_hole[std::size_t(v)] != 0; },
-      [&](Rvertex v) { return on_cut[std::size_t(v)] == 0; }, weight);
+  auto link = dijkstra_link(D, sources, [&](Rvertex v) { return on_hole[std::size_t(v)] != 0; }, weight);
+  for (auto& v : link)
+    v = d.to_refined[std::size_t(v)];
   if (link.size() < 2)
     throw Internal_error("parameterize_patch: no Dijkstra link found");
   return link;
@@ -456,14 +447,15 @@ std::size_t choose_outer_boundary(const TriangleMesh& tm, const Topology_summary
   return outer;
 }
 
-/// Marks the edges of R on the input boundary `loop` as the outer boundary.
+/// Marks the halfedges of R along the input boundary `loop` (on the side of their faces) as the
+/// outer boundary.
 template <class K, class TriangleMesh, class VertexIndexMap, class Loop>
 void mark_outer_boundary(const TriangleMesh& tm, VertexIndexMap vim, const Loop& loop,
                          const std::vector<typename Refined_mesh<K>::vertex_descriptor>& to_r, Refined_mesh<K>& r)
 {
   for (auto h : loop) {
     const auto hr = r.mesh.halfedge(to_r[get(vim, source(h, tm))], to_r[get(vim, target(h, tm))]);
-    r.outer[r.mesh.edge(hr)] = true;
+    r.outer[r.mesh.opposite(hr)] = true;
   }
 }
 
@@ -479,7 +471,7 @@ struct Cut_surface
 };
 
 /// Cuts R open along its seams into `c.d` and finds its loops; the outer loop is the one on a
-/// seam or on the outer boundary of R.
+/// link or on the outer boundary of R.
 template <class K>
 void cut_along_seams(const Refined_mesh<K>& r, Cut_surface<K>& c)
 {
@@ -491,7 +483,7 @@ void cut_along_seams(const Refined_mesh<K>& r, Cut_surface<K>& c)
     c.loops.push_back(dsum.boundaries[l].halfedges);
     for (auto b : c.loops.back()) {
       const auto hr = refined_halfedge(r, c.d, c.d.mesh.opposite(b));
-      if (r.seam[r.mesh.edge(hr)] || r.outer[r.mesh.edge(hr)])
+      if (r.is_link(r.mesh.edge(hr)) || r.outer[hr])
         c.outer = l;
     }
   }
@@ -637,11 +629,45 @@ void finish_patch_result(Refined_mesh<K>& r,
     path.length = polyline_length(r.mesh, vs);
     result.links.push_back(path);
   }
-  r.mesh.remove_property_map(r.corner_uv);
-  r.mesh.remove_property_map(r.seam);
-  r.mesh.remove_property_map(r.outer);
-  r.mesh.remove_property_map(r.origin);
+  remove_refined_properties(r);
   result.refined = std::move(r.mesh);
+}
+
+/// The cut loop of Proposition 16 on R, whose outer loop is marked and whose `loops` loops
+/// (boundaries and preset seams) bound a genus-0 surface: map the cut surface, join the outer
+/// loop to the nearest other one by a link, cut, until one loop is left. With `map_disk` the
+/// last map, onto the domain, fills the disk of `result`; without, the caller maps the disk.
+/// Fills the steps and the fallback count of `result`; returns the links' vertices.
+template <class K>
+std::vector<std::vector<typename Refined_mesh<K>::vertex_descriptor>>
+join_loops(Refined_mesh<K>& r, const Patch_options& options,
+           typename Refined_mesh<K>::vertex_descriptor source_r, std::size_t loops, bool map_disk,
+           internal::Progress_reporter& progress, Patch_parameterization<K>& result, const char* caller)
+{
+  std::vector<std::vector<typename Refined_mesh<K>::vertex_descriptor>> link_vertices;
+  for (std::size_t step = 0;; ++step) {
+    if (step > loops + 1)
+      throw Internal_error("parameterize_patch: the cut does not reduce the boundaries");
+    Cut_surface<K> c = cut_surface_on_domain(r, options.map, caller, result.split_chords);
+    if (c.loops.size() == 1 && !map_disk)
+      break;
+    const std::vector<typename K::Point_2> duv = map_cut_surface(r, c, options.map, caller);
+    Step_quality<K> q = assess_step_map(c, duv);
+    if (c.loops.size() == 1) { // the last map: the disk
+      result.steps.push_back(q.record);
+      result.distortion = q.distortion;
+      result.bijective = q.certification.bijective;
+      result.uv = duv;
+      result.disk_to_refined = c.d.to_refined;
+      result.disk = c.d.mesh;
+      break;
+    }
+    progress.advance();
+    auto link = link_step(r, c, options, source_r, q, link_vertices, result.fallback_links);
+    result.steps.push_back(q.record);
+    link_vertices.push_back(std::move(link));
+  }
+  return link_vertices;
 }
 
 } // namespace parameterization
@@ -812,31 +838,10 @@ parameterize_patch(const TriangleMesh& tm, const Patch_options& options = Patch_
       source_in == boost::graph_traits<TriangleMesh>::null_vertex() ? Mesh::null_vertex() : to_r[get(vim, source_in)];
 
   Result result;
-  std::vector<std::vector<Rvertex>> link_vertices;
   const std::size_t initial_vertices = r.mesh.number_of_vertices();
-  const std::size_t max_steps = summary.boundaries.size() + 1;
   // One unit per map: k boundaries take k maps (k - 1 cuts); the last is reported by finish().
   internal::Progress_reporter progress(internal::progress_callback(np), summary.boundaries.size(), caller);
-  for (std::size_t step = 0;; ++step) {
-    if (step > max_steps)
-      throw Internal_error("parameterize_patch: the cut does not reduce the boundaries");
-    P::Cut_surface<K> c = P::cut_surface_on_domain(r, options.map, caller, result.split_chords);
-    const std::vector<typename K::Point_2> duv = P::map_cut_surface(r, c, options.map, caller);
-    P::Step_quality<K> q = P::assess_step_map(c, duv);
-    if (c.loops.size() == 1) { // the last map: the disk
-      result.steps.push_back(q.record);
-      result.distortion = q.distortion;
-      result.bijective = q.certification.bijective;
-      result.uv = duv;
-      result.disk_to_refined = c.d.to_refined;
-      result.disk = c.d.mesh;
-      break;
-    }
-    progress.advance();
-    auto link = P::link_step(r, c, options, source_r, q, link_vertices, result.fallback_links);
-    result.steps.push_back(q.record);
-    link_vertices.push_back(std::move(link));
-  }
+  const auto link_vertices = P::join_loops(r, options, source_r, summary.boundaries.size(), true, progress, result, caller);
   P::finish_patch_result(r, link_vertices, initial_vertices, result);
   progress.finish();
   return result;

@@ -35,7 +35,12 @@ struct Refined_mesh
   Mesh mesh;
   typename Mesh::template Property_map<halfedge_descriptor, typename K::Point_2> corner_uv;
   typename Mesh::template Property_map<edge_descriptor, bool> seam;
-  typename Mesh::template Property_map<edge_descriptor, bool> outer; // edges of the chosen outer boundary
+  // Seams given before the first step (the meridians of a cut graph), not links: they bound
+  // loops to join like border edges do.
+  typename Mesh::template Property_map<edge_descriptor, bool> preset;
+  // Halfedges (on the side of their face) of the chosen outer loop: a halfedge, not an edge,
+  // because the outer loop may be one side of a preset seam.
+  typename Mesh::template Property_map<halfedge_descriptor, bool> outer;
   typename Mesh::template Property_map<face_descriptor, std::size_t> origin;
 
   void init_properties()
@@ -43,12 +48,19 @@ struct Refined_mesh
     corner_uv = mesh.template add_property_map<halfedge_descriptor, typename K::Point_2>(
                         "h:sma_uv", typename K::Point_2(0, 0)).first;
     seam = mesh.template add_property_map<edge_descriptor, bool>("e:sma_seam", false).first;
-    outer = mesh.template add_property_map<edge_descriptor, bool>("e:sma_outer", false).first;
+    preset = mesh.template add_property_map<edge_descriptor, bool>("e:sma_preset", false).first;
+    outer = mesh.template add_property_map<halfedge_descriptor, bool>("h:sma_outer", false).first;
     origin = mesh.template add_property_map<face_descriptor, std::size_t>("f:sma_origin", 0).first;
   }
 
   /// A border of the cut surface: an edge of R on its border or a seam.
   bool is_cut(edge_descriptor e) const { return mesh.is_border(e) || seam[e]; }
+
+  /// A seam made by a link (not preset).
+  bool is_link(edge_descriptor e) const { return seam[e] && !preset[e]; }
+
+  /// An edge of a loop to join: on the border or a preset seam.
+  bool bounds_loop(edge_descriptor e) const { return mesh.is_border(e) || preset[e]; }
 };
 
 /// The cut surface D of a refined mesh.

@@ -125,28 +125,27 @@ minimal_segment(const Mesh& D, UvOf uv,
   return best;
 }
 
-/// Dijkstra on R from the vertices `sources` to the first vertex with `is_target`, through
-/// vertices with `is_interior` only, along edges that are not cut. Returns the vertex path.
-template <class K, class EdgeWeight, class IsTarget, class IsInterior>
-std::vector<typename Refined_mesh<K>::vertex_descriptor>
-dijkstra_link(const Refined_mesh<K>& r,
-              const std::vector<typename Refined_mesh<K>::vertex_descriptor>& sources,
-              IsTarget is_target, IsInterior is_interior, EdgeWeight weight)
+/// Dijkstra on the cut surface D from the vertices `sources` to the first vertex with
+/// `is_target`, through interior vertices of D only, along interior edges of D. Working on D, not
+/// on R, keeps the two sides of a seam apart: a vertex of R on two loops is two vertices of D.
+/// Returns the vertex path, in D.
+template <class Mesh, class EdgeWeight, class IsTarget>
+std::vector<typename Mesh::Vertex_index>
+dijkstra_link(const Mesh& D, const std::vector<typename Mesh::Vertex_index>& sources, IsTarget is_target,
+              EdgeWeight weight)
 {
-  using vertex_descriptor = typename Refined_mesh<K>::vertex_descriptor;
-  const auto& R = r.mesh;
-  const std::size_t n = R.number_of_vertices();
+  using vertex_descriptor = typename Mesh::Vertex_index;
+  const std::size_t n = D.number_of_vertices();
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<vertex_descriptor> pred(n, R.null_vertex());
+  std::vector<vertex_descriptor> pred(n, D.null_vertex());
   using Item = std::pair<double, std::size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::vector<char> source_flag(n, 0);
   for (vertex_descriptor s : sources) {
     dist[std::size_t(s)] = 0;
     queue.push({0., std::size_t(s)});
-  }
-  std::vector<char> source_flag(n, 0);
-  for (vertex_descriptor s : sources)
     source_flag[std::size_t(s)] = 1;
+  }
   while (!queue.empty()) {
     const auto [d, i] = queue.top();
     queue.pop();
@@ -155,16 +154,16 @@ dijkstra_link(const Refined_mesh<K>& r,
     const vertex_descriptor v(static_cast<typename vertex_descriptor::size_type>(i));
     if (is_target(v) && !source_flag[i]) {
       std::vector<vertex_descriptor> path{v};
-      while (pred[std::size_t(path.back())] != R.null_vertex())
+      while (pred[std::size_t(path.back())] != D.null_vertex())
         path.push_back(pred[std::size_t(path.back())]);
       return std::vector<vertex_descriptor>(path.rbegin(), path.rend());
     }
-    if (!source_flag[i] && !is_interior(v))
+    if (!source_flag[i] && D.is_border(v))
       continue; // border vertices end paths, they do not relay them
-    for (auto h : CGAL::halfedges_around_source(v, R)) {
-      if (r.is_cut(R.edge(h)))
+    for (auto h : CGAL::halfedges_around_source(v, D)) {
+      if (D.is_border(D.edge(h)))
         continue;
-      const vertex_descriptor w = R.target(h);
+      const vertex_descriptor w = D.target(h);
       if (source_flag[std::size_t(w)])
         continue;
       const double nd = d + weight(h);

@@ -43,8 +43,20 @@ void rebind_properties(Refined_mesh<K>& r)
   r.corner_uv = r.mesh.template property_map<typename R::halfedge_descriptor, typename K::Point_2>(
                           "h:sma_uv").first;
   r.seam = r.mesh.template property_map<typename R::edge_descriptor, bool>("e:sma_seam").first;
-  r.outer = r.mesh.template property_map<typename R::edge_descriptor, bool>("e:sma_outer").first;
+  r.preset = r.mesh.template property_map<typename R::edge_descriptor, bool>("e:sma_preset").first;
+  r.outer = r.mesh.template property_map<typename R::halfedge_descriptor, bool>("h:sma_outer").first;
   r.origin = r.mesh.template property_map<typename R::face_descriptor, std::size_t>("f:sma_origin").first;
+}
+
+/// Removes the property maps of `r` from its mesh (before the mesh is handed out).
+template <class K>
+void remove_refined_properties(Refined_mesh<K>& r)
+{
+  r.mesh.remove_property_map(r.corner_uv);
+  r.mesh.remove_property_map(r.seam);
+  r.mesh.remove_property_map(r.preset);
+  r.mesh.remove_property_map(r.outer);
+  r.mesh.remove_property_map(r.origin);
 }
 
 /// A deep copy of `r` (mesh and properties), to roll back an insertion that failed midway.
@@ -103,7 +115,8 @@ split_edge_at(Refined_mesh<K>& r, typename Refined_mesh<K>::halfedge_descriptor 
   const Point_2 gx = has_g ? r.corner_uv[o] : Point_2(0, 0);
   const Point_2 gy = has_g ? r.corner_uv[R.prev(o)] : Point_2(0, 0);
   const auto px = R.point(R.source(h)), py = R.point(R.target(h));
-  const bool seam = r.seam[R.edge(h)], outer = r.outer[R.edge(h)];
+  const bool seam = r.seam[R.edge(h)], preset = r.preset[R.edge(h)];
+  const bool outer_h = r.outer[h], outer_o = r.outer[o];
   const std::size_t origin_f = has_f ? r.origin[R.face(h)] : 0;
   const std::size_t origin_g = has_g ? r.origin[R.face(o)] : 0;
 
@@ -112,7 +125,9 @@ split_edge_at(Refined_mesh<K>& r, typename Refined_mesh<K>::halfedge_descriptor 
   R.point(w) = typename K::Point_3(px.x() + t * (py.x() - px.x()), px.y() + t * (py.y() - px.y()),
                                    px.z() + t * (py.z() - px.z()));
   r.seam[R.edge(hn)] = seam;
-  r.outer[R.edge(hn)] = outer;
+  r.preset[R.edge(hn)] = preset;
+  r.outer[hn] = outer_h;
+  r.outer[R.opposite(hn)] = outer_o;
   // Now hn: x -> w, h: w -> y, o: y -> w, opposite(hn): w -> x.
   if (has_f) // face (x, w, y, c): connect w and c
     split_face_from_new_vertex(r, hn, h, lerp2(fx, fy), fy, origin_f);
