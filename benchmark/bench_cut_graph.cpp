@@ -91,6 +91,47 @@ void print_cut_lengths(const sma_bench::Settings& settings)
   std::printf("target: L2_reeb <= L2_loops (the Reeb cut's map no more distorted than the loops cut's)\n");
 }
 
+/// The Reeb cut with its boundaries joined by each link method: the tree, and the patch links
+/// (straight segments, Dijkstra with lambda 1 and 0.5), all with the default stretch branches.
+void print_link_methods(const sma_bench::Settings& settings)
+{
+  std::printf("\nReeb cut, links joining the boundaries left by the meridians: cut length / diagonal, L2 of the map\n"
+              "(default options), Dijkstra fallbacks of the straight links, time of compute_cut_graph (ms)\n");
+  std::printf("%-20s %8s %8s %8s %8s %9s %9s %9s %9s %4s %8s %8s %8s %8s\n", "mesh", "tree", "straight", "dijk1",
+              "dijk.5", "L2_tree", "L2_str", "L2_dijk1", "L2_dijk.5", "fb", "ms_tree", "ms_str", "ms_dijk1", "ms_dijk.5");
+  for (const char* name : {"eight.off", "knot1.off", "elephant.off", "femur.off", "mech-holes-shark.off", "cow.off"}) {
+    if (settings.smoke && std::string(name) != "eight.off")
+      continue;
+    Mesh m;
+    SMA::IO::read_surface_mesh(sma_bench::mesh_path(name), m);
+    const double d = diagonal(m);
+    std::vector<SMA::Global_parameterization_options> variants(4);
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      auto& cut = variants[i].cut;
+      cut.method = SMA::Cut_method::reeb_meridians;
+      if (i == 0)
+        continue;
+      cut.link = SMA::Boundary_link::patch_links;
+      cut.patch_links.method = i == 1 ? SMA::Link_method::straight_segment : SMA::Link_method::dijkstra;
+      cut.patch_links.dijkstra_lambda = i == 3 ? 0.5 : 1;
+    }
+    double length[4], l2[4], ms[4];
+    std::size_t fallbacks = 0;
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      const auto p = SMA::parameterize_surface(m, variants[i]);
+      length[i] = p.cut.length / d;
+      l2[i] = p.distortion.normalized_stretch_L2;
+      if (i == 1)
+        for (const auto& c : p.cut.components)
+          fallbacks += c.dijkstra_fallback_links;
+      ms[i] = sma_bench::best_of(settings.repetitions, [&] { return SMA::compute_cut_graph(m, variants[i].cut).length; })
+                  .best_ms;
+    }
+    std::printf("%-20s %8.3f %8.3f %8.3f %8.3f %9.3g %9.3g %9.3g %9.3g %4zu %8.1f %8.1f %8.1f %8.1f\n", name, length[0],
+                length[1], length[2], length[3], l2[0], l2[1], l2[2], l2[3], fallbacks, ms[0], ms[1], ms[2], ms[3]);
+  }
+}
+
 void print_scaling(const sma_bench::Settings& settings, const sma_bench::Table& table)
 {
   const std::vector<int> resolutions = settings.smoke ? std::vector<int>{16} : std::vector<int>{30, 95, 300};
@@ -127,5 +168,6 @@ int main(int argc, char** argv)
   sma_bench::Table table("bench_cut_graph: cut graph (ours) vs the map that follows it (peer)");
   print_scaling(settings, table);
   print_cut_lengths(settings);
+  print_link_methods(settings);
   return 0;
 }

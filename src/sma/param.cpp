@@ -471,6 +471,10 @@ Param_layout param_patch(const Mesh& mesh, const Param_request& r, const SMA::Co
                                                    : SMA::Link_mode::bifurcations;
   patch.method = link == Param_link::dijkstra ? SMA::Link_method::dijkstra : SMA::Link_method::straight_segment;
   patch.dijkstra_lambda = r.lambda;
+  if (r.source < -1 || r.source >= long(mesh.number_of_vertices()))
+    throw SMA::Invalid_input(SMA::Error_kind::bad_parameter,
+                             "--source " + std::to_string(r.source) + " is not a vertex index (0 to " +
+                                 std::to_string(mesh.number_of_vertices() - 1) + ")");
   const auto bar = CGAL::parameters::callback(sma::progress_bar("param"));
   const auto result = with_cli_advice([&] {
     return r.source >= 0 ? SMA::parameterize_patch(mesh, patch, SMA::named_parameters::source_vertex(

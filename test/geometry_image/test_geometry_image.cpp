@@ -16,6 +16,7 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/bounding_box.h>
 
+#include <algorithm>
 #include <cmath>
 
 BOOST_AUTO_TEST_SUITE(geometry_image)
@@ -93,6 +94,25 @@ BOOST_AUTO_TEST_CASE(sphere_samples_lie_on_the_surface_and_converge_as_the_grid_
     previous = error;
   }
   BOOST_CHECK_LT(previous, 0.1); // n = 65 on the unit sphere
+}
+
+// The square fails on eight.off and the circle is used: the progress of the two attempts
+// reads as one, never going back.
+BOOST_AUTO_TEST_CASE(progress_never_goes_back_when_the_square_falls_back_to_the_circle)
+{
+  Mesh eight;
+  SMA::IO::read_surface_mesh(sma_test::data_path("eight.off"), eight);
+  std::vector<double> fractions;
+  SMA::Geometry_image_options options;
+  options.size = 16;
+  const auto gim = SMA::geometry_image(eight, options, CGAL::parameters::callback([&](double f) {
+    fractions.push_back(f);
+    return true;
+  }));
+  BOOST_CHECK(gim.domain == SMA::Geometry_image_domain::disk);
+  BOOST_REQUIRE(!fractions.empty());
+  BOOST_CHECK(std::is_sorted(fractions.begin(), fractions.end()));
+  BOOST_CHECK_EQUAL(fractions.back(), 1.0);
 }
 
 BOOST_AUTO_TEST_CASE(genus_two_mesh_gives_a_grid_disk_on_its_surface)

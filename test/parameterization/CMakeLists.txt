@@ -63,6 +63,12 @@ if(TARGET sma)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(param_cli_field_source_range PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "--field-source 999999 is not a vertex index \\(0 to 314\\)")
+  add_test(NAME param_cli_source_range
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/mech-holes-shark.off" param_shark_bad_source.obj --link source
+            --source 999999
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_source_range PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "--source 999999 is not a vertex index \\(0 to 5245\\)")
   add_test(NAME param_cli_field_needs_reeb
     COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_no_field.obj --field height
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

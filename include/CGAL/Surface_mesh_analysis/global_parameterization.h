@@ -710,21 +710,29 @@ parameterize_in_convex_hull(const TriangleMesh& tm, VertexPointMap output,
 namespace internal {
 
 /// `parameterize_surface()` onto the square and, when no square border fits (its refusal is a
-/// `bad_parameter`, kept in `square_failure`), onto the circle; other refusals are thrown.
+/// `bad_parameter`, kept in `square_failure`), onto the circle; other refusals are thrown. The
+/// circle's progress continues from where the square's stopped, so it never goes back.
 template <class TriangleMesh, class NamedParameters>
 auto parameterize_on_square_else_circle(const TriangleMesh& tm, Global_parameterization_options options,
                                         const NamedParameters& np, std::string& square_failure)
 {
+  const Progress_callback callback = progress_callback(np);
+  double reached = 0;
+  const Progress_callback tracked = callback ? Progress_callback([&](double f) {
+    reached = f;
+    return callback(f);
+  })
+                                             : Progress_callback();
   options.map.border = Border_shape::square;
   try {
-    return parameterize_surface(tm, options, np);
+    return parameterize_surface(tm, options, np.callback(tracked));
   } catch (const Invalid_input& e) {
     if (e.kind() != Error_kind::bad_parameter)
       throw; // the mesh itself is refused: the circle would be too
     square_failure = e.reason();
   }
   options.map.border = Border_shape::circle;
-  return parameterize_surface(tm, options, np);
+  return parameterize_surface(tm, options, np.callback(rescaled(callback, reached, 1)));
 }
 
 } // namespace internal

@@ -648,9 +648,13 @@ join_loops(Refined_mesh<K>& r, const Patch_options& options,
   for (std::size_t step = 0;; ++step) {
     if (step > loops + 1)
       throw Internal_error("parameterize_patch: the cut does not reduce the boundaries");
+    if (!map_disk) { // the disk is the caller's to map: no border placed on it (no chord split)
+      Cut_surface<K> probe;
+      cut_along_seams(r, probe);
+      if (probe.loops.size() == 1)
+        break;
+    }
     Cut_surface<K> c = cut_surface_on_domain(r, options.map, caller, result.split_chords);
-    if (c.loops.size() == 1 && !map_disk)
-      break;
     const std::vector<typename K::Point_2> duv = map_cut_surface(r, c, options.map, caller);
     Step_quality<K> q = assess_step_map(c, duv);
     if (c.loops.size() == 1) { // the last map: the disk
