@@ -1,8 +1,9 @@
 // A family of cut graphs of one surface (thesis Figure 4.25): the greedy loops from one or
-// several roots, and Reeb meridians of several fields (harmonic between far vertices, heights
-// along the three axes, geodesic distance from a vertex) with either meridian choice. Each is a
-// valid cut graph; the table gives its length, the L2 stretch of the map it leads to, and the
-// size of its polygonal schema.
+// several roots, Reeb meridians of several fields (harmonic between far vertices, heights along
+// the three axes, geodesic distance from a vertex) with either meridian choice, and the harmonic
+// meridians joined in every way (a tree, without bifurcations, from a source point, by the
+// straight or Dijkstra links of each step's map). Each is a valid cut graph; the table gives its
+// length, the L2 stretch of the map it leads to, and the size of its polygonal schema.
 //
 // usage: example_family_of_cuts MESH
 // Exits with status 1 when a cut does not give a certified bijective map.
@@ -65,6 +66,19 @@ int main(int argc, char** argv)
       v.options.cut.shortest_meridian = shortest;
       variants.push_back(v);
     }
+  const std::vector<std::pair<std::string, SMA::Boundary_link>> joins = {
+      {"no bifurcations", SMA::Boundary_link::no_bifurcations},
+      {"source point", SMA::Boundary_link::source_point},
+      {"straight links", SMA::Boundary_link::patch_links},
+      {"Dijkstra links", SMA::Boundary_link::patch_links}};
+  for (const auto& [name, link] : joins) {
+    Variant v{"reeb harmonic, " + name, {}};
+    v.options.cut.method = SMA::Cut_method::reeb_meridians;
+    v.options.cut.link = link;
+    if (name == "Dijkstra links")
+      v.options.cut.patch_links.method = SMA::Link_method::dijkstra;
+    variants.push_back(v);
+  }
   std::printf("%-30s %10s %12s %8s %10s  %s\n", "cut", "length", "L2 stretch", "sides", "canonical", "method used");
   bool all_valid = true;
   for (const auto& v : variants) {
