@@ -2,8 +2,9 @@
 // 1. Cut length / bounding-box diagonal of our cut graphs on CGAL's meshes, against the lengths
 //    libigl's combinatorial `cut_to_disk` gives on the same meshes (libigl is not in Debian;
 //    its numbers were measured on this machine and are quoted, not rerun: column libigl_ref).
-// 2. Time of the cut graph against the disk solve that follows it, and time per face of the
-//    whole parameterize_surface, on generated genus-3 surfaces from 10K to 1M faces.
+// 2. Time of the cut graph against the disk solve that follows it, time per face of the
+//    whole parameterize_surface, and time of the shortening (Cut_graph_options::shorten), on
+//    generated genus-3 surfaces from 10K to 1M faces.
 
 #include "bench_harness.h"
 
@@ -40,15 +41,38 @@ struct Length_case
   double libigl; ///< libigl cut_to_disk length / diagonal, measured on this machine
 };
 
+struct Shortened
+{
+  double length;   ///< the shorter of the two shortened cut graphs
+  double l2_loops; ///< L2 stretch of the map of the shortened loops cut
+  double l2_reeb;  ///< of the shortened Reeb cut, stretch branches added after
+};
+
+/// The loops and Reeb cut graphs of `m` shortened, and the maps `parameterize_surface()` makes
+/// with them (default options otherwise).
+Shortened shortened_cuts(const Mesh& m)
+{
+  SMA::Global_parameterization_options options;
+  options.cut.shorten = true;
+  const double loops = SMA::compute_cut_graph(m, options.cut).length;
+  const double l2_loops = SMA::parameterize_surface(m, options).distortion.normalized_stretch_L2;
+  options.cut.method = SMA::Cut_method::reeb_meridians;
+  const double reeb = SMA::compute_cut_graph(m, options.cut).length;
+  const double l2_reeb = SMA::parameterize_surface(m, options).distortion.normalized_stretch_L2;
+  return {(std::min)(loops, reeb), l2_loops, l2_reeb};
+}
+
 void print_cut_lengths(const sma_bench::Settings& settings)
 {
   std::printf("\ncut length / bounding-box diagonal (best/ref = shortest of ours / libigl cut_to_disk);\n"
               "L2 = normalised L2 stretch of the map (default options: shape-preserving, Chart_domain::automatic);\n"
               "reeb0 = the Reeb cut without stretch branches, reeb = with them\n"
-              "(Global_parameterization_options::stretch_branches); sch = every chart on its schema polygon\n");
-  std::printf("%-20s %7s %8s %8s %8s %8s %10s %8s %9s %9s %9s %4s %6s %12s %11s\n", "mesh", "faces", "loops_r1",
-              "loops_r4", "reeb0", "reeb", "libigl_ref", "best/ref", "L2_loops", "L2_reeb0", "L2_reeb", "br", "target",
-              "L2_loops_sch", "L2_reeb_sch");
+              "(Global_parameterization_options::stretch_branches); sch = every chart on its schema polygon;\n"
+              "short = the shorter of the loops (4 roots) and Reeb cut graphs, each shortened\n"
+              "(Cut_graph_options::shorten), L2_s_* = the map of each method with the shortened cut\n");
+  std::printf("%-20s %7s %8s %8s %8s %8s %10s %8s %8s %9s %9s %9s %4s %6s %12s %11s %10s %9s\n", "mesh", "faces",
+              "loops_r1", "loops_r4", "reeb0", "reeb", "libigl_ref", "best/ref", "short", "L2_loops", "L2_reeb0",
+              "L2_reeb", "br", "target", "L2_loops_sch", "L2_reeb_sch", "L2_s_loops", "L2_s_reeb");
   const std::vector<Length_case> cases = {{"eight.off", 4.03}, {"knot1.off", 4.22},
                                           {"elephant.off", 2.90}, {"femur.off", 1.72},
                                           {"mech-holes-shark.off", 0}, {"cow.off", 0}};
@@ -73,6 +97,7 @@ void print_cut_lengths(const sma_bench::Settings& settings)
     const double l2_loops_schema = SMA::parameterize_surface(m, schema_options).distortion.normalized_stretch_L2;
     reeb_options.domain = SMA::Chart_domain::schema_polygon;
     const double l2_reeb_schema = SMA::parameterize_surface(m, reeb_options).distortion.normalized_stretch_L2;
+    const auto [shortest, l2_short_loops, l2_short_reeb] = shortened_cuts(m);
     const double r4 = loops.cut.length / d, rr0 = reeb0.cut.length / d, rr = reeb.cut.length / d;
     std::size_t branches = 0;
     for (const auto& component : reeb.cut.components)
@@ -83,10 +108,10 @@ void print_cut_lengths(const sma_bench::Settings& settings)
       std::snprintf(ref, sizeof ref, "%.3f", c.libigl);
       std::snprintf(ratio, sizeof ratio, "%.3f", (std::min)(r4, rr0) / c.libigl);
     }
-    std::printf("%-20s %7zu %8.3f %8.3f %8.3f %8.3f %10s %8s %9.3g %9.3g %9.3g %4zu %6s %12.3g %11.3g\n", c.mesh,
-                std::size_t(m.number_of_faces()), r1, r4, rr0, rr, ref, ratio, l2_loops,
+    std::printf("%-20s %7zu %8.3f %8.3f %8.3f %8.3f %10s %8s %8.3f %9.3g %9.3g %9.3g %4zu %6s %12.3g %11.3g %10.3g %9.3g\n",
+                c.mesh, std::size_t(m.number_of_faces()), r1, r4, rr0, rr, ref, ratio, shortest / d, l2_loops,
                 reeb0.distortion.normalized_stretch_L2, l2_reeb, branches, l2_reeb <= l2_loops ? "met" : "MISSED",
-                l2_loops_schema, l2_reeb_schema);
+                l2_loops_schema, l2_reeb_schema, l2_short_loops, l2_short_reeb);
   }
   std::printf("target: L2_reeb <= L2_loops (the Reeb cut's map no more distorted than the loops cut's)\n");
 }
@@ -104,6 +129,14 @@ void print_scaling(const sma_bench::Settings& settings, const sma_bench::Table& 
     // peer: what follows the cut (the disk map, packing, certification) = whole - cut
     table.row("genus-3 n=" + std::to_string(n) + " cut vs rest", m.number_of_faces(), cut.best_ms,
               whole.best_ms - cut.best_ms);
+    SMA::Cut_graph_options shorten;
+    shorten.shorten = true;
+    const auto shortened = sma_bench::best_of(settings.repetitions, [&] { return SMA::compute_cut_graph(m, shorten); });
+    // peer: the same cut graph without the shortening, so ours - peer is the shortening's time
+    table.row("genus-3 n=" + std::to_string(n) + " shortened vs cut", m.number_of_faces(), shortened.best_ms,
+              cut.best_ms);
+    std::printf("  genus-3 n=%d: cut %.4g -> %.4g shortened, %zu branches replaced\n", n, cut.result,
+                shortened.result.length, shortened.result.components.front().shortened_branches);
     per_face.push_back({m.number_of_faces(), whole.best_ms});
     if (!whole.result)
       std::printf("  (not certified bijective)\n");

@@ -56,6 +56,7 @@ json cut_json(const Cut& cut)
                           {"method", SMA::to_string(c.method)},
                           {"fallback_reason", c.fallback_reason},
                           {"meridians", c.meridians},
+                          {"shortened_branches", c.shortened_branches},
                           {"length", c.length}});
   json curves = json::array();
   for (const auto& c : cut.curves)
@@ -89,6 +90,7 @@ int run_cut(const Arguments& args)
   std::string input, method = "loops", meridian = "middle", link = "bifurcations", obj_path, json_path,
       png_path;
   int roots = 4;
+  bool shorten = false;
   Field_request field;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
       "cut", po::value(&method),
@@ -101,6 +103,9 @@ int run_cut(const Arguments& args)
       "reeb: how the boundaries left by the meridians are joined: bifurcations (a shortest-path "
       "tree) | no-bifurcations | source (default bifurcations)")(
       "roots", bounded_integer(&roots, 1, 64, "roots"), "roots of the shortest-path tree tried, 1 to 64 (default 4)")(
+      "shorten", po::bool_switch(&shorten),
+      "shorten the cut: each branch between two branching points or boundaries is replaced by "
+      "a shorter path on the mesh's edges while the cut still opens the surface into one disk")(
       "out", po::value(&obj_path), "write the mesh and the cut curves (OBJ, `l` polylines)")(
       "json", po::value(&json_path), "write the report as JSON")(
       "png", po::value(&png_path), "write a picture of the cut on the surface");
@@ -127,6 +132,7 @@ int run_cut(const Arguments& args)
                      : link == "source"        ? SMA::Boundary_link::source_point
                                                : SMA::Boundary_link::tree;
   cut_options.loop_roots = std::size_t(roots);
+  cut_options.shorten = shorten;
 
   Mesh mesh;
   read_input_mesh(input, mesh);

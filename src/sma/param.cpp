@@ -182,6 +182,7 @@ json charts_json(const SMA::Surface_parameterization<Kernel>& r)
                       {"cut", SMA::to_string(component.method)},
                       {"cut_length", component.length},
                       {"stretch_branches", component.stretch_branches},
+                      {"shortened_branches", component.shortened_branches},
                       {"faces", c.faces},
                       {"border_vertices", c.border_vertices},
                       {"solver", c.solver},
@@ -219,6 +220,7 @@ struct Param_request
   // (--source is the source vertex of --link source here).
   Field_request field;
   bool field_given = false;
+  bool shorten = false;
 };
 
 const char* const param_usage =
@@ -278,6 +280,9 @@ void add_param_options(boost::program_options::options_description& options, Par
       "stretch-branches", bounded_integer(&r.stretch_branches, 0L, 64L, "stretch-branches"),
       "--cut reeb: at most N branches added to the cut, each kept only if it lowers the L2 "
       "stretch of the map, 0 to 64 (default 8)")(
+      "shorten", po::bool_switch(&r.shorten),
+      "surfaces cut along a cut graph: shorten the cut first, each branch replaced by a shorter "
+      "path on the mesh's edges while the cut still opens the surface into one disk")(
       "svg", po::value(&r.svg), "write the UV layout, faces coloured by L2 stretch, cut in red")(
       "json", po::value(&r.json_path), "write the distortion statistics and the time taken (\"seconds\") as JSON")(
       "png", po::value(&r.png),
@@ -362,6 +367,7 @@ SMA::Global_parameterization_options param_global_options(const Mesh& mesh, cons
                                                      {"reeb", SMA::Cut_method::reeb_meridians}});
   global.cut.shortest_meridian = parse_choice<bool>("meridian", r.meridian, {{"shortest", true}, {"middle", false}});
   global.stretch_branches = std::size_t(r.stretch_branches);
+  global.cut.shorten = r.shorten;
   if (r.field_given) {
     std::string note;
     // The field's own check would name --source, which is another option here.

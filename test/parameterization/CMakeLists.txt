@@ -5,6 +5,7 @@ sma_add_test(cut_graph test_cut_graph.cpp FAMILY parameterization)
 sma_add_test(reeb_meridians test_reeb_meridians.cpp FAMILY parameterization)
 sma_add_test(polygonal_schema test_polygonal_schema.cpp FAMILY parameterization)
 sma_add_test(schema_border test_schema_border.cpp FAMILY parameterization)
+sma_add_test(cut_shortening test_cut_shortening.cpp FAMILY parameterization)
 
 # The command line: a disk, a patch with four boundaries, and a torus that must be refused.
 if(TARGET sma)
@@ -78,4 +79,28 @@ if(TARGET sma)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(cut_cli_reeb PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "\"meridians\": 2,[^}]*\"method\": \"reeb\"")
+  # --shorten: the loops from one root, shortened, are no longer than without it.
+  add_test(NAME cut_cli_shorten_plain
+    COMMAND sma cut "${SMA_DATA_DIR}/meshes/eight.off" --roots 1 --json cut_eight_r1.json
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cut_cli_shorten_plain PROPERTIES LABELS unit FIXTURES_SETUP cut_shorten
+    PASS_REGULAR_EXPRESSION "\"shortened_branches\": 0")
+  add_test(NAME cut_cli_shorten
+    COMMAND sma cut "${SMA_DATA_DIR}/meshes/eight.off" --roots 1 --shorten --json cut_eight_r1_short.json
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cut_cli_shorten PROPERTIES LABELS unit FIXTURES_SETUP cut_shorten
+    PASS_REGULAR_EXPRESSION "\"genus\": 2,[^}]*\"shortened_branches\": [0-9]+")
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME cut_cli_shorten_length
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_shortened_cut.py
+              cut_eight_r1.json cut_eight_r1_short.json
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(cut_cli_shorten_length PROPERTIES LABELS unit FIXTURES_REQUIRED cut_shorten
+      PASS_REGULAR_EXPRESSION ": ok")
+  endif()
+  add_test(NAME param_cli_shorten
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_short.obj --cut reeb --shorten
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(param_cli_shorten PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "\"bijective\": true")
 endif()

@@ -16,11 +16,14 @@
 ///    edges are edges of the input, so no vertex is created.
 /// Every result is checked exactly (combinatorially) before it is returned: the surface cut
 /// along the cut graph is one disk. The Reeb method falls back to the loops when it cannot place
-/// g meridians, and says so (`Cut_graph::fallback_reason`).
+/// g meridians, and says so (`Cut_graph::fallback_reason`). Either cut may then be shortened
+/// on the edges of the mesh (`Cut_graph_options::shorten`), branch by branch, keeping it a cut
+/// graph (internal/cut_graph/shortening.h).
 
 #include <CGAL/Surface_mesh_analysis/Invalid_input.h>
 #include <CGAL/Surface_mesh_analysis/internal/cut_graph/components.h>
 #include <CGAL/Surface_mesh_analysis/internal/cut_graph/reeb_meridians.h>
+#include <CGAL/Surface_mesh_analysis/internal/cut_graph/shortening.h>
 #include <CGAL/Surface_mesh_analysis/internal/cut_graph/shortest_loops.h>
 #include <CGAL/Surface_mesh_analysis/internal/parameterization/cut_mesh.h>
 #include <CGAL/Surface_mesh_analysis/scalar_fields.h>
@@ -90,6 +93,12 @@ struct Cut_graph_options
   /// `Cut_method::shortest_loops`: roots of the shortest-path tree tried (the shortest cut is
   /// kept), in [1, 64]; on a bordered surface the roots are the boundaries.
   std::size_t loop_roots = 4;
+  /// Both methods: the cut is then shortened on the edges of the mesh, keeping it a cut graph
+  /// (no vertex created): each branch between two branching points or boundaries is replaced
+  /// by the shortest path joining the two boundaries of the annulus the surface becomes when
+  /// the branch is uncut, when that path is strictly shorter, in passes until none is (at most
+  /// 8). Meridians partly replaced become branches. Off by default.
+  bool shorten = false;
 };
 
 /// What a curve of a cut graph is.
@@ -132,10 +141,12 @@ struct Cut_graph
     std::size_t boundaries = 0;  ///< its boundary cycles
     Cut_method method = Cut_method::shortest_loops; ///< the method that produced its cut
     std::string fallback_reason; ///< non-empty when the requested method failed: why
-    std::size_t meridians = 0;   ///< meridians cut (reeb_meridians)
+    std::size_t meridians = 0;   ///< meridians cut (reeb_meridians), whole after any shortening
     /// Branches added by `parameterize_surface()` to lower the stretch of the map
     /// (`Global_parameterization_options::stretch_branches`); 0 from `compute_cut_graph()`.
     std::size_t stretch_branches = 0;
+    /// Branches of the cut replaced by shorter paths (`Cut_graph_options::shorten`); 0 without it.
+    std::size_t shortened_branches = 0;
     double length = 0;           ///< 3D length of its cut edges
   };
 
@@ -166,23 +177,11 @@ std::vector<double> edge_lengths(const Mesh& m)
   return length;
 }
 
-/// The surface `m` cut along the edges flagged in `cut` (per edge index).
-template <class K>
-parameterization::Cut_mesh<K> cut_along(const CGAL::Surface_mesh<typename K::Point_3>& m,
-                                        const std::vector<char>& cut)
-{
-  return parameterization::cut_mesh_along<K>(m, [&](typename CGAL::Surface_mesh<typename K::Point_3>::Edge_index e) {
-    return m.is_border(e) || cut[std::size_t(e)] != 0;
-  });
-}
-
 /// True when the cut surface `d` is one topological disk (exact: counts and connectivity).
 template <class K>
 bool is_one_disk(const parameterization::Cut_mesh<K>& d)
 {
-  const auto summary = topology_summary(d.mesh);
-  return summary.components.size() == 1 && summary.genus == 0 && summary.boundaries.size() == 1 &&
-         summary.is_manifold();
+  return is_sphere_with_holes(topology_summary(d.mesh), 1);
 }
 
 /// Splits the cut edges of one component into curves: maximal paths whose inner vertices have
@@ -537,6 +536,36 @@ Component_cut<K> meridian_cut_component(const Component_mesh<typename K::Point_3
   return c;
 }
 
+/// Shortens the cut of `c` (`Cut_graph_options::shorten`) and updates its disk, length and
+/// meridians: a meridian with an edge no longer cut is dropped (its edges left become branches).
+template <class K>
+void shorten_component(Component_cut<K>& c, std::size_t index)
+{
+  const std::vector<double> length = edge_lengths(c.mesh);
+  c.record.shortened_branches = shorten_cut<K>(c.mesh, length, c.cut);
+  if (c.record.shortened_branches == 0)
+    return;
+  c.disk = cut_along<K>(c.mesh, c.cut);
+  if (!is_one_disk(c.disk)) // shorten_cut checks every cut it keeps: never happens
+    throw_input_error(Error_kind::wrong_topology, "compute_cut_graph: the shortened cut of component ",
+                      index, " does not open it into one disk");
+  c.record.length = 0;
+  for (std::size_t e = 0; e < c.cut.size(); ++e)
+    if (c.cut[e])
+      c.record.length += length[e];
+  const auto still_cut = [&](const typename Cut_graph<K>::Curve& curve) {
+    for (std::size_t i = 0; i < curve.vertices.size(); ++i)
+      if (!c.cut[std::size_t(c.mesh.edge(
+              c.mesh.halfedge(curve.vertices[i], curve.vertices[(i + 1) % curve.vertices.size()])))])
+        return false;
+    return true;
+  };
+  c.meridians.erase(std::remove_if(c.meridians.begin(), c.meridians.end(),
+                                   [&](const auto& curve) { return !still_cut(curve); }),
+                    c.meridians.end());
+  c.record.meridians = c.meridians.size();
+}
+
 /// The cut of one component by the requested method, with its topology recorded; the Reeb
 /// method falls back to the loops, with the reason.
 template <class K>
@@ -551,6 +580,8 @@ Component_cut<K> cut_component(const Component_mesh<typename K::Point_3>& part,
     c = meridian_cut_component<K>(part, options, genus, failure);
   if (c.mesh.is_empty())
     c = loop_cut_component<K>(part.mesh, options, index);
+  if (options.shorten)
+    shorten_component(c, index);
   c.record.fallback_reason = failure;
   c.record.genus = genus;
   c.record.boundaries = summary.boundaries.size();
