@@ -97,7 +97,9 @@ struct Cut_graph_options
   /// (no vertex created): each branch between two branching points or boundaries is replaced
   /// by the shortest path joining the two boundaries of the annulus the surface becomes when
   /// the branch is uncut, when that path is strictly shorter, in passes until none is (at most
-  /// 8). Meridians partly replaced become branches. Off by default.
+  /// 8). Meridians partly replaced become branches; dangling branches (`link_poles`) are kept.
+  /// The shortened cut may branch where `Boundary_link::no_bifurcations` or `source_point`
+  /// did not. Off by default.
   bool shorten = false;
 };
 
