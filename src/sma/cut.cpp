@@ -54,9 +54,9 @@ json cut_json(const Cut& cut)
     components.push_back({{"genus", c.genus},
                           {"boundaries", c.boundaries},
                           {"method", SMA::to_string(c.method)},
+                          {"shortened_branches", c.shortened_branches},
                           {"fallback_reason", c.fallback_reason},
                           {"meridians", c.meridians},
-                          {"shortened_branches", c.shortened_branches},
                           {"length", c.length}});
   json curves = json::array();
   for (const auto& c : cut.curves)
@@ -89,8 +89,8 @@ int run_cut(const Arguments& args)
   po::options_description options("options");
   std::string input, method = "loops", meridian = "middle", link = "bifurcations", obj_path, json_path,
       png_path;
-  int roots = 4;
   bool shorten = false;
+  int roots = 4;
   Field_request field;
   options.add_options()("input", po::value(&input)->required(), "mesh file (OFF, OBJ, PLY, STL)")(
       "cut", po::value(&method),

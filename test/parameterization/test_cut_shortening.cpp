@@ -225,4 +225,20 @@ BOOST_AUTO_TEST_CASE(parameterize_surface_with_shorten_is_bijective)
   check_cut_graph(result.cut, 2);
 }
 
+// The stretch branches of parameterize_surface() grow from the shortened Reeb cut: on
+// elephant.off the first one lowers the stretch, and the map stays certified.
+BOOST_AUTO_TEST_CASE(stretch_branches_on_a_shortened_cut)
+{
+  const Mesh elephant = sma_test::read_data_mesh<Mesh>("elephant.off");
+  SMA::Global_parameterization_options options;
+  options.cut.method = SMA::Cut_method::reeb_meridians;
+  options.cut.shorten = true;
+  options.stretch_branches = 1;
+  const auto result = SMA::parameterize_surface(elephant, options);
+  BOOST_TEST(result.bijective);
+  BOOST_TEST(result.cut.components.front().stretch_branches == 1u);
+  BOOST_TEST(result.cut.components.front().shortened_branches > 0u);
+  check_cut_graph(result.cut, 3);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -147,9 +147,9 @@ struct Cut_graph
     /// Branches added by `parameterize_surface()` to lower the stretch of the map
     /// (`Global_parameterization_options::stretch_branches`); 0 from `compute_cut_graph()`.
     std::size_t stretch_branches = 0;
+    double length = 0;           ///< 3D length of its cut edges
     /// Branches of the cut replaced by shorter paths (`Cut_graph_options::shorten`); 0 without it.
     std::size_t shortened_branches = 0;
-    double length = 0;           ///< 3D length of its cut edges
   };
 
   /// The input with the meridians inserted (a copy of the input for `shortest_loops`), not cut;

@@ -134,9 +134,11 @@ original_edge(const CGAL::Surface_mesh<typename K::Point_3>& m, const parameteri
               typename CGAL::Surface_mesh<typename K::Point_3>::Halfedge_index g)
 {
   const auto source = d.to_refined[std::size_t(d.mesh.source(g))];
-  auto h = m.halfedge(d.mesh.face(g));
-  while (m.source(h) != source) // a face of d has the vertices of its face of m
+  const auto first = m.halfedge(d.mesh.face(g));
+  auto h = first;
+  while (m.source(h) != source && m.next(h) != first) // a face of d has the vertices of its face of m
     h = m.next(h);
+  CGAL_assertion(m.source(h) == source);
   return m.edge(h);
 }
 
