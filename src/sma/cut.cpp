@@ -54,6 +54,7 @@ json cut_json(const Cut& cut)
     components.push_back({{"genus", c.genus},
                           {"boundaries", c.boundaries},
                           {"method", SMA::to_string(c.method)},
+                          {"shortened_branches", c.shortened_branches},
                           {"fallback_reason", c.fallback_reason},
                           {"meridians", c.meridians},
                           {"dijkstra_fallback_links", c.dijkstra_fallback_links},
@@ -89,6 +90,7 @@ int run_cut(const Arguments& args)
   po::options_description options("options");
   std::string input, method = "loops", meridian = "middle", link = "bifurcations", obj_path, json_path,
       png_path;
+  bool shorten = false;
   int roots = 4;
   double lambda = 1;
   Field_request field;
@@ -107,6 +109,9 @@ int run_cut(const Arguments& args)
       "lambda", po::value(&lambda), "lambda of --link dijkstra, in [0, 1]: weight of the length against the "
       "stretch (default 1: length only)")(
       "roots", bounded_integer(&roots, 1, 64, "roots"), "roots of the shortest-path tree tried, 1 to 64 (default 4)")(
+      "shorten", po::bool_switch(&shorten),
+      "shorten the cut: each branch between two branching points or boundaries is replaced by "
+      "a shorter path on the mesh's edges while the cut still opens the surface into one disk")(
       "out", po::value(&obj_path), "write the mesh and the cut curves (OBJ, `l` polylines)")(
       "json", po::value(&json_path), "write the report as JSON")(
       "png", po::value(&png_path), "write a picture of the cut on the surface");
@@ -136,6 +141,7 @@ int run_cut(const Arguments& args)
   check_unit_interval("lambda", lambda);
   cut_options.patch_links.dijkstra_lambda = lambda;
   cut_options.loop_roots = std::size_t(roots);
+  cut_options.shorten = shorten;
 
   Mesh mesh;
   read_input_mesh(input, mesh);
