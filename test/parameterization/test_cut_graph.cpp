@@ -658,6 +658,28 @@ BOOST_AUTO_TEST_CASE(patch_links_of_a_genus_0_surface_are_parameterize_patchs)
   check_patch_link_cut(read("cow.off"), patch_link_options(SMA::Link_mode::bifurcations, SMA::Link_method::dijkstra, 1));
 }
 
+// The patch links' cut (with the straight links' new vertices) shortened: still one disk, a
+// certified map, never longer.
+BOOST_AUTO_TEST_CASE(patch_links_then_shortened)
+{
+  const Mesh eight = read("eight.off");
+  for (auto method : {SMA::Link_method::straight_segment, SMA::Link_method::dijkstra})
+    BOOST_TEST_CONTEXT("method " << int(method))
+    {
+      auto options = patch_link_options(SMA::Link_mode::bifurcations, method, 1);
+      const double plain = SMA::compute_cut_graph(eight, options.cut).length;
+      options.cut.shorten = true;
+      const auto cut = SMA::compute_cut_graph(eight, options.cut);
+      check_disks(cut, 1);
+      BOOST_TEST(cut.length <= plain);
+      const auto p = SMA::parameterize_surface(eight, options);
+      check_disks(p.cut, 1);
+      check_parameterization(p);
+      BOOST_TEST_MESSAGE("cut " << plain << " -> " << cut.length << ", " << cut.components[0].shortened_branches
+                                << " branches replaced, L2 " << p.distortion.normalized_stretch_L2);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(patch_links_refuse_bad_options)
 {
   const Mesh eight = read("eight.off");

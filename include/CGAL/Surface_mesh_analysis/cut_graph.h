@@ -675,9 +675,9 @@ void shorten_component(Component_cut<K>& c, std::size_t index)
   if (c.record.shortened_branches == 0)
     return;
   c.disk = cut_along<K>(c.mesh, c.cut);
-  if (!is_one_disk(c.disk)) // shorten_cut checks every cut it keeps: never happens
-    throw_input_error(Error_kind::wrong_topology, "compute_cut_graph: the shortened cut of component ",
-                      index, " does not open it into one disk");
+  if (!is_one_disk(c.disk)) // shorten_cut checks every cut it keeps
+    throw Internal_error("compute_cut_graph: the shortened cut of component " + std::to_string(index) +
+                         " does not open it into one disk");
   c.record.length = 0;
   for (std::size_t e = 0; e < c.cut.size(); ++e)
     if (c.cut[e])
