@@ -35,6 +35,16 @@ function(sma_add_test_family family)
   endif()
 endfunction()
 
+# sma_add_cli_refusal(NAME MESSAGE regex COMMAND command...): the command must fail (test NAME)
+# and say why (test NAME_message, whose output must match the regex).
+function(sma_add_cli_refusal name)
+  cmake_parse_arguments(arg "" "MESSAGE" "COMMAND" ${ARGN})
+  add_test(NAME ${name} COMMAND ${arg_COMMAND} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS unit WILL_FAIL TRUE)
+  add_test(NAME ${name}_message COMMAND ${arg_COMMAND} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${name}_message PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${arg_MESSAGE}")
+endfunction()
+
 # sma_add_test(NAME source... [FAMILY F] [ARGS arg...]) registers the test NAME: its sources join
 # test_F, or without FAMILY build an executable test_NAME of their own (which defines
 # BOOST_TEST_MODULE). ARGS go to the test executable (e.g. --run_test filters).

@@ -70,15 +70,8 @@ if(TARGET sma)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(param_cli_source_range PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "--source 999999 is not a vertex index \\(0 to 5245\\)")
-  add_test(NAME param_cli_field_needs_reeb
-    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_no_field.obj --field height
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(param_cli_field_needs_reeb PROPERTIES LABELS unit WILL_FAIL TRUE)
-  add_test(NAME param_cli_field_needs_reeb_message
-    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_no_field.obj --field height
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(param_cli_field_needs_reeb_message PROPERTIES LABELS unit
-    PASS_REGULAR_EXPRESSION "--field places the meridians of --cut reeb")
+  sma_add_cli_refusal(param_cli_field_needs_reeb MESSAGE "--field places the meridians of --cut reeb"
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_no_field.obj --field height)
   # --link dijkstra | straight with --cut reeb: the boundaries left by the meridians joined as a
   # patch's are; the JSON of each chart counts the straight links that fell back to Dijkstra.
   add_test(NAME param_cli_reeb_patch_links
@@ -87,15 +80,9 @@ if(TARGET sma)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(param_cli_reeb_patch_links PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "\"bijective\": true,[^}]*\"cut\": \"reeb\",[^}]*\"dijkstra_fallback_links\": 0")
-  add_test(NAME param_cli_patch_links_need_reeb
-    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_straight.obj --link straight
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(param_cli_patch_links_need_reeb PROPERTIES LABELS unit WILL_FAIL TRUE)
-  add_test(NAME param_cli_patch_links_need_reeb_message
-    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_straight.obj --link straight
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(param_cli_patch_links_need_reeb_message PROPERTIES LABELS unit
-    PASS_REGULAR_EXPRESSION "--link straight joins the boundaries left by the meridians of --cut reeb")
+  sma_add_cli_refusal(param_cli_patch_links_need_reeb
+    MESSAGE "--link straight joins the boundaries left by the meridians of --cut reeb"
+    COMMAND sma param "${SMA_DATA_DIR}/meshes/eight.off" param_eight_straight.obj --link straight)
   add_test(NAME param_cli_lambda_range
     COMMAND sma param "${SMA_DATA_DIR}/meshes/mech-holes-shark.off" param_shark_lambda.obj --link dijkstra
             --lambda 2

@@ -126,6 +126,18 @@ void check_parameterization(const SMA::Surface_parameterization<K>& p)
   }
 }
 
+/// The kind of the `Invalid_input` that `compute_cut_graph(m, options)` throws; `empty_mesh`, a
+/// kind no test here expects, when it throws none.
+SMA::Error_kind refusal_kind(const Mesh& m, const SMA::Cut_graph_options& options)
+{
+  try {
+    SMA::compute_cut_graph(m, options);
+  } catch (const SMA::Invalid_input& e) {
+    return e.kind();
+  }
+  return SMA::Error_kind::empty_mesh;
+}
+
 /// `m` with its vertices in a shuffled order (same faces).
 Mesh shuffled(const Mesh& m, unsigned seed)
 {
@@ -431,14 +443,7 @@ BOOST_AUTO_TEST_CASE(reeb_cut_fields_ties_and_bad_fields)
   check_disks(tied, 1);
   BOOST_TEST((tied.components[0].method == SMA::Cut_method::reeb_meridians ||
               !tied.components[0].fallback_reason.empty()));
-  const auto kind_of = [&](const SMA::Cut_graph_options& o) {
-    try {
-      SMA::compute_cut_graph(eight, o);
-    } catch (const SMA::Invalid_input& e) {
-      return e.kind();
-    }
-    return SMA::Error_kind::empty_mesh; // not thrown: a kind that cannot be expected here
-  };
+  const auto kind_of = [&](const SMA::Cut_graph_options& o) { return refusal_kind(eight, o); };
   SMA::Cut_graph_options constant = options;
   std::fill(constant.field.begin(), constant.field.end(), 1.5);
   BOOST_TEST((kind_of(constant) == SMA::Error_kind::bad_parameter));
@@ -684,14 +689,7 @@ BOOST_AUTO_TEST_CASE(patch_links_refuse_bad_options)
 {
   const Mesh eight = read("eight.off");
   auto options = patch_link_options(SMA::Link_mode::bifurcations, SMA::Link_method::dijkstra, 1.5);
-  const auto kind_of = [&](const SMA::Cut_graph_options& o) {
-    try {
-      SMA::compute_cut_graph(eight, o);
-    } catch (const SMA::Invalid_input& e) {
-      return e.kind();
-    }
-    return SMA::Error_kind::empty_mesh; // not thrown: a kind that cannot be expected here
-  };
+  const auto kind_of = [&](const SMA::Cut_graph_options& o) { return refusal_kind(eight, o); };
   BOOST_TEST((kind_of(options.cut) == SMA::Error_kind::bad_parameter));
   options.cut.patch_links.dijkstra_lambda = std::nan("");
   BOOST_TEST((kind_of(options.cut) == SMA::Error_kind::bad_parameter));
