@@ -203,58 +203,51 @@ bool is_one_disk(const parameterization::Cut_mesh<K>& d)
 }
 
 /// Splits the cut edges of one component into curves: maximal paths whose inner vertices have
-/// cut degree 2 and lie on no boundary; a cycle without such a vertex is one closed curve.
+/// cut degree 2 and lie on no boundary (`cut_branches()`); a cycle without such a vertex is one
+/// closed curve.
 template <class K>
 void add_branches(const CGAL::Surface_mesh<typename K::Point_3>& m, const std::vector<char>& cut,
                   std::vector<typename Cut_graph<K>::Curve>& curves, std::size_t vertex_offset)
 {
   using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
   using Curve = typename Cut_graph<K>::Curve;
-  std::vector<std::size_t> degree(m.number_of_vertices(), 0);
-  for (auto e : m.edges())
-    if (cut[std::size_t(e)])
-      for (int i = 0; i < 2; ++i)
-        ++degree[std::size_t(m.vertex(e, i))];
-  const auto is_node = [&](typename Mesh::Vertex_index v) {
-    return degree[std::size_t(v)] != 2 || m.is_border(v);
-  };
-  std::vector<char> used(m.number_of_edges(), 0);
-  const auto next_cut_halfedge = [&](typename Mesh::Halfedge_index h) {
-    for (auto g : CGAL::halfedges_around_source(m.target(h), m))
-      if (cut[std::size_t(m.edge(g))] && !used[std::size_t(m.edge(g))])
-        return g;
-    return Mesh::null_halfedge();
-  };
-  const auto trace = [&](typename Mesh::Halfedge_index h, bool stop_at_nodes) {
+  const auto add_curve = [&](const std::vector<typename Mesh::Halfedge_index>& path) {
     Curve c;
-    c.vertices.push_back(m.source(h));
-    while (h != Mesh::null_halfedge()) {
-      used[std::size_t(m.edge(h))] = 1;
+    c.vertices.push_back(m.source(path.front()));
+    for (auto h : path) {
       c.length += std::sqrt(CGAL::to_double(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h)))));
-      if (m.target(h) == c.vertices.front()) {
+      if (m.target(h) == c.vertices.front())
         c.closed = true;
-        break;
-      }
-      c.vertices.push_back(m.target(h));
-      if (stop_at_nodes && is_node(m.target(h)))
-        break;
-      h = next_cut_halfedge(h);
+      else
+        c.vertices.push_back(m.target(h));
     }
-    for (auto v : c.vertices) {
+    for (auto v : c.vertices)
       c.polyline.push_back(m.point(v));
-    }
     for (auto& v : c.vertices)
       v = typename Mesh::Vertex_index(typename Mesh::size_type(std::size_t(v) + vertex_offset));
     curves.push_back(std::move(c));
   };
-  for (auto v : m.vertices())
-    if (is_node(v))
-      for (auto h : CGAL::halfedges_around_source(v, m))
-        if (cut[std::size_t(m.edge(h))] && !used[std::size_t(m.edge(h))])
-          trace(h, true);
-  for (auto e : m.edges())
-    if (cut[std::size_t(e)] && !used[std::size_t(e)])
-      trace(m.halfedge(e), false);
+  std::vector<char> left = cut; // the cycles without a node are what the branches leave
+  for (const auto& path : cut_branches(m, cut)) {
+    add_curve(path);
+    for (auto h : path)
+      left[std::size_t(m.edge(h))] = 0;
+  }
+  for (auto e : m.edges()) {
+    if (!left[std::size_t(e)])
+      continue;
+    std::vector<typename Mesh::Halfedge_index> cycle;
+    for (auto h = m.halfedge(e); left[std::size_t(m.edge(h))];) {
+      left[std::size_t(m.edge(h))] = 0;
+      cycle.push_back(h);
+      for (auto g : CGAL::halfedges_around_source(m.target(h), m))
+        if (left[std::size_t(m.edge(g))]) {
+          h = g;
+          break;
+        }
+    }
+    add_curve(cycle);
+  }
 }
 
 /// The cut of one connected component, on its own mesh.

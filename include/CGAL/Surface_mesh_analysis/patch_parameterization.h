@@ -494,15 +494,18 @@ void cut_along_seams(const Refined_mesh<K>& r, Cut_surface<K>& c)
 /// The cut surface of R with its outer loop on the domain. On a polygon, interior edges joining
 /// two outer border vertices that no corner placement keeps off one side are split at their
 /// midpoints in R (the surface does not change; `split_count` counts them), and the cut surface
-/// is rebuilt.
+/// is rebuilt. With `leave_disk`, a cut surface with one loop is returned as cut, its border
+/// not placed (its map is the caller's).
 template <class K>
 Cut_surface<K> cut_surface_on_domain(Refined_mesh<K>& r, const Convex_combination_options& map,
-                                     const char* caller, std::size_t& split_count)
+                                     const char* caller, std::size_t& split_count, bool leave_disk = false)
 {
   using Rvertex = typename Refined_mesh<K>::vertex_descriptor;
   Cut_surface<K> c;
   for (int attempt = 0;; ++attempt) {
     cut_along_seams(r, c);
+    if (leave_disk && c.loops.size() == 1)
+      return c;
     c.uv.assign(c.d.mesh.number_of_vertices(), Uv{0., 0.});
     std::vector<typename Refined_mesh<K>::halfedge_descriptor> chords;
     if (place_border(c.d.mesh, get(CGAL::vertex_point, c.d.mesh), get(CGAL::vertex_index, c.d.mesh),
@@ -648,13 +651,10 @@ join_loops(Refined_mesh<K>& r, const Patch_options& options,
   for (std::size_t step = 0;; ++step) {
     if (step > loops + 1)
       throw Internal_error("parameterize_patch: the cut does not reduce the boundaries");
-    if (!map_disk) { // the disk is the caller's to map: no border placed on it (no chord split)
-      Cut_surface<K> probe;
-      cut_along_seams(r, probe);
-      if (probe.loops.size() == 1)
-        break;
-    }
-    Cut_surface<K> c = cut_surface_on_domain(r, options.map, caller, result.split_chords);
+    // Without map_disk the disk is the caller's to map: no border placed on it (no chord split).
+    Cut_surface<K> c = cut_surface_on_domain(r, options.map, caller, result.split_chords, !map_disk);
+    if (c.loops.size() == 1 && !map_disk)
+      break;
     const std::vector<typename K::Point_2> duv = map_cut_surface(r, c, options.map, caller);
     Step_quality<K> q = assess_step_map(c, duv);
     if (c.loops.size() == 1) { // the last map: the disk
